@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+project(mrp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MRP_WERROR "Treat warnings as errors" OFF)
+
+# Warnings are attached to our own targets only, never to generated DDS code.
+add_library(mrp_warnings INTERFACE)
+target_compile_options(mrp_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MRP_WERROR}>:-Werror>)
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+
+add_subdirectory(common)
+add_subdirectory(idl)
+add_subdirectory(robot_agent)
+add_subdirectory(coordinator)
+add_subdirectory(runner)
+add_subdirectory(bench)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,199 @@
+// mrp-bench: planners on MovingAI benchmarks, one JSON line per run on stdout, progress on stderr.
+//   mrp-bench mapf --map M.map --scen S.scen --agents 10,50,100 [--solver pp-sipp] [--paths-out F]
+//   mrp-bench sipp-query --map M.map --reserved 100 --queries 1000
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "mrp/input_error.hpp"
+#include "mrp/movingai.hpp"
+#include "mrp/plan_report.hpp"
+#include "mrp/prioritized_planner.hpp"
+#include "mrp/validator.hpp"
+
+namespace {
+
+mrp::Instance scenInstance(const mrp::Grid& grid, const std::string& scen, std::size_t k) {
+  mrp::Instance instance{grid, {}};
+  const auto entries = mrp::loadMovingAiScen(scen, k, grid);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    instance.agents.push_back({static_cast<mrp::RobotId>(i), grid.cellOf(entries[i].start),
+                               grid.cellOf(entries[i].goal)});
+  }
+  return instance;
+}
+
+int runMapf(const std::string& map_file, const std::string& scen_file,
+            const std::vector<std::size_t>& agent_counts, const std::string& solver,
+            const std::string& order, bool rpp, double time_limit_s, const std::string& paths_out) {
+  const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
+  std::ofstream paths_stream;
+  if (!paths_out.empty()) {
+    paths_stream.open(paths_out);
+    if (!paths_stream) throw mrp::InputError(paths_out + ": cannot write");
+  }
+  mrp::PrioritizedOptions options;
+  options.algorithm = solver == "pp-sipp" ? mrp::SingleAgentAlgorithm::Sipp
+                                          : mrp::SingleAgentAlgorithm::SpaceTimeAStar;
+  options.order = mrp::parsePriorityOrder(order);
+  options.avoid_lower_priority_starts = rpp;
+  for (const std::size_t k : agent_counts) {
+    const mrp::Instance instance = scenInstance(grid, scen_file, k);
+    // A fresh cache per run: BFS tables are part of the planning time we report.
+    mrp::DistanceCache distances(grid);
+    const mrp::MultiAgentResult result =
+        mrp::planPrioritized(instance, distances, options, mrp::Deadline::inSeconds(time_limit_s));
+    mrp::ValidationReport validation;
+    if (result.solved()) validation = mrp::validateSolution(instance, result.paths);
+    nlohmann::json line{{"map", std::filesystem::path(map_file).filename().string()},
+                        {"scen", std::filesystem::path(scen_file).filename().string()},
+                        {"K", k},
+                        {"solver", solver},
+                        {"order", order},
+                        {"rpp", rpp}};
+    line.update(mrp::resultJson(result, validation));
+    line.erase("errors");
+    std::cout << line.dump() << std::endl;
+    if (paths_stream) {
+      paths_stream << nlohmann::json{{"map", map_file},
+                                     {"scen", scen_file},
+                                     {"K", k},
+                                     {"robots", mrp::pathsJson(instance, result.paths)}}
+                          .dump()
+                   << "\n";
+    }
+    if (result.solved() && !validation.valid()) return 1;  // a planner bug, never a timing issue
+  }
+  return 0;
+}
+
+int runSippQuery(const std::string& map_file, std::size_t reserved, std::size_t queries,
+                 std::uint64_t seed) {
+  const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
+  std::vector<mrp::Cell> free_cells;
+  for (mrp::Cell c = 0; c < grid.size(); ++c) {
+    if (grid.passable(c)) free_cells.push_back(c);
+  }
+  std::mt19937_64 rng(seed);
+  std::shuffle(free_cells.begin(), free_cells.end(), rng);
+  if (free_cells.size() < 2 * reserved + 2) throw mrp::InputError(map_file + ": map too small");
+  // Reserved paths are a real prioritized plan of `reserved` random robots, so they are dense
+  // and conflict-free like the ones an agent receives.
+  mrp::Instance background{grid, {}};
+  for (std::size_t i = 0; i < reserved; ++i) {
+    background.agents.push_back(
+        {static_cast<mrp::RobotId>(i), free_cells[i], free_cells[reserved + i]});
+  }
+  mrp::DistanceCache distances(grid);
+  const auto plan = mrp::planPrioritized(background, distances, {});
+  if (!plan.solved()) throw mrp::InputError("background plan failed: " + plan.failure);
+  mrp::ReservationTable table(grid);
+  for (const auto& p : plan.paths)
+    table.reservePath(p, 0);
+
+  std::vector<mrp::Cell> starts;
+  std::vector<mrp::Cell> goals;
+  for (std::size_t i = 2 * reserved; i < free_cells.size(); ++i) {
+    if (table.vertexFree(free_cells[i], 0)) starts.push_back(free_cells[i]);
+    if (!table.blockedForever(free_cells[i])) goals.push_back(free_cells[i]);
+  }
+  std::uniform_int_distribution<std::size_t> pick_start(0, starts.size() - 1);
+  std::uniform_int_distribution<std::size_t> pick_goal(0, goals.size() - 1);
+  std::vector<double> sipp_us;
+  std::vector<double> astar_us;
+  std::size_t solved = 0;
+  std::size_t mismatches = 0;
+  for (std::size_t q = 0; q < queries; ++q) {
+    const mrp::SingleAgentQuery query{starts[pick_start(rng)], goals[pick_goal(rng)], 0};
+    const auto& h = distances.get(query.goal);  // cached: we time the search, not the BFS
+    const auto s = mrp::planSipp(table, h, query);
+    const auto a = mrp::planSpaceTimeAStar(table, h, query);
+    sipp_us.push_back(s.stats.runtime_s * 1e6);
+    astar_us.push_back(a.stats.runtime_s * 1e6);
+    solved += s.solved();
+    mismatches += s.arrival_tick != a.arrival_tick;
+  }
+  const auto percentile = [](std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+  };
+  const double sipp_median = percentile(sipp_us, 0.5);
+  const double astar_median = percentile(astar_us, 0.5);
+  std::cout << nlohmann::json{{"map", std::filesystem::path(map_file).filename().string()},
+                              {"reserved_paths", reserved},
+                              {"queries", queries},
+                              {"solved", solved},
+                              {"arrival_mismatches", mismatches},
+                              {"sipp_median_us", sipp_median},
+                              {"sipp_p90_us", percentile(sipp_us, 0.9)},
+                              {"sipp_max_us", percentile(sipp_us, 1.0)},
+                              {"astar_median_us", astar_median},
+                              {"astar_p90_us", percentile(astar_us, 0.9)},
+                              {"astar_over_sipp_median", astar_median / sipp_median}}
+                   .dump()
+            << std::endl;
+  return mismatches == 0 ? 0 : 1;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"mrp planner benchmarks on MovingAI maps; JSON lines on stdout"};
+  app.require_subcommand(1);
+
+  auto* mapf = app.add_subcommand("mapf", "Prioritized planning on the first K agents of a .scen");
+  std::string map_file;
+  std::string scen_file;
+  std::vector<std::size_t> agents{10};
+  std::string solver = "pp-sipp";
+  std::string order = "id";
+  bool rpp = false;
+  double time_limit_s = 30.0;
+  std::string paths_out;
+  mapf->add_option("--map", map_file, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  mapf->add_option("--scen", scen_file, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  mapf->add_option("--agents", agents, "Team sizes K, comma separated")->delimiter(',');
+  mapf->add_option("--solver", solver)
+      ->check(CLI::IsMember({"pp-sipp", "pp-astar"}))
+      ->capture_default_str();
+  mapf->add_option("--order", order)
+      ->check(CLI::IsMember({"id", "longest_first"}))
+      ->capture_default_str();
+  mapf->add_flag("--rpp", rpp, "Avoid lower-priority start cells");
+  mapf->add_option("--time-limit", time_limit_s, "Seconds per run")->capture_default_str();
+  mapf->add_option("--paths-out", paths_out, "Write the paths, one JSON line per run");
+
+  auto* sipp =
+      app.add_subcommand("sipp-query", "Time single SIPP and A* queries against reserved paths");
+  std::string query_map;
+  std::size_t reserved = 100;
+  std::size_t queries = 1000;
+  std::uint64_t seed = 1;
+  sipp->add_option("--map", query_map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  sipp->add_option("--reserved", reserved, "Reserved paths")->capture_default_str();
+  sipp->add_option("--queries", queries, "Queries")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sipp->add_option("--seed", seed)->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (*mapf) {
+    return runMapf(map_file, scen_file, agents, solver, order, rpp, time_limit_s, paths_out);
+  }
+  return runSippQuery(query_map, reserved, queries, seed);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,20 @@
+# The planning core: no DDS here, so it can be tested and benchmarked in one process.
+add_library(mrp_common
+  src/grid.cpp
+  src/path.cpp
+  src/distance_table.cpp
+  src/reservation_table.cpp
+  src/space_time_astar.cpp
+  src/sipp.cpp
+  src/prioritized_planner.cpp
+  src/validator.cpp
+  src/movingai.cpp
+  src/scenario.cpp
+  src/svg_writer.cpp
+  src/plan_report.cpp
+)
+add_library(mrp::common ALIAS mrp_common)
+target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mrp_common
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp mrp_warnings)

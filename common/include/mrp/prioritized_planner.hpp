@@ -1,0 +1,41 @@
+// In-process prioritized planning (the lecture's "for i = 1..N plan R_i avoiding R_1..R_{i-1}"),
+// the reference that the decentralized agents must reproduce.
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "mrp/deadline.hpp"
+#include "mrp/distance_table.hpp"
+#include "mrp/instance.hpp"
+#include "mrp/plan_result.hpp"
+#include "mrp/single_agent_planner.hpp"
+
+namespace mrp {
+
+enum class PriorityOrder {
+  ById,                 // lower robot id = higher priority
+  LongestDistanceFirst  // larger start-goal distance = higher priority, ties by id
+};
+/// Parses "id" or "longest_first"; throws std::invalid_argument otherwise.
+PriorityOrder parsePriorityOrder(std::string_view name);
+const char* toString(PriorityOrder order);
+
+struct PrioritizedOptions {
+  PriorityOrder order = PriorityOrder::ById;
+  SingleAgentAlgorithm algorithm = SingleAgentAlgorithm::Sipp;
+  /// Revised prioritized planning (Cap et al. 2015): every robot also avoids the start cells of
+  /// all lower-priority robots, which makes the method complete on well-formed maps.
+  bool avoid_lower_priority_starts = false;
+};
+
+/// Indices into instance.agents, highest priority first.
+std::vector<std::size_t> priorityOrder(const Instance& instance, DistanceCache& distances,
+                                       PriorityOrder order);
+
+MultiAgentResult planPrioritized(const Instance& instance, DistanceCache& distances,
+                                 const PrioritizedOptions& options,
+                                 const Deadline& deadline = Deadline::never());
+
+}  // namespace mrp

@@ -1,0 +1,103 @@
+// The YAML scenario format of docs/scenario-format.md: map, robots, clock, and the sections that
+// the runner, the market and the coordinator read (tasks, faults, coordinator).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrp/grid.hpp"
+#include "mrp/instance.hpp"
+#include "mrp/prioritized_planner.hpp"
+
+namespace mrp {
+
+struct RobotSpec {
+  RobotId id = 0;
+  Point start;
+  Point goal;
+};
+
+/// Kill robot `robot` (SIGKILL) when tick `tick` starts.
+struct KillFault {
+  RobotId robot = 0;
+  int tick = 0;
+};
+/// Kill `count` robots drawn with the scenario seed, each at a random tick in [from_tick, to_tick].
+struct RandomKillFault {
+  int count = 0;
+  int from_tick = 0;
+  int to_tick = 0;
+};
+/// Drop each RTPS message with `probability`, for the listed robots (all robots if empty).
+struct LossFault {
+  double probability = 0.0;
+  std::vector<RobotId> robots;
+};
+/// Robots in different groups cannot hear each other from tick `from_tick` to `to_tick`.
+struct PartitionFault {
+  std::vector<std::vector<RobotId>> groups;
+  int from_tick = 0;
+  int to_tick = 0;
+};
+struct FaultSpec {
+  std::vector<KillFault> kills;
+  std::vector<RandomKillFault> random_kills;
+  std::vector<LossFault> losses;
+  std::vector<PartitionFault> partitions;
+  bool empty() const {
+    return kills.empty() && random_kills.empty() && losses.empty() && partitions.empty();
+  }
+};
+
+/// A task is a goal cell, or a pickup cell followed by a delivery cell, released at a tick.
+struct TaskSpec {
+  std::uint32_t id = 0;
+  std::optional<Point> pickup;
+  Point goal;  // the delivery cell when there is a pickup
+  int release_tick = 0;
+};
+
+struct CoordinatorSpec {
+  bool enabled = false;
+  int collect_ms = 2000;   // how long it waits for plan requests before solving anyway
+  int deadline_ms = 5000;  // solver deadline
+};
+
+struct PlannerSpec {
+  PriorityOrder order = PriorityOrder::ById;
+  bool avoid_lower_priority_starts = false;  // RPP
+};
+
+struct Scenario {
+  std::string name;
+  std::filesystem::path file;  // the YAML file it came from
+  std::string map_source;      // the .map path as resolved, or "inline"
+  Grid grid;
+  std::vector<RobotSpec> robots;
+  int step_ms = 200;
+  std::uint64_t seed = 1;
+  int max_ticks = 0;  // 0: the runner derives a limit from the map and the team size
+  PlannerSpec planner;
+  std::vector<TaskSpec> tasks;
+  FaultSpec faults;
+  CoordinatorSpec coordinator;
+
+  Instance instance() const;
+  /// Index into robots of the robot with this id, or -1.
+  int indexOf(RobotId id) const;
+};
+
+/// Loads and checks a scenario. Relative paths inside it are relative to the YAML file's folder.
+/// Throws InputError with one line "FILE:LINE: what is wrong" (or "FILE: ..." where no line
+/// applies) for: a missing or malformed file, unknown keys, wrong value types, a missing or
+/// ragged map, starts or goals out of bounds or on obstacles, duplicate robot ids, two robots with
+/// the same start or goal, an unreachable goal, a K larger than the scen file, bad fault or task
+/// references.
+Scenario loadScenario(const std::filesystem::path& file);
+/// Same from text; `origin` names the file in messages and anchors relative paths.
+Scenario parseScenario(const std::string& yaml_text, const std::filesystem::path& origin);
+
+}  // namespace mrp

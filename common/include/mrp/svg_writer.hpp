@@ -1,0 +1,25 @@
+// A picture of a plan or of executed trajectories: the map, each robot's path, start and goal,
+// and (animated) robots moving one cell per tick.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mrp/grid.hpp"
+#include "mrp/instance.hpp"
+#include "mrp/path.hpp"
+
+namespace mrp {
+
+struct SvgOptions {
+  std::string title;
+  int tick_ms = 400;  // animation speed: wall-clock length of one tick
+  bool animate = true;
+  int max_width_px = 1600;
+};
+
+/// paths[i] belongs to instance.agents[i]; an empty path draws only the start and goal.
+std::string renderSvg(const Instance& instance, const std::vector<Path>& paths,
+                      const SvgOptions& options = {});
+
+}  // namespace mrp

@@ -1,0 +1,17 @@
+#include "mrp/path.hpp"
+
+namespace mrp {
+
+int pathCost(const Path& path) {
+  if (path.empty()) return 0;
+  int last = static_cast<int>(path.size()) - 1;
+  while (last > 0 && path[static_cast<std::size_t>(last - 1)] == path.back())
+    --last;
+  return last;
+}
+
+void trimTrailingWaits(Path& path) {
+  path.resize(static_cast<std::size_t>(pathCost(path)) + (path.empty() ? 0 : 1));
+}
+
+}  // namespace mrp

@@ -1,0 +1,658 @@
+// Loader of the YAML scenario format (docs/scenario-format.md). Strict on purpose: a typo in a key
+// or a robot placed on a wall must stop the run with a message naming the file, the line and the
+// key, rather than start N processes that then fail in confusing ways.
+#include "mrp/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include "mrp/input_error.hpp"
+#include "mrp/movingai.hpp"
+
+namespace mrp {
+namespace {
+
+constexpr long long kIntMax = std::numeric_limits<int>::max();
+constexpr long long kRobotIdMax = std::numeric_limits<RobotId>::max();
+constexpr long long kMaxScenAgents = 1'000'000;
+// Same bound as for .map files: planners keep per-cell arrays per robot.
+constexpr long long kMaxCells = 1LL << 26;
+
+std::string cellText(Point p) {
+  return "[" + std::to_string(p.x) + ", " + std::to_string(p.y) + "]";
+}
+
+// A value in the document, with its 1-based line (0 if unknown) and its key path for messages,
+// e.g. "robots[2].start".
+struct Value {
+  YAML::Node node;
+  int line = 0;
+  std::string path;
+};
+
+int lineOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? 0 : mark.line + 1;
+}
+
+std::string indexed(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  std::string where(int line) const {
+    return line > 0 ? file_ + ":" + std::to_string(line) + ": " : file_ + ": ";
+  }
+  [[noreturn]] void fail(int line, const std::string& message) const {
+    throw InputError(where(line) + message);
+  }
+  [[noreturn]] void fail(const Value& v, const std::string& message) const {
+    fail(v.line, v.path + ": " + message);
+  }
+
+  /// The entries of a mapping by key; an unknown or repeated key is an error at that key's line.
+  std::map<std::string, Value> fields(const Value& v,
+                                      std::initializer_list<std::string_view> allowed) const {
+    if (!v.node.IsMap()) fail(v, "expected a mapping with keys " + join(allowed));
+    std::map<std::string, Value> out;
+    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
+      const int key_line = lineOf(it->first);
+      if (!it->first.IsScalar()) fail(key_line, v.path + ": keys must be plain words");
+      const std::string key = it->first.Scalar();
+      const std::string path = v.path.empty() ? key : v.path + "." + key;
+      bool known = false;
+      for (std::string_view a : allowed)
+        known = known || a == key;
+      if (!known) {
+        fail(key_line, "unknown key '" + path + "' (expected one of " + join(allowed) + ")");
+      }
+      // yaml-cpp keeps both entries of a repeated key; the user meant only one of them.
+      if (out.count(key) != 0) {
+        fail(key_line, "key '" + path + "' given twice (first at line " +
+                           std::to_string(out[key].line) + ")");
+      }
+      // A null value's mark points at the next token; the key's line is the useful one.
+      const int value_line = it->second.IsNull() ? key_line : lineOf(it->second);
+      out[key] = Value{it->second, value_line, path};
+    }
+    return out;
+  }
+
+  /// The items of a sequence; a null value (key with nothing after it) is an empty list.
+  std::vector<Value> list(const Value& v) const {
+    std::vector<Value> items;
+    if (v.node.IsNull()) return items;
+    if (!v.node.IsSequence()) fail(v, "expected a list");
+    for (std::size_t i = 0; i < v.node.size(); ++i) {
+      const YAML::Node item = v.node[i];
+      items.push_back(Value{item, item.IsNull() ? v.line : lineOf(item), indexed(v.path, i)});
+    }
+    return items;
+  }
+
+  long long integer(const Value& v, long long min, long long max) const {
+    const std::string text = plainScalar(v, "an integer");
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec == std::errc::result_out_of_range) fail(v, "integer " + text + " is out of range");
+    if (ec != std::errc() || end != text.data() + text.size()) {
+      fail(v, "expected an integer, found '" + text + "'");
+    }
+    if (value < min || value > max) {
+      const std::string range =
+          min == 1 && max == kIntMax ? "a positive integer"
+          : min == 0 && max == kIntMax
+              ? "a non-negative integer"
+              : "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+      fail(v, "must be " + range + ", found " + text);
+    }
+    return value;
+  }
+
+  std::uint64_t unsignedInteger(const Value& v) const {
+    const std::string text = plainScalar(v, "a non-negative integer");
+    std::uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size()) {
+      fail(v, "expected a non-negative integer, found '" + text + "'");
+    }
+    return value;
+  }
+
+  double number(const Value& v) const {
+    const std::string text = plainScalar(v, "a number");
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+      fail(v, "expected a number, found '" + text + "'");
+    }
+    return value;
+  }
+
+  bool boolean(const Value& v) const {
+    const std::string text = plainScalar(v, "true or false");
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+    fail(v, "expected true or false, found '" + text + "'");
+  }
+
+  std::string string(const Value& v) const {
+    if (!v.node.IsScalar()) fail(v, "expected a string");
+    return v.node.Scalar();
+  }
+
+  /// A cell written [x, y]: x is the column, y the row.
+  Point point(const Value& v) const {
+    if (!v.node.IsSequence() || v.node.size() != 2) fail(v, "expected a cell [x, y]");
+    const auto items = list(v);
+    return {static_cast<int>(integer(items[0], 0, kIntMax)),
+            static_cast<int>(integer(items[1], 0, kIntMax))};
+  }
+
+  /// A point that lies on a free cell of the grid.
+  Point freeCell(const Value& v, const Grid& grid) const {
+    const Point p = point(v);
+    if (!grid.inBounds(p)) {
+      fail(v, cellText(p) + " is outside the " + std::to_string(grid.width()) + "x" +
+                  std::to_string(grid.height()) + " map");
+    }
+    if (!grid.passable(p)) fail(v, cellText(p) + " is on an obstacle");
+    return p;
+  }
+
+  /// The value of a key that must be present in `entries`, parsed from the mapping `parent`.
+  const Value& required(const std::map<std::string, Value>& entries, const Value& parent,
+                        const std::string& key) const {
+    const auto it = entries.find(key);
+    if (it == entries.end()) {
+      fail(parent.line,
+           (parent.path.empty() ? "" : parent.path + ": ") + "missing key '" + key + "'");
+    }
+    return it->second;
+  }
+
+ private:
+  // Numbers, booleans: quoted scalars are strings in YAML, so "200" is a type error too.
+  std::string plainScalar(const Value& v, const std::string& expected) const {
+    if (!v.node.IsScalar()) fail(v, "expected " + expected);
+    if (v.node.Tag() == "!") {
+      fail(v, "expected " + expected + ", found the string \"" + v.node.Scalar() + "\"");
+    }
+    return v.node.Scalar();
+  }
+
+  static std::string join(std::initializer_list<std::string_view> names) {
+    std::string out;
+    for (std::string_view n : names) {
+      if (!out.empty()) out += ", ";
+      out += n;
+    }
+    return out;
+  }
+
+  std::string file_;
+};
+
+const Value* find(const std::map<std::string, Value>& entries, const std::string& key) {
+  const auto it = entries.find(key);
+  return it == entries.end() ? nullptr : &it->second;
+}
+
+std::filesystem::path resolve(const std::filesystem::path& origin, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return p.lexically_normal();
+  return (origin.parent_path() / p).lexically_normal();
+}
+
+// Connected components of the free cells (4-connected, so reachability is symmetric). One pass
+// labels the whole map, which is cheaper than a BFS per robot for scen imports of hundreds of
+// robots on large maps; a blocked cell gets -1.
+std::vector<int> components(const Grid& grid) {
+  std::vector<int> label(static_cast<std::size_t>(grid.size()), -1);
+  std::vector<Cell> queue;
+  int next = 0;
+  for (Cell c = 0; c < grid.size(); ++c) {
+    if (!grid.passable(c) || label[static_cast<std::size_t>(c)] >= 0) continue;
+    label[static_cast<std::size_t>(c)] = next;
+    queue.assign(1, c);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      for (Cell v : grid.neighbours(queue[head])) {
+        if (label[static_cast<std::size_t>(v)] < 0) {
+          label[static_cast<std::size_t>(v)] = next;
+          queue.push_back(v);
+        }
+      }
+    }
+    ++next;
+  }
+  return label;
+}
+
+Grid readMap(const Reader& r, const Value& map_value, const std::filesystem::path& origin,
+             std::string& source) {
+  const auto entries = r.fields(map_value, {"file", "rows"});
+  const Value* file = find(entries, "file");
+  const Value* rows = find(entries, "rows");
+  if ((file == nullptr) == (rows == nullptr)) {
+    r.fail(map_value, "give exactly one of 'file' (a MovingAI .map) or 'rows' (an inline map)");
+  }
+  if (file != nullptr) {
+    const std::string name = r.string(*file);
+    const std::filesystem::path path = resolve(origin, name);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      r.fail(*file, "map file '" + name + "' not found (looked for " + path.string() + ")");
+    }
+    source = path.string();
+    return loadMovingAiMap(path);
+  }
+  const auto items = r.list(*rows);
+  if (items.empty()) r.fail(*rows, "the map needs at least one row");
+  std::vector<std::string> lines;
+  for (const Value& item : items) {
+    lines.push_back(r.string(item));
+    if (lines.back().size() != lines.front().size()) {
+      r.fail(item, "row has " + std::to_string(lines.back().size()) +
+                       " characters, the first row has " + std::to_string(lines.front().size()));
+    }
+  }
+  if (lines.front().empty()) r.fail(items.front(), "rows must not be empty");
+  const auto width = static_cast<long long>(lines.front().size());
+  const auto height = static_cast<long long>(lines.size());
+  if (width * height > kMaxCells) r.fail(*rows, "the map is too large");
+  std::vector<std::uint8_t> passable;
+  passable.reserve(static_cast<std::size_t>(width * height));
+  for (const std::string& line : lines) {
+    for (char ch : line)
+      passable.push_back(Grid::isPassableChar(ch) ? 1 : 0);
+  }
+  source = "inline";
+  return Grid(static_cast<int>(width), static_cast<int>(height), std::move(passable));
+}
+
+// Where each robot's fields were written, as message prefixes "FILE:LINE: key", so the checks
+// that span robots point at YAML lines or at .scen lines alike.
+struct RobotOrigin {
+  std::string start;
+  std::string goal;
+};
+
+void readRobots(const Reader& r, const Value& robots_value, const Grid& grid,
+                std::vector<RobotSpec>& robots, std::vector<RobotOrigin>& origins) {
+  const auto items = r.list(robots_value);
+  if (items.empty()) r.fail(robots_value, "the scenario needs at least one robot");
+  std::map<RobotId, int> first_line;
+  for (const Value& item : items) {
+    const auto entries = r.fields(item, {"id", "start", "goal"});
+    const Value& id_value = r.required(entries, item, "id");
+    const Value& start_value = r.required(entries, item, "start");
+    const Value& goal_value = r.required(entries, item, "goal");
+    RobotSpec robot;
+    robot.id = static_cast<RobotId>(r.integer(id_value, 0, kRobotIdMax));
+    if (const auto it = first_line.find(robot.id); it != first_line.end()) {
+      r.fail(id_value, "duplicate robot id " + std::to_string(robot.id) + " (first at line " +
+                           std::to_string(it->second) + ")");
+    }
+    first_line[robot.id] = id_value.line;
+    robot.start = r.freeCell(start_value, grid);
+    robot.goal = r.freeCell(goal_value, grid);
+    robots.push_back(robot);
+    origins.push_back(
+        {r.where(start_value.line) + start_value.path, r.where(goal_value.line) + goal_value.path});
+  }
+}
+
+void readScen(const Reader& r, const Value& scen_value, const std::filesystem::path& origin,
+              const Grid& grid, std::vector<RobotSpec>& robots, std::vector<RobotOrigin>& origins) {
+  const auto entries = r.fields(scen_value, {"file", "agents"});
+  const Value& file = r.required(entries, scen_value, "file");
+  const Value& agents = r.required(entries, scen_value, "agents");
+  const std::string name = r.string(file);
+  const auto count = static_cast<std::size_t>(r.integer(agents, 1, kMaxScenAgents));
+  const std::filesystem::path path = resolve(origin, name);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    r.fail(file, "scen file '" + name + "' not found (looked for " + path.string() + ")");
+  }
+  std::vector<ScenEntry> scen;
+  try {
+    scen = loadMovingAiScen(path, count, grid);
+  } catch (const ScenTooShortError& e) {
+    // Too few agents is a problem of the YAML's K as much as of the file: name both.
+    r.fail(agents, std::string(e.what()));
+  }
+  for (std::size_t i = 0; i < scen.size(); ++i) {
+    const std::string prefix =
+        path.string() + ":" + std::to_string(scen[i].line) + ": agent " + std::to_string(i);
+    robots.push_back({static_cast<RobotId>(i), scen[i].start, scen[i].goal});
+    origins.push_back({prefix + " start", prefix + " goal"});
+  }
+}
+
+// Checks that need all robots at once: distinct starts and goals, goals reachable.
+void checkRobots(const std::vector<RobotSpec>& robots, const std::vector<RobotOrigin>& origins,
+                 const Grid& grid, const std::vector<int>& component) {
+  std::map<Point, std::size_t> starts;
+  std::map<Point, std::size_t> goals;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const RobotSpec& robot = robots[i];
+    const std::string id = "robot " + std::to_string(robot.id);
+    if (const auto [it, fresh] = starts.emplace(robot.start, i); !fresh) {
+      throw InputError(origins[i].start + ": " + id + " has the same start " +
+                       cellText(robot.start) + " as robot " +
+                       std::to_string(robots[it->second].id));
+    }
+    if (const auto [it, fresh] = goals.emplace(robot.goal, i); !fresh) {
+      throw InputError(origins[i].goal + ": " + id + " has the same goal " + cellText(robot.goal) +
+                       " as robot " + std::to_string(robots[it->second].id));
+    }
+    const auto start_cell = static_cast<std::size_t>(grid.cellOf(robot.start));
+    const auto goal_cell = static_cast<std::size_t>(grid.cellOf(robot.goal));
+    if (component[start_cell] != component[goal_cell]) {
+      throw InputError(origins[i].goal + ": " + id + "'s goal " + cellText(robot.goal) +
+                       " is not reachable from its start " + cellText(robot.start));
+    }
+  }
+}
+
+std::vector<TaskSpec> readTasks(const Reader& r, const Value& tasks_value, const Grid& grid,
+                                const std::vector<int>& component,
+                                const std::set<int>& start_components) {
+  std::vector<TaskSpec> tasks;
+  std::map<std::uint32_t, int> first_line;
+  // A task nobody can reach would stay undone forever and break the "every task done once" check.
+  auto reachable = [&](const Value& v, Point p) {
+    if (start_components.count(component[static_cast<std::size_t>(grid.cellOf(p))]) == 0) {
+      r.fail(v, cellText(p) + " is not reachable from any robot's start");
+    }
+  };
+  for (const Value& item : r.list(tasks_value)) {
+    const auto entries = r.fields(item, {"id", "goal", "pickup", "delivery", "release_tick"});
+    const Value& id_value = r.required(entries, item, "id");
+    TaskSpec task;
+    task.id = static_cast<std::uint32_t>(r.integer(id_value, 0, kRobotIdMax));
+    if (const auto it = first_line.find(task.id); it != first_line.end()) {
+      r.fail(id_value, "duplicate task id " + std::to_string(task.id) + " (first at line " +
+                           std::to_string(it->second) + ")");
+    }
+    first_line[task.id] = id_value.line;
+    const Value* goal = find(entries, "goal");
+    const Value* pickup = find(entries, "pickup");
+    const Value* delivery = find(entries, "delivery");
+    if (goal != nullptr) {
+      if (pickup != nullptr || delivery != nullptr) {
+        r.fail(item, "give either 'goal' or 'pickup' and 'delivery', not both");
+      }
+      task.goal = r.freeCell(*goal, grid);
+      reachable(*goal, task.goal);
+    } else {
+      if (pickup == nullptr || delivery == nullptr) {
+        r.fail(item, "a task needs 'goal', or both 'pickup' and 'delivery'");
+      }
+      task.pickup = r.freeCell(*pickup, grid);
+      task.goal = r.freeCell(*delivery, grid);
+      reachable(*pickup, *task.pickup);
+      if (component[static_cast<std::size_t>(grid.cellOf(*task.pickup))] !=
+          component[static_cast<std::size_t>(grid.cellOf(task.goal))]) {
+        r.fail(*delivery,
+               cellText(task.goal) + " is not reachable from the pickup " + cellText(*task.pickup));
+      }
+    }
+    if (const Value* v = find(entries, "release_tick")) {
+      task.release_tick = static_cast<int>(r.integer(*v, 0, kIntMax));
+    }
+    tasks.push_back(task);
+  }
+  return tasks;
+}
+
+FaultSpec readFaults(const Reader& r, const Value& faults_value,
+                     const std::vector<RobotSpec>& robots) {
+  FaultSpec faults;
+  if (faults_value.node.IsNull()) return faults;
+  std::set<RobotId> known;
+  for (const RobotSpec& robot : robots)
+    known.insert(robot.id);
+  auto robotId = [&](const Value& v) {
+    const auto id = static_cast<RobotId>(r.integer(v, 0, kRobotIdMax));
+    if (known.count(id) == 0)
+      r.fail(v, "no robot with id " + std::to_string(id) + " in the scenario");
+    return id;
+  };
+  auto tick = [&](const Value& v) { return static_cast<int>(r.integer(v, 0, kIntMax)); };
+  auto tickRange = [&](const std::map<std::string, Value>& entries, const Value& item, int& from,
+                       int& to) {
+    from = tick(r.required(entries, item, "from_tick"));
+    const Value& to_value = r.required(entries, item, "to_tick");
+    to = tick(to_value);
+    if (from > to) {
+      r.fail(to_value,
+             "to_tick " + std::to_string(to) + " is before from_tick " + std::to_string(from));
+    }
+  };
+
+  const auto entries = r.fields(faults_value, {"kill", "kill_random", "loss", "partition"});
+  if (const Value* kill = find(entries, "kill")) {
+    std::set<RobotId> killed;
+    for (const Value& item : r.list(*kill)) {
+      const auto e = r.fields(item, {"robot", "tick"});
+      const Value& robot_value = r.required(e, item, "robot");
+      KillFault fault;
+      fault.robot = robotId(robot_value);
+      fault.tick = tick(r.required(e, item, "tick"));
+      if (!killed.insert(fault.robot).second) {
+        r.fail(robot_value, "robot " + std::to_string(fault.robot) + " is killed twice");
+      }
+      faults.kills.push_back(fault);
+    }
+  }
+  if (const Value* kill_random = find(entries, "kill_random")) {
+    long long total = 0;
+    for (const Value& item : r.list(*kill_random)) {
+      const auto e = r.fields(item, {"count", "from_tick", "to_tick"});
+      const Value& count_value = r.required(e, item, "count");
+      RandomKillFault fault;
+      fault.count = static_cast<int>(r.integer(count_value, 1, kIntMax));
+      total += fault.count;
+      // The draws are of distinct robots, so all entries together cannot ask for more than N.
+      if (total > static_cast<long long>(robots.size())) {
+        r.fail(count_value, "kills " + std::to_string(total) +
+                                " robots in total but the scenario has " +
+                                std::to_string(robots.size()));
+      }
+      tickRange(e, item, fault.from_tick, fault.to_tick);
+      faults.random_kills.push_back(fault);
+    }
+  }
+  if (const Value* loss = find(entries, "loss")) {
+    for (const Value& item : r.list(*loss)) {
+      const auto e = r.fields(item, {"probability", "robots"});
+      const Value& p_value = r.required(e, item, "probability");
+      LossFault fault;
+      fault.probability = r.number(p_value);
+      if (!(fault.probability >= 0.0 && fault.probability <= 1.0)) {
+        r.fail(p_value, "probability must be in [0, 1], found " + p_value.node.Scalar());
+      }
+      if (const Value* list = find(e, "robots")) {
+        std::set<RobotId> seen;
+        for (const Value& id_value : r.list(*list)) {
+          const RobotId id = robotId(id_value);
+          if (!seen.insert(id).second)
+            r.fail(id_value, "robot " + std::to_string(id) + " listed twice");
+          fault.robots.push_back(id);
+        }
+      }
+      faults.losses.push_back(fault);
+    }
+  }
+  if (const Value* partition = find(entries, "partition")) {
+    for (const Value& item : r.list(*partition)) {
+      const auto e = r.fields(item, {"groups", "from_tick", "to_tick"});
+      const Value& groups_value = r.required(e, item, "groups");
+      PartitionFault fault;
+      std::map<RobotId, std::size_t> group_of;
+      const auto groups = r.list(groups_value);
+      if (groups.size() < 2) r.fail(groups_value, "a partition needs at least two groups");
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        const auto members = r.list(groups[g]);
+        if (members.empty()) r.fail(groups[g], "a group needs at least one robot");
+        std::vector<RobotId> group;
+        for (const Value& id_value : members) {
+          const RobotId id = robotId(id_value);
+          if (const auto [it, fresh] = group_of.emplace(id, g); !fresh) {
+            r.fail(id_value, "robot " + std::to_string(id) + " is in group " +
+                                 std::to_string(it->second) + " and in group " + std::to_string(g));
+          }
+          group.push_back(id);
+        }
+        fault.groups.push_back(std::move(group));
+      }
+      tickRange(e, item, fault.from_tick, fault.to_tick);
+      faults.partitions.push_back(std::move(fault));
+    }
+  }
+  return faults;
+}
+
+CoordinatorSpec readCoordinator(const Reader& r, const Value& v) {
+  CoordinatorSpec spec;
+  if (v.node.IsNull()) return spec;
+  const auto entries = r.fields(v, {"enabled", "collect_ms", "deadline_ms"});
+  if (const Value* e = find(entries, "enabled")) spec.enabled = r.boolean(*e);
+  if (const Value* e = find(entries, "collect_ms")) {
+    spec.collect_ms = static_cast<int>(r.integer(*e, 1, kIntMax));
+  }
+  if (const Value* e = find(entries, "deadline_ms")) {
+    spec.deadline_ms = static_cast<int>(r.integer(*e, 1, kIntMax));
+  }
+  return spec;
+}
+
+PlannerSpec readPlanner(const Reader& r, const Value& v) {
+  PlannerSpec spec;
+  if (v.node.IsNull()) return spec;
+  const auto entries = r.fields(v, {"order", "rpp"});
+  if (const Value* e = find(entries, "order")) {
+    try {
+      spec.order = parsePriorityOrder(r.string(*e));
+    } catch (const std::invalid_argument& ex) {
+      r.fail(*e, ex.what());
+    }
+  }
+  if (const Value* e = find(entries, "rpp")) spec.avoid_lower_priority_starts = r.boolean(*e);
+  return spec;
+}
+
+Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesystem::path& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    r.fail(e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) r.fail(0, "the scenario is empty");
+  const Value top{root, lineOf(root), ""};
+  if (!root.IsMap()) r.fail(top.line, "expected a mapping of scenario keys at the top level");
+  const auto entries = r.fields(top, {"name", "map", "robots", "scen", "step_ms", "seed",
+                                      "max_ticks", "planner", "tasks", "faults", "coordinator"});
+
+  Scenario s;
+  s.file = origin;
+  s.name = origin.stem().string();
+  if (const Value* v = find(entries, "name")) s.name = r.string(*v);
+
+  const Value* map = find(entries, "map");
+  if (map == nullptr) r.fail(0, "missing key 'map'");
+  s.grid = readMap(r, *map, origin, s.map_source);
+
+  const Value* robots = find(entries, "robots");
+  const Value* scen = find(entries, "scen");
+  if (robots != nullptr && scen != nullptr) {
+    r.fail(scen->line,
+           "give either 'robots' (line " + std::to_string(robots->line) + ") or 'scen', not both");
+  }
+  if (robots == nullptr && scen == nullptr) r.fail(0, "missing key 'robots' (or 'scen')");
+  std::vector<RobotOrigin> robot_origins;
+  if (robots != nullptr) {
+    readRobots(r, *robots, s.grid, s.robots, robot_origins);
+  } else {
+    readScen(r, *scen, origin, s.grid, s.robots, robot_origins);
+  }
+  const std::vector<int> component = components(s.grid);
+  checkRobots(s.robots, robot_origins, s.grid, component);
+
+  if (const Value* v = find(entries, "step_ms"))
+    s.step_ms = static_cast<int>(r.integer(*v, 1, kIntMax));
+  if (const Value* v = find(entries, "seed")) s.seed = r.unsignedInteger(*v);
+  if (const Value* v = find(entries, "max_ticks")) {
+    s.max_ticks = static_cast<int>(r.integer(*v, 0, kIntMax));
+  }
+  if (const Value* v = find(entries, "planner")) s.planner = readPlanner(r, *v);
+  if (const Value* v = find(entries, "tasks")) {
+    std::set<int> start_components;
+    for (const RobotSpec& robot : s.robots) {
+      start_components.insert(component[static_cast<std::size_t>(s.grid.cellOf(robot.start))]);
+    }
+    s.tasks = readTasks(r, *v, s.grid, component, start_components);
+  }
+  if (const Value* v = find(entries, "faults")) s.faults = readFaults(r, *v, s.robots);
+  if (const Value* v = find(entries, "coordinator")) s.coordinator = readCoordinator(r, *v);
+  return s;
+}
+
+}  // namespace
+
+Instance Scenario::instance() const {
+  Instance result;
+  result.grid = grid;
+  result.agents.reserve(robots.size());
+  for (const RobotSpec& robot : robots) {
+    result.agents.push_back({robot.id, grid.cellOf(robot.start), grid.cellOf(robot.goal)});
+  }
+  return result;
+}
+
+int Scenario::indexOf(RobotId id) const {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Scenario loadScenario(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(file, ec)) {
+    throw InputError(file.string() + ": cannot open scenario file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScenario(text.str(), file);
+}
+
+Scenario parseScenario(const std::string& yaml_text, const std::filesystem::path& origin) {
+  const Reader reader(origin.string());
+  try {
+    return parse(reader, yaml_text, origin);
+  } catch (const YAML::Exception& e) {
+    // Node access errors should not happen after the checks above; keep them one-line anyway.
+    reader.fail(e.mark.is_null() ? 0 : e.mark.line + 1, "YAML error: " + e.msg);
+  }
+}
+
+}  // namespace mrp

@@ -1,0 +1,122 @@
+// mrp-plan: plans a scenario in one process with prioritized planning, checks the result with the
+// independent validator, and writes a JSON report and an SVG picture.
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "mrp/input_error.hpp"
+#include "mrp/plan_report.hpp"
+#include "mrp/prioritized_planner.hpp"
+#include "mrp/scenario.hpp"
+#include "mrp/svg_writer.hpp"
+#include "mrp/validator.hpp"
+
+namespace {
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw mrp::InputError(path + ": cannot write");
+  out << text;
+  if (!out) throw mrp::InputError(path + ": write failed");
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"Plan a scenario in one process with prioritized planning (SIPP or space-time A*)"};
+  std::string scenario_file;
+  std::string solver = "sipp";
+  std::string order;
+  bool rpp = false;
+  double time_limit_s = 30.0;
+  std::string report_file;
+  std::string svg_file;
+  app.add_option("scenario", scenario_file, "Scenario YAML file")->required();
+  app.add_option("--solver", solver, "Single-robot planner")
+      ->check(CLI::IsMember({"sipp", "astar"}))
+      ->capture_default_str();
+  app.add_option("--order", order, "Priority order (default: the scenario's planner.order)")
+      ->check(CLI::IsMember({"id", "longest_first"}));
+  app.add_flag("--rpp", rpp, "Avoid the start cells of lower-priority robots (revised PP)");
+  app.add_option("--time-limit", time_limit_s, "Deadline in seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--report", report_file, "Write the JSON report here");
+  app.add_option("--svg", svg_file, "Write an animated SVG of the paths here");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  const mrp::Scenario scenario = mrp::loadScenario(scenario_file);
+  const mrp::Instance instance = scenario.instance();
+  mrp::PrioritizedOptions options;
+  options.order = order.empty() ? scenario.planner.order : mrp::parsePriorityOrder(order);
+  options.avoid_lower_priority_starts = rpp || scenario.planner.avoid_lower_priority_starts;
+  options.algorithm = solver == "sipp" ? mrp::SingleAgentAlgorithm::Sipp
+                                       : mrp::SingleAgentAlgorithm::SpaceTimeAStar;
+
+  mrp::DistanceCache distances(instance.grid);
+  const mrp::MultiAgentResult result =
+      mrp::planPrioritized(instance, distances, options, mrp::Deadline::inSeconds(time_limit_s));
+  mrp::ValidationReport validation;
+  if (result.solved()) validation = mrp::validateSolution(instance, result.paths);
+
+  nlohmann::json report{{"scenario", scenario.name},
+                        {"file", scenario.file.string()},
+                        {"map", scenario.map_source},
+                        {"width", instance.grid.width()},
+                        {"height", instance.grid.height()},
+                        {"robots_count", instance.agents.size()},
+                        {"solver", "pp-" + solver},
+                        {"order", mrp::toString(options.order)},
+                        {"rpp", options.avoid_lower_priority_starts}};
+  report.update(mrp::resultJson(result, validation));
+  report["robots"] = mrp::pathsJson(instance, result.paths);
+
+  std::cout << "scenario " << scenario.name << ": " << instance.agents.size() << " robots on "
+            << instance.grid.width() << "x" << instance.grid.height() << " map ("
+            << scenario.map_source << ")\n";
+  std::cout << "planner  pp-" << solver << ", order " << mrp::toString(options.order)
+            << (options.avoid_lower_priority_starts ? ", rpp" : "") << "\n";
+  if (result.solved()) {
+    std::cout << "result   solved in " << result.stats.runtime_s << " s, sum of costs "
+              << result.sum_of_costs << ", makespan " << result.makespan << ", expansions "
+              << result.stats.expansions << "\n";
+    std::cout << "check    " << (validation.valid() ? "valid" : "INVALID") << ", "
+              << validation.conflicts.size() << " conflicts\n";
+    for (const auto& c : validation.conflicts)
+      std::cout << "  " << mrp::describe(c, instance) << "\n";
+    for (const auto& e : validation.errors)
+      std::cout << "  " << e << "\n";
+  } else {
+    std::cout << "result   " << mrp::toString(result.status) << ": " << result.failure << "\n";
+  }
+  if (!report_file.empty()) {
+    writeFile(report_file, report.dump(2) + "\n");
+    std::cout << "report   " << report_file << "\n";
+  }
+  if (!svg_file.empty()) {
+    mrp::SvgOptions svg;
+    svg.title = scenario.name + ": pp-" + solver + ", sum of costs " +
+                std::to_string(result.sum_of_costs) + ", makespan " +
+                std::to_string(result.makespan);
+    writeFile(svg_file, mrp::renderSvg(instance, result.paths, svg));
+    std::cout << "picture  " << svg_file << "\n";
+  }
+  return result.solved() && validation.valid() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const mrp::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}

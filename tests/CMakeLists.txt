@@ -1,0 +1,29 @@
+include(GoogleTest)
+
+# Unit tests of the planning core link mrp::common and GoogleTest only: that they link at all
+# proves the core carries no DDS dependency.
+function(mrp_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mrp::common GTest::gtest_main mrp_warnings)
+  target_compile_definitions(${name} PRIVATE MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+mrp_unit_test(test_reservation_table test_reservation_table.cpp)
+mrp_unit_test(test_single_agent test_single_agent.cpp random_instances.cpp)
+mrp_unit_test(test_prioritized test_prioritized.cpp random_instances.cpp)
+mrp_unit_test(test_validator test_validator.cpp)
+mrp_unit_test(test_scenario test_scenario.cpp)
+mrp_unit_test(test_movingai test_movingai.cpp)
+
+# The executables as a user runs them: exit codes, one-line errors, reports.
+add_executable(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE mrp::common GTest::gtest_main mrp_warnings)
+target_compile_definitions(test_cli PRIVATE
+  MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MRP_PLAN_EXE="$<TARGET_FILE:mrp-plan>"
+  MRP_BENCH_EXE="$<TARGET_FILE:mrp-bench>"
+  MRP_AGENT_EXE="$<TARGET_FILE:robot_agent>"
+  MRP_COORDINATOR_EXE="$<TARGET_FILE:coordinator>")
+add_dependencies(test_cli mrp-plan mrp-bench robot_agent coordinator)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

@@ -1,0 +1,175 @@
+// The executables as a user meets them: help, exit codes, one-line errors, JSON reports.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("mrp_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  Outcome run(const std::string& command) {
+    const fs::path out = dir_ / "stdout";
+    const fs::path err = dir_ / "stderr";
+    const std::string full = command + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+    const int status = std::system(full.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+
+  fs::path dir_;
+};
+
+std::size_t lines(const std::string& s) {
+  std::size_t n = 0;
+  for (const char c : s)
+    n += c == '\n';
+  return n;
+}
+
+TEST_F(Cli, PlanSolvesTheLectureExampleAndWritesReportAndPicture) {
+  const fs::path report = dir_ / "report.json";
+  const fs::path svg = dir_ / "plan.svg";
+  const auto r = run(std::string(MRP_PLAN_EXE) +
+                     " " MRP_SOURCE_DIR "/scenarios/lecture-example.yaml --report " +
+                     report.string() + " --svg " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(slurp(report));
+  EXPECT_EQ(j["solved"], true);
+  EXPECT_EQ(j["valid"], true);
+  EXPECT_EQ(j["conflicts"], 0);
+  EXPECT_EQ(j["sum_of_costs"], 15);
+  EXPECT_EQ(j["robots"].size(), 2u);
+  const std::string picture = slurp(svg);
+  EXPECT_NE(picture.find("<svg"), std::string::npos);
+  EXPECT_NE(picture.find("<animate"), std::string::npos);
+}
+
+TEST_F(Cli, BadScenarioGivesOneLineErrorAndExitCode2) {
+  const fs::path bad = write("dup.yaml", R"(map:
+  rows: ["...."]
+robots:
+  - {id: 1, start: [0, 0], goal: [3, 0]}
+  - {id: 1, start: [1, 0], goal: [2, 0]}
+)");
+  for (const std::string exe : {MRP_PLAN_EXE " ", MRP_AGENT_EXE " --robot 1 --scenario ",
+                                MRP_COORDINATOR_EXE " --scenario "}) {
+    const auto r = run(exe + bad.string());
+    EXPECT_EQ(r.exit_code, 2) << exe << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("dup.yaml:5"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(Cli, MissingScenarioFileIsAnError) {
+  const auto r = run(std::string(MRP_PLAN_EXE) + " " + (dir_ / "nope.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("nope.yaml"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, UnsolvableScenarioExitsNonZeroWithTheReason) {
+  // Robot 1 parks on the only cell robot 2 must cross.
+  const fs::path f = write("stuck.yaml", R"(map:
+  rows: ["..."]
+robots:
+  - {id: 1, start: [0, 0], goal: [1, 0]}
+  - {id: 2, start: [2, 0], goal: [0, 0]}
+)");
+  const auto r = run(std::string(MRP_PLAN_EXE) + " " + f.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("robot 2"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, ExecutablesAnswerHelp) {
+  for (const char* exe : {MRP_PLAN_EXE, MRP_BENCH_EXE, MRP_AGENT_EXE, MRP_COORDINATOR_EXE}) {
+    const auto r = run(std::string(exe) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << exe;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << exe << r.out;
+  }
+}
+
+TEST_F(Cli, AgentPrintsTheReservationItWouldPublish) {
+  const auto r = run(std::string(MRP_AGENT_EXE) +
+                     " --scenario " MRP_SOURCE_DIR
+                     "/scenarios/lecture-example.yaml --robot 2 --print-reservation");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["robot_id"], 2);
+  EXPECT_EQ(j["cells"].size(), 8u);  // 7 moves alone
+  EXPECT_GT(j["serialized_bytes"].get<int>(), 8 * 4);
+}
+
+TEST_F(Cli, AgentRejectsUnknownRobot) {
+  const auto r = run(std::string(MRP_AGENT_EXE) +
+                     " --scenario " MRP_SOURCE_DIR
+                     "/scenarios/lecture-example.yaml --robot 9 --print-reservation");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no robot with id 9"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, BenchPrintsOneJsonLinePerTeamSize) {
+  write("m.map", "type octile\nheight 4\nwidth 6\nmap\n..@@..\n......\n..@@..\n..@@..\n");
+  write("m.scen",
+        "version 1\n0\tm.map\t6\t4\t0\t2\t5\t0\t7\n0\tm.map\t6\t4\t0\t0\t5\t2\t7\n"
+        "0\tm.map\t6\t4\t1\t3\t4\t3\t5\n");
+  const auto r = run(std::string(MRP_BENCH_EXE) + " mapf --map " + (dir_ / "m.map").string() +
+                     " --scen " + (dir_ / "m.scen").string() + " --agents 1,2,3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  int k = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["K"], ++k);
+    for (const char* key : {"map", "scen", "solver", "solved", "runtime_s", "sum_of_costs",
+                            "makespan", "expansions"}) {
+      EXPECT_TRUE(j.contains(key)) << key;
+    }
+    EXPECT_EQ(j["solved"], true);
+  }
+  EXPECT_EQ(k, 3);
+}
+
+TEST_F(Cli, BenchRejectsKLargerThanScen) {
+  write("m.map", "type octile\nheight 1\nwidth 3\nmap\n...\n");
+  write("m.scen", "version 1\n0\tm.map\t3\t1\t0\t0\t2\t0\t2\n");
+  const auto r = run(std::string(MRP_BENCH_EXE) + " mapf --map " + (dir_ / "m.map").string() +
+                     " --scen " + (dir_ / "m.scen").string() + " --agents 5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+}
+
+}  // namespace
