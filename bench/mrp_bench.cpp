@@ -28,7 +28,8 @@ mrp::Instance scenInstance(const mrp::Grid& grid, const std::string& scen, std::
 
 int runMapf(const std::string& map_file, const std::string& scen_file,
             const std::vector<std::size_t>& agent_counts, const std::string& solver,
-            const std::string& order, bool rpp, double time_limit_s, const std::string& paths_out) {
+            const std::string& order, bool rpp, int restarts, double time_limit_s,
+            const std::string& paths_out) {
   const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
   std::ofstream paths_stream;
   if (!paths_out.empty()) {
@@ -40,6 +41,7 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
                                           : mrp::SingleAgentAlgorithm::SpaceTimeAStar;
   options.order = mrp::parsePriorityOrder(order);
   options.avoid_lower_priority_starts = rpp;
+  options.max_restarts = restarts;
   for (const std::size_t k : agent_counts) {
     const mrp::Instance instance = scenInstance(grid, scen_file, k);
     // A fresh cache per run: BFS tables are part of the planning time we report.
@@ -53,7 +55,8 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
                         {"K", k},
                         {"solver", solver},
                         {"order", order},
-                        {"rpp", rpp}};
+                        {"rpp", rpp},
+                        {"max_restarts", restarts}};
     line.update(mrp::resultJson(result, validation));
     line.erase("errors");
     std::cout << line.dump() << std::endl;
@@ -88,7 +91,9 @@ int runSippQuery(const std::string& map_file, std::size_t reserved, std::size_t 
         {static_cast<mrp::RobotId>(i), free_cells[i], free_cells[reserved + i]});
   }
   mrp::DistanceCache distances(grid);
-  const auto plan = mrp::planPrioritized(background, distances, {});
+  mrp::PrioritizedOptions background_options;
+  background_options.max_restarts = 1000;
+  const auto plan = mrp::planPrioritized(background, distances, background_options);
   if (!plan.solved()) throw mrp::InputError("background plan failed: " + plan.failure);
   mrp::ReservationTable table(grid);
   for (const auto& p : plan.paths)
@@ -149,6 +154,7 @@ int run(int argc, char** argv) {
   std::string solver = "pp-sipp";
   std::string order = "id";
   bool rpp = false;
+  int restarts = 0;
   double time_limit_s = 30.0;
   std::string paths_out;
   mapf->add_option("--map", map_file, "MovingAI .map")->required()->check(CLI::ExistingFile);
@@ -161,6 +167,9 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"id", "longest_first"}))
       ->capture_default_str();
   mapf->add_flag("--rpp", rpp, "Avoid lower-priority start cells");
+  mapf->add_option("--restarts", restarts,
+                   "On failure, promote the failed robot and replan, this many times")
+      ->check(CLI::NonNegativeNumber);
   mapf->add_option("--time-limit", time_limit_s, "Seconds per run")->capture_default_str();
   mapf->add_option("--paths-out", paths_out, "Write the paths, one JSON line per run");
 
@@ -182,7 +191,8 @@ int run(int argc, char** argv) {
     return app.exit(e);
   }
   if (*mapf) {
-    return runMapf(map_file, scen_file, agents, solver, order, rpp, time_limit_s, paths_out);
+    return runMapf(map_file, scen_file, agents, solver, order, rpp, restarts, time_limit_s,
+                   paths_out);
   }
   return runSippQuery(query_map, reserved, queries, seed);
 }

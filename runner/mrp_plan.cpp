@@ -27,6 +27,7 @@ int run(int argc, char** argv) {
   std::string solver = "sipp";
   std::string order;
   bool rpp = false;
+  int restarts = 0;
   double time_limit_s = 30.0;
   std::string report_file;
   std::string svg_file;
@@ -37,6 +38,9 @@ int run(int argc, char** argv) {
   app.add_option("--order", order, "Priority order (default: the scenario's planner.order)")
       ->check(CLI::IsMember({"id", "longest_first"}));
   app.add_flag("--rpp", rpp, "Avoid the start cells of lower-priority robots (revised PP)");
+  app.add_option("--restarts", restarts,
+                 "On failure, promote the failed robot and replan, this many times")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--time-limit", time_limit_s, "Deadline in seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -53,6 +57,7 @@ int run(int argc, char** argv) {
   mrp::PrioritizedOptions options;
   options.order = order.empty() ? scenario.planner.order : mrp::parsePriorityOrder(order);
   options.avoid_lower_priority_starts = rpp || scenario.planner.avoid_lower_priority_starts;
+  options.max_restarts = restarts;
   options.algorithm = solver == "sipp" ? mrp::SingleAgentAlgorithm::Sipp
                                        : mrp::SingleAgentAlgorithm::SpaceTimeAStar;
 

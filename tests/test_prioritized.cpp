@@ -128,6 +128,23 @@ TEST(Prioritized, ReportsWhichRobotFailed) {
   EXPECT_NE(result.failure.find("robot 2"), std::string::npos) << result.failure;
 }
 
+TEST(Prioritized, RestartPromotesTheRobotThatFailed) {
+  // Row 0 is a corridor, cell 5 a bay under cell 1. Robot 1 leaves the bay for cell 2 and parks
+  // there, cutting robot 2 off from cell 0 unless robot 2 goes first.
+  const Grid grid(4, 2, {1, 1, 1, 1, 0, 1, 0, 0});
+  const Instance instance{grid, {{1, 5, 2}, {2, 3, 0}}};
+  DistanceCache distances(grid);
+  PrioritizedOptions options;
+  EXPECT_EQ(planPrioritized(instance, distances, options).status, PlanStatus::NoPath);
+  options.max_restarts = 1;
+  const auto result = planPrioritized(instance, distances, options);
+  ASSERT_TRUE(result.solved()) << result.failure;
+  EXPECT_EQ(result.restarts, 1);
+  const auto report = validateSolution(instance, result.paths);
+  EXPECT_TRUE(report.valid());
+  EXPECT_EQ(report.costs, (std::vector<int>{4, 3}));
+}
+
 TEST(Prioritized, ExpiredDeadlineTimesOut) {
   std::mt19937_64 rng(3);
   const Grid grid = test::randomGrid(16, 16, 0.1, rng);

@@ -30,7 +30,7 @@ nlohmann::json resultJson(const MultiAgentResult& result, const ValidationReport
   nlohmann::json j{{"status", toString(result.status)},   {"solved", result.solved()},
                    {"runtime_s", result.stats.runtime_s}, {"sum_of_costs", result.sum_of_costs},
                    {"makespan", result.makespan},         {"expansions", result.stats.expansions},
-                   {"generated", result.stats.generated}};
+                   {"generated", result.stats.generated}, {"restarts", result.restarts}};
   if (!result.failure.empty()) j["failure"] = result.failure;
   if (result.solved()) {
     j["valid"] = validation.valid();

@@ -52,11 +52,18 @@ std::vector<std::size_t> priorityOrder(const Instance& instance, DistanceCache& 
   return ranks;
 }
 
-MultiAgentResult planPrioritized(const Instance& instance, DistanceCache& distances,
-                                 const PrioritizedOptions& options, const Deadline& deadline) {
-  const Stopwatch watch;
-  MultiAgentResult result;
-  result.paths.resize(instance.agents.size());
+namespace {
+
+struct Attempt {
+  bool solved = false;
+  std::size_t failed_rank = 0;  // rank of the robot that found no path
+  PlanStatus status = PlanStatus::NoPath;
+};
+
+/// One pass of prioritized planning in the given order; paths and stats go into result.
+Attempt planInOrder(const Instance& instance, DistanceCache& distances,
+                    const PrioritizedOptions& options, const std::vector<std::size_t>& order,
+                    const Deadline& deadline, MultiAgentResult& result) {
   ReservationTable table(instance.grid);
   if (options.avoid_lower_priority_starts) {
     // Every start is blocked for ever; each robot releases its own just before it plans, so a
@@ -64,29 +71,59 @@ MultiAgentResult planPrioritized(const Instance& instance, DistanceCache& distan
     for (const Agent& a : instance.agents)
       table.reserveForever(a.start, 0);
   }
-  for (const std::size_t index : priorityOrder(instance, distances, options.order)) {
+  result.sum_of_costs = 0;
+  result.makespan = 0;
+  for (std::size_t rank = 0; rank < order.size(); ++rank) {
+    const std::size_t index = order[rank];
     const Agent& agent = instance.agents[index];
     if (options.avoid_lower_priority_starts) table.releaseCell(agent.start);
     const SingleAgentResult single =
         planSingleAgent(options.algorithm, table, distances.get(agent.goal),
                         {agent.start, agent.goal, 0}, deadline);
     result.stats += single.stats;
-    if (!single.solved()) {
-      result.status = single.status;
-      result.failure =
-          "robot " + std::to_string(agent.id) + ": " +
-          (single.status == PlanStatus::Timeout ? "deadline reached"
-                                                : "no path around higher-priority robots");
-      result.paths.clear();
-      result.stats.runtime_s = watch.seconds();
-      return result;
-    }
+    if (!single.solved()) return {false, rank, single.status};
     table.reservePath(single.path, 0);
     result.sum_of_costs += single.arrival_tick;
     result.makespan = std::max(result.makespan, single.arrival_tick);
     result.paths[index] = single.path;
   }
-  result.status = PlanStatus::Solved;
+  return {true, 0, PlanStatus::Solved};
+}
+
+}  // namespace
+
+MultiAgentResult planPrioritized(const Instance& instance, DistanceCache& distances,
+                                 const PrioritizedOptions& options, const Deadline& deadline) {
+  const Stopwatch watch;
+  MultiAgentResult result;
+  result.paths.resize(instance.agents.size());
+  std::vector<std::size_t> order = priorityOrder(instance, distances, options.order);
+  for (int attempt = 0;; ++attempt) {
+    const Attempt outcome = planInOrder(instance, distances, options, order, deadline, result);
+    result.restarts = attempt;
+    if (outcome.solved) {
+      result.status = PlanStatus::Solved;
+      break;
+    }
+    const Agent& failed = instance.agents[order[outcome.failed_rank]];
+    if (outcome.status == PlanStatus::NoPath && attempt < options.max_restarts &&
+        !deadline.expired()) {
+      // Priority boosting: the robot that found no way through goes first next time.
+      std::rotate(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(outcome.failed_rank),
+                  order.begin() + static_cast<std::ptrdiff_t>(outcome.failed_rank) + 1);
+      continue;
+    }
+    result.status = outcome.status;
+    result.failure =
+        "robot " + std::to_string(failed.id) + ": " +
+        (outcome.status == PlanStatus::Timeout ? "deadline reached"
+                                               : "no path around higher-priority robots");
+    if (attempt > 0) result.failure += " (after " + std::to_string(attempt) + " restarts)";
+    result.paths.clear();
+    result.sum_of_costs = 0;
+    result.makespan = 0;
+    break;
+  }
   result.stats.runtime_s = watch.seconds();
   return result;
 }

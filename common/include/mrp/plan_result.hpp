@@ -45,6 +45,8 @@ struct MultiAgentResult {
   SearchStats stats;
   /// Human-readable reason when not solved, e.g. "robot 7: no path".
   std::string failure;
+  /// Prioritized planning: how many times the order was changed and planning started over.
+  int restarts = 0;
   bool solved() const { return status == PlanStatus::Solved; }
 };
 

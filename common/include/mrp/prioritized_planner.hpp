@@ -28,12 +28,16 @@ struct PrioritizedOptions {
   /// Revised prioritized planning (Cap et al. 2015): every robot also avoids the start cells of
   /// all lower-priority robots, which makes the method complete on well-formed maps.
   bool avoid_lower_priority_starts = false;
+  /// When a robot finds no path, move it to the front of the order and plan everyone again, up
+  /// to this many times (0: plain prioritized planning, which is incomplete).
+  int max_restarts = 0;
 };
 
 /// Indices into instance.agents, highest priority first.
 std::vector<std::size_t> priorityOrder(const Instance& instance, DistanceCache& distances,
                                        PriorityOrder order);
 
+/// Paths start at tick 0. Fails (NoPath) when a robot finds no path and no restart is left.
 MultiAgentResult planPrioritized(const Instance& instance, DistanceCache& distances,
                                  const PrioritizedOptions& options,
                                  const Deadline& deadline = Deadline::never());
