@@ -25,6 +25,7 @@ find_package(fastrtps 2.9 REQUIRED)
 
 add_subdirectory(common)
 add_subdirectory(idl)
+add_subdirectory(middleware)
 add_subdirectory(robot_agent)
 add_subdirectory(coordinator)
 add_subdirectory(runner)

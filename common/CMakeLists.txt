@@ -12,6 +12,8 @@ add_library(mrp_common
   src/scenario.cpp
   src/svg_writer.cpp
   src/plan_report.cpp
+  src/timed_path.cpp
+  src/fleet_view.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,2 +1,2 @@
-add_executable(robot_agent main.cpp)
-target_link_libraries(robot_agent PRIVATE mrp::common mrp::idl CLI11::CLI11 mrp_warnings)
+add_executable(robot_agent main.cpp agent.cpp)
+target_link_libraries(robot_agent PRIVATE mrp::common mrp::middleware CLI11::CLI11 nlohmann_json::nlohmann_json mrp_warnings)

@@ -1,63 +1,59 @@
-// robot_agent: one process per robot. This version loads the scenario, plans its own path alone
-// and shows the reservation it would publish; the DDS exchange with its peers comes next.
+// robot_agent: one process per robot. Plans its own path against the reservations of
+// higher-priority robots received over DDS, and executes it precedence-safe on the tick clock.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
-#include "ReservationPubSubTypes.h"
+#include "agent.hpp"
 #include "mrp/input_error.hpp"
-#include "mrp/scenario.hpp"
-#include "mrp/single_agent_planner.hpp"
 
 namespace {
+
+mrp::agent::RobotAgent* g_agent = nullptr;
+
+void onSignal(int) {
+  if (g_agent != nullptr) g_agent->stop();
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"mrp robot agent: plans and executes one robot's path, coordinating over DDS"};
   std::string scenario_file;
-  mrp::RobotId robot_id = 0;
-  int domain = 0;
-  bool print_reservation = false;
+  mrp::agent::AgentConfig config;
+  std::uint64_t epoch_ms = 0;
+  std::string log_dir = ".";
   app.add_option("--scenario", scenario_file, "Scenario YAML file")->required();
-  app.add_option("--robot", robot_id, "This robot's id in the scenario")->required();
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_flag("--print-reservation", print_reservation,
-               "Plan alone (no peers) and print the reservation this robot would publish");
+  app.add_option("--robot", config.robot, "This robot's id in the scenario")->required();
+  app.add_option("--domain", config.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--epoch", epoch_ms,
+                 "Start of tick 0 in ms since the Unix epoch (default: wait for the runner's GO)");
+  app.add_option("--log-dir", log_dir, "Where the trajectory log and summary go")
+      ->capture_default_str();
+  app.add_option("--max-ticks", config.max_ticks, "Exit after this tick (0: on STOP only)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--patience", config.patience_ticks,
+                 "Ticks blocked before replanning around the robots in the way")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_flag("--join-late", config.join_late,
+               "Started after the others: enter the start cell only when it is safe");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  const mrp::Scenario scenario = mrp::loadScenario(scenario_file);
-  const int index = scenario.indexOf(robot_id);
-  if (index < 0) {
-    throw mrp::InputError(scenario_file + ": no robot with id " + std::to_string(robot_id));
+  config.scenario = mrp::loadScenario(scenario_file);
+  if (config.scenario.indexOf(config.robot) < 0) {
+    throw mrp::InputError(scenario_file + ": no robot with id " + std::to_string(config.robot));
   }
-  if (!print_reservation) {
-    std::cerr << "error: DDS execution is not built yet; use --print-reservation\n";
-    return 1;
-  }
-  const mrp::Instance instance = scenario.instance();
-  const mrp::Agent& self = instance.agents[static_cast<std::size_t>(index)];
-  mrp::ReservationTable empty(instance.grid);
-  mrp::DistanceTable h(instance.grid, self.goal);
-  const mrp::SingleAgentResult plan = mrp::planSipp(empty, h, {self.start, self.goal, 0});
-
-  mrp::msg::Reservation reservation;
-  reservation.robot_id(robot_id);
-  reservation.priority(robot_id);
-  reservation.plan_version(1);
-  reservation.first_tick(plan.start_tick);
-  reservation.cells(std::vector<int32_t>(plan.path.begin(), plan.path.end()));
-  mrp::msg::ReservationPubSubType type;
-  const auto wire_bytes = type.getSerializedSizeProvider(&reservation)();
-  std::cout << nlohmann::json{{"robot_id", reservation.robot_id()},
-                              {"plan_version", reservation.plan_version()},
-                              {"first_tick", reservation.first_tick()},
-                              {"cells", reservation.cells()},
-                              {"serialized_bytes", wire_bytes}}
-                   .dump()
-            << "\n";
-  return plan.solved() ? 0 : 1;
+  if (epoch_ms > 0) config.epoch_ms = epoch_ms;
+  config.log_dir = log_dir;
+  mrp::agent::RobotAgent agent(std::move(config));
+  g_agent = &agent;
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  const int code = agent.run();
+  g_agent = nullptr;
+  return code;
 }
 
 }  // namespace
@@ -65,8 +61,11 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
-  } catch (const std::exception& e) {
+  } catch (const mrp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
   }
 }

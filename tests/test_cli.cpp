@@ -121,21 +121,9 @@ TEST_F(Cli, ExecutablesAnswerHelp) {
   }
 }
 
-TEST_F(Cli, AgentPrintsTheReservationItWouldPublish) {
-  const auto r = run(std::string(MRP_AGENT_EXE) +
-                     " --scenario " MRP_SOURCE_DIR
-                     "/scenarios/lecture-example.yaml --robot 2 --print-reservation");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["robot_id"], 2);
-  EXPECT_EQ(j["cells"].size(), 8u);  // 7 moves alone
-  EXPECT_GT(j["serialized_bytes"].get<int>(), 8 * 4);
-}
-
 TEST_F(Cli, AgentRejectsUnknownRobot) {
-  const auto r = run(std::string(MRP_AGENT_EXE) +
-                     " --scenario " MRP_SOURCE_DIR
-                     "/scenarios/lecture-example.yaml --robot 9 --print-reservation");
+  const auto r = run(std::string(MRP_AGENT_EXE) + " --scenario " MRP_SOURCE_DIR
+                                                  "/scenarios/lecture-example.yaml --robot 9");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no robot with id 9"), std::string::npos) << r.err;
 }

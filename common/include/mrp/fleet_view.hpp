@@ -1,0 +1,69 @@
+// What one robot knows of the others, learnt from their reservations and states: their plans
+// (every version not yet superseded), their progress, and whether they are alive. The execution
+// rule (precedence) and the replanning rule (ADPP) are decided from this view alone.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "mrp/instance.hpp"
+#include "mrp/timed_path.hpp"
+
+namespace mrp {
+
+/// Smaller is higher priority; ties are broken by robot id.
+struct PriorityKey {
+  std::uint64_t value = 0;
+  RobotId id = 0;
+  auto operator<=>(const PriorityKey&) const = default;
+};
+
+struct PeerView {
+  RobotId id = 0;
+  PriorityKey priority;
+  bool alive = true;
+  /// Plans by version; versions older than the one the peer reports executing are dropped.
+  std::map<std::uint32_t, TimedPath> plans;
+  // Latest state report (tick -1: sent before the epoch).
+  bool has_state = false;
+  int state_tick = -1;
+  Cell cell = kNoCell;
+  std::uint32_t executing_version = 0;  // 0: not executing any plan yet
+  int step_index = -1;
+  bool arrived = false;
+  /// Versions of other robots (and ours) this peer has seen.
+  std::unordered_map<RobotId, std::uint32_t> seen;
+
+  std::uint32_t latestVersion() const { return plans.empty() ? 0 : plans.rbegin()->first; }
+  const TimedPath* latestPlan() const { return plans.empty() ? nullptr : &plans.rbegin()->second; }
+  /// The plans this peer may be following now: the one it reports, and every newer one it may
+  /// switch to before we hear about it.
+  std::vector<std::pair<std::uint32_t, const TimedPath*>> candidatePlans() const;
+};
+
+/// This robot's own plan as the execution rule needs it.
+struct OwnPlan {
+  RobotId id = 0;
+  PriorityKey priority;
+  std::uint32_t version = 0;
+  TimedPath path;
+};
+
+/// Why a move is not allowed now, for logs and statistics.
+struct MoveBlock {
+  RobotId peer = 0;
+  std::string reason;
+};
+
+/// The precedence rule of DESIGN.md section 4 (after Honig et al., RA-L 2019) for entering
+/// own.path.cells[step]: no peer may be reported in that cell (dead peers also block the next
+/// cell of their plan), and every visit of a peer to it that is planned before ours (by start
+/// tick, then priority) must be reported finished, in every plan the peer may be following.
+std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
+                                       const std::vector<const PeerView*>& peers);
+
+}  // namespace mrp

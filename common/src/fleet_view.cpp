@@ -1,0 +1,73 @@
+#include "mrp/fleet_view.hpp"
+
+#include <limits>
+
+namespace mrp {
+
+std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans() const {
+  std::vector<std::pair<std::uint32_t, const TimedPath*>> out;
+  for (const auto& [version, plan] : plans) {
+    if (version >= executing_version) out.emplace_back(version, &plan);
+  }
+  return out;
+}
+
+namespace {
+
+/// Visits of a plan to one cell: maximal runs of consecutive steps in it.
+struct Visit {
+  int first_step;
+  int last_step;  // INT_MAX for the final visit: the robot never leaves
+};
+
+template <class F>
+void forEachVisit(const TimedPath& path, Cell cell, F&& f) {
+  const int n = static_cast<int>(path.cells.size());
+  for (int k = 0; k < n; ++k) {
+    if (path.cells[static_cast<std::size_t>(k)] != cell) continue;
+    int end = k;
+    while (end + 1 < n && path.cells[static_cast<std::size_t>(end + 1)] == cell)
+      ++end;
+    f(Visit{k, end + 1 == n ? std::numeric_limits<int>::max() : end});
+    k = end;
+  }
+}
+
+}  // namespace
+
+std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
+                                       const std::vector<const PeerView*>& peers) {
+  const Cell target = own.path.cells[static_cast<std::size_t>(step)];
+  const int my_start = own.path.first_tick + step;
+  for (const PeerView* peer : peers) {
+    if (peer->cell == target) return MoveBlock{peer->id, "occupied"};
+    if (!peer->alive) {
+      // A dead robot may have moved on before its last report went out: keep its next cell too.
+      if (const TimedPath* plan = peer->plans.count(peer->executing_version)
+                                      ? &peer->plans.at(peer->executing_version)
+                                      : nullptr;
+          plan && peer->step_index + 1 < static_cast<int>(plan->cells.size()) &&
+          plan->cells[static_cast<std::size_t>(peer->step_index + 1)] == target) {
+        return MoveBlock{peer->id, "next cell of a dead robot"};
+      }
+      continue;  // its remaining plan will never be executed
+    }
+    for (const auto& [version, plan] : peer->candidatePlans()) {
+      const bool executing = version == peer->executing_version;
+      std::optional<MoveBlock> block;
+      forEachVisit(*plan, target, [&](const Visit& v) {
+        if (block) return;
+        const int their_start = plan->first_tick + v.first_step;
+        const bool theirs_first =
+            their_start < my_start || (their_start == my_start && peer->priority < own.priority);
+        if (!theirs_first) return;
+        const bool finished = executing && peer->step_index > v.last_step;
+        if (!finished) block = MoveBlock{peer->id, "planned there before us"};
+      });
+      if (block) return block;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace mrp

@@ -1,0 +1,94 @@
+// The one place where DDS entities and their QoS are made (DESIGN.md section 3): a participant
+// with mrp's topics, and typed subscriptions that hand samples to a callback. Agent,
+// coordinator and runner all use it.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace mrp::dds {
+
+inline constexpr const char* kReservationTopic = "mrp/reservations";
+inline constexpr const char* kStateTopic = "mrp/robot_state";
+inline constexpr const char* kControlTopic = "mrp/control";
+
+struct ParticipantConfig {
+  int domain = 0;
+  std::string name = "mrp";
+  /// Length of one tick: liveliness leases and heartbeats are set to a few ticks.
+  int step_ms = 200;
+  /// Instances per keyed topic (one per robot; Fast DDS defaults to 10) and the number of
+  /// participant ids probed on loopback during discovery.
+  int max_robots = 64;
+};
+
+using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
+
+class Participant {
+ public:
+  /// Throws std::runtime_error if Fast DDS refuses an entity.
+  explicit Participant(const ParticipantConfig& config);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  const ParticipantConfig& config() const { return config_; }
+  eprosima::fastdds::dds::Topic* topic(const std::string& name) const;
+  /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
+  eprosima::fastdds::dds::DataWriter* createWriter(const std::string& topic);
+  eprosima::fastdds::dds::DataReader* createReader(const std::string& topic,
+                                                   eprosima::fastdds::dds::DataReaderListener* l);
+
+ private:
+  ParticipantConfig config_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::Topic* reservations_ = nullptr;
+  eprosima::fastdds::dds::Topic* states_ = nullptr;
+  eprosima::fastdds::dds::Topic* control_ = nullptr;
+};
+
+/// Takes every sample of one topic as it arrives and hands valid ones to `on_sample` (on a
+/// Fast DDS thread); `on_writer_lost` is told the handle of a writer whose liveliness expired.
+template <class Msg>
+class Subscription : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  using SampleCallback = std::function<void(const Msg&, const Handle& writer)>;
+  using LostCallback = std::function<void(const Handle& writer)>;
+
+  Subscription(Participant& participant, const std::string& topic, SampleCallback on_sample,
+               LostCallback on_writer_lost = {})
+      : on_sample_(std::move(on_sample)), on_lost_(std::move(on_writer_lost)) {
+    reader_ = participant.createReader(topic, this);
+  }
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    Msg msg;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&msg, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) on_sample_(msg, info.publication_handle);
+    }
+  }
+
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
+    if (s.not_alive_count_change > 0 && on_lost_) on_lost_(s.last_publication_handle);
+  }
+
+ private:
+  SampleCallback on_sample_;
+  LostCallback on_lost_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace mrp::dds

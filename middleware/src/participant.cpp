@@ -1,0 +1,124 @@
+#include "mrp/dds/participant.hpp"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <stdexcept>
+
+#include "ControlPubSubTypes.h"
+#include "ReservationPubSubTypes.h"
+#include "RobotStatePubSubTypes.h"
+
+namespace mrp::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::Duration_t;
+
+namespace {
+
+Duration_t millis(int ms) {
+  return Duration_t(ms / 1000, static_cast<std::uint32_t>(ms % 1000) * 1000000u);
+}
+
+template <class T>
+T* check(T* entity, const std::string& what) {
+  if (entity == nullptr) throw std::runtime_error("Fast DDS could not create " + what);
+  return entity;
+}
+
+}  // namespace
+
+Participant::Participant(const ParticipantConfig& config) : config_(config) {
+  // Our own samples must not come back synchronously inside write(): callers hold their locks
+  // while publishing, so same-process delivery goes through the transport like any other.
+  eprosima::fastrtps::LibrarySettingsAttributes library;
+  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
+  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(config.name);
+  // A killed process must be noticed within a few ticks, not the default 20 s.
+  const int lease_ms = std::max(1000, 5 * config.step_ms);
+  qos.wire_protocol().builtin.discovery_config.leaseDuration = millis(lease_ms);
+  qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+      millis(lease_ms / 4);
+  // UDP on loopback only: no traffic leaves the host, no shared-memory files are left behind
+  // by killed processes, and injected loss hits a real transport. Discovery is unicast to the
+  // well-known ports of every participant id on 127.0.0.1 (loopback has no multicast).
+  qos.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList = {"127.0.0.1"};
+  udp->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots + 8);
+  qos.transport().user_transports.push_back(udp);
+  eprosima::fastrtps::rtps::Locator_t peer;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
+  qos.wire_protocol().builtin.initialPeersList.push_back(peer);
+  participant_ =
+      check(fdds::DomainParticipantFactory::get_instance()->create_participant(config.domain, qos),
+            "a participant on domain " + std::to_string(config.domain));
+  const auto make_topic = [&](fdds::TopicDataType* type, const char* name) {
+    fdds::TypeSupport support(type);
+    if (support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(std::string("Fast DDS could not register type for ") + name);
+    }
+    return check(participant_->create_topic(name, support.get_type_name(), fdds::TOPIC_QOS_DEFAULT),
+                 std::string("topic ") + name);
+  };
+  reservations_ = make_topic(new mrp::msg::ReservationPubSubType(), kReservationTopic);
+  states_ = make_topic(new mrp::msg::RobotStatePubSubType(), kStateTopic);
+  control_ = make_topic(new mrp::msg::ControlPubSubType(), kControlTopic);
+  publisher_ = check(participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "a publisher");
+  subscriber_ =
+      check(participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "a subscriber");
+}
+
+Participant::~Participant() {
+  if (participant_ != nullptr) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+fdds::Topic* Participant::topic(const std::string& name) const {
+  if (name == kReservationTopic) return reservations_;
+  if (name == kStateTopic) return states_;
+  if (name == kControlTopic) return control_;
+  throw std::invalid_argument("unknown topic " + name);
+}
+
+fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 1;
+  qos.resource_limits().max_instances = config_.max_robots;
+  qos.resource_limits().max_samples_per_instance = 1;
+  qos.resource_limits().max_samples = config_.max_robots;
+  // The default 3 s heartbeat would make a lost sample wait 3 s for its repair.
+  qos.reliable_writer_qos().times.heartbeatPeriod = millis(std::max(20, config_.step_ms / 4));
+  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  qos.liveliness().lease_duration = millis(std::max(500, 3 * config_.step_ms));
+  qos.liveliness().announcement_period = millis(std::max(100, config_.step_ms));
+  return check(publisher_->create_datawriter(topic(topic_name), qos), "a writer on " + topic_name);
+}
+
+fdds::DataReader* Participant::createReader(const std::string& topic_name,
+                                            fdds::DataReaderListener* listener) {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 1;
+  qos.resource_limits().max_instances = config_.max_robots;
+  qos.resource_limits().max_samples_per_instance = 1;
+  qos.resource_limits().max_samples = config_.max_robots;
+  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  qos.liveliness().lease_duration = millis(std::max(500, 3 * config_.step_ms));
+  fdds::StatusMask mask = fdds::StatusMask::data_available()
+                          << fdds::StatusMask::liveliness_changed();
+  return check(subscriber_->create_datareader(topic(topic_name), qos, listener, mask),
+               "a reader on " + topic_name);
+}
+
+}  // namespace mrp::dds

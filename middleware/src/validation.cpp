@@ -1,0 +1,42 @@
+#include "mrp/dds/validation.hpp"
+
+#include <algorithm>
+
+namespace mrp::dds {
+
+std::optional<std::string> checkReservation(const mrp::msg::Reservation& r,
+                                            const SampleLimits& limits, int now_tick) {
+  if (!limits.robots->count(r.robot_id())) return "unknown robot id";
+  const auto& cells = r.cells();
+  if (cells.empty()) return "empty plan";
+  if (static_cast<int>(cells.size()) > limits.max_plan_length) return "oversized plan";
+  const int now = std::max(now_tick, 0);
+  if (r.first_tick() < 0 || r.first_tick() > now + limits.tick_window)
+    return "implausible first tick";
+  if (r.plan_version() == 0) return "plan version 0";
+  const Grid& grid = *limits.grid;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (!grid.passable(cells[k])) return "cell outside the map or blocked";
+    if (k > 0 && cells[k] != cells[k - 1] && !grid.adjacent(cells[k - 1], cells[k])) {
+      return "plan jumps between non-adjacent cells";
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> checkState(const mrp::msg::RobotState& s, const SampleLimits& limits,
+                                      int now_tick) {
+  if (!limits.robots->count(s.robot_id())) return "unknown robot id";
+  if (s.tick() < -1 || (now_tick >= 0 && (s.tick() > now_tick + limits.tick_window ||
+                                          s.tick() < now_tick - limits.tick_window))) {
+    return "implausible tick";
+  }
+  if (s.cell() != kNoCell && !limits.grid->passable(s.cell()))
+    return "cell outside the map or blocked";
+  if (s.step_index() < -1 || s.step_index() >= limits.max_plan_length) return "implausible step";
+  if (s.seen_versions().size() > limits.robots->size()) return "oversized seen list";
+  if (static_cast<int>(s.status()) < 0 || static_cast<int>(s.status()) > 6) return "unknown status";
+  return std::nullopt;
+}
+
+}  // namespace mrp::dds

@@ -1,0 +1,436 @@
+#include "agent.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "mrp/reservation_table.hpp"
+#include "mrp/single_agent_planner.hpp"
+
+namespace mrp::agent {
+
+namespace {
+
+constexpr int kReplanLeadTicks = 2;  // a new plan starts this many ticks ahead, time for acks
+constexpr std::size_t kMaxKeptVersions = 8;
+
+std::uint64_t nowMs() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+}  // namespace
+
+RobotAgent::RobotAgent(AgentConfig config)
+    : config_(std::move(config)),
+      instance_(config_.scenario.instance()),
+      distances_(instance_.grid, [&] {
+        const int index = config_.scenario.indexOf(config_.robot);
+        if (index < 0) {
+          throw InputError(config_.scenario.file.string() + ": no robot with id " +
+                           std::to_string(config_.robot));
+        }
+        return instance_.agents[static_cast<std::size_t>(index)].goal;
+      }()) {
+  self_ = instance_.agents[static_cast<std::size_t>(config_.scenario.indexOf(config_.robot))];
+  // The agent knows the fleet's ids (to reject strangers) but nothing else of the others.
+  for (const Agent& a : instance_.agents)
+    fleet_.insert(a.id);
+  priority_ = {0, self_.id};
+  if (config_.scenario.planner.order == PriorityOrder::LongestDistanceFirst) {
+    priority_.value =
+        static_cast<std::uint64_t>(DistanceTable::kUnreachable - distances_.at(self_.start));
+  }
+  limits_ = {&instance_.grid, &fleet_, std::max(10000, 4 * instance_.grid.size()), 1000};
+  cell_ = config_.join_late ? kNoCell : self_.start;
+  entered_ = !config_.join_late;
+  epoch_ms_ = config_.epoch_ms;
+
+  std::filesystem::create_directories(config_.log_dir);
+  trajectory_.open(config_.log_dir / ("robot-" + std::to_string(self_.id) + ".log"));
+  if (!trajectory_)
+    throw InputError(config_.log_dir.string() + ": cannot write the trajectory log");
+  trajectory_ << "# robot " << self_.id << " start " << self_.start << " goal " << self_.goal
+              << " width " << instance_.grid.width() << "\n# tick cell plan_version step\n"
+              << std::flush;
+
+  dds::ParticipantConfig pc;
+  pc.domain = config_.domain;
+  pc.name = "mrp_robot_" + std::to_string(self_.id);
+  pc.step_ms = config_.scenario.step_ms;
+  pc.max_robots = static_cast<int>(fleet_.size()) + 8;
+  participant_ = std::make_unique<dds::Participant>(pc);
+  reservation_writer_ = participant_->createWriter(dds::kReservationTopic);
+  state_writer_ = participant_->createWriter(dds::kStateTopic);
+  reservation_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
+      *participant_, dds::kReservationTopic,
+      [this](const auto& r, const auto& w) { onReservation(r, w); },
+      [this](const auto& w) { onWriterLost(w); });
+  state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
+      *participant_, dds::kStateTopic, [this](const auto& s, const auto& w) { onState(s, w); },
+      [this](const auto& w) { onWriterLost(w); });
+  control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
+      *participant_, dds::kControlTopic, [this](const auto& c, const auto&) { onControl(c); });
+}
+
+RobotAgent::~RobotAgent() {
+  // Subscriptions must go before the participant that owns their readers stops calling them.
+  participant_.reset();
+}
+
+PeerView& RobotAgent::peer(RobotId id) {
+  auto [it, inserted] = peers_.try_emplace(id);
+  if (inserted) it->second.id = id;
+  return it->second;
+}
+
+void RobotAgent::reject(const std::string& reason) {
+  ++rejected_samples_;
+  ++rejected_by_reason_[reason];
+}
+
+void RobotAgent::onReservation(const mrp::msg::Reservation& r, const dds::Handle& writer) {
+  std::lock_guard lock(mutex_);
+  ++messages_received_;
+  if (r.robot_id() == self_.id) {
+    if (!own_writers_.count(writer)) reject("forged own id");
+    return;
+  }
+  if (auto why = dds::checkReservation(r, limits_, currentTick())) return reject(*why);
+  PeerView& p = peer(r.robot_id());
+  writers_[writer] = p.id;
+  p.priority = {r.priority(), p.id};
+  if (r.plan_version() < p.executing_version || p.plans.count(r.plan_version())) return;
+  p.plans[r.plan_version()] = TimedPath{r.first_tick(), Path(r.cells().begin(), r.cells().end())};
+  while (p.plans.size() > kMaxKeptVersions)
+    p.plans.erase(p.plans.begin());
+  peers_changed_ = true;
+  ack_due_ = true;
+  wake_.notify_all();
+}
+
+void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& writer) {
+  std::lock_guard lock(mutex_);
+  ++messages_received_;
+  if (s.robot_id() == self_.id) {
+    if (!own_writers_.count(writer)) reject("forged own id");
+    return;
+  }
+  if (auto why = dds::checkState(s, limits_, currentTick())) return reject(*why);
+  PeerView& p = peer(s.robot_id());
+  writers_[writer] = p.id;
+  if (s.tick() < p.state_tick) return;  // older than what we have
+  p.has_state = true;
+  p.state_tick = s.tick();
+  p.cell = s.cell();
+  p.executing_version = s.plan_version();
+  p.step_index = s.step_index();
+  p.arrived = s.status() == mrp::msg::RobotStatus::ARRIVED;
+  p.seen.clear();
+  for (const auto& v : s.seen_versions())
+    p.seen[v.robot_id()] = v.plan_version();
+  std::erase_if(p.plans, [&](const auto& kv) { return kv.first < p.executing_version; });
+  peers_changed_ = true;
+  wake_.notify_all();
+}
+
+void RobotAgent::onControl(const mrp::msg::Control& c) {
+  std::lock_guard lock(mutex_);
+  ++messages_received_;
+  const std::uint64_t now = nowMs();
+  if (c.command() == 0) {
+    // An epoch more than a day away is garbage, not a run.
+    if (c.epoch_ms() + 86400000ull < now || c.epoch_ms() > now + 86400000ull)
+      return reject("implausible epoch");
+    if (!epoch_ms_) epoch_ms_ = c.epoch_ms();
+  } else if (c.command() == 1) {
+    stop_commanded_ = true;
+  } else {
+    return reject("unknown control command");
+  }
+  wake_.notify_all();
+}
+
+void RobotAgent::onWriterLost(const dds::Handle& writer) {
+  std::lock_guard lock(mutex_);
+  const auto it = writers_.find(writer);
+  if (it == writers_.end()) return;
+  PeerView& p = peer(it->second);
+  if (p.alive) {
+    p.alive = false;
+    dead_detected_.push_back({p.id, currentTick()});
+  }
+  peers_changed_ = true;
+  wake_.notify_all();
+}
+
+int RobotAgent::currentTick() const {
+  if (!epoch_ms_) return -1;
+  const std::uint64_t now = nowMs();
+  if (now < *epoch_ms_) return -1;
+  return static_cast<int>((now - *epoch_ms_) /
+                          static_cast<std::uint64_t>(config_.scenario.step_ms));
+}
+
+std::vector<const PeerView*> RobotAgent::peersView() const {
+  std::vector<const PeerView*> out;
+  out.reserve(peers_.size());
+  for (const auto& [id, p] : peers_)
+    out.push_back(&p);
+  return out;
+}
+
+void RobotAgent::replanIfNeeded(int now) {
+  const int from = std::max(now, 0);
+  bool need = !executing_ && !pending_;
+  const OwnPlan* ref = pending_ ? &*pending_ : executing_ ? &*executing_ : nullptr;
+  if (ref) {
+    for (const auto& [id, p] : peers_) {
+      if (p.alive && p.priority < priority_) {
+        const TimedPath* theirs = p.latestPlan();
+        if (theirs && firstConflict(ref->path, *theirs, from)) need = true;
+      } else if (!p.alive && p.cell != kNoCell) {
+        // A dead robot is an obstacle for ever: replan if it stands on what is left of our way.
+        const int first_step = ref == &*executing_ ? step_ : 0;
+        for (std::size_t k = static_cast<std::size_t>(first_step); k < ref->path.cells.size();
+             ++k) {
+          if (ref->path.cells[k] == p.cell) need = true;
+        }
+      }
+      if (need) break;
+    }
+  }
+  const bool escape = blocked_ticks_ >= config_.patience_ticks;
+  if ((need || escape) && now != last_plan_failure_tick_) plan(now, escape);
+}
+
+bool RobotAgent::plan(int now, bool escape) {
+  const Stopwatch watch;
+  const int from = std::max(now, 0);
+  const bool fresh = !executing_ || !entered_;
+  const Cell anchor = fresh ? self_.start : cell_;
+  const int anchor_tick = now < 0 ? 0 : now + kReplanLeadTicks;
+  ReservationTable table(instance_.grid);
+  for (const auto& [id, p] : peers_) {
+    if (!p.alive) {
+      if (p.cell != kNoCell) table.reserveForever(p.cell, 0);
+      continue;
+    }
+    if (p.priority < priority_) {
+      if (const TimedPath* theirs = p.latestPlan()) {
+        table.reservePath(theirs->cells, theirs->first_tick);
+        table.reserveVertexRange(theirs->cells.front(), from, theirs->first_tick - 1);
+      }
+    } else if (config_.scenario.planner.avoid_lower_priority_starts && !p.plans.empty()) {
+      table.reserveForever(p.plans.begin()->second.cells.front(), 0);  // RPP
+    }
+    if (escape && p.cell != kNoCell) {
+      table.reserveVertexRange(p.cell, from, from + config_.patience_ticks);
+    }
+  }
+  const SingleAgentResult result =
+      planSipp(table, distances_, {anchor, self_.goal, anchor_tick}, Deadline::inSeconds(1.0));
+  planning_time_s_ += watch.seconds();
+  blocked_ticks_ = 0;
+  if (!result.solved()) {
+    ++plan_failures_;
+    last_plan_failure_tick_ = now;
+    return false;
+  }
+  OwnPlan p{self_.id, priority_, next_version_++, TimedPath{anchor_tick, result.path}};
+  if (p.version > 1) ++replans_;
+  publishReservation(p);
+  pending_ = std::move(p);
+  peers_changed_ = true;
+  return true;
+}
+
+bool RobotAgent::acknowledgedByAll(std::uint32_t version) const {
+  for (const auto& [id, p] : peers_) {
+    if (!p.alive || !p.has_state) continue;
+    const auto it = p.seen.find(self_.id);
+    if (it == p.seen.end() || it->second < version) return false;
+  }
+  return true;
+}
+
+void RobotAgent::switchIfAcknowledged() {
+  if (!pending_ || !acknowledgedByAll(pending_->version)) return;
+  executing_ = std::move(pending_);
+  pending_.reset();
+  step_ = 0;
+}
+
+bool RobotAgent::tryAdvance(int now, std::optional<MoveBlock>& block) {
+  block.reset();
+  if (!executing_ || pending_) return false;
+  const TimedPath& path = executing_->path;
+  const int n = static_cast<int>(path.cells.size());
+  if (!entered_) {
+    if (now < path.first_tick) return false;
+    block = moveBlockedBy(*executing_, 0, peersView());
+    if (block) return false;
+    entered_ = true;
+    cell_ = path.cells.front();
+    step_ = 0;
+    return true;
+  }
+  // Planned waits that are already due cost no time when we are late.
+  while (step_ + 1 < n && path.cells[static_cast<std::size_t>(step_ + 1)] == cell_ &&
+         path.first_tick + step_ + 1 <= now) {
+    ++step_;
+  }
+  if (step_ + 1 >= n || path.first_tick + step_ + 1 > now) return false;
+  const Cell next = path.cells[static_cast<std::size_t>(step_ + 1)];
+  if (next == cell_) return false;
+  block = moveBlockedBy(*executing_, step_ + 1, peersView());
+  if (block) return false;
+  ++step_;
+  cell_ = next;
+  return true;
+}
+
+void RobotAgent::executeTick(std::unique_lock<std::mutex>& lock, int now) {
+  const auto tick_start = std::chrono::milliseconds(
+      *epoch_ms_ +
+      static_cast<std::uint64_t>(now) * static_cast<std::uint64_t>(config_.scenario.step_ms));
+  // Decide within the first part of the tick, so followers can still move once a leader's
+  // report of this tick arrives.
+  const auto decide_by =
+      Clock::time_point(tick_start + std::chrono::milliseconds(config_.scenario.step_ms * 6 / 10));
+  std::optional<MoveBlock> block;
+  const Cell before = cell_;
+  for (;;) {
+    replanIfNeeded(now);
+    switchIfAcknowledged();
+    peers_changed_ = false;
+    if (tryAdvance(now, block) || !block) break;
+    if (Clock::now() >= decide_by || stop_requested_) break;
+    wake_.wait_until(lock, decide_by, [&] { return peers_changed_ || stop_requested_.load(); });
+  }
+  if (block || pending_) {
+    ++waiting_ticks_;
+    if (block) ++blocked_ticks_;
+  } else {
+    blocked_ticks_ = 0;
+  }
+  if (cell_ != before && cell_ == self_.goal) arrival_tick_ = now;
+  if (cell_ != self_.goal) arrival_tick_ = -1;
+  if (now == 0 && cell_ == self_.goal) arrival_tick_ = 0;
+  logTick(now);
+  publishState(now);
+  last_tick_done_ = now;
+}
+
+bool RobotAgent::arrived() const {
+  return executing_ && !pending_ && entered_ && cell_ == self_.goal &&
+         step_ + 1 >= static_cast<int>(executing_->path.cells.size());
+}
+
+void RobotAgent::publishReservation(const OwnPlan& plan) {
+  mrp::msg::Reservation r;
+  r.robot_id(self_.id);
+  r.priority(plan.priority.value);
+  r.plan_version(plan.version);
+  r.first_tick(plan.path.first_tick);
+  r.cells(std::vector<std::int32_t>(plan.path.cells.begin(), plan.path.cells.end()));
+  reservation_writer_->write(&r);
+  ++messages_sent_;
+}
+
+void RobotAgent::publishState(int tick) {
+  mrp::msg::RobotState s;
+  s.robot_id(self_.id);
+  s.tick(tick);
+  s.cell(cell_);
+  s.plan_version(executing_ ? executing_->version : 0);
+  s.step_index(executing_ ? step_ : -1);
+  using Status = mrp::msg::RobotStatus;
+  s.status(arrived()                  ? Status::ARRIVED
+           : !executing_ && !pending_ ? (plan_failures_ > 0 ? Status::FAILED : Status::STARTING)
+           : pending_                 ? Status::PLANNING
+           : blocked_ticks_ > 0       ? Status::WAITING
+                                      : Status::MOVING);
+  std::vector<mrp::msg::SeenVersion> seen;
+  for (const auto& [id, p] : peers_) {
+    if (p.plans.empty()) continue;
+    mrp::msg::SeenVersion v;
+    v.robot_id(id);
+    v.plan_version(p.latestVersion());
+    seen.push_back(v);
+  }
+  s.seen_versions(std::move(seen));
+  state_writer_->write(&s);
+  ++messages_sent_;
+  ack_due_ = false;
+  last_state_publish_ = Clock::now();
+}
+
+void RobotAgent::logTick(int tick) {
+  trajectory_ << tick << ' ' << cell_ << ' ' << (executing_ ? executing_->version : 0) << ' '
+              << step_ << '\n'
+              << std::flush;
+}
+
+void RobotAgent::writeSummary() {
+  nlohmann::json dead = nlohmann::json::array();
+  for (const auto& [id, tick] : dead_detected_)
+    dead.push_back({{"robot", id}, {"tick", tick}});
+  nlohmann::json rejected = rejected_by_reason_;
+  const nlohmann::json summary{
+      {"robot", self_.id},
+      {"arrived", arrived()},
+      {"arrival_tick", arrival_tick_},
+      {"plan_version", executing_ ? executing_->version : 0},
+      {"planned_arrival_tick", executing_ ? executing_->path.arrivalTick() : -1},
+      {"planned_first_tick", executing_ ? executing_->path.first_tick : -1},
+      {"replans", replans_},
+      {"plan_failures", plan_failures_},
+      {"waiting_ticks", waiting_ticks_},
+      {"planning_time_s", planning_time_s_},
+      {"messages_sent", messages_sent_},
+      {"messages_received", messages_received_},
+      {"rejected_samples", rejected_samples_},
+      {"rejected_by_reason", rejected},
+      {"dead_peers_detected", dead},
+      {"last_tick", last_tick_done_}};
+  std::ofstream(config_.log_dir / ("robot-" + std::to_string(self_.id) + ".summary.json"))
+      << summary.dump(2) << "\n";
+}
+
+int RobotAgent::run() {
+  std::unique_lock lock(mutex_);
+  // Our own writers' handles, to tell our samples (echoed back) from a forger's.
+  own_writers_.insert(reservation_writer_->get_instance_handle());
+  own_writers_.insert(state_writer_->get_instance_handle());
+  const auto step = std::chrono::milliseconds(config_.scenario.step_ms);
+  while (!stop_requested_ && !stop_commanded_) {
+    const int now = currentTick();
+    if (config_.max_ticks > 0 && now > config_.max_ticks) break;
+    if (now >= 0 && now > last_tick_done_) {
+      executeTick(lock, now);
+      continue;
+    }
+    replanIfNeeded(now);
+    switchIfAcknowledged();
+    peers_changed_ = false;
+    // Before the epoch, and between decisions, keep the others informed: acks go out at once.
+    if (ack_due_ || Clock::now() - last_state_publish_ >= step)
+      publishState(std::max(last_tick_done_, -1));
+    Clock::time_point wake_at = Clock::now() + step / 2;
+    if (epoch_ms_) {
+      const auto next_tick = std::chrono::milliseconds(
+          *epoch_ms_ + static_cast<std::uint64_t>(last_tick_done_ + 1) *
+                           static_cast<std::uint64_t>(config_.scenario.step_ms));
+      wake_at = std::min(wake_at, Clock::time_point(next_tick));
+    }
+    wake_.wait_until(lock, wake_at, [&] {
+      return peers_changed_ || ack_due_ || stop_commanded_ || stop_requested_.load();
+    });
+  }
+  writeSummary();
+  return 0;
+}
+
+}  // namespace mrp::agent

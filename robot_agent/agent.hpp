@@ -1,0 +1,131 @@
+// One robot's process: asynchronous decentralized prioritized planning (Cap et al., T-ASE 2015)
+// over DDS, and precedence-safe execution on the shared tick clock (DESIGN.md section 4).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+
+#include "Control.h"
+#include "Reservation.h"
+#include "RobotState.h"
+#include "mrp/dds/participant.hpp"
+#include "mrp/dds/validation.hpp"
+#include "mrp/distance_table.hpp"
+#include "mrp/fleet_view.hpp"
+#include "mrp/input_error.hpp"
+#include "mrp/scenario.hpp"
+
+namespace mrp::agent {
+
+struct AgentConfig {
+  Scenario scenario;
+  RobotId robot = 0;
+  int domain = 0;
+  /// Epoch of tick 0 in ms since the Unix epoch; nullopt: wait for the runner's GO.
+  std::optional<std::uint64_t> epoch_ms;
+  std::filesystem::path log_dir = ".";
+  /// Exit by itself after this tick (0: only on STOP or a signal).
+  int max_ticks = 0;
+  /// Ticks a robot may be blocked before it replans around the robots in its way.
+  int patience_ticks = 8;
+  /// Started after the others: the robot is off the map until it may enter its start cell.
+  bool join_late = false;
+};
+
+class RobotAgent {
+ public:
+  explicit RobotAgent(AgentConfig config);
+  ~RobotAgent();
+  /// Runs until STOP, max_ticks or stop(); returns the process exit code.
+  int run();
+  /// Safe from a signal handler.
+  void stop() { stop_requested_ = true; }
+
+ private:
+  using Clock = std::chrono::system_clock;
+
+  // DDS callbacks (Fast DDS threads).
+  void onReservation(const mrp::msg::Reservation& r, const dds::Handle& writer);
+  void onState(const mrp::msg::RobotState& s, const dds::Handle& writer);
+  void onControl(const mrp::msg::Control& c);
+  void onWriterLost(const dds::Handle& writer);
+
+  // Main loop steps, called with mutex_ held.
+  int currentTick() const;
+  void replanIfNeeded(int now);
+  bool plan(int now, bool escape);
+  void switchIfAcknowledged();
+  bool acknowledgedByAll(std::uint32_t version) const;
+  void executeTick(std::unique_lock<std::mutex>& lock, int now);
+  bool tryAdvance(int now, std::optional<MoveBlock>& block);
+  void publishReservation(const OwnPlan& plan);
+  void publishState(int tick);
+  void logTick(int tick);
+  void writeSummary();
+  std::vector<const PeerView*> peersView() const;
+  PeerView& peer(RobotId id);
+  void reject(const std::string& reason);
+  bool arrived() const;
+
+  AgentConfig config_;
+  Instance instance_;
+  Agent self_;
+  PriorityKey priority_;
+  std::set<RobotId> fleet_;
+  DistanceTable distances_;
+  dds::SampleLimits limits_;
+
+  std::unique_ptr<dds::Participant> participant_;
+  eprosima::fastdds::dds::DataWriter* reservation_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
+  std::unique_ptr<dds::Subscription<mrp::msg::Reservation>> reservation_sub_;
+  std::unique_ptr<dds::Subscription<mrp::msg::RobotState>> state_sub_;
+  std::unique_ptr<dds::Subscription<mrp::msg::Control>> control_sub_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::map<RobotId, PeerView> peers_;
+  std::map<dds::Handle, RobotId> writers_;
+  std::optional<std::uint64_t> epoch_ms_;
+  bool stop_commanded_ = false;
+  std::atomic<bool> stop_requested_{false};
+  bool peers_changed_ = true;
+  bool ack_due_ = true;
+  std::set<dds::Handle> own_writers_;
+  Clock::time_point last_state_publish_{};
+  std::vector<std::pair<RobotId, int>> dead_detected_;
+
+  // Own plan and progress.
+  std::optional<OwnPlan> executing_;
+  std::optional<OwnPlan> pending_;
+  std::uint32_t next_version_ = 1;
+  Cell cell_;
+  int step_ = 0;
+  bool entered_ = true;
+  int blocked_ticks_ = 0;
+  int last_tick_done_ = -1;
+  int arrival_tick_ = -1;
+  int last_plan_failure_tick_ = -1000000;
+
+  // Statistics for the summary.
+  int replans_ = 0;
+  int plan_failures_ = 0;
+  int waiting_ticks_ = 0;
+  std::int64_t rejected_samples_ = 0;
+  std::int64_t messages_sent_ = 0;
+  std::int64_t messages_received_ = 0;
+  double planning_time_s_ = 0.0;
+  std::map<std::string, std::int64_t> rejected_by_reason_;
+  std::ofstream trajectory_;
+};
+
+}  // namespace mrp::agent
