@@ -34,6 +34,12 @@ int run(int argc, char** argv) {
                  "Ticks blocked before replanning around the robots in the way")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  std::size_t fleet = 0;
+  int step_ms = 0;
+  app.add_option("--fleet", fleet, "Only the first N robots of the scenario take part")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--step-ms", step_ms, "Tick length (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--join-late", config.join_late,
                "Started after the others: enter the start cell only when it is safe");
   try {
@@ -42,6 +48,8 @@ int run(int argc, char** argv) {
     return app.exit(e);
   }
   config.scenario = mrp::loadScenario(scenario_file);
+  config.scenario.keepFirstRobots(fleet);
+  if (step_ms > 0) config.scenario.step_ms = step_ms;
   if (config.scenario.indexOf(config.robot) < 0) {
     throw mrp::InputError(scenario_file + ": no robot with id " + std::to_string(config.robot));
   }

@@ -298,7 +298,7 @@ void readRobots(const Reader& r, const Value& robots_value, const Grid& grid,
   if (items.empty()) r.fail(robots_value, "the scenario needs at least one robot");
   std::map<RobotId, int> first_line;
   for (const Value& item : items) {
-    const auto entries = r.fields(item, {"id", "start", "goal"});
+    const auto entries = r.fields(item, {"id", "start", "goal", "launch_tick"});
     const Value& id_value = r.required(entries, item, "id");
     const Value& start_value = r.required(entries, item, "start");
     const Value& goal_value = r.required(entries, item, "goal");
@@ -311,6 +311,9 @@ void readRobots(const Reader& r, const Value& robots_value, const Grid& grid,
     first_line[robot.id] = id_value.line;
     robot.start = r.freeCell(start_value, grid);
     robot.goal = r.freeCell(goal_value, grid);
+    if (const Value* v = find(entries, "launch_tick")) {
+      robot.launch_tick = static_cast<int>(r.integer(*v, 0, kIntMax));
+    }
     robots.push_back(robot);
     origins.push_back(
         {r.where(start_value.line) + start_value.path, r.where(goal_value.line) + goal_value.path});

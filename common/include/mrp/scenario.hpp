@@ -18,6 +18,9 @@ struct RobotSpec {
   RobotId id = 0;
   Point start;
   Point goal;
+  /// The runner starts this robot's process when this tick begins (0: with the others, before
+  /// the epoch). A late robot enters the map at its start cell once that is safe.
+  int launch_tick = 0;
 };
 
 /// Kill robot `robot` (SIGKILL) when tick `tick` starts.
@@ -86,6 +89,10 @@ struct Scenario {
   CoordinatorSpec coordinator;
 
   Instance instance() const;
+  /// Keeps only the first n robots (n = 0 keeps all).
+  void keepFirstRobots(std::size_t n) {
+    if (n > 0 && n < robots.size()) robots.resize(n);
+  }
   /// Index into robots of the robot with this id, or -1.
   int indexOf(RobotId id) const;
 };

@@ -1,0 +1,616 @@
+// mrp-run: launches one robot_agent process per robot of a scenario, lets them coordinate over
+// DDS, watches them, and checks the executed trajectories with the independent validator.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "Control.h"
+#include "Reservation.h"
+#include "RobotState.h"
+#include "mrp/dds/participant.hpp"
+#include "mrp/dds/validation.hpp"
+#include "mrp/input_error.hpp"
+#include "mrp/plan_report.hpp"
+#include "mrp/scenario.hpp"
+#include "mrp/svg_writer.hpp"
+#include "mrp/timed_path.hpp"
+#include "mrp/trajectory_log.hpp"
+#include "mrp/validator.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using mrp::RobotId;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void onSignal(int) {
+  g_interrupted = 1;
+}
+
+std::uint64_t unixMs() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+/// Holds an flock on /tmp/mrp-domain-D.lock so parallel runs on one host use distinct domains.
+class DomainLock {
+ public:
+  explicit DomainLock(int requested) {
+    const int first = requested >= 0 ? requested : 1 + static_cast<int>(::getpid() % 200);
+    for (int i = 0; i < (requested >= 0 ? 1 : 200); ++i) {
+      const int d = requested >= 0 ? requested : 1 + (first - 1 + i) % 200;
+      const std::string path = "/tmp/mrp-domain-" + std::to_string(d) + ".lock";
+      fd_ = ::open(path.c_str(), O_CREAT | O_RDWR, 0666);
+      if (fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) == 0) {
+        domain_ = d;
+        return;
+      }
+      if (fd_ >= 0) ::close(fd_);
+      fd_ = -1;
+    }
+    throw mrp::InputError(requested >= 0 ? "domain " + std::to_string(requested) +
+                                               " is in use by another mrp-run"
+                                         : "no free DDS domain id");
+  }
+  ~DomainLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int domain() const { return domain_; }
+
+ private:
+  int fd_ = -1;
+  int domain_ = -1;
+};
+
+struct Child {
+  RobotId robot = 0;
+  pid_t pid = -1;
+  bool exited = false;
+  int status = 0;
+};
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& output) {
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    // The agent dies with the runner, whatever kills the runner.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    const int fd = ::open(output.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+      ::close(fd);
+    }
+    std::vector<char*> argv;
+    for (const auto& a : args)
+      argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    std::perror("execv");
+    ::_exit(127);
+  }
+  return pid;
+}
+
+/// What the runner hears on the DDS topics: the latest plan and state of every robot.
+class Monitor {
+ public:
+  Monitor(mrp::dds::Participant& participant, const mrp::Scenario& scenario)
+      : limits_{&grid_, &fleet_, std::max(10000, 4 * scenario.grid.size()), 1000},
+        grid_(scenario.grid) {
+    for (const auto& r : scenario.robots)
+      fleet_.insert(r.id);
+    reservations_ = std::make_unique<mrp::dds::Subscription<mrp::msg::Reservation>>(
+        participant, mrp::dds::kReservationTopic, [this](const auto& r, const auto&) {
+          std::lock_guard lock(mutex_);
+          if (mrp::dds::checkReservation(r, limits_, -1)) return void(++rejected_);
+          auto& plan = plans_[r.robot_id()];
+          if (r.plan_version() >= plan.version) {
+            plan.version = r.plan_version();
+            plan.path = {r.first_tick(), mrp::Path(r.cells().begin(), r.cells().end())};
+          }
+        });
+    states_ = std::make_unique<mrp::dds::Subscription<mrp::msg::RobotState>>(
+        participant, mrp::dds::kStateTopic, [this](const auto& s, const auto&) {
+          std::lock_guard lock(mutex_);
+          if (mrp::dds::checkState(s, limits_, -1)) return void(++rejected_);
+          auto& st = states_by_robot_[s.robot_id()];
+          if (s.tick() < st.tick && st.received) return;
+          st.received = true;
+          st.tick = s.tick();
+          st.cell = s.cell();
+          st.version = s.plan_version();
+          st.status = s.status();
+          st.seen.clear();
+          for (const auto& v : s.seen_versions())
+            st.seen[v.robot_id()] = v.plan_version();
+        });
+  }
+
+  struct Plan {
+    std::uint32_t version = 0;
+    mrp::TimedPath path;
+  };
+  struct State {
+    bool received = false;
+    int tick = -1;
+    mrp::Cell cell = mrp::kNoCell;
+    std::uint32_t version = 0;
+    mrp::msg::RobotStatus status = mrp::msg::RobotStatus::STARTING;
+    std::map<RobotId, std::uint32_t> seen;
+  };
+
+  /// Every robot in `robots` has discovered all the others (lists their plans as seen).
+  bool discovered(const std::vector<RobotId>& robots) const {
+    std::lock_guard lock(mutex_);
+    for (RobotId r : robots) {
+      const auto it = states_by_robot_.find(r);
+      if (it == states_by_robot_.end()) return false;
+      for (RobotId o : robots) {
+        if (o != r && !it->second.seen.count(o)) return false;
+      }
+    }
+    return true;
+  }
+
+  /// Every robot executes its latest plan, every other robot has seen it, and the plans are
+  /// pairwise conflict-free: the moment the fleet may start.
+  bool converged(const std::vector<RobotId>& robots) const {
+    std::lock_guard lock(mutex_);
+    for (RobotId r : robots) {
+      const auto p = plans_.find(r);
+      const auto s = states_by_robot_.find(r);
+      if (p == plans_.end() || s == states_by_robot_.end() ||
+          s->second.version != p->second.version) {
+        return false;
+      }
+      for (RobotId o : robots) {
+        if (o == r) continue;
+        const auto so = states_by_robot_.find(o);
+        if (so == states_by_robot_.end()) return false;
+        const auto seen = so->second.seen.find(r);
+        if (seen == so->second.seen.end() || seen->second < p->second.version) return false;
+      }
+    }
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      for (std::size_t j = i + 1; j < robots.size(); ++j) {
+        if (mrp::firstConflict(plans_.at(robots[i]).path, plans_.at(robots[j]).path, 0))
+          return false;
+      }
+    }
+    return true;
+  }
+
+  std::map<RobotId, Plan> plans() const {
+    std::lock_guard lock(mutex_);
+    return plans_;
+  }
+  std::map<RobotId, State> states() const {
+    std::lock_guard lock(mutex_);
+    return states_by_robot_;
+  }
+  std::int64_t rejected() const {
+    std::lock_guard lock(mutex_);
+    return rejected_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::set<RobotId> fleet_;
+  mrp::dds::SampleLimits limits_;
+  mrp::Grid grid_;
+  std::map<RobotId, Plan> plans_;
+  std::map<RobotId, State> states_by_robot_;
+  std::int64_t rejected_ = 0;
+  std::unique_ptr<mrp::dds::Subscription<mrp::msg::Reservation>> reservations_;
+  std::unique_ptr<mrp::dds::Subscription<mrp::msg::RobotState>> states_;
+};
+
+void writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw mrp::InputError(path.string() + ": cannot write");
+  out << text;
+}
+
+struct RunOptions {
+  std::string scenario_file;
+  std::size_t agents = 0;
+  int step_ms = 0;
+  int domain = -1;
+  std::string report_file;
+  std::string svg_file;
+  std::string log_dir;
+  std::string agent_exe;
+  double start_timeout_s = 0;
+  int max_ticks = 0;
+  bool quiet = false;
+};
+
+int run(const RunOptions& opt) {
+  mrp::Scenario scenario = mrp::loadScenario(opt.scenario_file);
+  scenario.keepFirstRobots(opt.agents);
+  if (opt.step_ms > 0) scenario.step_ms = opt.step_ms;
+  const mrp::Instance instance = scenario.instance();
+  const std::size_t n = scenario.robots.size();
+  const DomainLock domain(opt.domain);
+  const fs::path log_dir =
+      opt.log_dir.empty() ? fs::temp_directory_path() / ("mrp-run-" + std::to_string(::getpid()))
+                          : fs::path(opt.log_dir);
+  fs::create_directories(log_dir);
+  for (const auto& r : scenario.robots) {
+    fs::remove(log_dir / ("robot-" + std::to_string(r.id) + ".log"));
+    fs::remove(log_dir / ("robot-" + std::to_string(r.id) + ".summary.json"));
+  }
+  const std::string exe = opt.agent_exe.empty()
+                              ? (fs::canonical("/proc/self/exe").parent_path().parent_path() /
+                                 "robot_agent" / "robot_agent")
+                                    .string()
+                              : opt.agent_exe;
+  if (!fs::exists(exe))
+    throw mrp::InputError(exe + ": robot_agent executable not found (use --agent-exe)");
+
+  mrp::dds::ParticipantConfig pc;
+  pc.domain = domain.domain();
+  pc.name = "mrp_runner";
+  pc.step_ms = scenario.step_ms;
+  pc.max_robots = static_cast<int>(n) + 8;
+  mrp::dds::Participant participant(pc);
+  Monitor monitor(participant, scenario);
+  auto* control = participant.createWriter(mrp::dds::kControlTopic);
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  std::vector<Child> children;
+  const auto agentArgs = [&](const mrp::RobotSpec& r, bool late) {
+    std::vector<std::string> args{exe,
+                                  "--scenario",
+                                  fs::absolute(opt.scenario_file).string(),
+                                  "--robot",
+                                  std::to_string(r.id),
+                                  "--domain",
+                                  std::to_string(domain.domain()),
+                                  "--log-dir",
+                                  log_dir.string(),
+                                  "--fleet",
+                                  std::to_string(n),
+                                  "--step-ms",
+                                  std::to_string(scenario.step_ms)};
+    if (late) args.push_back("--join-late");
+    return args;
+  };
+  const auto launch = [&](const mrp::RobotSpec& r, bool late) {
+    children.push_back(
+        {r.id, spawn(agentArgs(r, late), log_dir / ("robot-" + std::to_string(r.id) + ".out")),
+         false, 0});
+  };
+  const auto reap = [&] {
+    for (auto& c : children) {
+      if (!c.exited && ::waitpid(c.pid, &c.status, WNOHANG) == c.pid) c.exited = true;
+    }
+  };
+  const auto stopAll = [&](double grace_s) {
+    mrp::msg::Control stop;
+    stop.command(1);
+    control->write(&stop);
+    const auto until = Clock::now() + std::chrono::duration<double>(grace_s);
+    for (;;) {
+      reap();
+      if (std::all_of(children.begin(), children.end(), [](const Child& c) { return c.exited; }))
+        break;
+      if (Clock::now() >= until) {
+        for (auto& c : children) {
+          if (!c.exited) ::kill(c.pid, SIGKILL);
+        }
+        for (auto& c : children) {
+          if (!c.exited) ::waitpid(c.pid, &c.status, 0), c.exited = true;
+        }
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  };
+
+  const auto launched_at = Clock::now();
+  std::vector<RobotId> initial;
+  for (const auto& r : scenario.robots) {
+    if (r.launch_tick == 0) {
+      launch(r, false);
+      initial.push_back(r.id);
+    }
+  }
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  const auto progress = [&](const std::string& line, bool final_line) {
+    if (opt.quiet) return;
+    if (tty)
+      std::cerr << "\r" << line << "\033[K" << (final_line ? "\n" : "") << std::flush;
+    else
+      std::cerr << line << "\n";
+  };
+
+  // Phase 1: discovery and planning until the fleet has acknowledged conflict-free plans.
+  const double start_timeout =
+      opt.start_timeout_s > 0 ? opt.start_timeout_s : 30.0 + 0.5 * static_cast<double>(n);
+  double discovery_s = -1;
+  double planned_s = -1;
+  std::string failure;
+  for (int polls = 0;; ++polls) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - launched_at).count();
+    if (discovery_s < 0 && monitor.discovered(initial)) discovery_s = elapsed;
+    if (monitor.converged(initial)) {
+      planned_s = elapsed;
+      break;
+    }
+    reap();
+    if (g_interrupted) failure = "interrupted";
+    for (const auto& c : children) {
+      if (c.exited) failure = "robot " + std::to_string(c.robot) + " exited before the start";
+    }
+    if (elapsed > start_timeout)
+      failure = "no acknowledged conflict-free plan for every robot within " +
+                std::to_string(static_cast<int>(start_timeout)) + " s";
+    if (!failure.empty()) break;
+    if (polls % 25 == 0) {
+      progress("planning: " + std::to_string(monitor.plans().size()) + "/" + std::to_string(n) +
+                   " plans, " + std::to_string(static_cast<int>(elapsed)) + " s",
+               false);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+
+  int max_ticks = opt.max_ticks > 0 ? opt.max_ticks : scenario.max_ticks;
+  int final_tick = -1;
+  std::uint64_t epoch = 0;
+  if (failure.empty()) {
+    int planned_makespan = 0;
+    for (const auto& [id, p] : monitor.plans())
+      planned_makespan = std::max(planned_makespan, p.path.arrivalTick());
+    if (max_ticks == 0) max_ticks = 2 * planned_makespan + 40 + static_cast<int>(n);
+    // Phase 2: GO, a little ahead so every robot hears it before tick 0.
+    epoch = unixMs() + static_cast<std::uint64_t>(std::max(500, 2 * scenario.step_ms));
+    mrp::msg::Control go;
+    go.command(0);
+    go.epoch_ms(epoch);
+    go.step_ms(scenario.step_ms);
+    control->write(&go);
+    std::vector<bool> launched(n, false);
+    int all_arrived_since = -1;
+    for (;;) {
+      const std::uint64_t now_ms = unixMs();
+      const int tick =
+          now_ms < epoch
+              ? -1
+              : static_cast<int>((now_ms - epoch) / static_cast<std::uint64_t>(scenario.step_ms));
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto& r = scenario.robots[i];
+        if (r.launch_tick > 0 && !launched[i] && tick >= r.launch_tick) {
+          launched[i] = true;
+          launch(r, true);
+        }
+      }
+      const auto states = monitor.states();
+      int arrived = 0;
+      int waiting = 0;
+      std::uint32_t versions = 0;
+      for (const auto& [id, s] : states) {
+        arrived += s.status == mrp::msg::RobotStatus::ARRIVED;
+        waiting += s.status == mrp::msg::RobotStatus::WAITING ||
+                   s.status == mrp::msg::RobotStatus::PLANNING;
+      }
+      for (const auto& [id, p] : monitor.plans())
+        versions += p.version;
+      const bool everyone_launched =
+          std::all_of(scenario.robots.begin(), scenario.robots.end(),
+                      [&](const auto& r) { return r.launch_tick <= std::max(tick, 0); });
+      if (arrived == static_cast<int>(n) && everyone_launched) {
+        if (all_arrived_since < 0) all_arrived_since = tick;
+      } else {
+        all_arrived_since = -1;
+      }
+      static int last_shown = -2;
+      if (tick != last_shown) {
+        last_shown = tick;
+        progress("tick " + std::to_string(tick) + " | arrived " + std::to_string(arrived) + "/" +
+                     std::to_string(n) + " | replans " +
+                     std::to_string(versions >= n ? versions - n : 0) + " | waiting " +
+                     std::to_string(waiting),
+                 false);
+      }
+      reap();
+      if (all_arrived_since >= 0 && tick >= all_arrived_since + 2) {
+        final_tick = tick;
+        break;
+      }
+      if (tick > max_ticks) {
+        failure = "tick limit " + std::to_string(max_ticks) + " reached before every robot arrived";
+        final_tick = tick;
+        break;
+      }
+      if (g_interrupted) {
+        failure = "interrupted";
+        final_tick = tick;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  progress(failure.empty() ? "all robots arrived at tick " + std::to_string(final_tick)
+                           : "stopping: " + failure,
+           true);
+  stopAll(g_interrupted ? 1.0 : 5.0);
+
+  // The executed logs are the ground truth.
+  int horizon = std::max(final_tick, 0);
+  std::vector<mrp::TrajectoryLog> logs;
+  for (const auto& r : scenario.robots) {
+    const fs::path file = log_dir / ("robot-" + std::to_string(r.id) + ".log");
+    if (!fs::exists(file)) {
+      logs.push_back({r.id, instance.grid.cellOf(r.start), instance.grid.cellOf(r.goal), {}});
+      continue;
+    }
+    logs.push_back(mrp::readTrajectoryLog(file));
+    if (!logs.back().entries.empty()) horizon = std::max(horizon, logs.back().entries.back().tick);
+  }
+  std::vector<mrp::Path> executed;
+  for (const auto& log : logs)
+    executed.push_back(mrp::executedPath(log, horizon));
+  const auto conflicts = mrp::findConflicts(executed, instance.grid.size());
+
+  const auto plans = monitor.plans();
+  nlohmann::json robots = nlohmann::json::array();
+  int arrived = 0;
+  std::int64_t soc = 0;
+  std::int64_t planned_soc = 0;
+  int makespan = 0;
+  nlohmann::json totals_agent{{"replans", 0},          {"waiting_ticks", 0},
+                              {"messages_sent", 0},    {"messages_received", 0},
+                              {"rejected_samples", 0}, {"planning_time_s", 0.0}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& r = scenario.robots[i];
+    const mrp::Agent& a = instance.agents[i];
+    const mrp::Path& path = executed[i];
+    const bool at_goal = !path.empty() && path.back() == a.goal;
+    mrp::Path trimmed = path;
+    while (!trimmed.empty() && trimmed.front() == mrp::kNoCell)
+      trimmed.erase(trimmed.begin());
+    const int cost = at_goal ? mrp::pathCost(path) : -1;
+    arrived += at_goal;
+    if (at_goal) {
+      soc += cost;
+      makespan = std::max(makespan, cost);
+    }
+    nlohmann::json robot{{"id", r.id},
+                         {"start", mrp::pointJson(instance.grid, a.start)},
+                         {"goal", mrp::pointJson(instance.grid, a.goal)},
+                         {"status", at_goal ? "arrived" : "not_arrived"},
+                         {"arrival_tick", cost}};
+    if (const auto p = plans.find(r.id); p != plans.end()) {
+      robot["plan_version"] = p->second.version;
+      robot["planned_arrival_tick"] = p->second.path.arrivalTick();
+      planned_soc += p->second.path.arrivalTick();
+    }
+    std::ifstream summary_file(log_dir / ("robot-" + std::to_string(r.id) + ".summary.json"));
+    if (summary_file) {
+      const auto summary = nlohmann::json::parse(summary_file, nullptr, false);
+      if (!summary.is_discarded()) {
+        for (const char* key : {"replans", "waiting_ticks", "messages_sent", "messages_received",
+                                "rejected_samples"}) {
+          robot[key] = summary.value(key, 0);
+          totals_agent[key] = totals_agent[key].get<std::int64_t>() + summary.value(key, 0);
+        }
+        robot["planning_time_s"] = summary.value("planning_time_s", 0.0);
+        totals_agent["planning_time_s"] =
+            totals_agent["planning_time_s"].get<double>() + summary.value("planning_time_s", 0.0);
+      }
+    }
+    robots.push_back(std::move(robot));
+  }
+  nlohmann::json conflict_lines = nlohmann::json::array();
+  for (const auto& c : conflicts) {
+    if (conflict_lines.size() < 50) conflict_lines.push_back(mrp::describe(c, instance));
+  }
+  const bool success = failure.empty() && arrived == static_cast<int>(n) && conflicts.empty();
+  nlohmann::json report{{"scenario", scenario.name},
+                        {"map", scenario.map_source},
+                        {"robots_count", n},
+                        {"domain", domain.domain()},
+                        {"step_ms", scenario.step_ms},
+                        {"log_dir", log_dir.string()},
+                        {"success", success},
+                        {"failure", failure},
+                        {"discovery_s", discovery_s},
+                        {"planned_s", planned_s},
+                        {"final_tick", final_tick},
+                        {"arrived", arrived},
+                        {"collisions", conflicts.size()},
+                        {"conflicts", conflict_lines},
+                        {"sum_of_costs", soc},
+                        {"makespan", makespan},
+                        {"planned_sum_of_costs", planned_soc},
+                        {"runner_rejected_samples", monitor.rejected()},
+                        {"robots", robots}};
+  report.update(totals_agent);
+  if (!opt.report_file.empty()) writeFile(opt.report_file, report.dump(2) + "\n");
+  if (!opt.svg_file.empty()) {
+    mrp::SvgOptions svg;
+    svg.title = scenario.name + ": " + std::to_string(n) + " agents, executed, collisions " +
+                std::to_string(conflicts.size()) + ", sum of costs " + std::to_string(soc);
+    svg.tick_ms = std::min(400, scenario.step_ms);
+    std::vector<mrp::Path> drawn;
+    for (const auto& p : executed) {
+      mrp::Path d = p;
+      // Off-map ticks of late robots are drawn at their start.
+      for (auto& c : d)
+        if (c == mrp::kNoCell) c = instance.agents[drawn.size()].start;
+      mrp::trimTrailingWaits(d);
+      drawn.push_back(std::move(d));
+    }
+    writeFile(opt.svg_file, mrp::renderSvg(instance, drawn, svg));
+  }
+  std::cout << "scenario " << scenario.name << ": " << n << " agent processes, domain "
+            << domain.domain() << "\n"
+            << "start    discovery " << discovery_s << " s, acknowledged plans " << planned_s
+            << " s after launch\n"
+            << "result   " << arrived << "/" << n << " arrived, collisions " << conflicts.size()
+            << ", sum of costs " << soc << " (planned " << planned_soc << "), makespan " << makespan
+            << ", replans " << totals_agent["replans"] << "\n";
+  if (!failure.empty()) std::cout << "failure  " << failure << "\n";
+  for (const auto& line : conflict_lines)
+    std::cout << "  " << line.get<std::string>() << "\n";
+  if (!opt.report_file.empty()) std::cout << "report   " << opt.report_file << "\n";
+  if (!opt.svg_file.empty()) std::cout << "picture  " << opt.svg_file << "\n";
+  std::cout << "logs     " << log_dir.string() << "\n";
+  if (g_interrupted) return 130;
+  return success ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run a scenario with one robot_agent process per robot and check what they did"};
+  RunOptions opt;
+  app.add_option("scenario", opt.scenario_file, "Scenario YAML file")->required();
+  app.add_option("--agents", opt.agents, "Use only the first N robots")->check(CLI::PositiveNumber);
+  app.add_option("--step-ms", opt.step_ms, "Tick length (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--domain", opt.domain, "DDS domain id (default: a free one)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--report", opt.report_file, "Write the JSON report here");
+  app.add_option("--svg", opt.svg_file, "Write an animated SVG of the executed paths here");
+  app.add_option("--log-dir", opt.log_dir, "Where agents write their logs (default: a temp dir)");
+  app.add_option("--agent-exe", opt.agent_exe,
+                 "robot_agent executable (default: next to this build)");
+  app.add_option("--start-timeout", opt.start_timeout_s,
+                 "Seconds allowed for discovery and planning");
+  app.add_option("--max-ticks", opt.max_ticks,
+                 "Tick limit of the run (default: derived from the plans)");
+  app.add_flag("--quiet", opt.quiet, "No progress line");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return run(opt);
+  } catch (const mrp::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}
