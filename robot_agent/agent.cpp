@@ -182,6 +182,8 @@ std::vector<const PeerView*> RobotAgent::peersView() const {
 }
 
 void RobotAgent::replanIfNeeded(int now) {
+  // A late robot plans only once it knows the clock: its plan must start in the present.
+  if (config_.join_late && !epoch_ms_) return;
   const int from = std::max(now, 0);
   bool need = !executing_ && !pending_;
   const OwnPlan* ref = pending_ ? &*pending_ : executing_ ? &*executing_ : nullptr;
@@ -201,12 +203,24 @@ void RobotAgent::replanIfNeeded(int now) {
       if (need) break;
     }
   }
+  // Before the start, replan on any change above us, not only on a conflict: the fleet then
+  // converges to exactly the in-process prioritized plan, whatever order messages came in.
+  if (now < 0 && !need && higherPriorityVersions() != planned_against_) need = true;
   const bool escape = blocked_ticks_ >= config_.patience_ticks;
   if ((need || escape) && now != last_plan_failure_tick_) plan(now, escape);
 }
 
+std::map<RobotId, std::uint32_t> RobotAgent::higherPriorityVersions() const {
+  std::map<RobotId, std::uint32_t> versions;
+  for (const auto& [id, p] : peers_) {
+    if (p.alive && p.priority < priority_ && !p.plans.empty()) versions[id] = p.latestVersion();
+  }
+  return versions;
+}
+
 bool RobotAgent::plan(int now, bool escape) {
   const Stopwatch watch;
+  planned_against_ = higherPriorityVersions();
   const int from = std::max(now, 0);
   const bool fresh = !executing_ || !entered_;
   const Cell anchor = fresh ? self_.start : cell_;
@@ -345,6 +359,7 @@ void RobotAgent::publishState(int tick) {
   s.tick(tick);
   s.cell(cell_);
   s.plan_version(executing_ ? executing_->version : 0);
+  s.latest_plan_version(next_version_ - 1);
   s.step_index(executing_ ? step_ : -1);
   using Status = mrp::msg::RobotStatus;
   s.status(arrived()                  ? Status::ARRIVED
@@ -394,7 +409,9 @@ void RobotAgent::writeSummary() {
       {"rejected_samples", rejected_samples_},
       {"rejected_by_reason", rejected},
       {"dead_peers_detected", dead},
-      {"last_tick", last_tick_done_}};
+      {"last_tick", last_tick_done_},
+      {"peers_with_plans", std::count_if(peers_.begin(), peers_.end(),
+                                         [](const auto& kv) { return !kv.second.plans.empty(); })}};
   std::ofstream(config_.log_dir / ("robot-" + std::to_string(self_.id) + ".summary.json"))
       << summary.dump(2) << "\n";
 }

@@ -75,6 +75,7 @@ class RobotAgent {
   PeerView& peer(RobotId id);
   void reject(const std::string& reason);
   bool arrived() const;
+  std::map<RobotId, std::uint32_t> higherPriorityVersions() const;
 
   AgentConfig config_;
   Instance instance_;
@@ -108,6 +109,7 @@ class RobotAgent {
   std::optional<OwnPlan> executing_;
   std::optional<OwnPlan> pending_;
   std::uint32_t next_version_ = 1;
+  std::map<RobotId, std::uint32_t> planned_against_;  // higher-priority versions of our last plan
   Cell cell_;
   int step_ = 0;
   bool entered_ = true;

@@ -135,6 +135,7 @@ class Monitor {
           st.tick = s.tick();
           st.cell = s.cell();
           st.version = s.plan_version();
+          st.latest_version = s.latest_plan_version();
           st.status = s.status();
           st.seen.clear();
           for (const auto& v : s.seen_versions())
@@ -151,6 +152,7 @@ class Monitor {
     int tick = -1;
     mrp::Cell cell = mrp::kNoCell;
     std::uint32_t version = 0;
+    std::uint32_t latest_version = 0;
     mrp::msg::RobotStatus status = mrp::msg::RobotStatus::STARTING;
     std::map<RobotId, std::uint32_t> seen;
   };

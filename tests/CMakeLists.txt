@@ -27,3 +27,12 @@ target_compile_definitions(test_cli PRIVATE
   MRP_COORDINATOR_EXE="$<TARGET_FILE:coordinator>")
 add_dependencies(test_cli mrp-plan mrp-bench robot_agent coordinator)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# Multi-process runs over DDS: each test uses its own domain id, so they may run in parallel.
+add_executable(test_integration test_integration.cpp)
+target_link_libraries(test_integration PRIVATE mrp::common GTest::gtest_main nlohmann_json::nlohmann_json mrp_warnings)
+target_compile_definitions(test_integration PRIVATE
+  MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
+add_dependencies(test_integration mrp-run robot_agent)
+gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)

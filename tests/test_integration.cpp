@@ -1,0 +1,158 @@
+// Multi-process runs: mrp-run launches real robot_agent processes that coordinate over DDS.
+// Each test has its own DDS domain id so ctest can run them in parallel. Every test checks the
+// executed logs itself (not only the runner's report) for collisions.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "mrp/prioritized_planner.hpp"
+#include "mrp/scenario.hpp"
+#include "mrp/trajectory_log.hpp"
+#include "mrp/validator.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  nlohmann::json report;
+  fs::path log_dir;
+};
+
+class MultiProcess : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("mrp_it_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);  // keep the logs of a failed run to look at
+  }
+
+  RunResult run(const std::string& scenario, int domain, const std::string& extra = "") {
+    RunResult r;
+    r.log_dir = dir_ / "logs";
+    const fs::path report = dir_ / "report.json";
+    const std::string cmd = std::string(MRP_RUN_EXE) + " " MRP_SOURCE_DIR "/scenarios/" + scenario +
+                            " --quiet --domain " + std::to_string(domain) + " --report " +
+                            report.string() + " --log-dir " + r.log_dir.string() + " " + extra +
+                            " > " + (dir_ / "out.txt").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(report);
+    if (in) r.report = nlohmann::json::parse(in);
+    return r;
+  }
+
+  /// The ground truth: read every robot's trajectory log and look for conflicts ourselves.
+  static std::size_t collisionsInLogs(const mrp::Scenario& scenario, const fs::path& log_dir) {
+    std::vector<mrp::TrajectoryLog> logs;
+    int horizon = 0;
+    for (const auto& r : scenario.robots) {
+      logs.push_back(mrp::readTrajectoryLog(log_dir / ("robot-" + std::to_string(r.id) + ".log")));
+      EXPECT_FALSE(logs.back().entries.empty()) << "robot " << r.id << " logged nothing";
+      if (!logs.back().entries.empty())
+        horizon = std::max(horizon, logs.back().entries.back().tick);
+    }
+    std::vector<mrp::Path> paths;
+    for (const auto& log : logs)
+      paths.push_back(mrp::executedPath(log, horizon));
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      EXPECT_EQ(paths[i].back(), scenario.grid.cellOf(scenario.robots[i].goal))
+          << "robot " << scenario.robots[i].id;
+    }
+    return mrp::findConflicts(paths, scenario.grid.size()).size();
+  }
+
+  /// Fault-free decentralized planning converges to the in-process prioritized plan.
+  static void expectSameCostsAsInProcess(const mrp::Scenario& scenario,
+                                         const nlohmann::json& report) {
+    const mrp::Instance instance = scenario.instance();
+    mrp::DistanceCache distances(instance.grid);
+    mrp::PrioritizedOptions options;
+    options.order = scenario.planner.order;
+    options.avoid_lower_priority_starts = scenario.planner.avoid_lower_priority_starts;
+    const auto reference = mrp::planPrioritized(instance, distances, options);
+    ASSERT_TRUE(reference.solved());
+    EXPECT_EQ(report["planned_sum_of_costs"], reference.sum_of_costs);
+    for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+      EXPECT_EQ(report["robots"][i]["planned_arrival_tick"], mrp::pathCost(reference.paths[i]))
+          << "robot " << instance.agents[i].id;
+    }
+  }
+
+  static mrp::Scenario scenario(const std::string& name, std::size_t agents = 0) {
+    mrp::Scenario s = mrp::loadScenario(MRP_SOURCE_DIR "/scenarios/" + name);
+    s.keepFirstRobots(agents);
+    return s;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(MultiProcess, LectureExampleTwoRobots) {
+  const auto r = run("lecture-example.yaml", 61);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  const auto s = scenario("lecture-example.yaml");
+  EXPECT_EQ(r.report["collisions"], 0);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  EXPECT_EQ(r.report["sum_of_costs"], 15);
+  expectSameCostsAsInProcess(s, r.report);
+}
+
+TEST_F(MultiProcess, CorridorSwapThroughPassingBay) {
+  const auto r = run("corridor-bay.yaml", 62);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  const auto s = scenario("corridor-bay.yaml");
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  expectSameCostsAsInProcess(s, r.report);
+  // Robot 2 really used the bay at (5, 2).
+  const auto log = mrp::readTrajectoryLog(r.log_dir / "robot-2.log");
+  bool bay = false;
+  for (const auto& e : log.entries)
+    bay |= e.cell == s.grid.cellOf({5, 2});
+  EXPECT_TRUE(bay);
+}
+
+TEST_F(MultiProcess, TenRobots) {
+  const auto r = run("random-30.yaml", 63, "--agents 10");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  const auto s = scenario("random-30.yaml", 10);
+  EXPECT_EQ(r.report["arrived"], 10);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  expectSameCostsAsInProcess(s, r.report);
+}
+
+TEST_F(MultiProcess, ThirtyRobots) {
+  const auto r = run("random-30.yaml", 64);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  const auto s = scenario("random-30.yaml");
+  EXPECT_EQ(r.report["arrived"], 30);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  expectSameCostsAsInProcess(s, r.report);
+}
+
+TEST_F(MultiProcess, LateJoinerReceivesEveryReservationAndFitsIn) {
+  const auto r = run("late-joiner.yaml", 65);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  const auto s = scenario("late-joiner.yaml");
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  std::ifstream in(r.log_dir / "robot-6.summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["peers_with_plans"], 5);  // TRANSIENT_LOCAL delivered every plan
+  EXPECT_EQ(summary["arrived"], true);
+  const auto log = mrp::readTrajectoryLog(r.log_dir / "robot-6.log");
+  ASSERT_FALSE(log.entries.empty());
+  EXPECT_GE(log.entries.front().tick, 6);  // it was launched at tick 6
+  EXPECT_GE(r.report["robots"][5]["planned_arrival_tick"].get<int>(), 6 + 24);
+}
+
+}  // namespace
