@@ -241,6 +241,7 @@ struct RunOptions {
   double start_timeout_s = 0;
   int max_ticks = 0;
   bool quiet = false;
+  bool watch_only = false;
 };
 
 int run(const RunOptions& opt) {
@@ -255,6 +256,7 @@ int run(const RunOptions& opt) {
                           : fs::path(opt.log_dir);
   fs::create_directories(log_dir);
   for (const auto& r : scenario.robots) {
+    if (opt.watch_only) break;  // the agents own their logs
     fs::remove(log_dir / ("robot-" + std::to_string(r.id) + ".log"));
     fs::remove(log_dir / ("robot-" + std::to_string(r.id) + ".summary.json"));
   }
@@ -296,6 +298,7 @@ int run(const RunOptions& opt) {
     return args;
   };
   const auto launch = [&](const mrp::RobotSpec& r, bool late) {
+    if (opt.watch_only) return;  // the agents run elsewhere (e.g. one container each)
     children.push_back(
         {r.id, spawn(agentArgs(r, late), log_dir / ("robot-" + std::to_string(r.id) + ".out")),
          false, 0});
@@ -601,6 +604,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-ticks", opt.max_ticks,
                  "Tick limit of the run (default: derived from the plans)");
   app.add_flag("--quiet", opt.quiet, "No progress line");
+  app.add_flag("--watch-only", opt.watch_only,
+               "Launch nothing: watch agents started elsewhere (give them the same --log-dir)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,5 +6,6 @@ scripts/install-deps.sh
 scripts/build.sh
 build_dir=${MRP_BUILD_DIR:-build}
 mkdir -p out
-"$build_dir"/runner/mrp-plan scenarios/warehouse-demo.yaml \
-  --report out/demo-report.json --svg out/demo.svg
+# 20 robot_agent processes coordinate over DDS; the runner checks their executed trajectories.
+"$build_dir"/runner/mrp-run scenarios/warehouse-demo.yaml \
+  --report out/demo-report.json --svg out/demo.svg --log-dir out/demo-logs

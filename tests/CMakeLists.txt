@@ -36,3 +36,6 @@ target_compile_definitions(test_integration PRIVATE
   MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
 add_dependencies(test_integration mrp-run robot_agent)
 gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)
+
+add_test(NAME docker_compose_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_compose.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docker_compose_config PROPERTIES LABELS cli)
