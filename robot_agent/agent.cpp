@@ -125,6 +125,8 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   p.state_tick = s.tick();
   p.cell = s.cell();
   p.executing_version = s.plan_version();
+  p.reported_latest_version = s.latest_plan_version();
+  p.settled = s.settled();
   p.step_index = s.step_index();
   p.arrived = s.status() == mrp::msg::RobotStatus::ARRIVED;
   p.seen.clear();
@@ -204,8 +206,12 @@ void RobotAgent::replanIfNeeded(int now) {
     }
   }
   // Before the start, replan on any change above us, not only on a conflict: the fleet then
-  // converges to exactly the in-process prioritized plan, whatever order messages came in.
-  if (now < 0 && !need && higherPriorityVersions() != planned_against_) need = true;
+  // converges to exactly the in-process prioritized plan, whatever order messages came in. To
+  // keep that from rippling (a robot would replan on every change of every robot above it),
+  // wait until everyone above has settled.
+  if (now < 0 && !need && higherPriorityVersions() != planned_against_ && higherPrioritySettled()) {
+    need = true;
+  }
   const bool escape = blocked_ticks_ >= config_.patience_ticks;
   if ((need || escape) && now != last_plan_failure_tick_) plan(now, escape);
 }
@@ -216,6 +222,19 @@ std::map<RobotId, std::uint32_t> RobotAgent::higherPriorityVersions() const {
     if (p.alive && p.priority < priority_ && !p.plans.empty()) versions[id] = p.latestVersion();
   }
   return versions;
+}
+
+bool RobotAgent::higherPrioritySettled() const {
+  for (const auto& [id, p] : peers_) {
+    if (!p.alive || !(p.priority < priority_) || p.plans.empty()) continue;
+    if (!p.settled || p.reported_latest_version != p.latestVersion()) return false;
+  }
+  return true;
+}
+
+bool RobotAgent::settled() const {
+  return (pending_ || executing_) && planned_against_ == higherPriorityVersions() &&
+         higherPrioritySettled();
 }
 
 bool RobotAgent::plan(int now, bool escape) {
@@ -360,6 +379,7 @@ void RobotAgent::publishState(int tick) {
   s.cell(cell_);
   s.plan_version(executing_ ? executing_->version : 0);
   s.latest_plan_version(next_version_ - 1);
+  s.settled(settled());
   s.step_index(executing_ ? step_ : -1);
   using Status = mrp::msg::RobotStatus;
   s.status(arrived()                  ? Status::ARRIVED
@@ -433,9 +453,10 @@ int RobotAgent::run() {
     switchIfAcknowledged();
     peers_changed_ = false;
     // Before the epoch, and between decisions, keep the others informed: acks go out at once.
-    if (ack_due_ || Clock::now() - last_state_publish_ >= step)
+    const auto since_publish = Clock::now() - last_state_publish_;
+    if ((ack_due_ && since_publish >= step / 8) || since_publish >= step)
       publishState(std::max(last_tick_done_, -1));
-    Clock::time_point wake_at = Clock::now() + step / 2;
+    Clock::time_point wake_at = Clock::now() + (ack_due_ ? step / 8 : step / 2);
     if (epoch_ms_) {
       const auto next_tick = std::chrono::milliseconds(
           *epoch_ms_ + static_cast<std::uint64_t>(last_tick_done_ + 1) *
@@ -443,7 +464,7 @@ int RobotAgent::run() {
       wake_at = std::min(wake_at, Clock::time_point(next_tick));
     }
     wake_.wait_until(lock, wake_at, [&] {
-      return peers_changed_ || ack_due_ || stop_commanded_ || stop_requested_.load();
+      return peers_changed_ || stop_commanded_ || stop_requested_.load();
     });
   }
   writeSummary();

@@ -76,6 +76,8 @@ class RobotAgent {
   void reject(const std::string& reason);
   bool arrived() const;
   std::map<RobotId, std::uint32_t> higherPriorityVersions() const;
+  bool higherPrioritySettled() const;
+  bool settled() const;
 
   AgentConfig config_;
   Instance instance_;

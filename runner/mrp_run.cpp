@@ -15,6 +15,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "Control.h"
@@ -136,6 +137,7 @@ class Monitor {
           st.cell = s.cell();
           st.version = s.plan_version();
           st.latest_version = s.latest_plan_version();
+          st.settled = s.settled();
           st.status = s.status();
           st.seen.clear();
           for (const auto& v : s.seen_versions())
@@ -153,6 +155,7 @@ class Monitor {
     mrp::Cell cell = mrp::kNoCell;
     std::uint32_t version = 0;
     std::uint32_t latest_version = 0;
+    bool settled = false;
     mrp::msg::RobotStatus status = mrp::msg::RobotStatus::STARTING;
     std::map<RobotId, std::uint32_t> seen;
   };
@@ -222,6 +225,23 @@ class Monitor {
   std::unique_ptr<mrp::dds::Subscription<mrp::msg::Reservation>> reservations_;
   std::unique_ptr<mrp::dds::Subscription<mrp::msg::RobotState>> states_;
 };
+
+/// Rss and Pss of a process in kB, from /proc/PID/smaps_rollup (0 if unreadable).
+std::pair<long, long> memoryKb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/smaps_rollup");
+  long rss = 0;
+  long pss = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string key;
+    long value = 0;
+    if (!(fields >> key >> value)) continue;
+    if (key == "Rss:") rss = value;
+    if (key == "Pss:") pss = value;
+  }
+  return {rss, pss};
+}
 
 void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path);
@@ -375,6 +395,22 @@ int run(const RunOptions& opt) {
                false);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+
+  // Memory of every agent at the moment the fleet is planned (discovery done, plans held).
+  nlohmann::json memory = nlohmann::json::object();
+  if (failure.empty() && !children.empty()) {
+    long rss_sum = 0, pss_sum = 0, rss_max = 0, pss_max = 0;
+    for (const auto& c : children) {
+      const auto [rss, pss] = memoryKb(c.pid);
+      rss_sum += rss;
+      pss_sum += pss;
+      rss_max = std::max(rss_max, rss);
+      pss_max = std::max(pss_max, pss);
+    }
+    const long count = static_cast<long>(children.size());
+    memory = {{"rss_kb_mean", rss_sum / count}, {"rss_kb_max", rss_max},
+              {"pss_kb_mean", pss_sum / count}, {"pss_kb_max", pss_max}};
   }
 
   int max_ticks = opt.max_ticks > 0 ? opt.max_ticks : scenario.max_ticks;
@@ -547,6 +583,7 @@ int run(const RunOptions& opt) {
                         {"makespan", makespan},
                         {"planned_sum_of_costs", planned_soc},
                         {"runner_rejected_samples", monitor.rejected()},
+                        {"agent_memory", memory},
                         {"robots", robots}};
   report.update(totals_agent);
   if (!opt.report_file.empty()) writeFile(opt.report_file, report.dump(2) + "\n");

@@ -95,8 +95,9 @@ fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
   qos.resource_limits().max_instances = config_.max_robots;
   qos.resource_limits().max_samples_per_instance = 1;
   qos.resource_limits().max_samples = config_.max_robots;
-  // The default 3 s heartbeat would make a lost sample wait 3 s for its repair.
-  qos.reliable_writer_qos().times.heartbeatPeriod = millis(std::max(20, config_.step_ms / 4));
+  // The default 3 s heartbeat would make a lost sample wait 3 s for its repair; one tick keeps
+  // repairs within a tick without flooding a large fleet with heartbeats.
+  qos.reliable_writer_qos().times.heartbeatPeriod = millis(std::max(50, config_.step_ms));
   qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
   qos.liveliness().lease_duration = millis(std::max(500, 3 * config_.step_ms));
   qos.liveliness().announcement_period = millis(std::max(100, config_.step_ms));

@@ -33,6 +33,8 @@ struct PeerView {
   int state_tick = -1;
   Cell cell = kNoCell;
   std::uint32_t executing_version = 0;  // 0: not executing any plan yet
+  std::uint32_t reported_latest_version = 0;
+  bool settled = false;
   int step_index = -1;
   bool arrived = false;
   /// Versions of other robots (and ours) this peer has seen.
