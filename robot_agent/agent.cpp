@@ -121,6 +121,8 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   PeerView& p = peer(s.robot_id());
   writers_[writer] = p.id;
   if (s.tick() < p.state_tick) return;  // older than what we have
+  // A report newer than the one we had when we declared it dead: it was only starved.
+  if (!p.alive && s.tick() > p.state_tick) p.alive = true;
   p.has_state = true;
   p.state_tick = s.tick();
   p.cell = s.cell();
@@ -380,6 +382,8 @@ void RobotAgent::publishState(int tick) {
   s.plan_version(executing_ ? executing_->version : 0);
   s.latest_plan_version(next_version_ - 1);
   s.settled(settled());
+  published_settled_ = s.settled();
+  published_latest_version_ = s.latest_plan_version();
   s.step_index(executing_ ? step_ : -1);
   using Status = mrp::msg::RobotStatus;
   s.status(arrived()                  ? Status::ARRIVED
@@ -453,19 +457,24 @@ int RobotAgent::run() {
     switchIfAcknowledged();
     peers_changed_ = false;
     // Before the epoch, and between decisions, keep the others informed: acks go out at once.
+    // Acknowledgements and changes of our own plan or settledness go out at once (a little
+    // throttled): the robots below wait for them.
     const auto since_publish = Clock::now() - last_state_publish_;
-    if ((ack_due_ && since_publish >= step / 8) || since_publish >= step)
+    const bool news = ack_due_ || settled() != published_settled_ ||
+                      next_version_ - 1 != published_latest_version_;
+    if ((news && since_publish >= step / 16) || since_publish >= step)
       publishState(std::max(last_tick_done_, -1));
-    Clock::time_point wake_at = Clock::now() + (ack_due_ ? step / 8 : step / 2);
+    const bool news_waiting = ack_due_ || settled() != published_settled_ ||
+                              next_version_ - 1 != published_latest_version_;
+    Clock::time_point wake_at = Clock::now() + (news_waiting ? step / 16 : step / 2);
     if (epoch_ms_) {
       const auto next_tick = std::chrono::milliseconds(
           *epoch_ms_ + static_cast<std::uint64_t>(last_tick_done_ + 1) *
                            static_cast<std::uint64_t>(config_.scenario.step_ms));
       wake_at = std::min(wake_at, Clock::time_point(next_tick));
     }
-    wake_.wait_until(lock, wake_at, [&] {
-      return peers_changed_ || stop_commanded_ || stop_requested_.load();
-    });
+    wake_.wait_until(lock, wake_at,
+                     [&] { return peers_changed_ || stop_commanded_ || stop_requested_.load(); });
   }
   writeSummary();
   return 0;

@@ -103,6 +103,8 @@ class RobotAgent {
   std::atomic<bool> stop_requested_{false};
   bool peers_changed_ = true;
   bool ack_due_ = true;
+  bool published_settled_ = false;
+  std::uint32_t published_latest_version_ = 0;
   std::set<dds::Handle> own_writers_;
   Clock::time_point last_state_publish_{};
   std::vector<std::pair<RobotId, int>> dead_detected_;

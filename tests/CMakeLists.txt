@@ -39,3 +39,15 @@ gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS int
 
 add_test(NAME docker_compose_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_compose.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docker_compose_config PROPERTIES LABELS cli)
+
+add_executable(test_runner_lifecycle test_runner_lifecycle.cpp)
+target_link_libraries(test_runner_lifecycle PRIVATE GTest::gtest_main mrp_warnings)
+target_compile_definitions(test_runner_lifecycle PRIVATE
+  MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
+add_dependencies(test_runner_lifecycle mrp-run robot_agent)
+gtest_discover_tests(test_runner_lifecycle DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)
+
+add_executable(test_sample_validation test_sample_validation.cpp)
+target_link_libraries(test_sample_validation PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
+gtest_discover_tests(test_sample_validation DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

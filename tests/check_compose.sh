@@ -3,10 +3,15 @@
 set -euo pipefail
 cd "$1"
 docker-compose -f docker-compose.yml config -q
-services=$(docker-compose -f docker-compose.yml config --services | wc -l)
+services=$(docker-compose -f docker-compose.yml config --services)
+count=$(printf '%s\n' "$services" | wc -l)
 robots=$(grep -c '{id: ' scenarios/warehouse-demo.yaml)
-echo "services: $services, demo robots: $robots"
-[ "$services" -eq $((robots + 1)) ]
+echo "services: $count, demo robots: $robots"
+[ "$count" -eq $((robots + 1)) ]
+printf '%s\n' "$services" | grep -qx runner
 for id in $(grep -o '{id: [0-9]*' scenarios/warehouse-demo.yaml | grep -o '[0-9]*'); do
-  docker-compose -f docker-compose.yml config --services | grep -qx "robot-$id"
+  if ! printf '%s\n' "$services" | grep -qx "robot-$id"; then
+    echo "no service robot-$id"
+    exit 1
+  fi
 done

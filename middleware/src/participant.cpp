@@ -37,8 +37,9 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name(config.name);
-  // A killed process must be noticed within a few ticks, not the default 20 s.
-  const int lease_ms = std::max(1000, 5 * config.step_ms);
+  // A killed process must be noticed within a few ticks, not the default 20 s; a large fleet
+  // on a small machine needs more slack, or starved but live processes get declared dead.
+  const int lease_ms = std::max(5 * config.step_ms, 1000 + 40 * config.max_robots);
   qos.wire_protocol().builtin.discovery_config.leaseDuration = millis(lease_ms);
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       millis(lease_ms / 4);
@@ -79,6 +80,10 @@ Participant::~Participant() {
   }
 }
 
+int Participant::livelinessLeaseMs() const {
+  return std::max(3 * config_.step_ms, 500 + 20 * config_.max_robots);
+}
+
 fdds::Topic* Participant::topic(const std::string& name) const {
   if (name == kReservationTopic) return reservations_;
   if (name == kStateTopic) return states_;
@@ -99,8 +104,8 @@ fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
   // repairs within a tick without flooding a large fleet with heartbeats.
   qos.reliable_writer_qos().times.heartbeatPeriod = millis(std::max(50, config_.step_ms));
   qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
-  qos.liveliness().lease_duration = millis(std::max(500, 3 * config_.step_ms));
-  qos.liveliness().announcement_period = millis(std::max(100, config_.step_ms));
+  qos.liveliness().lease_duration = millis(livelinessLeaseMs());
+  qos.liveliness().announcement_period = millis(livelinessLeaseMs() / 4);
   return check(publisher_->create_datawriter(topic(topic_name), qos), "a writer on " + topic_name);
 }
 
@@ -115,7 +120,7 @@ fdds::DataReader* Participant::createReader(const std::string& topic_name,
   qos.resource_limits().max_samples_per_instance = 1;
   qos.resource_limits().max_samples = config_.max_robots;
   qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
-  qos.liveliness().lease_duration = millis(std::max(500, 3 * config_.step_ms));
+  qos.liveliness().lease_duration = millis(livelinessLeaseMs());
   fdds::StatusMask mask = fdds::StatusMask::data_available()
                           << fdds::StatusMask::liveliness_changed();
   return check(subscriber_->create_datareader(topic(topic_name), qos, listener, mask),

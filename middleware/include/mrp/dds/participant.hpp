@@ -42,6 +42,9 @@ class Participant {
   Participant& operator=(const Participant&) = delete;
 
   const ParticipantConfig& config() const { return config_; }
+  /// How long a writer may stay silent before it counts as lost: a few ticks, more for a
+  /// large fleet.
+  int livelinessLeaseMs() const;
   eprosima::fastdds::dds::Topic* topic(const std::string& name) const;
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
   eprosima::fastdds::dds::DataWriter* createWriter(const std::string& topic);

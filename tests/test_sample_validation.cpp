@@ -1,0 +1,73 @@
+// Samples from a rogue or buggy participant are rejected with a reason, never trusted.
+#include <gtest/gtest.h>
+
+#include "mrp/dds/validation.hpp"
+
+namespace mrp::dds {
+namespace {
+
+class SampleValidation : public ::testing::Test {
+ protected:
+  // 4 x 2 map, cell 5 blocked.
+  Grid grid_{4, 2, {1, 1, 1, 1, 1, 0, 1, 1}};
+  std::set<RobotId> fleet_{1, 2, 3};
+  SampleLimits limits_{&grid_, &fleet_, 16, 100};
+
+  static mrp::msg::Reservation reservation(RobotId id, std::vector<std::int32_t> cells,
+                                           int first_tick = 0) {
+    mrp::msg::Reservation r;
+    r.robot_id(id);
+    r.plan_version(1);
+    r.first_tick(first_tick);
+    r.cells(std::move(cells));
+    return r;
+  }
+};
+
+TEST_F(SampleValidation, AcceptsAPlausibleReservation) {
+  EXPECT_FALSE(checkReservation(reservation(1, {0, 1, 2, 2, 6}), limits_, 0));
+}
+
+TEST_F(SampleValidation, RejectsBadReservations) {
+  EXPECT_EQ(checkReservation(reservation(9, {0, 1}), limits_, 0), "unknown robot id");
+  EXPECT_EQ(checkReservation(reservation(1, {}), limits_, 0), "empty plan");
+  EXPECT_EQ(checkReservation(reservation(1, std::vector<std::int32_t>(17, 0)), limits_, 0),
+            "oversized plan");
+  EXPECT_EQ(checkReservation(reservation(1, {0, 1}, 500), limits_, 0), "implausible first tick");
+  EXPECT_EQ(checkReservation(reservation(1, {0, 1}, -3), limits_, 0), "implausible first tick");
+  EXPECT_EQ(checkReservation(reservation(1, {0, 1, 5}), limits_, 0),
+            "cell outside the map or blocked");
+  EXPECT_EQ(checkReservation(reservation(1, {0, 99}), limits_, 0),
+            "cell outside the map or blocked");
+  EXPECT_EQ(checkReservation(reservation(1, {0, 2}), limits_, 0),
+            "plan jumps between non-adjacent cells");
+  auto v0 = reservation(1, {0});
+  v0.plan_version(0);
+  EXPECT_EQ(checkReservation(v0, limits_, 0), "plan version 0");
+}
+
+TEST_F(SampleValidation, RejectsBadStates) {
+  mrp::msg::RobotState s;
+  s.robot_id(2);
+  s.tick(10);
+  s.cell(3);
+  EXPECT_FALSE(checkState(s, limits_, 10));
+  s.tick(5000);
+  EXPECT_EQ(checkState(s, limits_, 10), "implausible tick");
+  s.tick(10);
+  s.cell(5);
+  EXPECT_EQ(checkState(s, limits_, 10), "cell outside the map or blocked");
+  s.cell(-1);  // not on the map yet is fine
+  EXPECT_FALSE(checkState(s, limits_, 10));
+  s.step_index(1000);
+  EXPECT_EQ(checkState(s, limits_, 10), "implausible step");
+  s.step_index(0);
+  s.seen_versions(std::vector<mrp::msg::SeenVersion>(10));
+  EXPECT_EQ(checkState(s, limits_, 10), "oversized seen list");
+  s.seen_versions({});
+  s.robot_id(42);
+  EXPECT_EQ(checkState(s, limits_, 10), "unknown robot id");
+}
+
+}  // namespace
+}  // namespace mrp::dds
