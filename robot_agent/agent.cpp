@@ -122,8 +122,12 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   writers_[writer] = p.id;
   if (s.tick() < p.state_tick) return;  // older than what we have
   // A report newer than the one we had when we declared it dead: it was only starved.
-  if (!p.alive && s.tick() > p.state_tick) p.alive = true;
+  if (!p.alive && s.tick() > p.state_tick) {
+    p.alive = true;
+    ++revived_peers_;
+  }
   p.has_state = true;
+  p.last_heard = std::chrono::steady_clock::now();
   p.state_tick = s.tick();
   p.cell = s.cell();
   p.executing_version = s.plan_version();
@@ -160,13 +164,26 @@ void RobotAgent::onWriterLost(const dds::Handle& writer) {
   std::lock_guard lock(mutex_);
   const auto it = writers_.find(writer);
   if (it == writers_.end()) return;
-  PeerView& p = peer(it->second);
-  if (p.alive) {
-    p.alive = false;
-    dead_detected_.push_back({p.id, currentTick()});
-  }
-  peers_changed_ = true;
+  declareDead(peer(it->second));
   wake_.notify_all();
+}
+
+void RobotAgent::declareDead(PeerView& p) {
+  if (!p.alive) return;
+  p.alive = false;
+  dead_detected_.push_back({p.id, currentTick()});
+  peers_changed_ = true;
+}
+
+void RobotAgent::detectSilentPeers() {
+  // Fast DDS 2.9 does not report a killed writer's lost liveliness while any other writer of
+  // the same kind is alive (eProsima/Fast-DDS#4373), so the lease is also kept here, on the
+  // arrival times of state samples, which every robot sends each tick.
+  const auto now = std::chrono::steady_clock::now();
+  const auto lease = std::chrono::milliseconds(participant_->livelinessLeaseMs());
+  for (auto& [id, p] : peers_) {
+    if (p.alive && p.has_state && now - p.last_heard > lease) declareDead(p);
+  }
 }
 
 int RobotAgent::currentTick() const {
@@ -196,12 +213,14 @@ void RobotAgent::replanIfNeeded(int now) {
       if (p.alive && p.priority < priority_) {
         const TimedPath* theirs = p.latestPlan();
         if (theirs && firstConflict(ref->path, *theirs, from)) need = true;
-      } else if (!p.alive && p.cell != kNoCell) {
+      } else if (!p.alive) {
         // A dead robot is an obstacle for ever: replan if it stands on what is left of our way.
         const int first_step = ref == &*executing_ ? step_ : 0;
-        for (std::size_t k = static_cast<std::size_t>(first_step); k < ref->path.cells.size();
-             ++k) {
-          if (ref->path.cells[k] == p.cell) need = true;
+        for (const Cell dead : p.deadCells()) {
+          for (std::size_t k = static_cast<std::size_t>(first_step); k < ref->path.cells.size();
+               ++k) {
+            if (ref->path.cells[k] == dead) need = true;
+          }
         }
       }
       if (need) break;
@@ -249,7 +268,8 @@ bool RobotAgent::plan(int now, bool escape) {
   ReservationTable table(instance_.grid);
   for (const auto& [id, p] : peers_) {
     if (!p.alive) {
-      if (p.cell != kNoCell) table.reserveForever(p.cell, 0);
+      for (const Cell dead : p.deadCells())
+        table.reserveForever(dead, 0);
       continue;
     }
     if (p.priority < priority_) {
@@ -337,6 +357,7 @@ void RobotAgent::executeTick(std::unique_lock<std::mutex>& lock, int now) {
   std::optional<MoveBlock> block;
   const Cell before = cell_;
   for (;;) {
+    detectSilentPeers();
     replanIfNeeded(now);
     switchIfAcknowledged();
     peers_changed_ = false;
@@ -433,6 +454,7 @@ void RobotAgent::writeSummary() {
       {"rejected_samples", rejected_samples_},
       {"rejected_by_reason", rejected},
       {"dead_peers_detected", dead},
+      {"revived_peers", revived_peers_},
       {"last_tick", last_tick_done_},
       {"peers_with_plans", std::count_if(peers_.begin(), peers_.end(),
                                          [](const auto& kv) { return !kv.second.plans.empty(); })}};
@@ -449,6 +471,7 @@ int RobotAgent::run() {
   while (!stop_requested_ && !stop_commanded_) {
     const int now = currentTick();
     if (config_.max_ticks > 0 && now > config_.max_ticks) break;
+    detectSilentPeers();
     if (now >= 0 && now > last_tick_done_) {
       executeTick(lock, now);
       continue;

@@ -58,6 +58,8 @@ class RobotAgent {
   void onState(const mrp::msg::RobotState& s, const dds::Handle& writer);
   void onControl(const mrp::msg::Control& c);
   void onWriterLost(const dds::Handle& writer);
+  void declareDead(PeerView& p);
+  void detectSilentPeers();
 
   // Main loop steps, called with mutex_ held.
   int currentTick() const;
@@ -124,6 +126,7 @@ class RobotAgent {
 
   // Statistics for the summary.
   int replans_ = 0;
+  int revived_peers_ = 0;
   int plan_failures_ = 0;
   int waiting_ticks_ = 0;
   std::int64_t rejected_samples_ = 0;

@@ -15,6 +15,9 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <numeric>
+#include <random>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -23,6 +26,7 @@
 #include "RobotState.h"
 #include "mrp/dds/participant.hpp"
 #include "mrp/dds/validation.hpp"
+#include "mrp/distance_table.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/scenario.hpp"
@@ -136,6 +140,7 @@ class Monitor {
           st.tick = s.tick();
           st.cell = s.cell();
           st.version = s.plan_version();
+          st.step = s.step_index();
           st.latest_version = s.latest_plan_version();
           st.settled = s.settled();
           st.status = s.status();
@@ -155,6 +160,7 @@ class Monitor {
     mrp::Cell cell = mrp::kNoCell;
     std::uint32_t version = 0;
     std::uint32_t latest_version = 0;
+    int step = -1;
     bool settled = false;
     mrp::msg::RobotStatus status = mrp::msg::RobotStatus::STARTING;
     std::map<RobotId, std::uint32_t> seen;
@@ -262,7 +268,49 @@ struct RunOptions {
   int max_ticks = 0;
   bool quiet = false;
   bool watch_only = false;
+  std::vector<std::string> kills;  // "ID:TICK"
+  std::string kill_random;         // "COUNT:FROM:TO"
 };
+
+/// Kill schedule (robot id -> tick) from the scenario's faults and the command line.
+std::map<RobotId, int> killSchedule(const mrp::Scenario& scenario, const RunOptions& opt) {
+  std::map<RobotId, int> kills;
+  for (const auto& k : scenario.faults.kills)
+    kills[k.robot] = k.tick;
+  std::vector<mrp::RandomKillFault> random = scenario.faults.random_kills;
+  if (!opt.kill_random.empty()) {
+    mrp::RandomKillFault f;
+    if (std::sscanf(opt.kill_random.c_str(), "%d:%d:%d", &f.count, &f.from_tick, &f.to_tick) != 3 ||
+        f.count < 0 || f.from_tick < 0 || f.to_tick < f.from_tick) {
+      throw mrp::InputError("--kill-random: expected COUNT:FROM_TICK:TO_TICK, got '" +
+                            opt.kill_random + "'");
+    }
+    random.push_back(f);
+  }
+  for (const auto& text : opt.kills) {
+    unsigned id = 0;
+    int tick = 0;
+    if (std::sscanf(text.c_str(), "%u:%d", &id, &tick) != 2 || tick < 0 ||
+        scenario.indexOf(id) < 0) {
+      throw mrp::InputError("--kill: expected ROBOT_ID:TICK with a robot of the scenario, got '" +
+                            text + "'");
+    }
+    kills[id] = tick;
+  }
+  // Random victims are drawn with the scenario seed, so a run reproduces.
+  std::mt19937_64 rng(scenario.seed);
+  for (const auto& f : random) {
+    std::vector<RobotId> candidates;
+    for (const auto& r : scenario.robots) {
+      if (!kills.count(r.id)) candidates.push_back(r.id);
+    }
+    std::shuffle(candidates.begin(), candidates.end(), rng);
+    std::uniform_int_distribution<int> tick(f.from_tick, f.to_tick);
+    for (int i = 0; i < f.count && i < static_cast<int>(candidates.size()); ++i)
+      kills[candidates[static_cast<std::size_t>(i)]] = tick(rng);
+  }
+  return kills;
+}
 
 int run(const RunOptions& opt) {
   mrp::Scenario scenario = mrp::loadScenario(opt.scenario_file);
@@ -270,6 +318,8 @@ int run(const RunOptions& opt) {
   if (opt.step_ms > 0) scenario.step_ms = opt.step_ms;
   const mrp::Instance instance = scenario.instance();
   const std::size_t n = scenario.robots.size();
+  const std::map<RobotId, int> kill_schedule = killSchedule(scenario, opt);
+  std::map<RobotId, int> killed;  // robot -> tick it was killed
   const DomainLock domain(opt.domain);
   const fs::path log_dir =
       opt.log_dir.empty() ? fs::temp_directory_path() / ("mrp-run-" + std::to_string(::getpid()))
@@ -409,8 +459,10 @@ int run(const RunOptions& opt) {
       pss_max = std::max(pss_max, pss);
     }
     const long count = static_cast<long>(children.size());
-    memory = {{"rss_kb_mean", rss_sum / count}, {"rss_kb_max", rss_max},
-              {"pss_kb_mean", pss_sum / count}, {"pss_kb_max", pss_max}};
+    memory = {{"rss_kb_mean", rss_sum / count},
+              {"rss_kb_max", rss_max},
+              {"pss_kb_mean", pss_sum / count},
+              {"pss_kb_max", pss_max}};
   }
 
   int max_ticks = opt.max_ticks > 0 ? opt.max_ticks : scenario.max_ticks;
@@ -430,6 +482,7 @@ int run(const RunOptions& opt) {
     control->write(&go);
     std::vector<bool> launched(n, false);
     int all_arrived_since = -1;
+    std::set<mrp::Cell> dead_cells;
     for (;;) {
       const std::uint64_t now_ms = unixMs();
       const int tick =
@@ -443,12 +496,41 @@ int run(const RunOptions& opt) {
           launch(r, true);
         }
       }
+      for (auto& [id, at] : kill_schedule) {
+        if (tick < at || killed.count(id)) continue;
+        for (auto& c : children) {
+          if (c.robot == id && !c.exited) {
+            ::kill(c.pid, SIGKILL);  // no goodbye: the robot stops where it is
+            ::waitpid(c.pid, &c.status, 0);
+            c.exited = true;
+            killed[id] = tick;
+          }
+        }
+      }
       const auto states = monitor.states();
+      dead_cells.clear();
+      for (const auto& [id, t] : killed) {
+        if (const auto it = states.find(id); it != states.end()) {
+          dead_cells.insert(it->second.cell);
+          const auto plans_now = monitor.plans();
+          const auto pl = plans_now.find(id);
+          if (pl != plans_now.end() && pl->second.version == it->second.version &&
+              it->second.step + 1 >= 0 &&
+              it->second.step + 1 < static_cast<int>(pl->second.path.cells.size())) {
+            dead_cells.insert(pl->second.path.cells[static_cast<std::size_t>(it->second.step + 1)]);
+          }
+        }
+      }
       int arrived = 0;
       int waiting = 0;
       std::uint32_t versions = 0;
       for (const auto& [id, s] : states) {
-        arrived += s.status == mrp::msg::RobotStatus::ARRIVED;
+        if (killed.count(id)) continue;
+        // A survivor whose goal is held for ever by a dead robot can never arrive.
+        const int index = scenario.indexOf(id);
+        const bool goal_taken =
+            index >= 0 && dead_cells.count(instance.agents[static_cast<std::size_t>(index)].goal);
+        arrived += s.status == mrp::msg::RobotStatus::ARRIVED || goal_taken;
         waiting += s.status == mrp::msg::RobotStatus::WAITING ||
                    s.status == mrp::msg::RobotStatus::PLANNING;
       }
@@ -457,7 +539,7 @@ int run(const RunOptions& opt) {
       const bool everyone_launched =
           std::all_of(scenario.robots.begin(), scenario.robots.end(),
                       [&](const auto& r) { return r.launch_tick <= std::max(tick, 0); });
-      if (arrived == static_cast<int>(n) && everyone_launched) {
+      if (arrived + static_cast<int>(killed.size()) == static_cast<int>(n) && everyone_launched) {
         if (all_arrived_since < 0) all_arrived_since = tick;
       } else {
         all_arrived_since = -1;
@@ -512,8 +594,11 @@ int run(const RunOptions& opt) {
   const auto conflicts = mrp::findConflicts(executed, instance.grid.size());
 
   const auto plans = monitor.plans();
+  const auto final_states = monitor.states();
   nlohmann::json robots = nlohmann::json::array();
   int arrived = 0;
+  int killed_count = 0;
+  int excused_count = 0;
   std::int64_t soc = 0;
   std::int64_t planned_soc = 0;
   int makespan = 0;
@@ -525,11 +610,42 @@ int run(const RunOptions& opt) {
     const mrp::Agent& a = instance.agents[i];
     const mrp::Path& path = executed[i];
     const bool at_goal = !path.empty() && path.back() == a.goal;
+    const bool was_killed = killed.count(r.id) > 0;
+    // Excused: a survivor whose goal a dead robot holds for ever, or cut off by dead robots.
+    bool excused = false;
+    if (!was_killed && !at_goal && !path.empty() && path.back() != mrp::kNoCell) {
+      std::vector<std::uint8_t> free_cells(static_cast<std::size_t>(instance.grid.size()));
+      for (mrp::Cell c = 0; c < instance.grid.size(); ++c)
+        free_cells[static_cast<std::size_t>(c)] = instance.grid.passable(c);
+      for (const auto& [id, t] : killed) {
+        // Where the others believe the dead robot may be: its last logged cell, its last
+        // reported cell and the next cell of its plan (mrp::PeerView::deadCells).
+        std::vector<mrp::Cell> cells{
+            executed[static_cast<std::size_t>(scenario.indexOf(id))].back()};
+        if (const auto st = final_states.find(id); st != final_states.end()) {
+          cells.push_back(st->second.cell);
+          const auto pl = plans.find(id);
+          if (pl != plans.end() && pl->second.version == st->second.version &&
+              st->second.step + 1 >= 0 &&
+              st->second.step + 1 < static_cast<int>(pl->second.path.cells.size())) {
+            cells.push_back(pl->second.path.cells[static_cast<std::size_t>(st->second.step + 1)]);
+          }
+        }
+        for (const mrp::Cell c : cells) {
+          if (c != mrp::kNoCell) free_cells[static_cast<std::size_t>(c)] = 0;
+        }
+      }
+      free_cells[static_cast<std::size_t>(path.back())] = 1;
+      const mrp::Grid without_dead(instance.grid.width(), instance.grid.height(), free_cells);
+      excused = !mrp::DistanceTable(without_dead, a.goal).reachable(path.back());
+    }
     mrp::Path trimmed = path;
     while (!trimmed.empty() && trimmed.front() == mrp::kNoCell)
       trimmed.erase(trimmed.begin());
     const int cost = at_goal ? mrp::pathCost(path) : -1;
     arrived += at_goal;
+    killed_count += was_killed;
+    excused_count += excused;
     if (at_goal) {
       soc += cost;
       makespan = std::max(makespan, cost);
@@ -537,7 +653,10 @@ int run(const RunOptions& opt) {
     nlohmann::json robot{{"id", r.id},
                          {"start", mrp::pointJson(instance.grid, a.start)},
                          {"goal", mrp::pointJson(instance.grid, a.goal)},
-                         {"status", at_goal ? "arrived" : "not_arrived"},
+                         {"status", was_killed ? "killed"
+                                    : at_goal  ? "arrived"
+                                    : excused  ? "goal_unreachable"
+                                               : "not_arrived"},
                          {"arrival_tick", cost}};
     if (const auto p = plans.find(r.id); p != plans.end()) {
       robot["plan_version"] = p->second.version;
@@ -558,13 +677,34 @@ int run(const RunOptions& opt) {
             totals_agent["planning_time_s"].get<double>() + summary.value("planning_time_s", 0.0);
       }
     }
+    if (was_killed) robot["kill_tick"] = killed.at(r.id);
     robots.push_back(std::move(robot));
+  }
+  // Detection latency of each kill, as seen by every survivor that noticed it.
+  std::vector<int> latencies;
+  for (const auto& r : scenario.robots) {
+    std::ifstream summary_file(log_dir / ("robot-" + std::to_string(r.id) + ".summary.json"));
+    if (!summary_file) continue;
+    const auto summary = nlohmann::json::parse(summary_file, nullptr, false);
+    if (summary.is_discarded()) continue;
+    for (const auto& d : summary.value("dead_peers_detected", nlohmann::json::array())) {
+      const auto it = killed.find(d.value("robot", 0u));
+      if (it != killed.end()) latencies.push_back(d.value("tick", 0) - it->second);
+    }
   }
   nlohmann::json conflict_lines = nlohmann::json::array();
   for (const auto& c : conflicts) {
     if (conflict_lines.size() < 50) conflict_lines.push_back(mrp::describe(c, instance));
   }
-  const bool success = failure.empty() && arrived == static_cast<int>(n) && conflicts.empty();
+  const bool success = failure.empty() &&
+                       arrived + killed_count + excused_count == static_cast<int>(n) &&
+                       conflicts.empty();
+  nlohmann::json detection{{"detections", latencies.size()}};
+  if (!latencies.empty()) {
+    detection["mean_ticks"] = std::accumulate(latencies.begin(), latencies.end(), 0.0) /
+                              static_cast<double>(latencies.size());
+    detection["max_ticks"] = *std::max_element(latencies.begin(), latencies.end());
+  }
   nlohmann::json report{{"scenario", scenario.name},
                         {"map", scenario.map_source},
                         {"robots_count", n},
@@ -577,6 +717,9 @@ int run(const RunOptions& opt) {
                         {"planned_s", planned_s},
                         {"final_tick", final_tick},
                         {"arrived", arrived},
+                        {"killed", killed_count},
+                        {"goal_unreachable", excused_count},
+                        {"dead_detection_latency", detection},
                         {"collisions", conflicts.size()},
                         {"conflicts", conflict_lines},
                         {"sum_of_costs", soc},
@@ -610,6 +753,13 @@ int run(const RunOptions& opt) {
             << "result   " << arrived << "/" << n << " arrived, collisions " << conflicts.size()
             << ", sum of costs " << soc << " (planned " << planned_soc << "), makespan " << makespan
             << ", replans " << totals_agent["replans"] << "\n";
+  if (!kill_schedule.empty()) {
+    std::cout << "faults   killed " << killed_count << ", survivors whose goal became unreachable "
+              << excused_count << ", dead-peer detections " << latencies.size();
+    if (!latencies.empty())
+      std::cout << " (mean latency " << detection["mean_ticks"].get<double>() << " ticks)";
+    std::cout << "\n";
+  }
   if (!failure.empty()) std::cout << "failure  " << failure << "\n";
   for (const auto& line : conflict_lines)
     std::cout << "  " << line.get<std::string>() << "\n";
@@ -641,6 +791,11 @@ int main(int argc, char** argv) {
   app.add_option("--max-ticks", opt.max_ticks,
                  "Tick limit of the run (default: derived from the plans)");
   app.add_flag("--quiet", opt.quiet, "No progress line");
+  app.add_option("--kill", opt.kills,
+                 "SIGKILL robot ID when tick TICK starts (ID:TICK, repeatable)");
+  app.add_option(
+      "--kill-random", opt.kill_random,
+      "SIGKILL COUNT random robots (scenario seed) at ticks in [FROM, TO] (COUNT:FROM:TO)");
   app.add_flag("--watch-only", opt.watch_only,
                "Launch nothing: watch agents started elsewhere (give them the same --log-dir)");
   try {

@@ -155,4 +155,33 @@ TEST_F(MultiProcess, LateJoinerReceivesEveryReservationAndFitsIn) {
   EXPECT_GE(r.report["robots"][5]["planned_arrival_tick"].get<int>(), 6 + 24);
 }
 
+TEST_F(MultiProcess, KilledRobotsAreDetectedAndAvoided) {
+  // Two robots are SIGKILLed while moving; the others detect them through liveliness, treat
+  // them as obstacles for ever and replan around them.
+  const auto r = run("random-30.yaml", 67, "--agents 15 --kill 2:4 --kill 7:6");
+  const auto s = scenario("random-30.yaml", 15);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["killed"], 2);
+  EXPECT_EQ(r.report["collisions"], 0);
+  EXPECT_GE(r.report["dead_detection_latency"]["detections"].get<int>(), 1);
+  int survivors_done = 0;
+  for (const auto& robot : r.report["robots"]) {
+    const std::string status = robot["status"];
+    survivors_done += status == "arrived" || status == "goal_unreachable";
+  }
+  EXPECT_EQ(survivors_done, 13);
+  // Ground truth, dead robots included: each stays in its last logged cell for ever.
+  std::vector<mrp::Path> paths;
+  int horizon = 0;
+  std::vector<mrp::TrajectoryLog> logs;
+  for (const auto& robot : s.robots) {
+    logs.push_back(
+        mrp::readTrajectoryLog(r.log_dir / ("robot-" + std::to_string(robot.id) + ".log")));
+    horizon = std::max(horizon, logs.back().entries.back().tick);
+  }
+  for (const auto& log : logs)
+    paths.push_back(mrp::executedPath(log, horizon));
+  EXPECT_TRUE(mrp::findConflicts(paths, s.grid.size()).empty());
+}
+
 }  // namespace

@@ -12,6 +12,18 @@ std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans
   return out;
 }
 
+std::vector<Cell> PeerView::deadCells() const {
+  std::vector<Cell> cells;
+  if (cell != kNoCell) cells.push_back(cell);
+  const auto it = plans.find(executing_version);
+  if (it != plans.end() && step_index + 1 >= 0 &&
+      step_index + 1 < static_cast<int>(it->second.cells.size())) {
+    const Cell next = it->second.cells[static_cast<std::size_t>(step_index + 1)];
+    if (next != cell) cells.push_back(next);
+  }
+  return cells;
+}
+
 namespace {
 
 /// Visits of a plan to one cell: maximal runs of consecutive steps in it.
@@ -42,13 +54,8 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
   for (const PeerView* peer : peers) {
     if (peer->cell == target) return MoveBlock{peer->id, "occupied"};
     if (!peer->alive) {
-      // A dead robot may have moved on before its last report went out: keep its next cell too.
-      if (const TimedPath* plan = peer->plans.count(peer->executing_version)
-                                      ? &peer->plans.at(peer->executing_version)
-                                      : nullptr;
-          plan && peer->step_index + 1 < static_cast<int>(plan->cells.size()) &&
-          plan->cells[static_cast<std::size_t>(peer->step_index + 1)] == target) {
-        return MoveBlock{peer->id, "next cell of a dead robot"};
+      for (const Cell c : peer->deadCells()) {
+        if (c == target) return MoveBlock{peer->id, "where a dead robot may be"};
       }
       continue;  // its remaining plan will never be executed
     }

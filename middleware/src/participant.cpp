@@ -80,6 +80,15 @@ Participant::~Participant() {
   }
 }
 
+fdds::LivelinessQosPolicyKind Participant::livelinessKind(const std::string& topic_name) {
+  // Robots write their state every tick, so each state writer asserts its own liveliness.
+  // AUTOMATIC liveliness is not usable for this in Fast DDS 2.9: any live writer of the same
+  // kind keeps every remote writer alive (eProsima/Fast-DDS#4373, fixed in 2.10.4 and 2.13), so
+  // a killed robot would never be reported.
+  return topic_name == kStateTopic ? fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS
+                                   : fdds::AUTOMATIC_LIVELINESS_QOS;
+}
+
 int Participant::livelinessLeaseMs() const {
   return std::max(3 * config_.step_ms, 500 + 20 * config_.max_robots);
 }
@@ -103,7 +112,7 @@ fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
   // The default 3 s heartbeat would make a lost sample wait 3 s for its repair; one tick keeps
   // repairs within a tick without flooding a large fleet with heartbeats.
   qos.reliable_writer_qos().times.heartbeatPeriod = millis(std::max(50, config_.step_ms));
-  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  qos.liveliness().kind = livelinessKind(topic_name);
   qos.liveliness().lease_duration = millis(livelinessLeaseMs());
   qos.liveliness().announcement_period = millis(livelinessLeaseMs() / 4);
   return check(publisher_->create_datawriter(topic(topic_name), qos), "a writer on " + topic_name);

@@ -3,6 +3,7 @@
 // rule (precedence) and the replanning rule (ADPP) are decided from this view alone.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -30,6 +31,7 @@ struct PeerView {
   std::map<std::uint32_t, TimedPath> plans;
   // Latest state report (tick -1: sent before the epoch).
   bool has_state = false;
+  std::chrono::steady_clock::time_point last_heard{};
   int state_tick = -1;
   Cell cell = kNoCell;
   std::uint32_t executing_version = 0;  // 0: not executing any plan yet
@@ -42,6 +44,9 @@ struct PeerView {
 
   std::uint32_t latestVersion() const { return plans.empty() ? 0 : plans.rbegin()->first; }
   const TimedPath* latestPlan() const { return plans.empty() ? nullptr : &plans.rbegin()->second; }
+  /// Where a dead robot may be for ever: its last reported cell, and the next cell of its plan
+  /// (it may have moved before its last report went out).
+  std::vector<Cell> deadCells() const;
   /// The plans this peer may be following now: the one it reports, and every newer one it may
   /// switch to before we hear about it.
   std::vector<std::pair<std::uint32_t, const TimedPath*>> candidatePlans() const;

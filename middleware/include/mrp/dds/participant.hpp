@@ -45,6 +45,7 @@ class Participant {
   /// How long a writer may stay silent before it counts as lost: a few ticks, more for a
   /// large fleet.
   int livelinessLeaseMs() const;
+  static eprosima::fastdds::dds::LivelinessQosPolicyKind livelinessKind(const std::string& topic);
   eprosima::fastdds::dds::Topic* topic(const std::string& name) const;
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
   eprosima::fastdds::dds::DataWriter* createWriter(const std::string& topic);
@@ -86,6 +87,13 @@ class Subscription : public eprosima::fastdds::dds::DataReaderListener {
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
     if (s.not_alive_count_change > 0 && on_lost_) on_lost_(s.last_publication_handle);
+  }
+
+  // A writer also goes when its participant's lease expires.
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+    if (s.current_count_change < 0 && on_lost_) on_lost_(s.last_publication_handle);
   }
 
  private:
