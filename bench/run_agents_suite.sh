@@ -23,6 +23,7 @@ for mode in $modes; do
   for n in $counts; do
     echo "agents suite: $mode discovery, N = $n" >&2
     if [ "$mode" = server ]; then
+      ls /dev/shm | sort > "$work/shm-before"
       fast-discovery-server -i 0 -l 127.0.0.1 -p 11811 > "$work/server.log" 2>&1 &
       server_pid=$!
       sleep 1
@@ -47,6 +48,8 @@ PY
     if [ "$mode" = server ]; then
       kill "$server_pid"; wait "$server_pid" 2>/dev/null || true; server_pid=
       unset ROS_DISCOVERY_SERVER
+      # The server uses Fast DDS's default transports, shared memory included: drop its files.
+      comm -13 "$work/shm-before" <(ls /dev/shm | sort) | sed 's|^|/dev/shm/|' | xargs -r rm -f
     fi
   done
 done

@@ -103,6 +103,8 @@ void RobotAgent::onReservation(const mrp::msg::Reservation& r, const dds::Handle
   p.priority = {r.priority(), p.id};
   if (r.plan_version() < p.executing_version || p.plans.count(r.plan_version())) return;
   p.plans[r.plan_version()] = TimedPath{r.first_tick(), Path(r.cells().begin(), r.cells().end())};
+  dirty_peers_.insert(p.id);
+  higher_versions_dirty_ = true;
   while (p.plans.size() > kMaxKeptVersions)
     p.plans.erase(p.plans.begin());
   peers_changed_ = true;
@@ -124,6 +126,8 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   // A report newer than the one we had when we declared it dead: it was only starved.
   if (!p.alive && s.tick() > p.state_tick) {
     p.alive = true;
+    dirty_peers_.insert(p.id);
+    higher_versions_dirty_ = true;
     ++revived_peers_;
   }
   p.has_state = true;
@@ -138,7 +142,9 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   p.seen.clear();
   for (const auto& v : s.seen_versions())
     p.seen[v.robot_id()] = v.plan_version();
-  std::erase_if(p.plans, [&](const auto& kv) { return kv.first < p.executing_version; });
+  if (std::erase_if(p.plans, [&](const auto& kv) { return kv.first < p.executing_version; }) > 0) {
+    higher_versions_dirty_ = true;
+  }
   peers_changed_ = true;
   wake_.notify_all();
 }
@@ -171,6 +177,8 @@ void RobotAgent::onWriterLost(const dds::Handle& writer) {
 void RobotAgent::declareDead(PeerView& p) {
   if (!p.alive) return;
   p.alive = false;
+  dirty_peers_.insert(p.id);
+  higher_versions_dirty_ = true;
   dead_detected_.push_back({p.id, currentTick()});
   peers_changed_ = true;
 }
@@ -209,7 +217,11 @@ void RobotAgent::replanIfNeeded(int now) {
   bool need = !executing_ && !pending_;
   const OwnPlan* ref = pending_ ? &*pending_ : executing_ ? &*executing_ : nullptr;
   if (ref) {
+    // Only what changed since the last look needs checking (a plan found conflict-free stays
+    // so for later ticks); a new plan of ours is checked against everyone.
+    const bool all = ref->version != checked_version_ || conflict_unresolved_;
     for (const auto& [id, p] : peers_) {
+      if (!all && !dirty_peers_.count(id)) continue;
       if (p.alive && p.priority < priority_) {
         const TimedPath* theirs = p.latestPlan();
         if (theirs && firstConflict(ref->path, *theirs, from)) need = true;
@@ -225,6 +237,8 @@ void RobotAgent::replanIfNeeded(int now) {
       }
       if (need) break;
     }
+    checked_version_ = ref->version;
+    dirty_peers_.clear();
   }
   // Before the start, replan on any change above us, not only on a conflict: the fleet then
   // converges to exactly the in-process prioritized plan, whatever order messages came in. To
@@ -234,15 +248,24 @@ void RobotAgent::replanIfNeeded(int now) {
     need = true;
   }
   const bool escape = blocked_ticks_ >= config_.patience_ticks;
-  if ((need || escape) && now != last_plan_failure_tick_) plan(now, escape);
+  conflict_unresolved_ = false;
+  if ((need || escape) && now != last_plan_failure_tick_) {
+    if (!plan(now, escape) && need) conflict_unresolved_ = true;  // try again next tick
+  } else if (need) {
+    conflict_unresolved_ = true;
+  }
 }
 
-std::map<RobotId, std::uint32_t> RobotAgent::higherPriorityVersions() const {
-  std::map<RobotId, std::uint32_t> versions;
-  for (const auto& [id, p] : peers_) {
-    if (p.alive && p.priority < priority_ && !p.plans.empty()) versions[id] = p.latestVersion();
+const std::map<RobotId, std::uint32_t>& RobotAgent::higherPriorityVersions() const {
+  if (higher_versions_dirty_) {
+    higher_versions_.clear();
+    for (const auto& [id, p] : peers_) {
+      if (p.alive && p.priority < priority_ && !p.plans.empty())
+        higher_versions_[id] = p.latestVersion();
+    }
+    higher_versions_dirty_ = false;
   }
-  return versions;
+  return higher_versions_;
 }
 
 bool RobotAgent::higherPrioritySettled() const {

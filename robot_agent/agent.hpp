@@ -77,7 +77,7 @@ class RobotAgent {
   PeerView& peer(RobotId id);
   void reject(const std::string& reason);
   bool arrived() const;
-  std::map<RobotId, std::uint32_t> higherPriorityVersions() const;
+  const std::map<RobotId, std::uint32_t>& higherPriorityVersions() const;
   bool higherPrioritySettled() const;
   bool settled() const;
 
@@ -116,6 +116,11 @@ class RobotAgent {
   std::optional<OwnPlan> pending_;
   std::uint32_t next_version_ = 1;
   std::map<RobotId, std::uint32_t> planned_against_;  // higher-priority versions of our last plan
+  mutable std::map<RobotId, std::uint32_t> higher_versions_;
+  mutable bool higher_versions_dirty_ = true;
+  std::set<RobotId> dirty_peers_;      // plan or liveness changed since the last check
+  std::uint32_t checked_version_ = 0;  // own plan version last checked for conflicts
+  bool conflict_unresolved_ = false;
   Cell cell_;
   int step_ = 0;
   bool entered_ = true;
