@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/movingai.hpp"
 #include "mrp/plan_report.hpp"
@@ -200,10 +201,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  return mrp::guardedMain([&] { return run(argc, argv); });
 }

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "agent.hpp"
+#include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 
 namespace {
@@ -67,13 +68,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const mrp::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
-  }
+  return mrp::guardedMain([&] { return run(argc, argv); });
 }

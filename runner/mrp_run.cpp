@@ -27,6 +27,7 @@
 #include "mrp/dds/participant.hpp"
 #include "mrp/dds/validation.hpp"
 #include "mrp/distance_table.hpp"
+#include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/scenario.hpp"
@@ -803,13 +804,5 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
-    return run(opt);
-  } catch (const mrp::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 3;
-  }
+  return mrp::guardedMain([&] { return run(opt); });
 }

@@ -100,8 +100,9 @@ fdds::Topic* Participant::topic(const std::string& name) const {
   throw std::invalid_argument("unknown topic " + name);
 }
 
-fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
-  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+template <class Qos>
+void Participant::applyCommonQos(Qos& qos, const std::string& topic_name) const {
+  // Every mrp topic keeps the latest sample per robot, reliably, for late joiners too.
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
@@ -109,11 +110,16 @@ fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
   qos.resource_limits().max_instances = config_.max_robots;
   qos.resource_limits().max_samples_per_instance = 1;
   qos.resource_limits().max_samples = config_.max_robots;
+  qos.liveliness().kind = livelinessKind(topic_name);
+  qos.liveliness().lease_duration = millis(livelinessLeaseMs());
+}
+
+fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  applyCommonQos(qos, topic_name);
   // The default 3 s heartbeat would make a lost sample wait 3 s for its repair; one tick keeps
   // repairs within a tick without flooding a large fleet with heartbeats.
   qos.reliable_writer_qos().times.heartbeatPeriod = millis(std::max(50, config_.step_ms));
-  qos.liveliness().kind = livelinessKind(topic_name);
-  qos.liveliness().lease_duration = millis(livelinessLeaseMs());
   qos.liveliness().announcement_period = millis(livelinessLeaseMs() / 4);
   return check(publisher_->create_datawriter(topic(topic_name), qos), "a writer on " + topic_name);
 }
@@ -121,17 +127,9 @@ fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
 fdds::DataReader* Participant::createReader(const std::string& topic_name,
                                             fdds::DataReaderListener* listener) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
-  qos.resource_limits().max_instances = config_.max_robots;
-  qos.resource_limits().max_samples_per_instance = 1;
-  qos.resource_limits().max_samples = config_.max_robots;
-  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
-  qos.liveliness().lease_duration = millis(livelinessLeaseMs());
-  fdds::StatusMask mask = fdds::StatusMask::data_available()
-                          << fdds::StatusMask::liveliness_changed();
+  applyCommonQos(qos, topic_name);
+  fdds::StatusMask mask = fdds::StatusMask::data_available();
+  mask << fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched();
   return check(subscriber_->create_datareader(topic(topic_name), qos, listener, mask),
                "a reader on " + topic_name);
 }

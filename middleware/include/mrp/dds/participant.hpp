@@ -53,6 +53,9 @@ class Participant {
                                                    eprosima::fastdds::dds::DataReaderListener* l);
 
  private:
+  template <class Qos>
+  void applyCommonQos(Qos& qos, const std::string& topic_name) const;
+
   ParticipantConfig config_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
