@@ -60,6 +60,8 @@ RobotAgent::RobotAgent(AgentConfig config)
   pc.name = "mrp_robot_" + std::to_string(self_.id);
   pc.step_ms = config_.scenario.step_ms;
   pc.max_robots = static_cast<int>(fleet_.size()) + 8;
+  pc.loss = config_.loss;
+  pc.loss_seed = config_.loss_seed;
   participant_ = std::make_unique<dds::Participant>(pc);
   reservation_writer_ = participant_->createWriter(dds::kReservationTopic);
   state_writer_ = participant_->createWriter(dds::kStateTopic);
@@ -123,8 +125,9 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   PeerView& p = peer(s.robot_id());
   writers_[writer] = p.id;
   if (s.tick() < p.state_tick) return;  // older than what we have
-  // A report newer than the one we had when we declared it dead: it was only starved.
-  if (!p.alive && s.tick() > p.state_tick) {
+  // A killed process sends nothing new (each sample reaches a reader once), so a report after
+  // we declared the peer dead means it was only starved or its messages were lost.
+  if (!p.alive) {
     p.alive = true;
     dirty_peers_.insert(p.id);
     higher_versions_dirty_ = true;
@@ -478,6 +481,9 @@ void RobotAgent::writeSummary() {
       {"rejected_by_reason", rejected},
       {"dead_peers_detected", dead},
       {"revived_peers", revived_peers_},
+      {"loss_probability", config_.loss},
+      {"rtps_messages_out", participant_->lossCounters().sent.load()},
+      {"rtps_messages_dropped", participant_->lossCounters().dropped.load()},
       {"last_tick", last_tick_done_},
       {"peers_with_plans", std::count_if(peers_.begin(), peers_.end(),
                                          [](const auto& kv) { return !kv.second.plans.empty(); })}};

@@ -39,6 +39,9 @@ struct AgentConfig {
   int patience_ticks = 8;
   /// Started after the others: the robot is off the map until it may enter its start cell.
   bool join_late = false;
+  /// Probability of dropping each outgoing RTPS message (fault injection), and its seed.
+  double loss = 0.0;
+  std::uint64_t loss_seed = 1;
 };
 
 class RobotAgent {

@@ -41,6 +41,10 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--step-ms", step_ms, "Tick length (default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--loss", config.loss, "Drop each outgoing RTPS message with this probability")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--loss-seed", config.loss_seed, "Seed of the message loss")
+      ->capture_default_str();
   app.add_flag("--join-late", config.join_late,
                "Started after the others: enter the start cell only when it is safe");
   try {

@@ -271,7 +271,30 @@ struct RunOptions {
   bool watch_only = false;
   std::vector<std::string> kills;  // "ID:TICK"
   std::string kill_random;         // "COUNT:FROM:TO"
+  double loss = -1.0;              // < 0: the scenario's faults.loss
 };
+
+/// Loss probability of each robot's outgoing messages: the scenario's faults.loss entries (the
+/// last one naming a robot wins; one without robots applies to all), or --loss for everyone.
+std::map<RobotId, double> lossPlan(const mrp::Scenario& scenario, const RunOptions& opt) {
+  std::map<RobotId, double> loss;
+  for (const auto& r : scenario.robots)
+    loss[r.id] = 0.0;
+  for (const auto& f : scenario.faults.losses) {
+    if (f.robots.empty()) {
+      for (auto& [id, p] : loss)
+        p = f.probability;
+    } else {
+      for (const RobotId id : f.robots)
+        loss[id] = f.probability;
+    }
+  }
+  if (opt.loss >= 0.0) {
+    for (auto& [id, p] : loss)
+      p = opt.loss;
+  }
+  return loss;
+}
 
 /// Kill schedule (robot id -> tick) from the scenario's faults and the command line.
 std::map<RobotId, int> killSchedule(const mrp::Scenario& scenario, const RunOptions& opt) {
@@ -320,6 +343,7 @@ int run(const RunOptions& opt) {
   const mrp::Instance instance = scenario.instance();
   const std::size_t n = scenario.robots.size();
   const std::map<RobotId, int> kill_schedule = killSchedule(scenario, opt);
+  const std::map<RobotId, double> loss_plan = lossPlan(scenario, opt);
   std::map<RobotId, int> killed;  // robot -> tick it was killed
   const DomainLock domain(opt.domain);
   const fs::path log_dir =
@@ -366,6 +390,10 @@ int run(const RunOptions& opt) {
                                   "--step-ms",
                                   std::to_string(scenario.step_ms)};
     if (late) args.push_back("--join-late");
+    if (const double p = loss_plan.at(r.id); p > 0.0) {
+      args.insert(args.end(), {"--loss", std::to_string(p), "--loss-seed",
+                               std::to_string(scenario.seed * 1000003ull + r.id)});
+    }
     return args;
   };
   const auto launch = [&](const mrp::RobotSpec& r, bool late) {
@@ -603,9 +631,10 @@ int run(const RunOptions& opt) {
   std::int64_t soc = 0;
   std::int64_t planned_soc = 0;
   int makespan = 0;
-  nlohmann::json totals_agent{{"replans", 0},          {"waiting_ticks", 0},
-                              {"messages_sent", 0},    {"messages_received", 0},
-                              {"rejected_samples", 0}, {"planning_time_s", 0.0}};
+  nlohmann::json totals_agent{{"rtps_messages_out", 0}, {"rtps_messages_dropped", 0},
+                              {"replans", 0},           {"waiting_ticks", 0},
+                              {"messages_sent", 0},     {"messages_received", 0},
+                              {"rejected_samples", 0},  {"planning_time_s", 0.0}};
   for (std::size_t i = 0; i < n; ++i) {
     const auto& r = scenario.robots[i];
     const mrp::Agent& a = instance.agents[i];
@@ -668,8 +697,9 @@ int run(const RunOptions& opt) {
     if (summary_file) {
       const auto summary = nlohmann::json::parse(summary_file, nullptr, false);
       if (!summary.is_discarded()) {
-        for (const char* key : {"replans", "waiting_ticks", "messages_sent", "messages_received",
-                                "rejected_samples"}) {
+        for (const char* key :
+             {"rtps_messages_out", "rtps_messages_dropped", "replans", "waiting_ticks",
+              "messages_sent", "messages_received", "rejected_samples"}) {
           robot[key] = summary.value(key, 0);
           totals_agent[key] = totals_agent[key].get<std::int64_t>() + summary.value(key, 0);
         }
@@ -797,6 +827,9 @@ int main(int argc, char** argv) {
   app.add_option(
       "--kill-random", opt.kill_random,
       "SIGKILL COUNT random robots (scenario seed) at ticks in [FROM, TO] (COUNT:FROM:TO)");
+  app.add_option("--loss", opt.loss,
+                 "Every agent drops each outgoing RTPS message with this probability")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--watch-only", opt.watch_only,
                "Launch nothing: watch agents started elsewhere (give them the same --log-dir)");
   try {

@@ -1,9 +1,12 @@
 #include "mrp/dds/participant.hpp"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <mutex>
+#include <random>
 #include <stdexcept>
 
 #include "ControlPubSubTypes.h"
@@ -47,10 +50,31 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   // by killed processes, and injected loss hits a real transport. Discovery is unicast to the
   // well-known ports of every participant id on 127.0.0.1 (loopback has no multicast).
   qos.transport().use_builtin_transports = false;
-  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->interfaceWhiteList = {"127.0.0.1"};
-  udp->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots + 8);
-  qos.transport().user_transports.push_back(udp);
+  if (config.loss > 0.0) {
+    // Fast DDS's test transport drops whole RTPS messages before they reach the socket, so
+    // reliability has to repair them. (Its dropDataMessagesPercentage stalls reliable
+    // delivery; a random messages_filter_ does not.)
+    auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+    lossy->interfaceWhiteList = {"127.0.0.1"};
+    lossy->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots + 8);
+    auto rng = std::make_shared<std::pair<std::mutex, std::mt19937_64>>();
+    rng->second.seed(config.loss_seed);
+    const double p = config.loss;
+    auto counters = loss_counters_;
+    lossy->messages_filter_ = [rng, p, counters](eprosima::fastrtps::rtps::CDRMessage_t&) {
+      std::lock_guard lock(rng->first);
+      ++counters->sent;
+      const bool drop = std::uniform_real_distribution<double>(0.0, 1.0)(rng->second) < p;
+      if (drop) ++counters->dropped;
+      return drop;
+    };
+    qos.transport().user_transports.push_back(lossy);
+  } else {
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList = {"127.0.0.1"};
+    udp->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots + 8);
+    qos.transport().user_transports.push_back(udp);
+  }
   eprosima::fastrtps::rtps::Locator_t peer;
   eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
   qos.wire_protocol().builtin.initialPeersList.push_back(peer);

@@ -3,6 +3,8 @@
 // coordinator and runner all use it.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -29,6 +31,16 @@ struct ParticipantConfig {
   /// Instances per keyed topic (one per robot; Fast DDS defaults to 10) and the number of
   /// participant ids probed on loopback during discovery.
   int max_robots = 64;
+  /// Drop each outgoing RTPS message with this probability (fault injection below DDS
+  /// reliability: lost samples are repaired by heartbeats and acknacks, as on a lossy network).
+  double loss = 0.0;
+  std::uint64_t loss_seed = 1;
+};
+
+/// Counts of RTPS messages that went through the lossy transport.
+struct LossCounters {
+  std::atomic<std::int64_t> sent{0};
+  std::atomic<std::int64_t> dropped{0};
 };
 
 using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
@@ -46,6 +58,7 @@ class Participant {
   /// large fleet.
   int livelinessLeaseMs() const;
   static eprosima::fastdds::dds::LivelinessQosPolicyKind livelinessKind(const std::string& topic);
+  const LossCounters& lossCounters() const { return *loss_counters_; }
   eprosima::fastdds::dds::Topic* topic(const std::string& name) const;
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
   eprosima::fastdds::dds::DataWriter* createWriter(const std::string& topic);
@@ -57,6 +70,7 @@ class Participant {
   void applyCommonQos(Qos& qos, const std::string& topic_name) const;
 
   ParticipantConfig config_;
+  std::shared_ptr<LossCounters> loss_counters_ = std::make_shared<LossCounters>();
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
