@@ -61,6 +61,9 @@ RobotAgent::RobotAgent(AgentConfig config)
   pc.step_ms = config_.scenario.step_ms;
   pc.max_robots = static_cast<int>(fleet_.size()) + 8;
   pc.loss = config_.loss;
+  // Fixed, distinct ports per robot: index in the fleet + 1 (0 is the runner's).
+  if (const int index = config_.scenario.indexOf(self_.id); index + 1 <= 110)
+    pc.participant_id = index + 1;
   pc.loss_seed = config_.loss_seed;
   participant_ = std::make_unique<dds::Participant>(pc);
   reservation_writer_ = participant_->createWriter(dds::kReservationTopic);

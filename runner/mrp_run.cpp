@@ -102,6 +102,9 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& output) {
       ::dup2(fd, STDERR_FILENO);
       ::close(fd);
     }
+    // The runner's own DDS sockets must not leak into the agents.
+    for (int other = 3; other < 4096; ++other)
+      ::close(other);
     std::vector<char*> argv;
     for (const auto& a : args)
       argv.push_back(const_cast<char*>(a.c_str()));
@@ -366,6 +369,7 @@ int run(const RunOptions& opt) {
   mrp::dds::ParticipantConfig pc;
   pc.domain = domain.domain();
   pc.name = "mrp_runner";
+  pc.participant_id = 0;
   pc.step_ms = scenario.step_ms;
   pc.max_robots = static_cast<int>(n) + 8;
   mrp::dds::Participant participant(pc);

@@ -40,6 +40,7 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name(config.name);
+  if (config.participant_id >= 0) qos.wire_protocol().participant_id = config.participant_id;
   // A killed process must be noticed within a few ticks, not the default 20 s; a large fleet
   // on a small machine needs more slack, or starved but live processes get declared dead.
   const int lease_ms = std::max(5 * config.step_ms, 1000 + 40 * config.max_robots);
@@ -152,6 +153,10 @@ fdds::DataReader* Participant::createReader(const std::string& topic_name,
                                             fdds::DataReaderListener* listener) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   applyCommonQos(qos, topic_name);
+  // Room for samples that arrive while an earlier one is being repaired: a reliable reader
+  // holds them until the gap is filled, and with one slot per robot it stalls under loss.
+  qos.resource_limits().max_samples_per_instance = 8;
+  qos.resource_limits().max_samples = 8 * config_.max_robots;
   fdds::StatusMask mask = fdds::StatusMask::data_available();
   mask << fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched();
   return check(subscriber_->create_datareader(topic(topic_name), qos, listener, mask),

@@ -33,6 +33,10 @@ struct ParticipantConfig {
   int max_robots = 64;
   /// Drop each outgoing RTPS message with this probability (fault injection below DDS
   /// reliability: lost samples are repaired by heartbeats and acknacks, as on a lossy network).
+  /// Participant id, which fixes the UDP ports (7400 + 250 * domain + 10 + 2 * id): processes
+  /// started at the same instant could otherwise pick the same id and share ports, and then some
+  /// pairs never hear each other. -1: let Fast DDS pick. At most 110 (ports of the next domain).
+  int participant_id = -1;
   double loss = 0.0;
   std::uint64_t loss_seed = 1;
 };
