@@ -1,0 +1,97 @@
+// The execution rule (DESIGN.md section 4): who may enter a cell, from what a robot knows.
+#include <gtest/gtest.h>
+
+#include "mrp/fleet_view.hpp"
+
+namespace mrp {
+namespace {
+
+PeerView peer(RobotId id, TimedPath plan, int step, Cell cell, std::uint32_t version = 1) {
+  PeerView p;
+  p.id = id;
+  p.priority = {0, id};
+  p.plans[version] = std::move(plan);
+  p.executing_version = version;
+  p.step_index = step;
+  p.cell = cell;
+  p.has_state = true;
+  return p;
+}
+
+// Corridor cells 0 1 2 3 4.
+TEST(Precedence, FollowerWaitsUntilLeaderReportsLeaving) {
+  const OwnPlan me{2, {0, 2}, 1, {0, {0, 1, 2, 3}}};   // enters 1 at tick 1
+  PeerView leader = peer(1, {0, {1, 2, 3, 4}}, 0, 1);  // in 1 at tick 0, leaves at tick 1
+  EXPECT_TRUE(moveBlockedBy(me, 1, {&leader}));        // still reported in cell 1
+  leader.step_index = 1;
+  leader.cell = 2;
+  EXPECT_FALSE(moveBlockedBy(me, 1, {&leader}));
+}
+
+TEST(Precedence, LaterVisitMustWaitForEarlierOneEvenWhenCellLooksFree) {
+  const OwnPlan me{2, {0, 2}, 1, {0, {0, 0, 0, 1}}};     // enters 1 at tick 3
+  PeerView early = peer(1, {0, {3, 2, 1, 1, 5}}, 0, 3);  // planned in 1 at ticks 2 and 3... then 5
+  // Its visit to 1 is planned before ours and not finished (it is still at its first step).
+  EXPECT_TRUE(moveBlockedBy(me, 3, {&early}));
+  early.step_index = 4;
+  early.cell = 5;
+  EXPECT_FALSE(moveBlockedBy(me, 3, {&early}));
+}
+
+TEST(Precedence, EarlierVisitDoesNotWaitForLaterOne) {
+  const OwnPlan me{2, {0, 2}, 1, {0, {0, 1, 2}}};          // in 1 at tick 1
+  const PeerView late = peer(1, {0, {4, 3, 2, 1}}, 0, 4);  // in 1 at tick 3, after us
+  EXPECT_FALSE(moveBlockedBy(me, 1, {&late}));
+}
+
+TEST(Precedence, TiesGoToHigherPriority) {
+  const OwnPlan me{2, {0, 2}, 1, {0, {0, 1}}};        // enters 1 at tick 1
+  const PeerView rival = peer(1, {0, {2, 1}}, 0, 2);  // also enters 1 at tick 1, higher priority
+  EXPECT_TRUE(moveBlockedBy(me, 1, {&rival}));
+  const OwnPlan boss{1, {0, 1}, 1, {0, {2, 1}}};
+  const PeerView low = peer(2, {0, {0, 1}}, 0, 0);
+  EXPECT_FALSE(moveBlockedBy(boss, 1, {&low}));
+}
+
+TEST(Precedence, NewerPublishedPlanCountsUntilThePeerReportsItsSwitch) {
+  const OwnPlan me{2, {0, 2}, 1, {0, {0, 0, 0, 1}}};  // enters 1 at tick 3
+  PeerView p = peer(1, {0, {4, 4, 4, 4, 4}}, 0, 4);   // executing v1: never near 1
+  EXPECT_FALSE(moveBlockedBy(me, 3, {&p}));
+  p.plans[2] = TimedPath{0, {4, 3, 2, 1, 0}};  // v2 published, in 1 at tick 3 too
+  EXPECT_TRUE(moveBlockedBy(me, 3, {&p}));     // it may switch any moment
+}
+
+TEST(Precedence, DeadRobotBlocksItsCellAndItsNextCell) {
+  const OwnPlan me{2, {0, 2}, 1, {0, {0, 1, 2, 3}}};
+  PeerView dead = peer(1, {0, {2, 3}}, 0, 2);
+  dead.alive = false;
+  EXPECT_FALSE(moveBlockedBy(me, 1, {&dead}));
+  EXPECT_TRUE(moveBlockedBy(me, 2, {&dead}));  // its last reported cell
+  EXPECT_TRUE(moveBlockedBy(me, 3, {&dead}));  // it may already be there
+  EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3}));
+}
+
+TEST(Precedence, ParkedRobotBlocksForEver) {
+  const OwnPlan me{2, {0, 2}, 1, {0, {0, 0, 0, 1, 2}}};  // passes 1 at tick 3
+  const PeerView parked = peer(1, {0, {2, 1}}, 1, 1);    // arrived at 1 at tick 1 and stays
+  const auto block = moveBlockedBy(me, 3, {&parked});
+  ASSERT_TRUE(block);
+  EXPECT_EQ(block->peer, 1u);
+}
+
+TEST(TimedPath, ConflictsIncludeWaitingBeforeStartAndStayingAtTheEnd) {
+  const TimedPath a{0, {0, 1, 2}};
+  const TimedPath b{5, {2, 3}};  // waits at 2 until tick 5: meets a, which arrives at 2 at tick 2
+  const auto c = firstConflict(a, b, 0);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->tick, 2);
+  const TimedPath swap_a{0, {0, 1}};
+  const TimedPath swap_b{0, {1, 0}};
+  const auto s = firstConflict(swap_a, swap_b, 0);
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->swap);
+  EXPECT_FALSE(firstConflict(TimedPath{0, {0, 1, 2}}, TimedPath{0, {3, 4}}, 0));
+}
+
+}  // namespace
+}  // namespace mrp
