@@ -4,3 +4,6 @@ target_link_libraries(mrp-plan PRIVATE mrp::common CLI11::CLI11 mrp_warnings)
 add_executable(mrp-run mrp_run.cpp)
 target_link_libraries(mrp-run PRIVATE mrp::common mrp::middleware CLI11::CLI11 mrp_warnings)
 add_dependencies(mrp-run robot_agent)
+
+add_executable(mrp-rogue mrp_rogue.cpp)
+target_link_libraries(mrp-rogue PRIVATE mrp::common mrp::middleware CLI11::CLI11 mrp_warnings)

@@ -45,8 +45,9 @@ add_executable(test_runner_lifecycle test_runner_lifecycle.cpp)
 target_link_libraries(test_runner_lifecycle PRIVATE GTest::gtest_main mrp_warnings)
 target_compile_definitions(test_runner_lifecycle PRIVATE
   MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
-add_dependencies(test_runner_lifecycle mrp-run robot_agent)
+  MRP_RUN_EXE="$<TARGET_FILE:mrp-run>"
+  MRP_ROGUE_EXE="$<TARGET_FILE:mrp-rogue>")
+add_dependencies(test_runner_lifecycle mrp-run robot_agent mrp-rogue)
 gtest_discover_tests(test_runner_lifecycle DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)
 
 add_executable(test_sample_validation test_sample_validation.cpp)

@@ -1,4 +1,5 @@
-// Ctrl-C on mrp-run stops every agent it started (no orphans) and leaves no shared-memory files.
+// The runner as a user and an attacker meet it: Ctrl-C stops every agent it started (no orphans,
+// no shared-memory files), and a rogue participant's garbage is rejected.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -82,6 +83,53 @@ TEST(RunnerLifecycle, InterruptStopsAllAgentsAndLeavesNoSharedMemory) {
     EXPECT_TRUE(shm_before.count(name)) << "left in /dev/shm: " << name;
   }
   fs::remove_all(logs);
+}
+
+TEST(RunnerLifecycle, RogueParticipantIsRejectedAndCannotCauseCollisions) {
+  constexpr int kDomain = 68;
+  const fs::path dir = fs::temp_directory_path() / ("mrp_rogue_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path logs = dir / "logs";
+  const fs::path report = dir / "report.json";
+  const std::string scenario = MRP_SOURCE_DIR "/scenarios/random-30.yaml";
+  const std::string domain = std::to_string(kDomain);
+  const pid_t runner = ::fork();
+  ASSERT_GE(runner, 0);
+  if (runner == 0) {
+    ::execl(MRP_RUN_EXE, MRP_RUN_EXE, scenario.c_str(), "--agents", "8", "--quiet", "--domain",
+            domain.c_str(), "--log-dir", logs.c_str(), "--report", report.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Join once the agents exist, and keep publishing garbage through planning and execution.
+  EXPECT_TRUE(waitFor([&] { return fs::exists(logs / "robot-8.log"); }, std::chrono::seconds(60)));
+  const pid_t rogue = ::fork();
+  ASSERT_GE(rogue, 0);
+  if (rogue == 0) {
+    ::execl(MRP_ROGUE_EXE, MRP_ROGUE_EXE, "--scenario", scenario.c_str(), "--fleet", "8",
+            "--domain", domain.c_str(), "--seconds", "8", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(runner, &status, 0), runner);
+  ::waitpid(rogue, nullptr, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);  // every robot arrived, no collision in the logs
+  std::ifstream in(report);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("\"collisions\": 0"), std::string::npos);
+  // Every kind of garbage was seen and rejected by some robot.
+  std::string reasons;
+  for (int id = 1; id <= 8; ++id) {
+    std::ifstream summary(logs / ("robot-" + std::to_string(id) + ".summary.json"));
+    reasons += std::string((std::istreambuf_iterator<char>(summary)), {});
+  }
+  for (const char* reason :
+       {"unknown robot id", "cell outside the map or blocked", "implausible first tick",
+        "oversized plan", "forged own id", "implausible tick"}) {
+    EXPECT_NE(reasons.find(reason), std::string::npos) << reason;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,0 +1,84 @@
+// mrp-rogue: a misbehaving participant for tests. It joins a run's domain and publishes garbage
+// reservations and states (unknown ids, cells outside the map or blocked, ticks far away,
+// oversized plans, forged ids of live robots with implausible content) for a while.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include "Reservation.h"
+#include "RobotState.h"
+#include "mrp/dds/participant.hpp"
+#include "mrp/guarded_main.hpp"
+#include "mrp/scenario.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Publish garbage on an mrp domain (for robustness tests)"};
+  std::string scenario_file;
+  int domain = 0;
+  double seconds = 10.0;
+  app.add_option("--scenario", scenario_file, "Scenario YAML file (for the map and ids)")
+      ->required();
+  app.add_option("--domain", domain, "DDS domain id")->required()->check(CLI::Range(0, 232));
+  app.add_option("--seconds", seconds, "How long to keep publishing")->capture_default_str();
+  std::size_t fleet = 0;
+  // Liveliness leases scale with the fleet size, and a writer offering a longer lease than the
+  // readers request does not match: use the run's fleet size.
+  app.add_option("--fleet", fleet, "Only the first N robots of the scenario take part");
+  CLI11_PARSE(app, argc, argv);
+  return mrp::guardedMain([&] {
+    mrp::Scenario scenario = mrp::loadScenario(scenario_file);
+    scenario.keepFirstRobots(fleet);
+    mrp::dds::ParticipantConfig pc;
+    pc.domain = domain;
+    pc.name = "mrp_rogue";
+    pc.step_ms = scenario.step_ms;
+    pc.max_robots = static_cast<int>(scenario.robots.size()) + 8;
+    // Fast DDS picks a free participant id, within the range the robots probe.
+    mrp::dds::Participant participant(pc);
+    auto* reservations = participant.createWriter(mrp::dds::kReservationTopic);
+    auto* states = participant.createWriter(mrp::dds::kStateTopic);
+    mrp::Cell blocked = mrp::kNoCell;
+    for (mrp::Cell c = 0; c < scenario.grid.size() && blocked == mrp::kNoCell; ++c) {
+      if (!scenario.grid.passable(c)) blocked = c;
+    }
+    const mrp::RobotId live = scenario.robots.front().id;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    int round = 0;
+    while (std::chrono::steady_clock::now() < until) {
+      const auto reservation = [&](mrp::RobotId id, std::vector<std::int32_t> cells,
+                                   int first_tick) {
+        mrp::msg::Reservation r;
+        r.robot_id(id);
+        r.priority(0);  // claims the highest priority
+        r.plan_version(1000 + static_cast<std::uint32_t>(round));
+        r.first_tick(first_tick);
+        r.cells(std::move(cells));
+        reservations->write(&r);
+      };
+      reservation(9999, {0, 1, 2}, 0);                               // unknown robot
+      reservation(live, {-5, 1000000}, 0);                           // outside the map
+      if (blocked != mrp::kNoCell) reservation(live, {blocked}, 0);  // on an obstacle
+      reservation(live, {0}, 100000000);                             // far in the future
+      reservation(live, std::vector<std::int32_t>(200000, 0), 0);    // oversized
+      mrp::msg::RobotState s;
+      s.robot_id(live);  // forged id of a live robot
+      s.tick(100000000);
+      s.cell(-7);
+      states->write(&s);
+      s.robot_id(4242);
+      s.tick(0);
+      s.cell(0);
+      states->write(&s);
+      ++round;
+      if (round % 20 == 0) {
+        eprosima::fastdds::dds::PublicationMatchedStatus matched;
+        reservations->get_publication_matched_status(matched);
+        std::cerr << "rogue: round " << round << ", matched readers " << matched.current_count
+                  << "\n";
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return 0;
+  });
+}
