@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "mrp/dds/fleet_updates.hpp"
 #include "mrp/reservation_table.hpp"
 #include "mrp/single_agent_planner.hpp"
 
@@ -105,13 +106,9 @@ void RobotAgent::onReservation(const mrp::msg::Reservation& r, const dds::Handle
   if (auto why = dds::checkReservation(r, limits_, currentTick())) return reject(*why);
   PeerView& p = peer(r.robot_id());
   writers_[writer] = p.id;
-  p.priority = {r.priority(), p.id};
-  if (r.plan_version() < p.executing_version || p.plans.count(r.plan_version())) return;
-  p.plans[r.plan_version()] = TimedPath{r.first_tick(), Path(r.cells().begin(), r.cells().end())};
+  if (!dds::recordReservation(p, r, kMaxKeptVersions)) return;
   dirty_peers_.insert(p.id);
   higher_versions_dirty_ = true;
-  while (p.plans.size() > kMaxKeptVersions)
-    p.plans.erase(p.plans.begin());
   peers_changed_ = true;
   ack_due_ = true;
   wake_.notify_all();
@@ -127,7 +124,9 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   if (auto why = dds::checkState(s, limits_, currentTick())) return reject(*why);
   PeerView& p = peer(s.robot_id());
   writers_[writer] = p.id;
-  if (s.tick() < p.state_tick) return;  // older than what we have
+  const dds::StateUpdate update = dds::recordState(p, s);
+  if (!update.accepted) return;  // older than what we have
+  if (update.plans_dropped) higher_versions_dirty_ = true;
   // A killed process sends nothing new (each sample reaches a reader once), so a report after
   // we declared the peer dead means it was only starved or its messages were lost.
   if (!p.alive) {
@@ -135,21 +134,6 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
     dirty_peers_.insert(p.id);
     higher_versions_dirty_ = true;
     ++revived_peers_;
-  }
-  p.has_state = true;
-  p.last_heard = std::chrono::steady_clock::now();
-  p.state_tick = s.tick();
-  p.cell = s.cell();
-  p.executing_version = s.plan_version();
-  p.reported_latest_version = s.latest_plan_version();
-  p.settled = s.settled();
-  p.step_index = s.step_index();
-  p.arrived = s.status() == mrp::msg::RobotStatus::ARRIVED;
-  p.seen.clear();
-  for (const auto& v : s.seen_versions())
-    p.seen[v.robot_id()] = v.plan_version();
-  if (std::erase_if(p.plans, [&](const auto& kv) { return kv.first < p.executing_version; }) > 0) {
-    higher_versions_dirty_ = true;
   }
   peers_changed_ = true;
   wake_.notify_all();

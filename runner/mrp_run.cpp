@@ -24,6 +24,7 @@
 #include "Control.h"
 #include "Reservation.h"
 #include "RobotState.h"
+#include "mrp/dds/fleet_updates.hpp"
 #include "mrp/dds/participant.hpp"
 #include "mrp/dds/validation.hpp"
 #include "mrp/distance_table.hpp"
@@ -116,108 +117,78 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& output) {
   return pid;
 }
 
-/// What the runner hears on the DDS topics: the latest plan and state of every robot.
+/// What the runner hears on the DDS topics, kept as the agents keep it (mrp::PeerView).
 class Monitor {
  public:
   Monitor(mrp::dds::Participant& participant, const mrp::Scenario& scenario)
       : limits_{&grid_, &fleet_, std::max(10000, 4 * scenario.grid.size()), 1000},
         grid_(scenario.grid) {
-    for (const auto& r : scenario.robots)
+    for (const auto& r : scenario.robots) {
       fleet_.insert(r.id);
+      peers_[r.id].id = r.id;
+    }
     reservations_ = std::make_unique<mrp::dds::Subscription<mrp::msg::Reservation>>(
         participant, mrp::dds::kReservationTopic, [this](const auto& r, const auto&) {
           std::lock_guard lock(mutex_);
           if (mrp::dds::checkReservation(r, limits_, -1)) return void(++rejected_);
-          auto& plan = plans_[r.robot_id()];
-          if (r.plan_version() >= plan.version) {
-            plan.version = r.plan_version();
-            plan.path = {r.first_tick(), mrp::Path(r.cells().begin(), r.cells().end())};
-          }
+          mrp::dds::recordReservation(peers_.at(r.robot_id()), r);
         });
     states_ = std::make_unique<mrp::dds::Subscription<mrp::msg::RobotState>>(
         participant, mrp::dds::kStateTopic, [this](const auto& s, const auto&) {
           std::lock_guard lock(mutex_);
           if (mrp::dds::checkState(s, limits_, -1)) return void(++rejected_);
-          auto& st = states_by_robot_[s.robot_id()];
-          if (s.tick() < st.tick && st.received) return;
-          st.received = true;
-          st.tick = s.tick();
-          st.cell = s.cell();
-          st.version = s.plan_version();
-          st.step = s.step_index();
-          st.latest_version = s.latest_plan_version();
-          st.settled = s.settled();
-          st.status = s.status();
-          st.seen.clear();
-          for (const auto& v : s.seen_versions())
-            st.seen[v.robot_id()] = v.plan_version();
+          mrp::dds::recordState(peers_.at(s.robot_id()), s);
         });
   }
-
-  struct Plan {
-    std::uint32_t version = 0;
-    mrp::TimedPath path;
-  };
-  struct State {
-    bool received = false;
-    int tick = -1;
-    mrp::Cell cell = mrp::kNoCell;
-    std::uint32_t version = 0;
-    std::uint32_t latest_version = 0;
-    int step = -1;
-    bool settled = false;
-    mrp::msg::RobotStatus status = mrp::msg::RobotStatus::STARTING;
-    std::map<RobotId, std::uint32_t> seen;
-  };
 
   /// Every robot in `robots` has discovered all the others (lists their plans as seen).
   bool discovered(const std::vector<RobotId>& robots) const {
     std::lock_guard lock(mutex_);
     for (RobotId r : robots) {
-      const auto it = states_by_robot_.find(r);
-      if (it == states_by_robot_.end()) return false;
+      const mrp::PeerView& p = peers_.at(r);
+      if (!p.has_state) return false;
       for (RobotId o : robots) {
-        if (o != r && !it->second.seen.count(o)) return false;
+        if (o != r && !p.seen.count(o)) return false;
       }
     }
     return true;
   }
 
-  /// Every robot executes its latest plan, every other robot has seen it, and the plans are
-  /// pairwise conflict-free: the moment the fleet may start.
+  /// Every robot executes its newest plan, made against settled robots above it, every other
+  /// robot has seen it, and the plans are pairwise conflict-free: the moment the fleet may start.
   bool converged(const std::vector<RobotId>& robots) const {
     std::lock_guard lock(mutex_);
     for (RobotId r : robots) {
-      const auto p = plans_.find(r);
-      const auto s = states_by_robot_.find(r);
-      if (p == plans_.end() || s == states_by_robot_.end() ||
-          s->second.version != p->second.version) {
+      const mrp::PeerView& p = peers_.at(r);
+      if (!p.has_state || p.plans.empty() || p.executing_version != p.latestVersion() ||
+          p.reported_latest_version != p.executing_version || !p.settled) {
         return false;
       }
       for (RobotId o : robots) {
         if (o == r) continue;
-        const auto so = states_by_robot_.find(o);
-        if (so == states_by_robot_.end()) return false;
-        const auto seen = so->second.seen.find(r);
-        if (seen == so->second.seen.end() || seen->second < p->second.version) return false;
+        const auto seen = peers_.at(o).seen.find(r);
+        if (seen == peers_.at(o).seen.end() || seen->second < p.latestVersion()) return false;
       }
     }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       for (std::size_t j = i + 1; j < robots.size(); ++j) {
-        if (mrp::firstConflict(plans_.at(robots[i]).path, plans_.at(robots[j]).path, 0))
+        if (mrp::firstConflict(*peers_.at(robots[i]).latestPlan(),
+                               *peers_.at(robots[j]).latestPlan(), 0)) {
           return false;
+        }
       }
     }
     return true;
   }
 
-  std::map<RobotId, Plan> plans() const {
+  std::map<RobotId, mrp::PeerView> peers() const {
     std::lock_guard lock(mutex_);
-    return plans_;
+    return peers_;
   }
-  std::map<RobotId, State> states() const {
+  std::size_t planned() const {
     std::lock_guard lock(mutex_);
-    return states_by_robot_;
+    return static_cast<std::size_t>(std::count_if(
+        peers_.begin(), peers_.end(), [](const auto& kv) { return !kv.second.plans.empty(); }));
   }
   std::int64_t rejected() const {
     std::lock_guard lock(mutex_);
@@ -229,8 +200,7 @@ class Monitor {
   std::set<RobotId> fleet_;
   mrp::dds::SampleLimits limits_;
   mrp::Grid grid_;
-  std::map<RobotId, Plan> plans_;
-  std::map<RobotId, State> states_by_robot_;
+  std::map<RobotId, mrp::PeerView> peers_;
   std::int64_t rejected_ = 0;
   std::unique_ptr<mrp::dds::Subscription<mrp::msg::Reservation>> reservations_;
   std::unique_ptr<mrp::dds::Subscription<mrp::msg::RobotState>> states_;
@@ -473,7 +443,7 @@ int run(const RunOptions& opt) {
                 std::to_string(static_cast<int>(start_timeout)) + " s";
     if (!failure.empty()) break;
     if (polls % 25 == 0) {
-      progress("planning: " + std::to_string(monitor.plans().size()) + "/" + std::to_string(n) +
+      progress("planning: " + std::to_string(monitor.planned()) + "/" + std::to_string(n) +
                    " plans, " + std::to_string(static_cast<int>(elapsed)) + " s",
                false);
     }
@@ -503,8 +473,11 @@ int run(const RunOptions& opt) {
   std::uint64_t epoch = 0;
   if (failure.empty()) {
     int planned_makespan = 0;
-    for (const auto& [id, p] : monitor.plans())
-      planned_makespan = std::max(planned_makespan, p.path.arrivalTick());
+    for (const auto& [id, p] : monitor.peers()) {
+      if (const mrp::TimedPath* plan = p.latestPlan()) {
+        planned_makespan = std::max(planned_makespan, plan->arrivalTick());
+      }
+    }
     if (max_ticks == 0) max_ticks = 2 * planned_makespan + 40 + static_cast<int>(n);
     // Phase 2: GO, a little ahead so every robot hears it before tick 0.
     epoch = unixMs() + static_cast<std::uint64_t>(std::max(500, 2 * scenario.step_ms));
@@ -515,6 +488,7 @@ int run(const RunOptions& opt) {
     control->write(&go);
     std::vector<bool> launched(n, false);
     int all_arrived_since = -1;
+    int last_shown = -2;  // the tick of the last progress line
     std::set<mrp::Cell> dead_cells;
     for (;;) {
       const std::uint64_t now_ms = unixMs();
@@ -540,35 +514,25 @@ int run(const RunOptions& opt) {
           }
         }
       }
-      const auto states = monitor.states();
+      const auto peers = monitor.peers();
+      // Where the agents believe the dead robots may be, by the same rule they use.
       dead_cells.clear();
       for (const auto& [id, t] : killed) {
-        if (const auto it = states.find(id); it != states.end()) {
-          dead_cells.insert(it->second.cell);
-          const auto plans_now = monitor.plans();
-          const auto pl = plans_now.find(id);
-          if (pl != plans_now.end() && pl->second.version == it->second.version &&
-              it->second.step + 1 >= 0 &&
-              it->second.step + 1 < static_cast<int>(pl->second.path.cells.size())) {
-            dead_cells.insert(pl->second.path.cells[static_cast<std::size_t>(it->second.step + 1)]);
-          }
-        }
+        for (const mrp::Cell c : peers.at(id).deadCells())
+          dead_cells.insert(c);
       }
       int arrived = 0;
       int waiting = 0;
       std::uint32_t versions = 0;
-      for (const auto& [id, s] : states) {
-        if (killed.count(id)) continue;
+      for (const auto& [id, p] : peers) {
+        versions += p.latestVersion();
+        if (killed.count(id) || !p.has_state) continue;
         // A survivor whose goal is held for ever by a dead robot can never arrive.
-        const int index = scenario.indexOf(id);
         const bool goal_taken =
-            index >= 0 && dead_cells.count(instance.agents[static_cast<std::size_t>(index)].goal);
-        arrived += s.status == mrp::msg::RobotStatus::ARRIVED || goal_taken;
-        waiting += s.status == mrp::msg::RobotStatus::WAITING ||
-                   s.status == mrp::msg::RobotStatus::PLANNING;
+            dead_cells.count(instance.agents[static_cast<std::size_t>(scenario.indexOf(id))].goal);
+        arrived += p.status == mrp::PeerStatus::Arrived || goal_taken;
+        waiting += p.status == mrp::PeerStatus::Waiting || p.status == mrp::PeerStatus::Planning;
       }
-      for (const auto& [id, p] : monitor.plans())
-        versions += p.version;
       const bool everyone_launched =
           std::all_of(scenario.robots.begin(), scenario.robots.end(),
                       [&](const auto& r) { return r.launch_tick <= std::max(tick, 0); });
@@ -577,7 +541,6 @@ int run(const RunOptions& opt) {
       } else {
         all_arrived_since = -1;
       }
-      static int last_shown = -2;
       if (tick != last_shown) {
         last_shown = tick;
         progress("tick " + std::to_string(tick) + " | arrived " + std::to_string(arrived) + "/" +
@@ -626,8 +589,7 @@ int run(const RunOptions& opt) {
     executed.push_back(mrp::executedPath(log, horizon));
   const auto conflicts = mrp::findConflicts(executed, instance.grid.size());
 
-  const auto plans = monitor.plans();
-  const auto final_states = monitor.states();
+  const auto final_peers = monitor.peers();
   nlohmann::json robots = nlohmann::json::array();
   int arrived = 0;
   int killed_count = 0;
@@ -654,17 +616,8 @@ int run(const RunOptions& opt) {
       for (const auto& [id, t] : killed) {
         // Where the others believe the dead robot may be: its last logged cell, its last
         // reported cell and the next cell of its plan (mrp::PeerView::deadCells).
-        std::vector<mrp::Cell> cells{
-            executed[static_cast<std::size_t>(scenario.indexOf(id))].back()};
-        if (const auto st = final_states.find(id); st != final_states.end()) {
-          cells.push_back(st->second.cell);
-          const auto pl = plans.find(id);
-          if (pl != plans.end() && pl->second.version == st->second.version &&
-              st->second.step + 1 >= 0 &&
-              st->second.step + 1 < static_cast<int>(pl->second.path.cells.size())) {
-            cells.push_back(pl->second.path.cells[static_cast<std::size_t>(st->second.step + 1)]);
-          }
-        }
+        std::vector<mrp::Cell> cells = final_peers.at(id).deadCells();
+        cells.push_back(executed[static_cast<std::size_t>(scenario.indexOf(id))].back());
         for (const mrp::Cell c : cells) {
           if (c != mrp::kNoCell) free_cells[static_cast<std::size_t>(c)] = 0;
         }
@@ -673,9 +626,6 @@ int run(const RunOptions& opt) {
       const mrp::Grid without_dead(instance.grid.width(), instance.grid.height(), free_cells);
       excused = !mrp::DistanceTable(without_dead, a.goal).reachable(path.back());
     }
-    mrp::Path trimmed = path;
-    while (!trimmed.empty() && trimmed.front() == mrp::kNoCell)
-      trimmed.erase(trimmed.begin());
     const int cost = at_goal ? mrp::pathCost(path) : -1;
     arrived += at_goal;
     killed_count += was_killed;
@@ -692,10 +642,10 @@ int run(const RunOptions& opt) {
                                     : excused  ? "goal_unreachable"
                                                : "not_arrived"},
                          {"arrival_tick", cost}};
-    if (const auto p = plans.find(r.id); p != plans.end()) {
-      robot["plan_version"] = p->second.version;
-      robot["planned_arrival_tick"] = p->second.path.arrivalTick();
-      planned_soc += p->second.path.arrivalTick();
+    if (const mrp::TimedPath* plan = final_peers.at(r.id).latestPlan()) {
+      robot["plan_version"] = final_peers.at(r.id).latestVersion();
+      robot["planned_arrival_tick"] = plan->arrivalTick();
+      planned_soc += plan->arrivalTick();
     }
     std::ifstream summary_file(log_dir / ("robot-" + std::to_string(r.id) + ".summary.json"));
     if (summary_file) {

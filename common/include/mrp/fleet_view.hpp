@@ -23,6 +23,17 @@ struct PriorityKey {
   auto operator<=>(const PriorityKey&) const = default;
 };
 
+/// What a robot reports doing; the order of mrp::msg::RobotStatus.
+enum class PeerStatus : std::uint8_t {
+  Starting,
+  Planning,
+  Waiting,
+  Moving,
+  Arrived,
+  Failed,
+  Stopped
+};
+
 struct PeerView {
   RobotId id = 0;
   PriorityKey priority;
@@ -38,7 +49,7 @@ struct PeerView {
   std::uint32_t reported_latest_version = 0;
   bool settled = false;
   int step_index = -1;
-  bool arrived = false;
+  PeerStatus status = PeerStatus::Starting;
   /// Versions of other robots (and ours) this peer has seen.
   std::unordered_map<RobotId, std::uint32_t> seen;
 
