@@ -271,6 +271,11 @@ bool RobotAgent::settled() const {
          higherPrioritySettled();
 }
 
+bool RobotAgent::unpublishedNews() const {
+  return ack_due_ || settled() != published_settled_ ||
+         next_version_ - 1 != published_latest_version_;
+}
+
 bool RobotAgent::plan(int now, bool escape) {
   const Stopwatch watch;
   planned_against_ = higherPriorityVersions();
@@ -495,17 +500,14 @@ int RobotAgent::run() {
     replanIfNeeded(now);
     switchIfAcknowledged();
     peers_changed_ = false;
-    // Before the epoch, and between decisions, keep the others informed: acks go out at once.
-    // Acknowledgements and changes of our own plan or settledness go out at once (a little
-    // throttled): the robots below wait for them.
+    // Before the epoch, and between decisions, keep the others informed. Acknowledgements and
+    // changes of our own plan or settledness go out at once (a little throttled): the robots
+    // below wait for them.
     const auto since_publish = Clock::now() - last_state_publish_;
-    const bool news = ack_due_ || settled() != published_settled_ ||
-                      next_version_ - 1 != published_latest_version_;
-    if ((news && since_publish >= step / 16) || since_publish >= step)
+    if ((unpublishedNews() && since_publish >= step / 16) || since_publish >= step) {
       publishState(std::max(last_tick_done_, -1));
-    const bool news_waiting = ack_due_ || settled() != published_settled_ ||
-                              next_version_ - 1 != published_latest_version_;
-    Clock::time_point wake_at = Clock::now() + (news_waiting ? step / 16 : step / 2);
+    }
+    Clock::time_point wake_at = Clock::now() + (unpublishedNews() ? step / 16 : step / 2);
     if (epoch_ms_) {
       const auto next_tick = std::chrono::milliseconds(
           *epoch_ms_ + static_cast<std::uint64_t>(last_tick_done_ + 1) *

@@ -83,6 +83,8 @@ class RobotAgent {
   const std::map<RobotId, std::uint32_t>& higherPriorityVersions() const;
   bool higherPrioritySettled() const;
   bool settled() const;
+  /// Something our last state sample did not say yet (an ack, a new plan, settledness).
+  bool unpublishedNews() const;
 
   AgentConfig config_;
   Instance instance_;

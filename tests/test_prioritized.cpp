@@ -71,10 +71,9 @@ TEST(Prioritized, EverySolutionPassesTheValidatorOnRandomInstances) {
   EXPECT_GE(solved, runs / 2) << "too few solved runs for the check to mean much";
 }
 
-TEST(Prioritized, SippAndAStarGiveTheSameCostsRobotByRobot) {
-  // Each robot's optimal arrival is unique, but two optimal paths may differ and steer later
-  // robots differently; on an open map with few robots both planners agree robot by robot on
-  // the first robot, whose arrival is its shortest distance.
+TEST(Prioritized, HighestPriorityRobotGetsItsShortestPathWithBothPlanners) {
+  // Later robots may differ: two optimal paths of one robot can steer the robots below it
+  // differently. The first robot plans alone, so both planners must give its shortest distance.
   std::mt19937_64 rng(5);
   const Grid grid = test::randomGrid(20, 20, 0.15, rng);
   for (int i = 0; i < 20; ++i) {
