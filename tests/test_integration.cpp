@@ -52,8 +52,11 @@ class MultiProcess : public ::testing::Test {
     return r;
   }
 
-  /// The ground truth: read every robot's trajectory log and look for conflicts ourselves.
-  static std::size_t collisionsInLogs(const mrp::Scenario& scenario, const fs::path& log_dir) {
+  /// The ground truth: read every robot's trajectory log and look for conflicts ourselves
+  /// (a killed robot stays in its last logged cell for ever). With `all_arrive`, every robot
+  /// must also end at its goal.
+  static std::size_t collisionsInLogs(const mrp::Scenario& scenario, const fs::path& log_dir,
+                                      bool all_arrive = true) {
     std::vector<mrp::TrajectoryLog> logs;
     int horizon = 0;
     for (const auto& r : scenario.robots) {
@@ -65,11 +68,22 @@ class MultiProcess : public ::testing::Test {
     std::vector<mrp::Path> paths;
     for (const auto& log : logs)
       paths.push_back(mrp::executedPath(log, horizon));
-    for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (std::size_t i = 0; all_arrive && i < paths.size(); ++i) {
       EXPECT_EQ(paths[i].back(), scenario.grid.cellOf(scenario.robots[i].goal))
           << "robot " << scenario.robots[i].id;
     }
     return mrp::findConflicts(paths, scenario.grid.size()).size();
+  }
+
+  /// A fault-free run of the first `agents` robots (0: all): everyone arrives, no collision,
+  /// and the costs of in-process prioritized planning.
+  void expectFaultFreeRun(const std::string& name, int domain, std::size_t agents) {
+    const auto r = run(name, domain, agents > 0 ? "--agents " + std::to_string(agents) : "");
+    ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+    const auto s = scenario(name, agents);
+    EXPECT_EQ(r.report["arrived"], s.robots.size());
+    EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+    expectSameCostsAsInProcess(s, r.report);
   }
 
   /// Fault-free decentralized planning converges to the in-process prioritized plan.
@@ -123,21 +137,11 @@ TEST_F(MultiProcess, CorridorSwapThroughPassingBay) {
 }
 
 TEST_F(MultiProcess, TenRobots) {
-  const auto r = run("random-30.yaml", 63, "--agents 10");
-  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
-  const auto s = scenario("random-30.yaml", 10);
-  EXPECT_EQ(r.report["arrived"], 10);
-  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
-  expectSameCostsAsInProcess(s, r.report);
+  expectFaultFreeRun("random-30.yaml", 63, 10);
 }
 
 TEST_F(MultiProcess, ThirtyRobots) {
-  const auto r = run("random-30.yaml", 64);
-  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
-  const auto s = scenario("random-30.yaml");
-  EXPECT_EQ(r.report["arrived"], 30);
-  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
-  expectSameCostsAsInProcess(s, r.report);
+  expectFaultFreeRun("random-30.yaml", 64, 30);
 }
 
 TEST_F(MultiProcess, LateJoinerReceivesEveryReservationAndFitsIn) {
@@ -170,18 +174,7 @@ TEST_F(MultiProcess, KilledRobotsAreDetectedAndAvoided) {
     survivors_done += status == "arrived" || status == "goal_unreachable";
   }
   EXPECT_EQ(survivors_done, 13);
-  // Ground truth, dead robots included: each stays in its last logged cell for ever.
-  std::vector<mrp::Path> paths;
-  int horizon = 0;
-  std::vector<mrp::TrajectoryLog> logs;
-  for (const auto& robot : s.robots) {
-    logs.push_back(
-        mrp::readTrajectoryLog(r.log_dir / ("robot-" + std::to_string(robot.id) + ".log")));
-    horizon = std::max(horizon, logs.back().entries.back().tick);
-  }
-  for (const auto& log : logs)
-    paths.push_back(mrp::executedPath(log, horizon));
-  EXPECT_TRUE(mrp::findConflicts(paths, s.grid.size()).empty());
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, /*all_arrive=*/false), 0u);  // dead robots included
 }
 
 }  // namespace
