@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mrp/dds/fleet_updates.hpp"
+#include "mrp/partition.hpp"
 #include "mrp/reservation_table.hpp"
 #include "mrp/single_agent_planner.hpp"
 
@@ -47,6 +48,7 @@ RobotAgent::RobotAgent(AgentConfig config)
   cell_ = config_.join_late ? kNoCell : self_.start;
   entered_ = !config_.join_late;
   epoch_ms_ = config_.epoch_ms;
+  if (epoch_ms_) shared_epoch_ms_ = *epoch_ms_;
 
   std::filesystem::create_directories(config_.log_dir);
   trajectory_.open(config_.log_dir / ("robot-" + std::to_string(self_.id) + ".log"));
@@ -66,6 +68,20 @@ RobotAgent::RobotAgent(AgentConfig config)
   if (const int index = config_.scenario.indexOf(self_.id); index + 1 <= 110)
     pc.participant_id = index + 1;
   pc.loss_seed = config_.loss_seed;
+  if (!config_.scenario.faults.partitions.empty()) {
+    for (const Agent& a : instance_.agents)
+      robot_by_participant_.push_back(a.id);  // participant id = index + 1
+    pc.link_down = [this](int participant_id) {
+      const int index = participant_id - 1;
+      if (index < 0 || index >= static_cast<int>(robot_by_participant_.size())) return false;
+      const std::uint64_t epoch = shared_epoch_ms_.load();
+      const std::uint64_t now = nowMs();
+      if (epoch == 0 || now < epoch) return false;
+      const int tick = static_cast<int>((now - epoch) / config_.scenario.step_ms);
+      return partitioned(config_.scenario.faults.partitions, self_.id,
+                         robot_by_participant_[static_cast<std::size_t>(index)], tick);
+    };
+  }
   participant_ = std::make_unique<dds::Participant>(pc);
   reservation_writer_ = participant_->createWriter(dds::kReservationTopic);
   state_writer_ = participant_->createWriter(dds::kStateTopic);
@@ -147,7 +163,10 @@ void RobotAgent::onControl(const mrp::msg::Control& c) {
     // An epoch more than a day away is garbage, not a run.
     if (c.epoch_ms() + 86400000ull < now || c.epoch_ms() > now + 86400000ull)
       return reject("implausible epoch");
-    if (!epoch_ms_) epoch_ms_ = c.epoch_ms();
+    if (!epoch_ms_) {
+      epoch_ms_ = c.epoch_ms();
+      shared_epoch_ms_ = c.epoch_ms();
+    }
   } else if (c.command() == 1) {
     stop_commanded_ = true;
   } else {
@@ -323,7 +342,7 @@ bool RobotAgent::acknowledgedByAll(std::uint32_t version) const {
   for (const auto& [id, p] : peers_) {
     if (!p.alive || !p.has_state) continue;
     const auto it = p.seen.find(self_.id);
-    if (it == p.seen.end() || it->second < version) return false;
+    if (it == p.seen.end() || it->second.plan_version < version) return false;
   }
   return true;
 }
@@ -343,6 +362,7 @@ bool RobotAgent::tryAdvance(int now, std::optional<MoveBlock>& block) {
   if (!entered_) {
     if (now < path.first_tick) return false;
     block = moveBlockedBy(*executing_, 0, peersView());
+    if (!block) block = progressUnconfirmed(*executing_, 0, peersView(), fleet_.size());
     if (block) return false;
     entered_ = true;
     cell_ = path.cells.front();
@@ -358,6 +378,7 @@ bool RobotAgent::tryAdvance(int now, std::optional<MoveBlock>& block) {
   const Cell next = path.cells[static_cast<std::size_t>(step_ + 1)];
   if (next == cell_) return false;
   block = moveBlockedBy(*executing_, step_ + 1, peersView());
+  if (!block) block = progressUnconfirmed(*executing_, step_ + 1, peersView(), fleet_.size());
   if (block) return false;
   ++step_;
   cell_ = next;
@@ -432,10 +453,12 @@ void RobotAgent::publishState(int tick) {
                                       : Status::MOVING);
   std::vector<mrp::msg::SeenVersion> seen;
   for (const auto& [id, p] : peers_) {
-    if (p.plans.empty()) continue;
+    if (p.plans.empty() && !p.has_state) continue;
     mrp::msg::SeenVersion v;
     v.robot_id(id);
     v.plan_version(p.latestVersion());
+    v.executing_version(p.executing_version);
+    v.step_index(p.step_index);
     seen.push_back(v);
   }
   s.seen_versions(std::move(seen));
@@ -476,6 +499,7 @@ void RobotAgent::writeSummary() {
       {"loss_probability", config_.loss},
       {"rtps_messages_out", participant_->lossCounters().sent.load()},
       {"rtps_messages_dropped", participant_->lossCounters().dropped.load()},
+      {"rtps_messages_partitioned", participant_->lossCounters().partitioned.load()},
       {"last_tick", last_tick_done_},
       {"peers_with_plans", std::count_if(peers_.begin(), peers_.end(),
                                          [](const auto& kv) { return !kv.second.plans.empty(); })}};

@@ -106,6 +106,9 @@ class RobotAgent {
   std::map<RobotId, PeerView> peers_;
   std::map<dds::Handle, RobotId> writers_;
   std::optional<std::uint64_t> epoch_ms_;
+  // For the partition filter, which runs on Fast DDS threads without our lock (0: no epoch).
+  std::atomic<std::uint64_t> shared_epoch_ms_{0};
+  std::vector<RobotId> robot_by_participant_;  // participant id - 1 -> robot
   bool stop_commanded_ = false;
   std::atomic<bool> stop_requested_{false};
   bool peers_changed_ = true;

@@ -7,6 +7,7 @@
 #include "agent.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/partition.hpp"
 
 namespace {
 
@@ -45,6 +46,10 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--loss-seed", config.loss_seed, "Seed of the message loss")
       ->capture_default_str();
+  std::vector<std::string> partitions;
+  app.add_option("--partition", partitions,
+                 "Robots in different groups cannot hear each other from FROM to TO "
+                 "(GROUP/GROUP[/...]:FROM:TO, GROUP = id,id,...; repeatable)");
   app.add_flag("--join-late", config.join_late,
                "Started after the others: enter the start cell only when it is safe");
   try {
@@ -58,6 +63,8 @@ int run(int argc, char** argv) {
   if (config.scenario.indexOf(config.robot) < 0) {
     throw mrp::InputError(scenario_file + ": no robot with id " + std::to_string(config.robot));
   }
+  for (const std::string& text : partitions)
+    config.scenario.faults.partitions.push_back(mrp::parsePartition(text, config.scenario));
   if (epoch_ms > 0) config.epoch_ms = epoch_ms;
   config.log_dir = log_dir;
   mrp::agent::RobotAgent agent(std::move(config));

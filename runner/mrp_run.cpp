@@ -30,6 +30,7 @@
 #include "mrp/distance_table.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/partition.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/svg_writer.hpp"
@@ -167,7 +168,8 @@ class Monitor {
       for (RobotId o : robots) {
         if (o == r) continue;
         const auto seen = peers_.at(o).seen.find(r);
-        if (seen == peers_.at(o).seen.end() || seen->second < p.latestVersion()) return false;
+        if (seen == peers_.at(o).seen.end() || seen->second.plan_version < p.latestVersion())
+          return false;
       }
     }
     for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -242,9 +244,11 @@ struct RunOptions {
   int max_ticks = 0;
   bool quiet = false;
   bool watch_only = false;
-  std::vector<std::string> kills;  // "ID:TICK"
-  std::string kill_random;         // "COUNT:FROM:TO"
-  double loss = -1.0;              // < 0: the scenario's faults.loss
+  std::vector<std::string> kills;       // "ID:TICK"
+  std::string kill_random;              // "COUNT:FROM:TO"
+  double loss = -1.0;                   // < 0: the scenario's faults.loss
+  std::vector<std::string> partitions;  // "GROUP/GROUP:FROM:TO"
+  std::int64_t seed = -1;               // < 0: the scenario's
 };
 
 /// Loss probability of each robot's outgoing messages: the scenario's faults.loss entries (the
@@ -313,6 +317,14 @@ int run(const RunOptions& opt) {
   mrp::Scenario scenario = mrp::loadScenario(opt.scenario_file);
   scenario.keepFirstRobots(opt.agents);
   if (opt.step_ms > 0) scenario.step_ms = opt.step_ms;
+  if (opt.seed >= 0) scenario.seed = static_cast<std::uint64_t>(opt.seed);
+  // Partitions from the command line go to the agents as flags; the scenario's they read.
+  std::vector<mrp::PartitionFault> partitions = scenario.faults.partitions;
+  for (const std::string& text : opt.partitions)
+    partitions.push_back(mrp::parsePartition(text, scenario));
+  int last_partition_tick = 0;
+  for (const auto& p : partitions)
+    last_partition_tick = std::max(last_partition_tick, p.to_tick);
   const mrp::Instance instance = scenario.instance();
   const std::size_t n = scenario.robots.size();
   const std::map<RobotId, int> kill_schedule = killSchedule(scenario, opt);
@@ -364,6 +376,8 @@ int run(const RunOptions& opt) {
                                   "--step-ms",
                                   std::to_string(scenario.step_ms)};
     if (late) args.push_back("--join-late");
+    for (const std::string& text : opt.partitions)
+      args.insert(args.end(), {"--partition", text});
     if (const double p = loss_plan.at(r.id); p > 0.0) {
       args.insert(args.end(), {"--loss", std::to_string(p), "--loss-seed",
                                std::to_string(scenario.seed * 1000003ull + r.id)});
@@ -478,7 +492,8 @@ int run(const RunOptions& opt) {
         planned_makespan = std::max(planned_makespan, plan->arrivalTick());
       }
     }
-    if (max_ticks == 0) max_ticks = 2 * planned_makespan + 40 + static_cast<int>(n);
+    if (max_ticks == 0)
+      max_ticks = 2 * planned_makespan + 40 + static_cast<int>(n) + last_partition_tick;
     // Phase 2: GO, a little ahead so every robot hears it before tick 0.
     epoch = unixMs() + static_cast<std::uint64_t>(std::max(500, 2 * scenario.step_ms));
     mrp::msg::Control go;
@@ -597,10 +612,10 @@ int run(const RunOptions& opt) {
   std::int64_t soc = 0;
   std::int64_t planned_soc = 0;
   int makespan = 0;
-  nlohmann::json totals_agent{{"rtps_messages_out", 0}, {"rtps_messages_dropped", 0},
-                              {"replans", 0},           {"waiting_ticks", 0},
-                              {"messages_sent", 0},     {"messages_received", 0},
-                              {"rejected_samples", 0},  {"planning_time_s", 0.0}};
+  nlohmann::json totals_agent{
+      {"rtps_messages_out", 0}, {"rtps_messages_dropped", 0}, {"rtps_messages_partitioned", 0},
+      {"replans", 0},           {"waiting_ticks", 0},         {"messages_sent", 0},
+      {"messages_received", 0}, {"rejected_samples", 0},      {"planning_time_s", 0.0}};
   for (std::size_t i = 0; i < n; ++i) {
     const auto& r = scenario.robots[i];
     const mrp::Agent& a = instance.agents[i];
@@ -652,8 +667,8 @@ int run(const RunOptions& opt) {
       const auto summary = nlohmann::json::parse(summary_file, nullptr, false);
       if (!summary.is_discarded()) {
         for (const char* key :
-             {"rtps_messages_out", "rtps_messages_dropped", "replans", "waiting_ticks",
-              "messages_sent", "messages_received", "rejected_samples"}) {
+             {"rtps_messages_out", "rtps_messages_dropped", "rtps_messages_partitioned", "replans",
+              "waiting_ticks", "messages_sent", "messages_received", "rejected_samples"}) {
           robot[key] = summary.value(key, 0);
           totals_agent[key] = totals_agent[key].get<std::int64_t>() + summary.value(key, 0);
         }
@@ -784,6 +799,11 @@ int main(int argc, char** argv) {
   app.add_option("--loss", opt.loss,
                  "Every agent drops each outgoing RTPS message with this probability")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--partition", opt.partitions,
+                 "Robots in different groups cannot hear each other from tick FROM to TO "
+                 "(GROUP/GROUP[/...]:FROM:TO, GROUP = id,id,...; repeatable)");
+  app.add_option("--seed", opt.seed, "Seed of random kills and loss (default: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--watch-only", opt.watch_only,
                "Launch nothing: watch agents started elsewhere (give them the same --log-dir)");
   try {

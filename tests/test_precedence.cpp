@@ -61,14 +61,20 @@ TEST(Precedence, NewerPublishedPlanCountsUntilThePeerReportsItsSwitch) {
   EXPECT_TRUE(moveBlockedBy(me, 3, {&p}));     // it may switch any moment
 }
 
-TEST(Precedence, DeadRobotBlocksItsCellAndItsNextCell) {
-  const OwnPlan me{2, {0, 2}, 1, {0, {0, 1, 2, 3}}};
-  PeerView dead = peer(1, {0, {2, 3}}, 0, 2);
+TEST(Precedence, DeadRobotBlocksWhereItMayBeWithoutOurConfirmation) {
+  const OwnPlan me{2, {0, 2}, 1, {0, {0, 1, 2, 3, 4, 5, 6}}};
+  PeerView dead = peer(1, {0, {2, 3, 4, 5, 6}}, 0, 2);
   dead.alive = false;
   EXPECT_FALSE(moveBlockedBy(me, 1, {&dead}));
   EXPECT_TRUE(moveBlockedBy(me, 2, {&dead}));  // its last reported cell
-  EXPECT_TRUE(moveBlockedBy(me, 3, {&dead}));  // it may already be there
-  EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3}));
+  EXPECT_TRUE(moveBlockedBy(me, 3, {&dead}));  // steps it may have taken unconfirmed
+  EXPECT_TRUE(moveBlockedBy(me, 4, {&dead}));
+  EXPECT_FALSE(moveBlockedBy(me, 5, {&dead}));  // beyond what it may do unconfirmed
+  static_assert(kUnconfirmedSteps == 1, "the cells below assume one unconfirmed step");
+  EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4}));
+  // A newer plan it may have switched to: its first steps too.
+  dead.plans[2] = TimedPath{3, {2, 1, 0}};
+  EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4, 1, 0}));
 }
 
 TEST(Precedence, ParkedRobotBlocksForEver) {

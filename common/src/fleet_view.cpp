@@ -1,5 +1,6 @@
 #include "mrp/fleet_view.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace mrp {
@@ -14,12 +15,15 @@ std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans
 
 std::vector<Cell> PeerView::deadCells() const {
   std::vector<Cell> cells;
-  if (cell != kNoCell) cells.push_back(cell);
-  const auto it = plans.find(executing_version);
-  if (it != plans.end() && step_index + 1 >= 0 &&
-      step_index + 1 < static_cast<int>(it->second.cells.size())) {
-    const Cell next = it->second.cells[static_cast<std::size_t>(step_index + 1)];
-    if (next != cell) cells.push_back(next);
+  const auto add = [&](Cell c) {
+    if (c != kNoCell && std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
+  };
+  add(cell);
+  for (const auto& [version, plan] : candidatePlans()) {
+    const int from = version == executing_version ? std::max(step_index, 0) : 0;
+    const int to = std::min(from + kUnconfirmedSteps + 1, static_cast<int>(plan->cells.size()) - 1);
+    for (int k = from; k <= to; ++k)
+      add(plan->cells[static_cast<std::size_t>(k)]);
   }
   return cells;
 }
@@ -74,6 +78,23 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
       if (block) return block;
     }
   }
+  return std::nullopt;
+}
+
+std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
+                                             const std::vector<const PeerView*>& peers,
+                                             std::size_t fleet_size) {
+  std::size_t heard = 1;  // us
+  for (const PeerView* peer : peers) {
+    if (!peer->alive || !peer->has_state) continue;
+    ++heard;
+    const auto it = peer->seen.find(own.id);
+    if (it == peer->seen.end() || it->second.executing_version != own.version ||
+        it->second.step_index < step - 1 - kUnconfirmedSteps) {
+      return MoveBlock{peer->id, "progress not confirmed"};
+    }
+  }
+  if (2 * heard <= fleet_size) return MoveBlock{0, "no quorum"};
   return std::nullopt;
 }
 

@@ -27,7 +27,7 @@ StateUpdate recordState(PeerView& peer, const mrp::msg::RobotState& s) {
   peer.status = static_cast<PeerStatus>(s.status());
   peer.seen.clear();
   for (const auto& v : s.seen_versions())
-    peer.seen[v.robot_id()] = v.plan_version();
+    peer.seen[v.robot_id()] = {v.plan_version(), v.executing_version(), v.step_index()};
   const auto dropped =
       std::erase_if(peer.plans, [&](const auto& kv) { return kv.first < peer.executing_version; });
   return {true, dropped > 0};

@@ -51,7 +51,7 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   // by killed processes, and injected loss hits a real transport. Discovery is unicast to the
   // well-known ports of every participant id on 127.0.0.1 (loopback has no multicast).
   qos.transport().use_builtin_transports = false;
-  if (config.loss > 0.0) {
+  if (config.loss > 0.0 || config.link_down) {
     // Fast DDS's test transport drops whole RTPS messages before they reach the socket, so
     // reliability has to repair them. (Its dropDataMessagesPercentage stalls reliable
     // delivery; a random messages_filter_ does not.)
@@ -63,12 +63,27 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
     const double p = config.loss;
     auto counters = loss_counters_;
     lossy->messages_filter_ = [rng, p, counters](eprosima::fastrtps::rtps::CDRMessage_t&) {
-      std::lock_guard lock(rng->first);
       ++counters->sent;
+      if (p <= 0.0) return false;
+      std::lock_guard lock(rng->first);
       const bool drop = std::uniform_real_distribution<double>(0.0, 1.0)(rng->second) < p;
       if (drop) ++counters->dropped;
       return drop;
     };
+    if (config.link_down) {
+      // Unicast ports say whose a destination is: PB + DG * domain + {d1, d3} + PG * id.
+      const auto& ports = qos.wire_protocol().port;
+      const std::uint32_t base =
+          ports.portBase + ports.domainIDGain * config.domain + ports.offsetd1;
+      const std::uint32_t gain = ports.participantIDGain;
+      lossy->locator_filter_ = [base, gain, counters, down = config.link_down](
+                                   const eprosima::fastdds::rtps::Locator& to) {
+        if (to.port < base) return false;
+        const bool drop = down(static_cast<int>((to.port - base) / gain));
+        if (drop) ++counters->partitioned;
+        return drop;
+      };
+    }
     qos.transport().user_transports.push_back(lossy);
   } else {
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
@@ -76,9 +91,18 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
     udp->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots + 8);
     qos.transport().user_transports.push_back(udp);
   }
-  eprosima::fastrtps::rtps::Locator_t peer;
-  eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
-  qos.wire_protocol().builtin.initialPeersList.push_back(peer);
+  // One initial peer per participant id, with its metatraffic port spelled out (RTPS port
+  // mapping: PB + DG * domain + d1 + PG * id). A port-less peer relies on the transport's
+  // maxInitialPeersRange, which Fast DDS's test transport ignores (it keeps the default 4), so
+  // under injected loss robots with ids above 3 never announced themselves to each other.
+  const auto& ports = qos.wire_protocol().port;
+  for (int id = 0; id < config.max_robots + 8; ++id) {
+    eprosima::fastrtps::rtps::Locator_t peer;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
+    peer.port = ports.portBase + ports.domainIDGain * static_cast<std::uint32_t>(config.domain) +
+                ports.offsetd1 + ports.participantIDGain * static_cast<std::uint32_t>(id);
+    qos.wire_protocol().builtin.initialPeersList.push_back(peer);
+  }
   participant_ =
       check(fdds::DomainParticipantFactory::get_instance()->create_participant(config.domain, qos),
             "a participant on domain " + std::to_string(config.domain));

@@ -34,6 +34,17 @@ enum class PeerStatus : std::uint8_t {
   Stopped
 };
 
+/// A robot that has not confirmed our progress may not know where we are: we move at most this
+/// many steps beyond what every live peer has confirmed (robot state `seen_versions`).
+inline constexpr int kUnconfirmedSteps = 1;
+
+/// What a peer reports having received of another robot.
+struct SeenOf {
+  std::uint32_t plan_version = 0;       // newest plan received
+  std::uint32_t executing_version = 0;  // from its latest state
+  int step_index = -1;
+};
+
 struct PeerView {
   RobotId id = 0;
   PriorityKey priority;
@@ -50,13 +61,16 @@ struct PeerView {
   bool settled = false;
   int step_index = -1;
   PeerStatus status = PeerStatus::Starting;
-  /// Versions of other robots (and ours) this peer has seen.
-  std::unordered_map<RobotId, std::uint32_t> seen;
+  /// What this peer has received of the other robots (and of us).
+  std::unordered_map<RobotId, SeenOf> seen;
 
   std::uint32_t latestVersion() const { return plans.empty() ? 0 : plans.rbegin()->first; }
   const TimedPath* latestPlan() const { return plans.empty() ? nullptr : &plans.rbegin()->second; }
-  /// Where a dead robot may be for ever: its last reported cell, and the next cell of its plan
-  /// (it may have moved before its last report went out).
+  /// Where a robot declared dead may be for ever. It moves at most kUnconfirmedSteps beyond
+  /// what we confirmed, and we confirm only what it reported, so: its reported cell and the
+  /// next kUnconfirmedSteps + 1 steps of its plan, and the first steps of any newer plan it
+  /// may have switched to. (A robot cut off by a partition stops there too, see
+  /// docs/reliability.md.)
   std::vector<Cell> deadCells() const;
   /// The plans this peer may be following now: the one it reports, and every newer one it may
   /// switch to before we hear about it.
@@ -83,5 +97,14 @@ struct MoveBlock {
 /// tick, then priority) must be reported finished, in every plan the peer may be following.
 std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
                                        const std::vector<const PeerView*>& peers);
+
+/// Fencing, so that a robot that others may declare dead (killed, or cut off by a partition)
+/// is where they think it is: we may take step `step` of our plan (a move, or entering the map
+/// at step 0) only while we hear a strict majority of the `fleet_size` robots (counting us),
+/// and every peer we hear has confirmed, from our state, our plan version and a step no more
+/// than kUnconfirmedSteps before the one we are leaving. See docs/reliability.md.
+std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
+                                             const std::vector<const PeerView*>& peers,
+                                             std::size_t fleet_size);
 
 }  // namespace mrp

@@ -39,12 +39,16 @@ struct ParticipantConfig {
   int participant_id = -1;
   double loss = 0.0;
   std::uint64_t loss_seed = 1;
+  /// Fault injection: true while nothing may be sent to the participant with this id (a
+  /// partition). Called on Fast DDS threads for every outgoing message.
+  std::function<bool(int participant_id)> link_down;
 };
 
 /// Counts of RTPS messages that went through the lossy transport.
 struct LossCounters {
   std::atomic<std::int64_t> sent{0};
   std::atomic<std::int64_t> dropped{0};
+  std::atomic<std::int64_t> partitioned{0};  // dropped because the link was down
 };
 
 using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
