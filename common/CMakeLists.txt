@@ -15,6 +15,9 @@ add_library(mrp_common
   src/timed_path.cpp
   src/fleet_view.cpp
   src/trajectory_log.cpp
+  src/task_sequence.cpp
+  src/auction.cpp
+  src/hungarian.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
