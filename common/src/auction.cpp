@@ -11,49 +11,198 @@ namespace mrp {
 namespace {
 
 // Termination. Costs are integers (moves or ticks) and never negative. A trade happens only
-// when bid < price, i.e. marginal + eps < saving - eps, so marginal - saving < -2 eps: the
-// buyer's route grows by `marginal`, the seller's shrinks by `saving` (for a swap, `marginal`
-// is what both routes grow by when the returned task is inserted, and the inequality is the
-// same), every other route is untouched, and so the total cost drops by more than 2 eps, and by
-// at least 1 since it is an integer. Re-ordering a route only ever lowers it. So there are at
-// most initial_cost trades, every round but the last has one, and the loop ends after at most
-// initial_cost + 1 rounds (with eps = 0 too; eps > 0 is what keeps trades meaningful when
-// costs are estimates).
+// when bid < price, i.e. marginal + eps < saving - eps, so marginal - saving < -2 eps, where
+// `saving` is what the seller's route shrinks by and `marginal` what all the other changed
+// routes grow by (the buyer's alone for a plain trade; for a swap or chain, every reselling
+// buyer's and the last one's). Routes not in the trade are untouched, so the total cost drops
+// by more than 2 eps, and by at least 1 since it is an integer. Re-ordering a route only ever
+// lowers it. So there are at most initial_cost trades, every round but the last has one, and
+// the loop ends after at most initial_cost + 1 rounds (with eps = 0 too; eps > 0 is what keeps
+// trades meaningful when costs are estimates).
 
-struct Bid {
-  std::size_t robot = kNoRobot;
-  TaskCost marginal = kInfeasibleTaskCost;  // what the trade adds to all changed routes
-  std::size_t buyer_position = 0;           // where the task goes in the buyer's route
-  bool swap = false;
-  std::size_t returned_index = 0;     // swap: index in the buyer's route of the task handed back
-  std::size_t returned_position = 0;  // swap: where it goes in the seller's route
-  static constexpr std::size_t kNoRobot = static_cast<std::size_t>(-1);
+// One ownership move of a trade: `robot` drops the task at `drop_index` (none: kNone) and
+// inserts `task` at `position` of what is left of its route.
+struct Move {
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t robot = kNone;
+  std::size_t drop_index = kNone;
+  Task task;
+  std::size_t position = 0;
 };
 
-// The best swap bid of a full robot for `task`: hand back one of its own tasks to the seller.
-Bid swapBid(const TaskCostModel& model, const TaskBundle& buyer, const TaskBundle& seller,
-            std::size_t seller_index, const Task& task) {
-  std::vector<Task> seller_rest = seller.route();
-  seller_rest.erase(seller_rest.begin() + static_cast<std::ptrdiff_t>(seller_index));
-  Bid best;
-  for (std::size_t j = 0; j < buyer.size(); ++j) {
-    std::vector<Task> buyer_rest = buyer.route();
-    buyer_rest.erase(buyer_rest.begin() + static_cast<std::ptrdiff_t>(j));
-    const TaskInsertion in_buyer = bestInsertion(model, buyer.start(), buyer_rest, task);
-    const TaskInsertion in_seller =
-        bestInsertion(model, seller.start(), seller_rest, buyer.route()[j]);
-    const TaskCost marginal = model.routeCost(buyer.start(), buyer_rest) + in_buyer.added_cost -
-                              buyer.cost() + in_seller.added_cost;
-    if (marginal < best.marginal) {
-      best.marginal = marginal;
-      best.buyer_position = in_buyer.position;
-      best.swap = true;
-      best.returned_index = j;
-      best.returned_position = in_seller.position;
+// A bid: the moves the trade makes and what they add to the routes other than the seller's.
+struct Bid {
+  TaskCost marginal = kInfeasibleTaskCost;
+  std::vector<Move> moves;  // moves[0] is the bidder's
+};
+
+// The bids for one offered task, resales included. A full robot bids for a task x by dropping
+// one of its tasks y, which must then be placed too: what placing y costs is a resale price,
+// the cheapest of inserting y at a robot with room (the seller has room once it sold) and of
+// another full robot taking y and reselling one of its own. Resale prices are computed hop by
+// hop, as the full robots would publish them round by round (distributed Bellman-Ford): after
+// h rounds a price covers chains of up to h resales. With capacity 1 and no further resale
+// this is the plain swap with the seller.
+class OfferBook {
+ public:
+  OfferBook(const TaskCostModel& model, const std::vector<TaskBundle>& bundles,
+            const AuctionOptions& options, std::size_t seller, std::size_t index)
+      : model_(model), bundles_(bundles), options_(options), seller_(seller) {
+    seller_rest_ = bundles[seller].route();
+    seller_rest_.erase(seller_rest_.begin() + static_cast<std::ptrdiff_t>(index));
+    seller_rest_cost_ = model.routeCost(bundles[seller].start(), seller_rest_);
+    nodes_.push_back({seller, index, bundles[seller].route()[index], {}, 0});
+    if (options.capacity == 0) return;  // nobody is ever full: plain trades only
+    for (std::size_t r = 0; r < bundles.size(); ++r) {
+      if (r == seller || hasRoom(r)) continue;
+      for (std::size_t j = 0; j < bundles[r].size(); ++j) {
+        Node node{r, j, bundles[r].route()[j], bundles[r].route(), 0};
+        node.rest.erase(node.rest.begin() + static_cast<std::ptrdiff_t>(j));
+        node.rest_cost = model.routeCost(bundles[r].start(), node.rest);
+        nodes_.push_back(std::move(node));
+      }
     }
   }
-  return best;
-}
+
+  bool hasRoom(std::size_t r) const {
+    const std::size_t size = r == seller_ ? seller_rest_.size() : bundles_[r].size();
+    return options_.capacity == 0 || size < options_.capacity;
+  }
+
+  // Resale prices with up to `resales` hops, then every robot's bid for the offered task.
+  // Returns the bid of each robot (kInfeasibleTaskCost for the seller and for robots that
+  // cannot bid) and counts the resale messages.
+  std::vector<Bid> bids(std::size_t resales, AuctionMessages& messages) {
+    const std::size_t count = nodes_.size();
+    // Taking node x by the owner of node y (dropping y): what that robot's route grows by.
+    take_.assign(count, std::vector<TaskInsertion>(count));
+    for (std::size_t x = 0; x < count; ++x) {
+      for (std::size_t y = 1; y < count; ++y) {
+        if (nodes_[y].robot == nodes_[x].robot) continue;  // a robot moves once per trade
+        const TaskCost full = bundles_[nodes_[y].robot].cost();
+        TaskInsertion ins = bestInsertion(model_, bundles_[nodes_[y].robot].start(), nodes_[y].rest,
+                                          nodes_[x].task);
+        if (ins.added_cost < kInfeasibleTaskCost) ins.added_cost += nodes_[y].rest_cost - full;
+        take_[x][y] = ins;
+      }
+    }
+    // Placing node y (y >= 1) at a robot with room; never at its own robot, which dropped it.
+    std::vector<TaskCost> price(count, kInfeasibleTaskCost);
+    terminal_.assign(count, {Move::kNone, {}});
+    for (std::size_t y = 1; y < count; ++y) {
+      for (std::size_t r = 0; r < bundles_.size(); ++r) {
+        if (r == nodes_[y].robot || !hasRoom(r)) continue;
+        const TaskInsertion ins = insertAt(r, nodes_[y].task);
+        if (ins.added_cost < price[y]) {
+          price[y] = ins.added_cost;
+          terminal_[y] = {r, ins};
+        }
+      }
+    }
+    // next_[h][y]: the node the owner of ... takes y resells at hop h (0: none, placed).
+    next_.assign(1, std::vector<std::size_t>(count, 0));
+    prices_.assign(1, price);
+    for (std::size_t h = 1; h < resales && count > 1; ++h) {
+      std::vector<TaskCost> updated = price;
+      std::vector<std::size_t> via = next_.back();
+      ++messages.resale_offers;  // one round of published resale prices
+      for (std::size_t y = 1; y < count; ++y) {
+        messages.resale_bids += count - 2;
+        for (std::size_t z = 1; z < count; ++z) {
+          const TaskInsertion& t = take_[y][z];
+          if (z == y || t.added_cost >= kInfeasibleTaskCost || price[z] >= kInfeasibleTaskCost)
+            continue;
+          if (t.added_cost + price[z] < updated[y]) {
+            updated[y] = t.added_cost + price[z];
+            via[y] = z;
+          }
+        }
+      }
+      const bool changed = updated != price;
+      price = std::move(updated);
+      next_.push_back(std::move(via));
+      prices_.push_back(price);
+      if (!changed) break;
+    }
+
+    std::vector<Bid> result(bundles_.size());
+    for (std::size_t r = 0; r < bundles_.size(); ++r) {
+      if (r == seller_) continue;
+      if (hasRoom(r)) {
+        const TaskInsertion ins = insertAt(r, nodes_[0].task);
+        result[r].marginal = ins.added_cost;
+        result[r].moves = {Move{r, Move::kNone, nodes_[0].task, ins.position}};
+        continue;
+      }
+      if (resales == 0) continue;
+      for (std::size_t y = 1; y < count; ++y) {
+        if (nodes_[y].robot != r) continue;
+        const TaskInsertion& t = take_[0][y];
+        if (t.added_cost >= kInfeasibleTaskCost) continue;
+        // The cheapest valid chain: the longest prices first, shorter ones if that one is not.
+        for (std::size_t h = prices_.size(); h-- > 0;) {
+          const TaskCost p = prices_[h][y];
+          if (p >= kInfeasibleTaskCost || t.added_cost + p >= result[r].marginal) continue;
+          Bid bid{t.added_cost + p, {Move{r, nodes_[y].index, nodes_[0].task, t.position}}};
+          if (!appendChain(y, h, bid.moves)) continue;
+          result[r] = std::move(bid);
+          break;
+        }
+      }
+    }
+    return result;
+  }
+
+ private:
+  struct Node {
+    std::size_t robot;
+    std::size_t index;  // in the robot's route
+    Task task;
+    std::vector<Task> rest;  // the robot's route without the task
+    TaskCost rest_cost;
+  };
+
+  TaskInsertion insertAt(std::size_t r, const Task& task) const {
+    return r == seller_ ? bestInsertion(model_, bundles_[r].start(), seller_rest_, task)
+                        : bundles_[r].insertion(task);
+  }
+
+  // The moves that place node y, following the resale choices from hop h down. False when a
+  // robot would move twice (hop-by-hop prices can follow a cycle of resales that is cheaper
+  // than any valid chain); the caller then skips that bid.
+  bool appendChain(std::size_t y, std::size_t h, std::vector<Move>& moves) const {
+    for (;; --h) {
+      const std::size_t z = next_[h][y];
+      if (z == 0) {
+        const auto& [robot, ins] = terminal_[y];
+        if (robot == Move::kNone) return false;
+        moves.push_back({robot, Move::kNone, nodes_[y].task, ins.position});
+        break;
+      }
+      moves.push_back({nodes_[z].robot, nodes_[z].index, nodes_[y].task, take_[y][z].position});
+      y = z;
+      if (h == 0) return false;
+    }
+    for (std::size_t i = 0; i < moves.size(); ++i) {
+      for (std::size_t j = i + 1; j < moves.size(); ++j) {
+        if (moves[i].robot == moves[j].robot) return false;
+      }
+    }
+    return true;
+  }
+
+  const TaskCostModel& model_;
+  const std::vector<TaskBundle>& bundles_;
+  const AuctionOptions& options_;
+  std::size_t seller_;
+  std::vector<Task> seller_rest_;
+  TaskCost seller_rest_cost_ = 0;
+  std::vector<Node> nodes_;  // nodes_[0]: the task on sale; then every task of a full robot
+  std::vector<std::vector<TaskInsertion>> take_;
+  std::vector<std::pair<std::size_t, TaskInsertion>> terminal_;
+  std::vector<std::vector<std::size_t>> next_;
+  std::vector<std::vector<TaskCost>> prices_;  // prices_[h][y]: resale price after h hops
+};
 
 void validate(std::span<const Cell> starts, std::span<const Task> tasks,
               std::span<const std::size_t> initial_owner, double epsilon,
@@ -112,7 +261,6 @@ AuctionResult simulateAuction(DistanceCache& distances, std::span<const Cell> st
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return tasks[a].id < tasks[b].id; });
-  const bool bounded = options.capacity > 0;
 
   while (result.rounds < options.max_rounds) {
     ++result.rounds;
@@ -125,21 +273,14 @@ AuctionResult simulateAuction(DistanceCache& distances, std::span<const Cell> st
       const double price = static_cast<double>(saving) - epsilon;
       ++result.messages.offers;
 
+      OfferBook book(model, bundles, options, seller, index);
+      const std::size_t resales = options.capacity > 0 ? options.max_resales : 0;
+      const std::vector<Bid> bids = book.bids(resales, result.messages);
       Bid best;
       for (std::size_t r = 0; r < n; ++r) {
-        if (r == seller) continue;
-        Bid bid;
-        if (!bounded || bundles[r].size() < options.capacity) {
-          const TaskInsertion ins = bundles[r].insertion(task);
-          bid.marginal = ins.added_cost;
-          bid.buyer_position = ins.position;
-        } else if (options.swap_trades) {
-          bid = swapBid(model, bundles[r], bundles[seller], index, task);
-        } else {
-          continue;  // full and may not swap: nothing to bid
-        }
-        bid.robot = r;
+        if (r == seller || (!book.hasRoom(r) && resales == 0)) continue;  // no bid to send
         ++result.messages.bids;
+        const Bid& bid = bids[r];
         if (bid.marginal >= kInfeasibleTaskCost) continue;
         const double offered = static_cast<double>(bid.marginal) + epsilon;
         if (offered >= price) continue;
@@ -147,28 +288,28 @@ AuctionResult simulateAuction(DistanceCache& distances, std::span<const Cell> st
         // Lowest bid wins; on equal bids the lower robot index (robots are scanned upwards).
         if (bid.marginal < best.marginal) best = bid;
       }
-      if (best.robot == Bid::kNoRobot) continue;
+      if (best.moves.empty()) continue;
 
-      ++result.messages.awards;
-      ++result.messages.accepts;
       ++result.trades;
       ++round_trades;
+      result.resales += best.moves.size() - 1;
+      result.messages.awards += best.moves.size();
+      result.messages.accepts += best.moves.size();
       TaskBundle& from = bundles[seller];
-      TaskBundle& to = bundles[best.robot];
       from.removeAt(index);
-      if (best.swap) {
-        const Task returned = to.removeAt(best.returned_index);
-        from.insert(returned, best.returned_position);
+      // Each robot appears once in a chain, and positions refer to its route after its drop.
+      for (const Move& move : best.moves) {
+        TaskBundle& to = bundles[move.robot];
+        if (move.drop_index != Move::kNone) to.removeAt(move.drop_index);
+        to.insert(move.task, move.position);
         const auto it = std::find_if(tasks.begin(), tasks.end(),
-                                     [&](const Task& t) { return t.id == returned.id; });
-        result.owner[static_cast<std::size_t>(it - tasks.begin())] = seller;
-        ++result.swaps;
+                                     [&](const Task& t) { return t.id == move.task.id; });
+        result.owner[static_cast<std::size_t>(it - tasks.begin())] = move.robot;
       }
-      to.insert(task, best.buyer_position);
-      result.owner[k] = best.robot;
       if (options.reorder_after_trade) {
+        for (const Move& move : best.moves)
+          bundles[move.robot].reorder();
         from.reorder();
-        to.reorder();
       }
     }
     result.cost_after_round.push_back(totalCost(bundles));

@@ -23,9 +23,12 @@ struct AuctionOptions {
   /// Most tasks a robot may hold; 0 is unlimited (the lecture's setting). With capacity 1 and as
   /// many tasks as robots the market searches the same allocations as the Hungarian algorithm.
   std::size_t capacity = 0;
-  /// A robot at capacity bids for a task by handing one of its own tasks back to the seller in
-  /// exchange (a swap trade); without this a full robot cannot bid at all.
-  bool swap_trades = true;
+  /// A robot at capacity may still bid for a task by reselling one of its own tasks within the
+  /// same trade, to a robot with room (the seller has room once it sold): a swap. With more
+  /// than 1, that buyer may resell in turn: a chain of up to this many resales that closes a
+  /// cycle of ownership moves (Sandholm's swap and multi-agent contracts, AAAI 1998). 0: a full
+  /// robot cannot bid. Unused when capacity is unlimited.
+  std::size_t max_resales = 16;
   /// Order each initial route by the insertion heuristic (orderByInsertion); otherwise a robot
   /// does its initial tasks in the order they are listed.
   bool order_initial_routes = true;
@@ -41,9 +44,15 @@ struct AuctionMessages {
   std::size_t bids = 0;    // every other eligible robot answers every offer (the lecture's rule)
   /// The bids that beat the offer's price: all a robot needs to send if losing bids stay silent.
   std::size_t winning_range_bids = 0;
-  std::size_t awards = 0;   // seller to winner
+  /// Conditional re-offers a full bidder makes of one of its own tasks to price a resale, and
+  /// the bids they get; what the swap and chain bids cost in messages.
+  std::size_t resale_offers = 0;
+  std::size_t resale_bids = 0;
+  std::size_t awards = 0;   // seller to winner, and one per resale in the chain
   std::size_t accepts = 0;  // winner to seller; ownership moves here
-  std::size_t total() const { return offers + bids + awards + accepts; }
+  std::size_t total() const {
+    return offers + bids + resale_offers + resale_bids + awards + accepts;
+  }
 };
 
 struct AuctionResult {
@@ -56,9 +65,9 @@ struct AuctionResult {
   TaskCost total_cost = 0;
   /// Total cost after each round (the last round is the one without a trade).
   std::vector<TaskCost> cost_after_round;
-  std::size_t rounds = 0;  // including the final round without a trade
-  std::size_t trades = 0;  // ownership changes, swaps included
-  std::size_t swaps = 0;
+  std::size_t rounds = 0;   // including the final round without a trade
+  std::size_t trades = 0;   // auctions that sold their task
+  std::size_t resales = 0;  // further ownership moves inside those trades (swaps and chains)
   AuctionMessages messages;
   bool converged = false;  // false only if max_rounds stopped it
   double runtime_s = 0.0;
