@@ -1,6 +1,7 @@
 // mrp-bench: planners on MovingAI benchmarks, one JSON line per run on stdout, progress on stderr.
 //   mrp-bench mapf --map M.map --scen S.scen --agents 10,50,100 [--solver pp-sipp] [--paths-out F]
 //   mrp-bench sipp-query --map M.map --reserved 100 --queries 1000
+//   mrp-bench market [--map M.map] --robots 10,25,50 --tasks-per-robot 1,3 --seeds 5
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <fstream>
@@ -8,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "mrp/auction.hpp"
 #include "mrp/guarded_main.hpp"
+#include "mrp/hungarian.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/movingai.hpp"
 #include "mrp/plan_report.hpp"
@@ -144,6 +147,129 @@ int runSippQuery(const std::string& map_file, std::size_t reserved, std::size_t 
   return mismatches == 0 ? 0 : 1;
 }
 
+// Built-in map for `market`: 32 x 32 with 10 % random obstacles (fixed seed); instances only
+// use the cells connected to the first free cell, so every task is reachable.
+mrp::Grid builtinMarketMap() {
+  std::mt19937_64 rng(1);
+  std::bernoulli_distribution blocked(0.1);
+  std::vector<std::uint8_t> cells(32 * 32);
+  for (auto& c : cells)
+    c = blocked(rng) ? 0 : 1;
+  return mrp::Grid(32, 32, std::move(cells));
+}
+
+int runMarket(const std::string& map_file, const std::vector<std::size_t>& robot_counts,
+              const std::vector<std::size_t>& tasks_per_robot, std::size_t seeds,
+              std::uint64_t first_seed, double epsilon, std::size_t max_resales) {
+  const mrp::Grid grid = map_file.empty() ? builtinMarketMap() : mrp::loadMovingAiMap(map_file);
+  const std::string map_name = map_file.empty()
+                                   ? "builtin-random-32-32-10"
+                                   : std::filesystem::path(map_file).filename().string();
+  std::vector<mrp::Cell> connected;
+  {
+    mrp::Cell first = 0;
+    while (first < grid.size() && !grid.passable(first))
+      ++first;
+    const mrp::DistanceTable from_first(grid, first);
+    for (mrp::Cell c = 0; c < grid.size(); ++c) {
+      if (from_first.reachable(c)) connected.push_back(c);
+    }
+  }
+  for (const std::size_t n : robot_counts) {
+    for (const std::size_t per_robot : tasks_per_robot) {
+      const std::size_t m = n * per_robot;
+      if (connected.size() < n) throw mrp::InputError(map_name + ": too few free cells");
+      for (std::uint64_t seed = first_seed; seed < first_seed + seeds; ++seed) {
+        std::mt19937_64 rng(seed);
+        std::vector<mrp::Cell> cells = connected;
+        std::shuffle(cells.begin(), cells.end(), rng);
+        const std::vector<mrp::Cell> starts(cells.begin(),
+                                            cells.begin() + static_cast<std::ptrdiff_t>(n));
+        std::uniform_int_distribution<std::size_t> pick(0, connected.size() - 1);
+        std::vector<mrp::Task> tasks;
+        for (std::size_t k = 0; k < m; ++k)
+          tasks.push_back({static_cast<mrp::TaskId>(k), mrp::kNoCell, connected[pick(rng)], 0});
+        // Random initial allocation with per_robot tasks each.
+        std::vector<std::size_t> owner(m);
+        for (std::size_t k = 0; k < m; ++k)
+          owner[k] = k % n;
+        std::shuffle(owner.begin(), owner.end(), rng);
+
+        // BFS tables first, timed on their own: every variant then uses the same warm cache.
+        mrp::DistanceCache distances(grid);
+        const mrp::Stopwatch bfs_clock;
+        for (const mrp::Task& t : tasks)
+          distances.get(t.delivery);
+        const double bfs_s = bfs_clock.seconds();
+        const mrp::TaskCostModel model(distances);
+
+        nlohmann::json optimum = nullptr;
+        double hungarian_s = 0.0;
+        if (m == n) {
+          std::vector<std::vector<std::int64_t>> cost(n, std::vector<std::int64_t>(m));
+          for (std::size_t r = 0; r < n; ++r) {
+            for (std::size_t k = 0; k < m; ++k)
+              cost[r][k] = model.routeCost(starts[r], std::span<const mrp::Task>(&tasks[k], 1));
+          }
+          const mrp::Stopwatch clock;
+          optimum = mrp::solveAssignment(cost).total_cost;
+          hungarian_s = clock.seconds();
+        }
+
+        struct Variant {
+          std::string name;
+          mrp::AuctionOptions options;
+        };
+        std::vector<Variant> variants{{"unlimited", {}}};
+        variants.push_back({"capacity-chains", {}});
+        variants.back().options.capacity = per_robot;
+        variants.back().options.max_resales = max_resales;
+        variants.push_back({"capacity-swaps", {}});
+        variants.back().options.capacity = per_robot;
+        variants.back().options.max_resales = 1;
+        for (const Variant& v : variants) {
+          const mrp::AuctionResult r =
+              mrp::simulateAuction(distances, starts, tasks, owner, epsilon, v.options);
+          nlohmann::json line{{"map", map_name},
+                              {"N", n},
+                              {"M", m},
+                              {"seed", seed},
+                              {"variant", v.name},
+                              {"capacity", v.options.capacity},
+                              {"max_resales", v.options.capacity ? v.options.max_resales : 0},
+                              {"epsilon", epsilon},
+                              {"initial_cost", r.initial_cost},
+                              {"cost", r.total_cost},
+                              {"optimum", optimum},
+                              {"ratio", nullptr},
+                              {"rounds", r.rounds},
+                              {"trades", r.trades},
+                              {"resales", r.resales},
+                              {"converged", r.converged},
+                              {"messages",
+                               {{"offers", r.messages.offers},
+                                {"bids", r.messages.bids},
+                                {"winning_range_bids", r.messages.winning_range_bids},
+                                {"resale_offers", r.messages.resale_offers},
+                                {"resale_bids", r.messages.resale_bids},
+                                {"awards", r.messages.awards},
+                                {"accepts", r.messages.accepts},
+                                {"total", r.messages.total()}}},
+                              {"runtime_s", r.runtime_s},
+                              {"hungarian_s", hungarian_s},
+                              {"bfs_s", bfs_s}};
+          if (m == n && optimum.get<std::int64_t>() > 0) {
+            line["ratio"] = static_cast<double>(r.total_cost) /
+                            static_cast<double>(optimum.get<std::int64_t>());
+          }
+          std::cout << line.dump() << std::endl;
+        }
+      }
+    }
+  }
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"mrp planner benchmarks on MovingAI maps; JSON lines on stdout"};
   app.require_subcommand(1);
@@ -186,6 +312,26 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sipp->add_option("--seed", seed)->capture_default_str();
+
+  auto* market = app.add_subcommand(
+      "market", "Task auctions on random instances against the Hungarian optimum (M = N)");
+  std::string market_map;
+  std::vector<std::size_t> robots{10, 25, 50};
+  std::vector<std::size_t> per_robot{1, 3};
+  std::size_t seeds = 5;
+  std::uint64_t first_seed = 1;
+  double epsilon = 0.25;
+  std::size_t max_resales = mrp::AuctionOptions{}.max_resales;
+  market->add_option("--map", market_map, "MovingAI .map (default: built-in 32x32, 10 % blocked)")
+      ->check(CLI::ExistingFile);
+  market->add_option("--robots", robots, "Team sizes N, comma separated")->delimiter(',');
+  market->add_option("--tasks-per-robot", per_robot, "M / N values, comma separated")
+      ->delimiter(',');
+  market->add_option("--seeds", seeds, "Instances per (N, M)")->capture_default_str();
+  market->add_option("--first-seed", first_seed)->capture_default_str();
+  market->add_option("--epsilon", epsilon)->check(CLI::NonNegativeNumber)->capture_default_str();
+  market->add_option("--max-resales", max_resales, "Resale chain length of capacity-chains")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -194,6 +340,9 @@ int run(int argc, char** argv) {
   if (*mapf) {
     return runMapf(map_file, scen_file, agents, solver, order, rpp, restarts, time_limit_s,
                    paths_out);
+  }
+  if (*market) {
+    return runMarket(market_map, robots, per_robot, seeds, first_seed, epsilon, max_resales);
   }
   return runSippQuery(query_map, reserved, queries, seed);
 }

@@ -92,6 +92,7 @@ class OfferBook {
     for (std::size_t y = 1; y < count; ++y) {
       for (std::size_t r = 0; r < bundles_.size(); ++r) {
         if (r == nodes_[y].robot || !hasRoom(r)) continue;
+        ++messages.resale_bids;
         const TaskInsertion ins = insertAt(r, nodes_[y].task);
         if (ins.added_cost < price[y]) {
           price[y] = ins.added_cost;
@@ -99,13 +100,16 @@ class OfferBook {
         }
       }
     }
-    // next_[h][y]: the node the owner of ... takes y resells at hop h (0: none, placed).
+    // next_[h][y]: the node whose robot takes y and resells that node's task, in the cheapest
+    // placement of y with up to h further resales (0: y goes to a robot with room).
     next_.assign(1, std::vector<std::size_t>(count, 0));
     prices_.assign(1, price);
     for (std::size_t h = 1; h < resales && count > 1; ++h) {
       std::vector<TaskCost> updated = price;
       std::vector<std::size_t> via = next_.back();
-      ++messages.resale_offers;  // one round of published resale prices
+      // Each full robot republishes the resale price of each of its tasks, and bids on the
+      // others' tasks with its own resale: one hop of distributed Bellman-Ford.
+      messages.resale_offers += count - 1;
       for (std::size_t y = 1; y < count; ++y) {
         messages.resale_bids += count - 2;
         for (std::size_t z = 1; z < count; ++z) {

@@ -27,7 +27,11 @@ struct AuctionOptions {
   /// same trade, to a robot with room (the seller has room once it sold): a swap. With more
   /// than 1, that buyer may resell in turn: a chain of up to this many resales that closes a
   /// cycle of ownership moves (Sandholm's swap and multi-agent contracts, AAAI 1998). 0: a full
-  /// robot cannot bid. Unused when capacity is unlimited.
+  /// robot cannot bid. Unused when capacity is unlimited. Why chains: with capacity 1, swaps
+  /// alone stop in local optima up to 33 % above the Hungarian optimum (test_market); an
+  /// assignment is optimal exactly when no cyclic exchange lowers its cost, and a chain that
+  /// ends at the seller is such a cycle, so with long enough chains the market stops at the
+  /// optimum (every one of the 240 test instances).
   std::size_t max_resales = 16;
   /// Order each initial route by the insertion heuristic (orderByInsertion); otherwise a robot
   /// does its initial tasks in the order they are listed.
@@ -44,8 +48,9 @@ struct AuctionMessages {
   std::size_t bids = 0;    // every other eligible robot answers every offer (the lecture's rule)
   /// The bids that beat the offer's price: all a robot needs to send if losing bids stay silent.
   std::size_t winning_range_bids = 0;
-  /// Conditional re-offers a full bidder makes of one of its own tasks to price a resale, and
-  /// the bids they get; what the swap and chain bids cost in messages.
+  /// Resale prices the full robots publish (each of their tasks, once per hop) and the bids
+  /// those get: what swap and chain bids cost in messages, counted as a naive distributed
+  /// Bellman-Ford would send them (an upper bound; prices that did not change need no resend).
   std::size_t resale_offers = 0;
   std::size_t resale_bids = 0;
   std::size_t awards = 0;   // seller to winner, and one per resale in the chain
