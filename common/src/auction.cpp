@@ -76,7 +76,9 @@ class OfferBook {
     const std::size_t count = nodes_.size();
     // Taking node x by the owner of node y (dropping y): what that robot's route grows by.
     take_.assign(count, std::vector<TaskInsertion>(count));
-    for (std::size_t x = 0; x < count; ++x) {
+    // Without further resales only the offered task (x = 0) is ever taken by a full robot.
+    const std::size_t takers = resales > 1 ? count : std::min<std::size_t>(count, 1);
+    for (std::size_t x = 0; x < takers; ++x) {
       for (std::size_t y = 1; y < count; ++y) {
         if (nodes_[y].robot == nodes_[x].robot) continue;  // a robot moves once per trade
         const TaskCost full = bundles_[nodes_[y].robot].cost();
@@ -92,9 +94,9 @@ class OfferBook {
     for (std::size_t y = 1; y < count; ++y) {
       for (std::size_t r = 0; r < bundles_.size(); ++r) {
         if (r == nodes_[y].robot || !hasRoom(r)) continue;
-        ++messages.resale_bids;
         const TaskInsertion ins = insertAt(r, nodes_[y].task);
         if (ins.added_cost < price[y]) {
+          ++messages.resale_bids;  // only a bid below the current price needs sending
           price[y] = ins.added_cost;
           terminal_[y] = {r, ins};
         }
@@ -102,31 +104,34 @@ class OfferBook {
     }
     // next_[h][y]: the node whose robot takes y and resells that node's task, in the cheapest
     // placement of y with up to h further resales (0: y goes to a robot with room).
+    messages.resale_offers += count - 1;  // every full robot's tasks get a first price
     next_.assign(1, std::vector<std::size_t>(count, 0));
     prices_.assign(1, price);
     for (std::size_t h = 1; h < resales && count > 1; ++h) {
       std::vector<TaskCost> updated = price;
       std::vector<std::size_t> via = next_.back();
-      // Each full robot republishes the resale price of each of its tasks, and bids on the
-      // others' tasks with its own resale: one hop of distributed Bellman-Ford.
-      messages.resale_offers += count - 1;
+      // One hop of asynchronous distributed Bellman-Ford: a robot sends a resale bid only when
+      // it beats the task's current price, and an owner republishes only a changed price.
       for (std::size_t y = 1; y < count; ++y) {
-        messages.resale_bids += count - 2;
         for (std::size_t z = 1; z < count; ++z) {
           const TaskInsertion& t = take_[y][z];
           if (z == y || t.added_cost >= kInfeasibleTaskCost || price[z] >= kInfeasibleTaskCost)
             continue;
           if (t.added_cost + price[z] < updated[y]) {
+            ++messages.resale_bids;
             updated[y] = t.added_cost + price[z];
             via[y] = z;
           }
         }
       }
-      const bool changed = updated != price;
+      std::size_t changed = 0;
+      for (std::size_t y = 1; y < count; ++y)
+        changed += updated[y] != price[y];
+      messages.resale_offers += changed;
       price = std::move(updated);
       next_.push_back(std::move(via));
       prices_.push_back(price);
-      if (!changed) break;
+      if (changed == 0) break;
     }
 
     std::vector<Bid> result(bundles_.size());

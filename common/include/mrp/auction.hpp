@@ -48,9 +48,9 @@ struct AuctionMessages {
   std::size_t bids = 0;    // every other eligible robot answers every offer (the lecture's rule)
   /// The bids that beat the offer's price: all a robot needs to send if losing bids stay silent.
   std::size_t winning_range_bids = 0;
-  /// Resale prices the full robots publish (each of their tasks, once per hop) and the bids
-  /// those get: what swap and chain bids cost in messages, counted as a naive distributed
-  /// Bellman-Ford would send them (an upper bound; prices that did not change need no resend).
+  /// Resale prices the full robots publish (each of their tasks, then again whenever it
+  /// changes) and the resale bids that lowered one: what swap and chain bids cost in messages,
+  /// counted as an asynchronous distributed Bellman-Ford sends them.
   std::size_t resale_offers = 0;
   std::size_t resale_bids = 0;
   std::size_t awards = 0;   // seller to winner, and one per resale in the chain
