@@ -641,11 +641,11 @@ int run(const RunOptions& opt) {
       const mrp::Grid without_dead(instance.grid.width(), instance.grid.height(), free_cells);
       excused = !mrp::DistanceTable(without_dead, a.goal).reachable(path.back());
     }
-    const int cost = at_goal ? mrp::pathCost(path) : -1;
-    arrived += at_goal;
+    const int cost = at_goal && !was_killed ? mrp::pathCost(path) : -1;
+    arrived += at_goal && !was_killed;  // a robot killed on its goal counts as killed
     killed_count += was_killed;
     excused_count += excused;
-    if (at_goal) {
+    if (cost >= 0) {
       soc += cost;
       makespan = std::max(makespan, cost);
     }

@@ -54,3 +54,22 @@ gtest_discover_tests(test_runner_lifecycle DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(test_sample_validation test_sample_validation.cpp)
 target_link_libraries(test_sample_validation PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
 gtest_discover_tests(test_sample_validation DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Soak (issue 4): seeded runs with loss, kills and partitions, each checked from the logs by
+# tests/soak.py. Ten small runs are in the default suite; the full soak (100 runs, 5 to 30
+# robots) runs with `ctest --test-dir build -C soak -L soak` (docs/reliability.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(seed RANGE 1 10)
+  add_test(NAME soak_ci_${seed}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
+                   --mrp-run $<TARGET_FILE:mrp-run> --seed ${seed} --quick --timeout 240)
+  set_tests_properties(soak_ci_${seed} PROPERTIES LABELS integration TIMEOUT 300)
+endforeach()
+foreach(first RANGE 1 91 10)
+  math(EXPR last "${first} + 9")
+  add_test(NAME soak_${first}_${last} CONFIGURATIONS soak
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
+                   --mrp-run $<TARGET_FILE:mrp-run> --seed ${first}-${last} --timeout 400
+                   --results ${CMAKE_BINARY_DIR}/soak-results.jsonl)
+  set_tests_properties(soak_${first}_${last} PROPERTIES LABELS soak TIMEOUT 4000)
+endforeach()
