@@ -177,4 +177,40 @@ TEST_F(MultiProcess, KilledRobotsAreDetectedAndAvoided) {
   EXPECT_EQ(collisionsInLogs(s, r.log_dir, /*all_arrive=*/false), 0u);  // dead robots included
 }
 
+TEST_F(MultiProcess, PartitionedMinorityHoldsStillAndEveryoneArrives) {
+  // Robots 1-3 cannot hear robots 4-10 from tick 3 to 15. The minority stops (no quorum), the
+  // majority declares it dead, plans around where it may be, and goes on; after the partition
+  // everyone arrives, without a collision.
+  const auto r = run("random-30.yaml", 69, "--agents 10 --partition 1,2,3/4,5,6,7,8,9,10:3:15");
+  const auto s = scenario("random-30.yaml", 10);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["arrived"], 10);
+  EXPECT_GT(r.report["rtps_messages_partitioned"].get<int>(), 0);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  for (const int robot : {1, 2, 3}) {
+    const auto log =
+        mrp::readTrajectoryLog(r.log_dir / ("robot-" + std::to_string(robot) + ".log"));
+    for (std::size_t k = 1; k < log.entries.size(); ++k) {
+      const auto& e = log.entries[k];
+      // Two unconfirmed steps are allowed after the cut (mrp::kUnconfirmedSteps + 1).
+      if (e.tick >= 6 && e.tick <= 15) {
+        EXPECT_EQ(e.cell, log.entries[k - 1].cell)
+            << "robot " << robot << " moved at tick " << e.tick;
+      }
+    }
+  }
+}
+
+TEST_F(MultiProcess, LossyLinksStillDeliverEveryPlan) {
+  // 20 % of every agent's RTPS messages are dropped below DDS reliability.
+  const auto r = run("random-30.yaml", 70, "--agents 10 --loss 0.2");
+  const auto s = scenario("random-30.yaml", 10);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["arrived"], 10);
+  const double dropped = r.report["rtps_messages_dropped"].get<double>();
+  const double out = r.report["rtps_messages_out"].get<double>();
+  EXPECT_NEAR(dropped / out, 0.2, 0.03);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+}
+
 }  // namespace

@@ -1,5 +1,6 @@
 // The YAML scenario loader: positive cases for every section, and for every kind of bad input a
 // single-line InputError that names the file and the line or key.
+#include "mrp/partition.hpp"
 #include "mrp/scenario.hpp"
 
 #include <gtest/gtest.h>
@@ -625,6 +626,23 @@ TEST_F(ScenarioTest, PartitionShapeAndTicks) {
   EXPECT_TRUE(yamlFails(kBase + "faults:\n  partition: [{groups: [[1], [2]], from_tick: 9, "
                                 "to_tick: 5}]\n",
                         {"s.yaml:10:", "faults.partition[0].to_tick"}));
+}
+
+TEST_F(ScenarioTest, PartitionFromTheCommandLine) {
+  const Scenario s = loadScenario(write("s.yaml", kBase));
+  const PartitionFault p = parsePartition("1/2:3:9", s);
+  ASSERT_EQ(p.groups.size(), 2u);
+  EXPECT_EQ(p.from_tick, 3);
+  EXPECT_EQ(p.to_tick, 9);
+  EXPECT_TRUE(partitioned({p}, 1, 2, 3));
+  EXPECT_TRUE(partitioned({p}, 2, 1, 9));
+  EXPECT_FALSE(partitioned({p}, 1, 2, 2));
+  EXPECT_FALSE(partitioned({p}, 1, 2, 10));
+  EXPECT_FALSE(partitioned({p}, 1, 1, 5));
+  for (const char* bad : {"1/2", "1/2:3", "1/2:9:3", "1:0:5", "1/x:0:5", "1/7:0:5", "1/1:0:5",
+                          "1//2:0:5", "1/2:0:5:6"}) {
+    EXPECT_TRUE(failsWith([&] { parsePartition(bad, s); }, {"--partition", bad})) << bad;
+  }
 }
 
 TEST_F(ScenarioTest, KillRandomCountAndTicks) {
