@@ -64,6 +64,7 @@ RobotAgent::RobotAgent(AgentConfig config)
   pc.step_ms = config_.scenario.step_ms;
   pc.max_robots = static_cast<int>(fleet_.size()) + 8;
   pc.loss = config_.loss;
+  pc.link_loss = std::max(config_.loss, config_.link_loss);
   // Fixed, distinct ports per robot: index in the fleet + 1 (0 is the runner's).
   if (const int index = config_.scenario.indexOf(self_.id); index + 1 <= 110)
     pc.participant_id = index + 1;
@@ -318,7 +319,12 @@ bool RobotAgent::plan(int now, bool escape) {
       table.reserveForever(p.plans.begin()->second.cells.front(), 0);  // RPP
     }
     if (escape && p.cell != kNoCell) {
-      table.reserveVertexRange(p.cell, from, from + config_.patience_ticks);
+      // Around the robots in the way; one parked at its goal will not leave it.
+      if (p.status == PeerStatus::Arrived) {
+        table.reserveForever(p.cell, from);
+      } else {
+        table.reserveVertexRange(p.cell, from, from + config_.patience_ticks);
+      }
     }
   }
   const SingleAgentResult result =
@@ -406,6 +412,7 @@ void RobotAgent::executeTick(std::unique_lock<std::mutex>& lock, int now) {
   }
   if (block || pending_) {
     ++waiting_ticks_;
+    ++waiting_by_reason_[block ? block->reason : "new plan not yet acknowledged"];
     if (block) ++blocked_ticks_;
   } else {
     blocked_ticks_ = 0;
@@ -489,6 +496,7 @@ void RobotAgent::writeSummary() {
       {"replans", replans_},
       {"plan_failures", plan_failures_},
       {"waiting_ticks", waiting_ticks_},
+      {"waiting_by_reason", waiting_by_reason_},
       {"planning_time_s", planning_time_s_},
       {"messages_sent", messages_sent_},
       {"messages_received", messages_received_},

@@ -42,6 +42,8 @@ struct AgentConfig {
   /// Probability of dropping each outgoing RTPS message (fault injection), and its seed.
   double loss = 0.0;
   std::uint64_t loss_seed = 1;
+  /// The worst loss of any robot in the run (leases are lengthened for it).
+  double link_loss = 0.0;
 };
 
 class RobotAgent {
@@ -142,6 +144,7 @@ class RobotAgent {
   int revived_peers_ = 0;
   int plan_failures_ = 0;
   int waiting_ticks_ = 0;
+  std::map<std::string, int> waiting_by_reason_;  // ticks, by why we could not move
   std::int64_t rejected_samples_ = 0;
   std::int64_t messages_sent_ = 0;
   std::int64_t messages_received_ = 0;

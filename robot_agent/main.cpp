@@ -44,6 +44,9 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--loss", config.loss, "Drop each outgoing RTPS message with this probability")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--link-loss", config.link_loss,
+                 "Worst message loss of any robot in the run (lengthens the leases)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--loss-seed", config.loss_seed, "Seed of the message loss")
       ->capture_default_str();
   std::vector<std::string> partitions;

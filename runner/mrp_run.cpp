@@ -354,6 +354,10 @@ int run(const RunOptions& opt) {
   pc.participant_id = 0;
   pc.step_ms = scenario.step_ms;
   pc.max_robots = static_cast<int>(n) + 8;
+  double link_loss = 0.0;
+  for (const auto& [id, p] : loss_plan)
+    link_loss = std::max(link_loss, p);
+  pc.link_loss = link_loss;
   mrp::dds::Participant participant(pc);
   Monitor monitor(participant, scenario);
   auto* control = participant.createWriter(mrp::dds::kControlTopic);
@@ -378,6 +382,7 @@ int run(const RunOptions& opt) {
     if (late) args.push_back("--join-late");
     for (const std::string& text : opt.partitions)
       args.insert(args.end(), {"--partition", text});
+    if (link_loss > 0.0) args.insert(args.end(), {"--link-loss", std::to_string(link_loss)});
     if (const double p = loss_plan.at(r.id); p > 0.0) {
       args.insert(args.end(), {"--loss", std::to_string(p), "--loss-seed",
                                std::to_string(scenario.seed * 1000003ull + r.id)});
@@ -492,8 +497,12 @@ int run(const RunOptions& opt) {
         planned_makespan = std::max(planned_makespan, plan->arrivalTick());
       }
     }
-    if (max_ticks == 0)
-      max_ticks = 2 * planned_makespan + 40 + static_cast<int>(n) + last_partition_tick;
+    if (max_ticks == 0) {
+      // Every move waits for messages both ways, so loss slows execution.
+      max_ticks = static_cast<int>((2 * planned_makespan + 40 + static_cast<int>(n)) /
+                                   ((1.0 - link_loss) * (1.0 - link_loss))) +
+                  last_partition_tick;
+    }
     // Phase 2: GO, a little ahead so every robot hears it before tick 0.
     epoch = unixMs() + static_cast<std::uint64_t>(std::max(500, 2 * scenario.step_ms));
     mrp::msg::Control go;

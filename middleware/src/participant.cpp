@@ -4,6 +4,8 @@
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <algorithm>
+#include <cmath>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <mutex>
 #include <random>
@@ -22,6 +24,14 @@ namespace {
 
 Duration_t millis(int ms) {
   return Duration_t(ms / 1000, static_cast<std::uint32_t>(ms % 1000) * 1000000u);
+}
+
+/// Consecutive periodic messages that must all be lost before a lease expires, for the
+/// chance of that to stay below 1e-5 when each is lost with probability `loss`.
+int messagesPerLease(double loss, int at_least) {
+  if (loss <= 0.0) return at_least;
+  if (loss >= 0.95) loss = 0.95;
+  return std::max(at_least, static_cast<int>(std::ceil(std::log(1e-5) / std::log(loss))));
 }
 
 template <class T>
@@ -43,10 +53,12 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   if (config.participant_id >= 0) qos.wire_protocol().participant_id = config.participant_id;
   // A killed process must be noticed within a few ticks, not the default 20 s; a large fleet
   // on a small machine needs more slack, or starved but live processes get declared dead.
-  const int lease_ms = std::max(5 * config.step_ms, 1000 + 40 * config.max_robots);
+  // Under injected loss, more announcements must fit in a lease.
+  const int announce_ms = std::max(5 * config.step_ms, 1000 + 40 * config.max_robots) / 4;
+  const int lease_ms = announce_ms * messagesPerLease(config.link_loss, 4);
   qos.wire_protocol().builtin.discovery_config.leaseDuration = millis(lease_ms);
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
-      millis(lease_ms / 4);
+      millis(announce_ms);
   // UDP on loopback only: no traffic leaves the host, no shared-memory files are left behind
   // by killed processes, and injected loss hits a real transport. Discovery is unicast to the
   // well-known ports of every participant id on 127.0.0.1 (loopback has no multicast).
@@ -139,7 +151,9 @@ fdds::LivelinessQosPolicyKind Participant::livelinessKind(const std::string& top
 }
 
 int Participant::livelinessLeaseMs() const {
-  return std::max(3 * config_.step_ms, 500 + 20 * config_.max_robots);
+  // A state sample goes out every tick: under loss, enough ticks that not all of them are lost.
+  return std::max({3 * config_.step_ms, 500 + 20 * config_.max_robots,
+                   messagesPerLease(config_.link_loss, 3) * config_.step_ms});
 }
 
 fdds::Topic* Participant::topic(const std::string& name) const {

@@ -39,6 +39,9 @@ struct ParticipantConfig {
   int participant_id = -1;
   double loss = 0.0;
   std::uint64_t loss_seed = 1;
+  /// The worst loss probability of any robot's messages in the run: leases are lengthened so
+  /// that a live robot loses every message of a lease with probability below 1e-5.
+  double link_loss = 0.0;
   /// Fault injection: true while nothing may be sent to the participant with this id (a
   /// partition). Called on Fast DDS threads for every outgoing message.
   std::function<bool(int participant_id)> link_down;
