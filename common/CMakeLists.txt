@@ -15,6 +15,13 @@ add_library(mrp_common
   src/timed_path.cpp
   src/fleet_view.cpp
   src/trajectory_log.cpp
+  src/joint_astar.cpp
+  src/cbs_constraints.cpp
+  src/cbs_low_level.cpp
+  src/cbs_conflicts.cpp
+  src/mdd.cpp
+  src/weighted_vertex_cover.cpp
+  src/cbs.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -16,6 +16,7 @@ mrp_unit_test(test_validator test_validator.cpp)
 mrp_unit_test(test_scenario test_scenario.cpp)
 mrp_unit_test(test_movingai test_movingai.cpp)
 mrp_unit_test(test_precedence test_precedence.cpp)
+mrp_unit_test(test_cbs test_cbs.cpp random_instances.cpp)
 
 # The executables as a user runs them: exit codes, one-line errors, reports.
 add_executable(test_cli test_cli.cpp)

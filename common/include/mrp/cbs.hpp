@@ -1,0 +1,72 @@
+// Conflict-Based Search (Sharon et al., AIJ 2015), optimal for sum of costs, with the high-level
+// improvements of ICBS and CBSH2-RTC, each switchable for ablation; and ECBS (Barer et al.,
+// SoCS 2014), bounded-suboptimal with focal search at both levels.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "mrp/cbs_conflicts.hpp"
+#include "mrp/deadline.hpp"
+#include "mrp/distance_table.hpp"
+#include "mrp/instance.hpp"
+#include "mrp/plan_result.hpp"
+
+namespace mrp {
+
+struct CbsOptions {
+  /// ICBS (Boyarski et al., IJCAI 2015): classify conflicts with MDDs, split cardinal first.
+  bool prioritize_conflicts = true;
+  /// Bypass (Boyarski et al., SoCS 2015): adopt a child's path of equal cost and fewer conflicts.
+  bool bypass = true;
+  /// Low-level ties are broken towards fewer conflicts with the other agents' paths.
+  bool conflict_avoidance = true;
+  /// WDG heuristic (Li et al., IJCAI 2019): pairwise cost increases, solved by a 2-agent CBS,
+  /// combined by a minimum weighted vertex cover.
+  bool wdg_heuristic = true;
+  /// Target reasoning (Li et al., AIJ 2021): target conflicts split on the goal agent's length.
+  bool target_reasoning = true;
+  /// Rectangle reasoning (Li et al., ICAPS 2019/AIJ 2021) for cardinal vertex conflicts of agents
+  /// moving monotonically towards their goals.
+  bool rectangle_reasoning = true;
+  /// Suboptimality bound w: 1 is CBS; w > 1 is ECBS (sum of costs <= w * optimal), which
+  /// ignores the ICBS, bypass and WDG switches.
+  double suboptimality = 1.0;
+  /// High-level node budget (< 0: none); reaching it returns Timeout.
+  std::int64_t max_hl_nodes = -1;
+
+  static CbsOptions none() { return {false, false, false, false, false, false, 1.0, -1}; }
+  static CbsOptions ecbs(double w) {
+    CbsOptions o;
+    o.suboptimality = w;
+    return o;
+  }
+};
+
+struct CbsStats {
+  std::int64_t hl_expanded = 0;
+  std::int64_t hl_generated = 0;
+  std::int64_t ll_expanded = 0;
+  std::int64_t ll_searches = 0;
+  std::int64_t bypasses = 0;
+  std::int64_t wdg_subproblems = 0;  // 2-agent CBS runs for WDG edge weights
+  double runtime_s = 0.0;
+  /// f of the root (after its heuristic) for CBS, its sum of low-level bounds for ECBS.
+  std::int64_t root_lower_bound = 0;
+  /// The best proven lower bound on the optimal sum of costs when the search stopped.
+  std::int64_t lower_bound = 0;
+  /// Conflicts split on, by ConflictKind, and how many of them were cardinal.
+  std::array<std::int64_t, cbs::kConflictKinds> conflicts_split{};
+  std::int64_t cardinal_splits = 0;
+};
+
+struct CbsResult {
+  MultiAgentResult plan;
+  CbsStats stats;
+};
+
+/// CBS (options.suboptimality == 1) or ECBS (> 1). The deadline is polled at both levels.
+CbsResult solveCbs(const Instance& instance, DistanceCache& distances,
+                   const CbsOptions& options = {}, const Deadline& deadline = Deadline::never());
+
+}  // namespace mrp

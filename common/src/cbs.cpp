@@ -1,0 +1,538 @@
+// The CBS / ECBS high level. Nodes keep shared pointers to paths (children copy K pointers and
+// replace the replanned ones) and only the constraints added at them; an agent's constraint
+// table is rebuilt by walking up to the root.
+#include "mrp/cbs.hpp"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <queue>
+#include <set>
+#include <tuple>
+
+#include "mrp/cbs_low_level.hpp"
+#include "mrp/mdd.hpp"
+#include "mrp/weighted_vertex_cover.hpp"
+
+namespace mrp {
+namespace {
+
+using namespace cbs;
+
+/// HL nodes a 2-agent CBS may expand for one WDG edge before it falls back to its lower bound.
+constexpr std::int64_t kWdgNodeLimit = 64;
+
+struct AgentInfo {
+  Cell start = kNoCell;
+  Cell goal = kNoCell;
+  const DistanceTable* h = nullptr;
+};
+
+struct HlNode {
+  const HlNode* parent = nullptr;
+  std::vector<Constraint> constraints;  // added at this node (the root: the initial ones)
+  std::vector<std::shared_ptr<const Path>> paths;
+  std::vector<int> lbs;  // per-agent low-level lower bounds (ECBS)
+  std::vector<std::shared_ptr<const Mdd>> mdds;
+  std::vector<AgentConflict> conflicts;
+  std::map<std::pair<int, int>, int> weights;  // WDG edge weights valid at this node
+  std::int64_t g = 0;
+  std::int64_t h = 0;
+  std::int64_t lb = 0;  // ECBS: sum of lbs
+  std::int64_t id = 0;
+  bool h_computed = false;
+  std::int64_t f() const { return g + h; }
+};
+
+struct Outcome {
+  PlanStatus status = PlanStatus::NoPath;
+  std::vector<Path> paths;
+  std::int64_t cost = 0;
+  std::int64_t lower_bound = 0;
+};
+
+enum class Replan { Ok, NoPath, Timeout };
+
+class Search {
+ public:
+  Search(const Grid& grid, std::vector<AgentInfo> agents, std::vector<Constraint> initial,
+         const CbsOptions& options, const Deadline& deadline, CbsStats& stats)
+      : grid_(grid),
+        agents_(std::move(agents)),
+        initial_(std::move(initial)),
+        options_(options),
+        deadline_(deadline),
+        stats_(stats),
+        w_(std::max(1.0, options.suboptimality)),
+        ecbs_(options.suboptimality > 1.0) {
+    if (ecbs_) {
+      options_.prioritize_conflicts = false;
+      options_.bypass = false;
+      options_.wdg_heuristic = false;
+      options_.rectangle_reasoning = false;
+      options_.conflict_avoidance = true;  // ECBS's focal lists order by conflicts
+    }
+  }
+
+  Outcome run(const std::vector<std::shared_ptr<const Path>>* initial_paths);
+
+ private:
+  int size() const { return static_cast<int>(agents_.size()); }
+  ConstraintTable table(const HlNode& n, int agent) const {
+    ConstraintTable t(agent, agents_[static_cast<std::size_t>(agent)].goal);
+    for (const HlNode* p = &n; p != nullptr; p = p->parent) {
+      for (const Constraint& c : p->constraints) {
+        if (appliesTo(c, agent)) t.add(c);
+      }
+    }
+    return t;
+  }
+  Replan replan(HlNode& n, int agent, const ConstraintTable& t);
+  void finishNode(HlNode& n) {
+    n.g = 0;
+    n.lb = 0;
+    for (int i = 0; i < size(); ++i) {
+      n.g += pathCost(*n.paths[static_cast<std::size_t>(i)]);
+      n.lb += n.lbs[static_cast<std::size_t>(i)];
+    }
+  }
+  void allConflicts(HlNode& n) const {
+    n.conflicts.clear();
+    for (int a = 0; a < size(); ++a) {
+      for (int b = a + 1; b < size(); ++b)
+        findConflicts(a, b, *n.paths[static_cast<std::size_t>(a)],
+                      *n.paths[static_cast<std::size_t>(b)], n.conflicts);
+    }
+  }
+  const Mdd& mdd(HlNode& n, int agent) {
+    auto& slot = n.mdds[static_cast<std::size_t>(agent)];
+    if (!slot) {
+      const AgentInfo& info = agents_[static_cast<std::size_t>(agent)];
+      slot = std::make_shared<const Mdd>(grid_, *info.h, info.start, table(n, agent),
+                                         pathCost(*n.paths[static_cast<std::size_t>(agent)]));
+    }
+    return *slot;
+  }
+  void classify(HlNode& n, AgentConflict& c);
+  AgentConflict& choose(HlNode& n);
+  void split(AgentConflict& c) const;
+  /// nullptr if a replanned agent has no path; sets timed_out_ on a deadline.
+  std::unique_ptr<HlNode> child(const HlNode& parent, const std::vector<Constraint>& cs);
+  /// The WDG heuristic; false if a pair is proven to have no solution (prune the node).
+  bool computeHeuristic(HlNode& n);
+  /// Cost increase of a and b over their current costs, -1 if they cannot be solved together.
+  int pairWeight(HlNode& n, int a, int b);
+
+  const Grid& grid_;
+  std::vector<AgentInfo> agents_;
+  std::vector<Constraint> initial_;
+  CbsOptions options_;
+  Deadline deadline_;
+  CbsStats& stats_;
+  double w_;
+  bool ecbs_;
+  bool timed_out_ = false;
+  std::int64_t next_id_ = 0;
+};
+
+Replan Search::replan(HlNode& n, int agent, const ConstraintTable& t) {
+  const auto i = static_cast<std::size_t>(agent);
+  ConflictAvoidanceTable cat;
+  if (options_.conflict_avoidance) {
+    for (std::size_t j = 0; j < n.paths.size(); ++j) {
+      if (j != i && n.paths[j]) cat.addPath(*n.paths[j]);
+    }
+  }
+  LowLevelResult r = planAgent(grid_, *agents_[i].h, agents_[i].start, t,
+                               options_.conflict_avoidance ? &cat : nullptr, w_, deadline_);
+  stats_.ll_expanded += r.expansions;
+  ++stats_.ll_searches;
+  if (r.status == PlanStatus::Timeout) return Replan::Timeout;
+  if (!r.solved()) return Replan::NoPath;
+  n.lbs[i] = std::max(n.lbs[i], r.lower_bound);
+  n.paths[i] = std::make_shared<const Path>(std::move(r.path));
+  n.mdds[i].reset();
+  return Replan::Ok;
+}
+
+void Search::classify(HlNode& n, AgentConflict& c) {
+  if (c.cardinality != Cardinality::Unknown) return;
+  bool card_a = false;
+  bool card_b = false;
+  switch (c.kind) {
+    case ConflictKind::Vertex:
+      card_a = mdd(n, c.a).singleton(c.t, c.cell);
+      card_b = mdd(n, c.b).singleton(c.t, c.cell);
+      break;
+    case ConflictKind::Edge:
+      card_a = mdd(n, c.a).singleton(c.t, c.cell) && mdd(n, c.a).singleton(c.t + 1, c.cell2);
+      card_b = mdd(n, c.b).singleton(c.t, c.cell2) && mdd(n, c.b).singleton(c.t + 1, c.cell);
+      break;
+    case ConflictKind::Target: {
+      // a sits at its goal: keeping it off there at t >= its arrival lengthens its path.
+      card_a = true;
+      const Mdd& mb = mdd(n, c.b);
+      card_b = c.t <= mb.cost() && mb.singleton(c.t, c.cell);
+      break;
+    }
+    case ConflictKind::Rectangle:
+    case ConflictKind::Corridor:
+      card_a = card_b = true;
+      break;
+  }
+  c.cardinality = card_a && card_b   ? Cardinality::Cardinal
+                  : card_a || card_b ? Cardinality::SemiCardinal
+                                     : Cardinality::NonCardinal;
+}
+
+AgentConflict& Search::choose(HlNode& n) {
+  auto rank = [](const AgentConflict& c) {
+    return std::make_tuple(static_cast<int>(c.cardinality), c.t, c.a, c.b);
+  };
+  AgentConflict* best = &n.conflicts.front();
+  for (AgentConflict& c : n.conflicts) {
+    if (options_.prioritize_conflicts) classify(n, c);
+    if (rank(c) < rank(*best)) best = &c;
+  }
+  return *best;
+}
+
+void Search::split(AgentConflict& c) const {
+  c.first.clear();
+  c.second.clear();
+  switch (c.kind) {
+    case ConflictKind::Vertex:
+      c.first.push_back(Constraint::vertex(c.a, c.cell, c.t));
+      c.second.push_back(Constraint::vertex(c.b, c.cell, c.t));
+      break;
+    case ConflictKind::Edge:
+      c.first.push_back(Constraint::edge(c.a, c.cell, c.cell2, c.t));
+      c.second.push_back(Constraint::edge(c.b, c.cell2, c.cell, c.t));
+      break;
+    case ConflictKind::Target:
+      if (options_.target_reasoning) {
+        // Either a reaches its goal for good after t, or by t and then nobody else enters it.
+        c.first.push_back(Constraint::lengthAtLeast(c.a, c.cell, c.t + 1));
+        c.second.push_back(Constraint::lengthAtMost(c.a, c.cell, c.t));
+      } else {
+        c.first.push_back(Constraint::vertex(c.a, c.cell, c.t));
+        c.second.push_back(Constraint::vertex(c.b, c.cell, c.t));
+      }
+      break;
+    case ConflictKind::Rectangle:
+    case ConflictKind::Corridor:
+      break;  // constraints were set when the conflict was built
+  }
+}
+
+std::unique_ptr<HlNode> Search::child(const HlNode& parent, const std::vector<Constraint>& cs) {
+  auto n = std::make_unique<HlNode>();
+  n->parent = &parent;
+  n->constraints = cs;
+  n->paths = parent.paths;
+  n->lbs = parent.lbs;
+  n->mdds = parent.mdds;
+  n->id = next_id_++;
+  std::vector<char> affected(static_cast<std::size_t>(size()), 0);
+  for (const Constraint& c : cs) {
+    for (int i = 0; i < size(); ++i) {
+      if (appliesTo(c, i)) affected[static_cast<std::size_t>(i)] = 1;
+    }
+  }
+  std::vector<int> replanned;
+  for (int i = 0; i < size(); ++i) {
+    if (!affected[static_cast<std::size_t>(i)]) continue;
+    n->mdds[static_cast<std::size_t>(i)].reset();
+    const ConstraintTable t = table(*n, i);
+    if (t.satisfiedBy(*n->paths[static_cast<std::size_t>(i)])) continue;
+    const Replan r = replan(*n, i, t);
+    if (r == Replan::Timeout) timed_out_ = true;
+    if (r != Replan::Ok) return nullptr;
+    replanned.push_back(i);
+  }
+  finishNode(*n);
+  std::vector<char> is_replanned(static_cast<std::size_t>(size()), 0);
+  for (const int r : replanned)
+    is_replanned[static_cast<std::size_t>(r)] = 1;
+  for (const AgentConflict& c : parent.conflicts) {
+    if (!is_replanned[static_cast<std::size_t>(c.a)] &&
+        !is_replanned[static_cast<std::size_t>(c.b)]) {
+      n->conflicts.push_back(c);
+      n->conflicts.back().cardinality = Cardinality::Unknown;  // MDDs may have changed
+    }
+  }
+  for (const int r : replanned) {
+    for (int j = 0; j < size(); ++j) {
+      if (j == r || (is_replanned[static_cast<std::size_t>(j)] && j < r)) continue;
+      findConflicts(r, j, *n->paths[static_cast<std::size_t>(r)],
+                    *n->paths[static_cast<std::size_t>(j)], n->conflicts);
+    }
+  }
+  for (const auto& [pair, weight] : parent.weights) {
+    if (!affected[static_cast<std::size_t>(pair.first)] &&
+        !affected[static_cast<std::size_t>(pair.second)]) {
+      n->weights.emplace(pair, weight);
+    }
+  }
+  if (options_.wdg_heuristic) {
+    n->h = std::max<std::int64_t>(0, parent.f() - n->g);  // pathmax until it is computed
+  } else {
+    n->h_computed = true;
+  }
+  ++stats_.hl_generated;
+  return n;
+}
+
+int Search::pairWeight(HlNode& n, int a, int b) {
+  // The sub-problem keeps everything that constrains a and b here; other agents' length
+  // constraints become bans on their goals.
+  std::vector<Constraint> sub;
+  const int ids[2] = {a, b};
+  for (const HlNode* p = &n; p != nullptr; p = p->parent) {
+    for (const Constraint& c : p->constraints) {
+      if (c.kind == ConstraintKind::LengthAtMost && c.agent != a && c.agent != b) {
+        for (int k = 0; k < 2; ++k)
+          sub.push_back(Constraint::range(k, c.cell, c.t, kForever));
+        continue;
+      }
+      for (int k = 0; k < 2; ++k) {
+        if (c.agent == ids[k]) {
+          Constraint copy = c;
+          copy.agent = k;
+          sub.push_back(copy);
+        }
+      }
+    }
+  }
+  CbsOptions sub_options = options_;
+  sub_options.wdg_heuristic = false;
+  sub_options.max_hl_nodes = kWdgNodeLimit;
+  CbsStats sub_stats;
+  Search search(grid_, {agents_[static_cast<std::size_t>(a)], agents_[static_cast<std::size_t>(b)]},
+                std::move(sub), sub_options, deadline_, sub_stats);
+  const std::vector<std::shared_ptr<const Path>> paths{n.paths[static_cast<std::size_t>(a)],
+                                                       n.paths[static_cast<std::size_t>(b)]};
+  const Outcome o = search.run(&paths);
+  ++stats_.wdg_subproblems;
+  stats_.ll_expanded += sub_stats.ll_expanded;
+  stats_.ll_searches += sub_stats.ll_searches;
+  if (o.status == PlanStatus::NoPath) return -1;
+  const std::int64_t base = pathCost(*paths[0]) + pathCost(*paths[1]);
+  const std::int64_t bound = o.status == PlanStatus::Solved ? o.cost : o.lower_bound;
+  return static_cast<int>(std::max<std::int64_t>(0, bound - base));
+}
+
+bool Search::computeHeuristic(HlNode& n) {
+  n.h_computed = true;
+  std::set<std::pair<int, int>> pairs;
+  for (const AgentConflict& c : n.conflicts)
+    pairs.emplace(std::min(c.a, c.b), std::max(c.a, c.b));
+  std::vector<WeightedEdge> edges;
+  for (const auto& pair : pairs) {
+    auto it = n.weights.find(pair);
+    if (it == n.weights.end()) {
+      const int w = pairWeight(n, pair.first, pair.second);
+      if (w < 0) return false;
+      it = n.weights.emplace(pair, w).first;
+    }
+    edges.push_back({pair.first, pair.second, it->second});
+  }
+  n.h = std::max<std::int64_t>(n.h, minWeightedVertexCover(size(), edges));
+  return true;
+}
+
+Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_paths) {
+  Outcome out;
+  std::vector<std::unique_ptr<HlNode>> nodes;
+  auto root = std::make_unique<HlNode>();
+  root->constraints = initial_;
+  root->paths.resize(agents_.size());
+  root->lbs.assign(agents_.size(), 0);
+  root->mdds.resize(agents_.size());
+  root->id = next_id_++;
+  for (int i = 0; i < size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (initial_paths != nullptr) {
+      root->paths[k] = (*initial_paths)[k];
+      root->lbs[k] = pathCost(*root->paths[k]);
+      continue;
+    }
+    const Replan r = replan(*root, i, table(*root, i));
+    if (r != Replan::Ok) {
+      out.status = r == Replan::Timeout ? PlanStatus::Timeout : PlanStatus::NoPath;
+      return out;
+    }
+  }
+  finishNode(*root);
+  allConflicts(*root);
+  root->h_computed = !options_.wdg_heuristic;
+  ++stats_.hl_generated;
+  const bool track_root = true;
+  bool root_seen = false;
+
+  // CBS: best-first on f = g + h, ties to fewer conflicts, then the newest node.
+  using Key = std::tuple<std::int64_t, std::size_t, std::int64_t, HlNode*>;
+  std::priority_queue<Key, std::vector<Key>, std::greater<>> open;
+  // ECBS: OPEN by lower bound, FOCAL = {g <= w * min lb} by conflicts.
+  std::set<std::pair<std::int64_t, HlNode*>> open_lb;
+  std::set<std::pair<std::int64_t, HlNode*>> open_g;
+  std::set<std::tuple<std::size_t, std::int64_t, std::int64_t, HlNode*>> focal;
+  std::int64_t focal_bound = -1;
+  std::int64_t popped_min_lb = 0;  // ECBS: min lb in OPEN when the last node was taken
+  const auto push = [&](HlNode* n) {
+    if (!ecbs_) {
+      open.emplace(n->f(), n->conflicts.size(), -n->id, n);
+      return;
+    }
+    open_lb.emplace(n->lb, n);
+    open_g.emplace(n->g, n);
+    if (n->g <= focal_bound) focal.emplace(n->conflicts.size(), n->g, -n->id, n);
+  };
+  const auto empty = [&] { return ecbs_ ? open_lb.empty() : open.empty(); };
+  const auto lowerBound = [&]() -> std::int64_t {
+    if (empty()) return 0;
+    return ecbs_ ? open_lb.begin()->first : std::get<0>(open.top());
+  };
+  const auto pop = [&]() -> HlNode* {
+    if (!ecbs_) {
+      HlNode* n = std::get<3>(open.top());
+      open.pop();
+      return n;
+    }
+    const auto bound =
+        static_cast<std::int64_t>(w_ * static_cast<double>(open_lb.begin()->first) + 1e-9);
+    if (bound > focal_bound) {
+      for (auto it = open_g.lower_bound({focal_bound + 1, nullptr});
+           it != open_g.end() && it->first <= bound; ++it) {
+        focal.emplace(it->second->conflicts.size(), it->second->g, -it->second->id, it->second);
+      }
+      focal_bound = bound;
+    }
+    popped_min_lb = open_lb.begin()->first;
+    HlNode* n = std::get<3>(*focal.begin());
+    focal.erase(focal.begin());
+    open_lb.erase({n->lb, n});
+    open_g.erase({n->g, n});
+    return n;
+  };
+  push(root.get());
+  if (ecbs_) stats_.root_lower_bound = root->lb;
+  nodes.push_back(std::move(root));
+
+  while (!empty()) {
+    if (deadline_.expired() || timed_out_ ||
+        (options_.max_hl_nodes >= 0 && stats_.hl_expanded >= options_.max_hl_nodes)) {
+      out.status = PlanStatus::Timeout;
+      out.lower_bound = lowerBound();
+      return out;
+    }
+    HlNode* n = pop();
+    if (!n->h_computed) {
+      const std::int64_t before = n->f();
+      if (!computeHeuristic(*n)) continue;  // a pair of its agents cannot be solved
+      if (n->f() > before) {
+        push(n);
+        continue;
+      }
+    }
+    if (track_root && !root_seen) {
+      root_seen = true;
+      if (!ecbs_) stats_.root_lower_bound = n->f();
+    }
+    if (n->conflicts.empty()) {
+      out.status = PlanStatus::Solved;
+      out.cost = n->g;
+      out.lower_bound = ecbs_ ? std::min(n->g, popped_min_lb) : n->g;
+      for (const auto& p : n->paths)
+        out.paths.push_back(*p);
+      return out;
+    }
+    ++stats_.hl_expanded;
+    AgentConflict conflict = choose(*n);
+    split(conflict);
+    ++stats_.conflicts_split[static_cast<std::size_t>(conflict.kind)];
+    if (conflict.cardinality == Cardinality::Cardinal) ++stats_.cardinal_splits;
+    std::unique_ptr<HlNode> children[2] = {child(*n, conflict.first), child(*n, conflict.second)};
+    if (timed_out_) continue;
+    if (options_.bypass && conflict.cardinality != Cardinality::Cardinal) {
+      HlNode* bypass = nullptr;
+      for (auto& c : children) {
+        if (c && c->g == n->g && c->conflicts.size() < n->conflicts.size() &&
+            (!bypass || c->conflicts.size() < bypass->conflicts.size())) {
+          bypass = c.get();
+        }
+      }
+      if (bypass != nullptr) {
+        // The child's paths satisfy n's constraints too and cost the same: adopt them.
+        ++stats_.bypasses;
+        for (std::size_t i = 0; i < n->paths.size(); ++i) {
+          if (n->paths[i] != bypass->paths[i]) {
+            n->paths[i] = bypass->paths[i];
+            n->lbs[i] = bypass->lbs[i];
+            n->mdds[i].reset();
+          }
+        }
+        n->conflicts = std::move(bypass->conflicts);
+        for (auto& c : n->conflicts)
+          c.cardinality = Cardinality::Unknown;
+        push(n);
+        continue;
+      }
+    }
+    for (auto& c : children) {
+      if (!c) continue;
+      push(c.get());
+      nodes.push_back(std::move(c));
+    }
+    // Expanded: only its constraints (and path pointers, for the children) are needed.
+    n->conflicts.clear();
+    n->conflicts.shrink_to_fit();
+    n->mdds.clear();
+    n->weights.clear();
+    n->paths.clear();
+    n->lbs.clear();
+  }
+  out.status = PlanStatus::NoPath;
+  return out;
+}
+
+}  // namespace
+
+CbsResult solveCbs(const Instance& instance, DistanceCache& distances, const CbsOptions& options,
+                   const Deadline& deadline) {
+  const Stopwatch watch;
+  CbsResult result;
+  std::vector<AgentInfo> agents;
+  for (const Agent& a : instance.agents) {
+    const DistanceTable& h = distances.get(a.goal);
+    if (!instance.grid.passable(a.start) || !h.reachable(a.start)) {
+      result.plan.status = PlanStatus::NoPath;
+      result.plan.failure = "robot " + std::to_string(a.id) + ": no path";
+      result.stats.runtime_s = watch.seconds();
+      result.plan.stats.runtime_s = result.stats.runtime_s;
+      return result;
+    }
+    agents.push_back({a.start, a.goal, &h});
+  }
+  Search search(instance.grid, std::move(agents), {}, options, deadline, result.stats);
+  Outcome o = search.run(nullptr);
+  MultiAgentResult& plan = result.plan;
+  plan.status = o.status;
+  result.stats.lower_bound = o.lower_bound;
+  if (o.status == PlanStatus::Solved) {
+    plan.paths = std::move(o.paths);
+    plan.sum_of_costs = o.cost;
+    for (const Path& p : plan.paths)
+      plan.makespan = std::max(plan.makespan, pathCost(p));
+  } else {
+    plan.failure = o.status == PlanStatus::Timeout ? "time or node limit reached"
+                                                   : "no conflict-free solution";
+  }
+  result.stats.runtime_s = watch.seconds();
+  plan.stats.expansions = result.stats.ll_expanded;
+  plan.stats.generated = result.stats.hl_generated;
+  plan.stats.runtime_s = result.stats.runtime_s;
+  return result;
+}
+
+}  // namespace mrp

@@ -1,0 +1,162 @@
+// Space-time states (cell, t) all have g = t, so duplicates are detected exactly at generation
+// and nothing is ever reopened; the same holds under focal search.
+#include "mrp/cbs_low_level.hpp"
+
+#include <algorithm>
+#include <queue>
+#include <set>
+#include <tuple>
+
+namespace mrp::cbs {
+
+void ConflictAvoidanceTable::addPath(const Path& path) {
+  if (path.empty()) return;
+  const int last = static_cast<int>(path.size()) - 1;
+  for (int t = 0; t < last; ++t) {
+    ++vertex_[key(path[static_cast<std::size_t>(t)], t)];
+    const Cell a = path[static_cast<std::size_t>(t)];
+    const Cell b = path[static_cast<std::size_t>(t + 1)];
+    if (a != b) ++edge_[edgeKey(b, a, t)];
+  }
+  parked_.emplace(path.back(), last);
+}
+
+int ConflictAvoidanceTable::conflicts(Cell from, Cell to, int t) const {
+  int n = 0;
+  if (const auto it = vertex_.find(key(to, t + 1)); it != vertex_.end()) n += it->second;
+  if (from != to) {
+    if (const auto it = edge_.find(edgeKey(from, to, t)); it != edge_.end()) n += it->second;
+  }
+  const auto [lo, hi] = parked_.equal_range(to);
+  for (auto it = lo; it != hi; ++it) {
+    if (it->second <= t + 1) ++n;
+  }
+  return n;
+}
+
+namespace {
+
+struct Node {
+  Cell cell;
+  int t;
+  int f;
+  int conflicts;
+  int parent;
+};
+
+}  // namespace
+
+LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
+                         const ConstraintTable& constraints, const ConflictAvoidanceTable* cat,
+                         double w, const Deadline& deadline) {
+  LowLevelResult result;
+  const Cell goal = h.goal();
+  const int earliest = constraints.earliestArrival();
+  const int latest = constraints.latestArrival();
+  if (!h.reachable(start) || earliest >= kForever || constraints.vertexBlocked(start, 0)) {
+    return result;
+  }
+  if (cat != nullptr && cat->empty()) cat = nullptr;
+  // Beyond the last finite constraint the agent's world is static: an optimal path then visits
+  // each cell at most once more.
+  const int horizon = std::min(
+      latest, std::max(constraints.lastConstrainedTick(), earliest) + grid.passableCount() + 1);
+  const auto hval = [&](Cell c, int t) { return std::max(h.at(c), earliest - t); };
+  const auto key = [&](Cell c, int t) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(t)) *
+               static_cast<std::uint64_t>(grid.size()) +
+           static_cast<std::uint64_t>(c);
+  };
+  std::vector<Node> nodes;
+  std::unordered_map<std::uint64_t, int> seen;
+  const bool focal = w > 1.0;
+  // w == 1: one queue ordered by (f, conflicts, deeper first) is exactly a focal list of the
+  // nodes with minimal f, and much cheaper.
+  using Entry = std::tuple<int, int, int, int>;  // f, conflicts, -t, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  std::set<std::pair<int, int>> open;                  // (f, node)
+  std::set<std::tuple<int, int, int, int>> focal_set;  // (conflicts, f, -t, node)
+  int focal_bound = 0;
+  const auto push = [&](int index) {
+    const Node& n = nodes[static_cast<std::size_t>(index)];
+    if (!focal) {
+      queue.emplace(n.f, n.conflicts, -n.t, index);
+      return;
+    }
+    open.emplace(n.f, index);
+    if (n.f <= focal_bound) focal_set.emplace(n.conflicts, n.f, -n.t, index);
+  };
+  const int f0 = hval(start, 0);
+  if (f0 > latest) return result;
+  nodes.push_back({start, 0, f0, 0, -1});
+  seen.emplace(2 * key(start, 0), 0);
+  focal_bound = static_cast<int>(w * f0 + 1e-9);
+  push(0);
+
+  while (focal ? !open.empty() : !queue.empty()) {
+    if ((result.expansions & 1023) == 0 && deadline.expired()) {
+      result.status = PlanStatus::Timeout;
+      return result;
+    }
+    int index;
+    int f_min;
+    if (!focal) {
+      index = std::get<3>(queue.top());
+      f_min = std::get<0>(queue.top());
+      queue.pop();
+    } else {
+      f_min = open.begin()->first;
+      const int bound = static_cast<int>(w * f_min + 1e-9);
+      if (bound > focal_bound) {
+        for (auto it = open.lower_bound({focal_bound + 1, -1});
+             it != open.end() && it->first <= bound; ++it) {
+          const Node& n = nodes[static_cast<std::size_t>(it->second)];
+          focal_set.emplace(n.conflicts, n.f, -n.t, it->second);
+        }
+        focal_bound = bound;
+      }
+      index = std::get<3>(*focal_set.begin());
+      focal_set.erase(focal_set.begin());
+      open.erase({nodes[static_cast<std::size_t>(index)].f, index});
+    }
+    const Node node = nodes[static_cast<std::size_t>(index)];
+    ++result.expansions;
+    // An arrival by waiting at the goal is not an arrival: the path's cost would be earlier.
+    const bool waited_at_goal =
+        node.parent >= 0 && nodes[static_cast<std::size_t>(node.parent)].cell == goal;
+    if (node.cell == goal && node.t >= earliest && !waited_at_goal) {
+      result.status = PlanStatus::Solved;
+      result.lower_bound = f_min;
+      result.path.resize(static_cast<std::size_t>(node.t) + 1);
+      for (int i = index; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) {
+        const Node& n = nodes[static_cast<std::size_t>(i)];
+        result.path[static_cast<std::size_t>(n.t)] = n.cell;
+      }
+      return result;
+    }
+    if (node.t >= horizon) continue;
+    const int t = node.t + 1;
+    const auto generate = [&](Cell next) {
+      if (constraints.vertexBlocked(next, t) || constraints.edgeBlocked(node.cell, next, node.t)) {
+        return;
+      }
+      const int f = t + hval(next, t);
+      if (f > latest || !h.reachable(next)) return;
+      // Waiting into the goal and moving into it are different states: only the second can
+      // be an arrival.
+      const bool wait_at_goal = next == goal && node.cell == goal;
+      const auto [it, inserted] =
+          seen.emplace(2 * key(next, t) + (wait_at_goal ? 1 : 0), static_cast<int>(nodes.size()));
+      if (!inserted) return;
+      const int c = node.conflicts + (cat ? cat->conflicts(node.cell, next, node.t) : 0);
+      nodes.push_back({next, t, f, c, index});
+      push(it->second);
+    };
+    generate(node.cell);
+    for (const Cell n : grid.neighbours(node.cell))
+      generate(n);
+  }
+  return result;
+}
+
+}  // namespace mrp::cbs

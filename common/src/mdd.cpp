@@ -1,0 +1,62 @@
+#include "mrp/mdd.hpp"
+
+namespace mrp::cbs {
+
+Mdd::Mdd(const Grid& grid, const DistanceTable& h, Cell start, const ConstraintTable& constraints,
+         int cost)
+    : levels_(static_cast<std::size_t>(cost) + 1) {
+  const Cell goal = h.goal();
+  const auto n = static_cast<std::size_t>(cost) + 1;
+  // Forward: cells reachable at tick t from which the goal is still reachable by tick `cost`.
+  std::vector<std::vector<Cell>> forward(n);
+  std::vector<int> stamp(static_cast<std::size_t>(grid.size()), -1);
+  if (h.at(start) <= cost && !constraints.vertexBlocked(start, 0)) forward[0].push_back(start);
+  for (std::size_t t = 0; t + 1 < n; ++t) {
+    const int next_t = static_cast<int>(t) + 1;
+    for (const Cell c : forward[t]) {
+      auto visit = [&](Cell m) {
+        if (stamp[static_cast<std::size_t>(m)] == next_t) return;
+        if (next_t + h.at(m) > cost || constraints.vertexBlocked(m, next_t) ||
+            constraints.edgeBlocked(c, m, static_cast<int>(t))) {
+          return;
+        }
+        stamp[static_cast<std::size_t>(m)] = next_t;
+        forward[t + 1].push_back(m);
+      };
+      visit(c);
+      for (const Cell m : grid.neighbours(c))
+        visit(m);
+    }
+  }
+  // Backward: keep the cells with a kept successor; the last level is the goal entered by a
+  // move (waiting into it would make the path cheaper than `cost`).
+  std::vector<char> next_keep(static_cast<std::size_t>(grid.size()), 0);
+  if (std::find(forward[n - 1].begin(), forward[n - 1].end(), goal) == forward[n - 1].end()) {
+    levels_.assign(n, {});
+    return;
+  }
+  levels_[n - 1] = {goal};
+  next_keep[static_cast<std::size_t>(goal)] = 1;
+  for (std::size_t t = n - 1; t-- > 0;) {
+    for (const Cell c : forward[t]) {
+      bool ok = false;
+      auto check = [&](Cell m) {
+        if (ok || !next_keep[static_cast<std::size_t>(m)]) return;
+        if (constraints.edgeBlocked(c, m, static_cast<int>(t))) return;
+        if (t + 2 == n && c == goal && m == goal) return;
+        ok = true;
+      };
+      check(c);
+      for (const Cell m : grid.neighbours(c))
+        check(m);
+      if (ok) levels_[t].push_back(c);
+    }
+    for (const Cell c : levels_[t + 1])
+      next_keep[static_cast<std::size_t>(c)] = 0;
+    for (const Cell c : levels_[t])
+      next_keep[static_cast<std::size_t>(c)] = 1;
+    std::sort(levels_[t].begin(), levels_[t].end());
+  }
+}
+
+}  // namespace mrp::cbs

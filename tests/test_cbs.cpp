@@ -1,0 +1,231 @@
+// CBS and ECBS against the joint state-space A* oracle on tiny random instances, plus unit tests
+// of the pieces (constraint tables, MDDs, weighted vertex cover).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "mrp/cbs.hpp"
+#include "mrp/cbs_low_level.hpp"
+#include "mrp/joint_astar.hpp"
+#include "mrp/mdd.hpp"
+#include "mrp/validator.hpp"
+#include "mrp/weighted_vertex_cover.hpp"
+#include "random_instances.hpp"
+
+namespace mrp {
+namespace {
+
+Grid gridFromRows(const std::vector<std::string>& rows) {
+  std::vector<std::uint8_t> cells;
+  for (const auto& r : rows) {
+    for (const char ch : r)
+      cells.push_back(Grid::isPassableChar(ch) ? 1 : 0);
+  }
+  return Grid(static_cast<int>(rows.front().size()), static_cast<int>(rows.size()), cells);
+}
+
+Instance makeInstance(const Grid& grid, const std::vector<std::pair<Point, Point>>& agents) {
+  Instance instance{grid, {}};
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    instance.agents.push_back(
+        {static_cast<RobotId>(i), grid.cellOf(agents[i].first), grid.cellOf(agents[i].second)});
+  }
+  return instance;
+}
+
+std::string check(const Instance& instance, const MultiAgentResult& r) {
+  const ValidationReport report = validateSolution(instance, r.paths);
+  if (!report.conflicts.empty()) return describe(report.conflicts.front(), instance);
+  if (!report.errors.empty()) return report.errors.front();
+  if (report.sum_of_costs != r.sum_of_costs) return "reported sum of costs differs";
+  return "";
+}
+
+TEST(JointAStar, SwapInTwoRowsCostsSix) {
+  // Parity: the robot that leaves the top row needs 4 moves, the other 2.
+  const Instance instance =
+      makeInstance(gridFromRows({"...", "..."}), {{{0, 0}, {2, 0}}, {{2, 0}, {0, 0}}});
+  DistanceCache d(instance.grid);
+  const auto joint = planJointAStar(instance, d);
+  ASSERT_TRUE(joint.solved());
+  EXPECT_EQ(joint.sum_of_costs, 6);
+  EXPECT_EQ(check(instance, joint), "");
+  const auto cbs = solveCbs(instance, d);
+  ASSERT_TRUE(cbs.plan.solved());
+  EXPECT_EQ(cbs.plan.sum_of_costs, 6);
+}
+
+TEST(JointAStar, LeavingTheGoalChargesTheWaitsThere) {
+  // Robot 0 starts on its goal, the middle of a corridor with one side pocket; robot 1 must pass
+  // through it, so robot 0 steps into the pocket and back: cost 3 (not 0), robot 1 cost 4.
+  const Instance instance =
+      makeInstance(gridFromRows({".....", "@@.@@"}), {{{2, 0}, {2, 0}}, {{0, 0}, {4, 0}}});
+  DistanceCache d(instance.grid);
+  const auto joint = planJointAStar(instance, d);
+  ASSERT_TRUE(joint.solved());
+  EXPECT_EQ(joint.sum_of_costs, 3 + 4);  // robot 0 leaves at tick 1 and is back at tick 3
+  EXPECT_EQ(check(instance, joint), "");
+  for (const auto& options : {CbsOptions{}, CbsOptions::none()}) {
+    const auto cbs = solveCbs(instance, d, options);
+    ASSERT_TRUE(cbs.plan.solved());
+    EXPECT_EQ(cbs.plan.sum_of_costs, joint.sum_of_costs);
+    EXPECT_EQ(check(instance, cbs.plan), "");
+  }
+}
+
+TEST(JointAStar, UnsolvableCorridorSwapIsNoPath) {
+  const Instance instance =
+      makeInstance(gridFromRows({"...."}), {{{0, 0}, {3, 0}}, {{3, 0}, {0, 0}}});
+  DistanceCache d(instance.grid);
+  EXPECT_EQ(planJointAStar(instance, d).status, PlanStatus::NoPath);
+  CbsOptions options;
+  options.max_hl_nodes = 500;
+  EXPECT_FALSE(solveCbs(instance, d, options).plan.solved());
+}
+
+TEST(ConstraintTable, LengthAtLeastIsNotMetByWaitingAtTheGoal) {
+  const Grid grid = gridFromRows({"...."});
+  cbs::ConstraintTable t(0, 3);
+  t.add(cbs::Constraint::lengthAtLeast(0, 3, 5));
+  EXPECT_FALSE(t.satisfiedBy({0, 1, 2, 3, 3, 3}));  // arrives at tick 3 and waits
+  EXPECT_TRUE(t.satisfiedBy({0, 1, 2, 3, 2, 3}));
+  DistanceTable h(grid, 3);
+  const auto r = cbs::planAgent(grid, h, 0, t, nullptr, 1.0, Deadline::never());
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(pathCost(r.path), 5);
+  EXPECT_TRUE(t.satisfiedBy(r.path));
+}
+
+TEST(ConstraintTable, OthersLengthAtMostBansTheirGoalForEver) {
+  cbs::ConstraintTable t(1, 0);
+  t.add(cbs::Constraint::lengthAtMost(0, 2, 4));
+  EXPECT_FALSE(t.vertexBlocked(2, 3));
+  EXPECT_TRUE(t.vertexBlocked(2, 4));
+  EXPECT_TRUE(t.vertexBlocked(2, 1000));
+  EXPECT_EQ(t.latestArrival(), cbs::kForever);
+}
+
+TEST(Mdd, CorridorIsSingletonAndOpenGridIsNot) {
+  const Grid corridor = gridFromRows({"...."});
+  DistanceTable h(corridor, 3);
+  const cbs::ConstraintTable none(0, 3);
+  const cbs::Mdd m(corridor, h, 0, none, 3);
+  for (int t = 0; t <= 3; ++t)
+    EXPECT_TRUE(m.singleton(t, t));
+  const Grid open = gridFromRows({"..", ".."});
+  DistanceTable h2(open, 3);
+  const cbs::ConstraintTable none2(0, 3);
+  const cbs::Mdd m2(open, h2, 0, none2, 2);
+  EXPECT_TRUE(m2.singleton(0, 0));
+  EXPECT_EQ(m2.level(1).size(), 2u);
+  EXPECT_TRUE(m2.singleton(2, 3));
+}
+
+TEST(WeightedVertexCover, SmallGraphs) {
+  using cbs::WeightedEdge;
+  EXPECT_EQ(cbs::minWeightedVertexCover(3, {}), 0);
+  EXPECT_EQ(cbs::minWeightedVertexCover(2, {{0, 1, 3}}), 3);
+  // Triangle of weight-1 edges: two vertices of value 1 are needed.
+  EXPECT_EQ(cbs::minWeightedVertexCover(3, {{0, 1, 1}, {1, 2, 1}, {0, 2, 1}}), 2);
+  // Star: the centre covers all.
+  EXPECT_EQ(cbs::minWeightedVertexCover(4, {{0, 1, 2}, {0, 2, 2}, {0, 3, 1}}), 2);
+  // Path a-b-c with weights 2 and 3: x_b = 3.
+  EXPECT_EQ(cbs::minWeightedVertexCover(3, {{0, 1, 2}, {1, 2, 3}}), 3);
+  // Greedy matching bound beyond the exact limit is still a lower bound.
+  EXPECT_LE(cbs::minWeightedVertexCover(3, {{0, 1, 1}, {1, 2, 1}, {0, 2, 1}}, 2), 2);
+}
+
+struct Variant {
+  std::string name;
+  CbsOptions options;
+};
+
+std::vector<Variant> ablations() {
+  std::vector<Variant> v{{"all", CbsOptions{}}, {"none", CbsOptions::none()}};
+  auto off = [&](const std::string& name, bool CbsOptions::*field) {
+    CbsOptions o;
+    o.*field = false;
+    v.push_back({"no-" + name, o});
+  };
+  off("icbs", &CbsOptions::prioritize_conflicts);
+  off("bypass", &CbsOptions::bypass);
+  off("cat", &CbsOptions::conflict_avoidance);
+  off("wdg", &CbsOptions::wdg_heuristic);
+  off("target", &CbsOptions::target_reasoning);
+  off("rectangle", &CbsOptions::rectangle_reasoning);
+  return v;
+}
+
+TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
+  std::mt19937_64 rng(2024);
+  const auto variants = ablations();
+  int compared = 0;
+  int unsolvable = 0;
+  int skipped = 0;
+  int waits_needed = 0;  // instances whose optimum exceeds the sum of distances
+  for (int iter = 0; compared < 320 && iter < 2000; ++iter) {
+    std::uniform_int_distribution<int> side(3, 6);
+    std::uniform_int_distribution<int> robots(2, 4);
+    std::uniform_real_distribution<double> density(0.0, 0.3);
+    const int w = side(rng);
+    const int h = side(rng);
+    const Grid grid = test::randomGrid(w, h, density(rng), rng);
+    const auto k = static_cast<std::size_t>(robots(rng));
+    if (static_cast<std::size_t>(grid.passableCount()) < k + 1) continue;
+    const Instance instance = test::randomInstance(grid, k, rng);
+    DistanceCache d(grid);
+    const auto joint = planJointAStar(instance, d, Deadline::inSeconds(2.0));
+    if (joint.status == PlanStatus::Timeout) {
+      ++skipped;
+      continue;
+    }
+    const std::string where = std::to_string(w) + "x" + std::to_string(h) +
+                              " k=" + std::to_string(k) + " iter=" + std::to_string(iter);
+    if (joint.status == PlanStatus::NoPath) {
+      ++unsolvable;
+      CbsOptions options;
+      options.max_hl_nodes = 200;
+      const auto cbs = solveCbs(instance, d, options, Deadline::inSeconds(2.0));
+      EXPECT_FALSE(cbs.plan.solved()) << where;
+      continue;
+    }
+    ASSERT_EQ(check(instance, joint), "") << where;
+    std::int64_t distances = 0;
+    for (const Agent& a : instance.agents)
+      distances += d.get(a.goal).at(a.start);
+    waits_needed += joint.sum_of_costs > distances;
+    ++compared;
+    for (const Variant& v : variants) {
+      const auto cbs = solveCbs(instance, d, v.options, Deadline::inSeconds(10.0));
+      EXPECT_TRUE(cbs.plan.solved())
+          << v.name << " " << where << " " << toString(cbs.plan.status) << " hl "
+          << cbs.stats.hl_expanded << " opt " << joint.sum_of_costs;
+      if (!cbs.plan.solved()) continue;
+      EXPECT_EQ(check(instance, cbs.plan), "") << v.name << " " << where;
+      EXPECT_EQ(cbs.plan.sum_of_costs, joint.sum_of_costs) << v.name << " " << where;
+      EXPECT_LE(cbs.stats.root_lower_bound, joint.sum_of_costs) << v.name << " " << where;
+      EXPECT_EQ(cbs.stats.lower_bound, joint.sum_of_costs) << v.name << " " << where;
+    }
+    for (const double weight : {1.2, 1.5, 2.0}) {
+      const auto ecbs = solveCbs(instance, d, CbsOptions::ecbs(weight), Deadline::inSeconds(10.0));
+      ASSERT_TRUE(ecbs.plan.solved()) << "ecbs " << weight << " " << where;
+      EXPECT_EQ(check(instance, ecbs.plan), "") << "ecbs " << weight << " " << where;
+      EXPECT_GE(ecbs.plan.sum_of_costs, joint.sum_of_costs) << where;
+      EXPECT_LE(static_cast<double>(ecbs.plan.sum_of_costs),
+                weight * static_cast<double>(joint.sum_of_costs) + 1e-9)
+          << "ecbs " << weight << " " << where;
+      EXPECT_LE(ecbs.stats.lower_bound, joint.sum_of_costs) << where;
+    }
+  }
+  EXPECT_GE(compared, 300) << "skipped (oracle timeout) " << skipped;
+  // The instances must exercise coordination, not just independent shortest paths.
+  EXPECT_GE(waits_needed, 30);
+  RecordProperty("compared", compared);
+  RecordProperty("unsolvable", unsolvable);
+  RecordProperty("skipped", skipped);
+  std::cout << "compared " << compared << ", coordination needed " << waits_needed
+            << ", unsolvable " << unsolvable << ", oracle timeouts " << skipped << "\n";
+}
+
+}  // namespace
+}  // namespace mrp
