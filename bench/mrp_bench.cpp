@@ -1,6 +1,7 @@
 // mrp-bench: planners on MovingAI benchmarks, one JSON line per run on stdout, progress on stderr.
 //   mrp-bench mapf --map M.map --scen S.scen --agents 10,50,100 [--solver pp-sipp] [--paths-out F]
 //   mrp-bench sipp-query --map M.map --reserved 100 --queries 1000
+//   mrp-bench cbs --map M.map --scen S.scen --agents 10,20 [--solver cbs-all|cbs-none|ecbs --w 1.2]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "mrp/cbs.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/movingai.hpp"
@@ -70,6 +72,52 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
                    << "\n";
     }
     if (result.solved() && !validation.valid()) return 1;  // a planner bug, never a timing issue
+  }
+  return 0;
+}
+
+int runCbs(const std::string& map_file, const std::string& scen_file,
+           const std::vector<std::size_t>& agent_counts, const std::string& solver, double w,
+           double time_limit_s) {
+  const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
+  mrp::CbsOptions options;
+  if (solver == "cbs-none") options = mrp::CbsOptions::none();
+  if (solver == "ecbs") options = mrp::CbsOptions::ecbs(w);
+  for (const std::size_t k : agent_counts) {
+    const mrp::Instance instance = scenInstance(grid, scen_file, k);
+    mrp::DistanceCache distances(grid);
+    const mrp::CbsResult result =
+        mrp::solveCbs(instance, distances, options, mrp::Deadline::inSeconds(time_limit_s));
+    mrp::ValidationReport validation;
+    if (result.plan.solved()) validation = mrp::validateSolution(instance, result.plan.paths);
+    const mrp::CbsStats& s = result.stats;
+    nlohmann::json conflicts;
+    for (int i = 0; i < mrp::cbs::kConflictKinds; ++i) {
+      conflicts[mrp::cbs::toString(static_cast<mrp::cbs::ConflictKind>(i))] =
+          s.conflicts_split[static_cast<std::size_t>(i)];
+    }
+    nlohmann::json line{{"map", std::filesystem::path(map_file).filename().string()},
+                        {"scen", std::filesystem::path(scen_file).filename().string()},
+                        {"K", k},
+                        {"solver", solver},
+                        {"w", solver == "ecbs" ? w : 1.0},
+                        {"status", mrp::toString(result.plan.status)},
+                        {"solved", result.plan.solved()},
+                        {"valid", result.plan.solved() && validation.valid()},
+                        {"runtime_s", s.runtime_s},
+                        {"sum_of_costs", result.plan.solved() ? result.plan.sum_of_costs : -1},
+                        {"hl_expanded", s.hl_expanded},
+                        {"hl_generated", s.hl_generated},
+                        {"ll_expanded", s.ll_expanded},
+                        {"ll_searches", s.ll_searches},
+                        {"root_lower_bound", s.root_lower_bound},
+                        {"lower_bound", s.lower_bound},
+                        {"bypasses", s.bypasses},
+                        {"wdg_subproblems", s.wdg_subproblems},
+                        {"cardinal_splits", s.cardinal_splits},
+                        {"conflicts_split", conflicts}};
+    std::cout << line.dump() << std::endl;
+    if (result.plan.solved() && !validation.valid()) return 1;  // a solver bug
   }
   return 0;
 }
@@ -186,6 +234,23 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sipp->add_option("--seed", seed)->capture_default_str();
+  auto* cbs = app.add_subcommand("cbs", "CBS / ECBS on the first K agents of a .scen");
+  std::string cbs_map;
+  std::string cbs_scen;
+  std::vector<std::size_t> cbs_agents{10};
+  std::string cbs_solver = "cbs-all";
+  double cbs_w = 1.2;
+  double cbs_limit_s = 30.0;
+  cbs->add_option("--map", cbs_map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  cbs->add_option("--scen", cbs_scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  cbs->add_option("--agents", cbs_agents, "Team sizes K, comma separated")->delimiter(',');
+  cbs->add_option("--solver", cbs_solver)
+      ->check(CLI::IsMember({"cbs-all", "cbs-none", "ecbs"}))
+      ->capture_default_str();
+  cbs->add_option("--w", cbs_w, "ECBS suboptimality bound")
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
+  cbs->add_option("--time-limit", cbs_limit_s, "Seconds per run")->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -195,6 +260,7 @@ int run(int argc, char** argv) {
     return runMapf(map_file, scen_file, agents, solver, order, rpp, restarts, time_limit_s,
                    paths_out);
   }
+  if (*cbs) return runCbs(cbs_map, cbs_scen, cbs_agents, cbs_solver, cbs_w, cbs_limit_s);
   return runSippQuery(query_map, reserved, queries, seed);
 }
 
