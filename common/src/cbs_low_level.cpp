@@ -42,7 +42,46 @@ struct Node {
   int f;
   int conflicts;
   int parent;
+  std::uint64_t key;
 };
+
+/// Node index per state key, reused across searches of a thread: a generation stamp replaces
+/// clearing. Falls back to a hash map for state spaces too large to index directly.
+class DuplicateTable {
+ public:
+  void reset(std::uint64_t size) {
+    direct_ = size <= kMaxDirect;
+    map_.clear();
+    if (!direct_) return;
+    if (size > stamp_.size()) {
+      stamp_.assign(size, 0);
+      index_.resize(size);
+      generation_ = 0;
+    }
+    ++generation_;
+  }
+  int& slot(std::uint64_t key) {
+    if (!direct_) return map_.try_emplace(key, -1).first->second;
+    if (stamp_[key] != generation_) {
+      stamp_[key] = generation_;
+      index_[key] = -1;
+    }
+    return index_[key];
+  }
+
+ private:
+  static constexpr std::uint64_t kMaxDirect = std::uint64_t{1} << 24;
+  bool direct_ = true;
+  std::uint32_t generation_ = 0;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<int> index_;
+  std::unordered_map<std::uint64_t, int> map_;
+};
+
+DuplicateTable& duplicateTable() {
+  thread_local DuplicateTable table;
+  return table;
+}
 
 }  // namespace
 
@@ -57,18 +96,25 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
     return result;
   }
   if (cat != nullptr && cat->empty()) cat = nullptr;
-  // Beyond the last finite constraint the agent's world is static: an optimal path then visits
-  // each cell at most once more.
-  const int horizon = std::min(
-      latest, std::max(constraints.lastConstrainedTick(), earliest) + grid.passableCount() + 1);
+  // From tick `static_from` on the agent's world no longer changes and every arrival tick is
+  // allowed, so being in a cell earlier dominates being there later: states beyond it are
+  // keyed by the cell alone (a later copy is dropped, an earlier one replaces it). This bounds
+  // the search, which matters most when there is no path at all.
+  const int static_from = std::max(constraints.lastConstrainedTick(), earliest) + 1;
   const auto hval = [&](Cell c, int t) { return std::max(h.at(c), earliest - t); };
-  const auto key = [&](Cell c, int t) {
-    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(t)) *
-               static_cast<std::uint64_t>(grid.size()) +
-           static_cast<std::uint64_t>(c);
+  const auto key = [&](Cell c, int t, bool wait_at_goal) {
+    // Waiting into the goal and moving into it are different states: only the second can be
+    // an arrival.
+    return (static_cast<std::uint64_t>(std::min(t, static_from)) *
+                static_cast<std::uint64_t>(grid.size()) +
+            static_cast<std::uint64_t>(c)) *
+               2 +
+           (wait_at_goal ? 1 : 0);
   };
+  DuplicateTable& seen = duplicateTable();
+  seen.reset(static_cast<std::uint64_t>(static_from + 1) * static_cast<std::uint64_t>(grid.size()) *
+             2);
   std::vector<Node> nodes;
-  std::unordered_map<std::uint64_t, int> seen;
   const bool focal = w > 1.0;
   // w == 1: one queue ordered by (f, conflicts, deeper first) is exactly a focal list of the
   // nodes with minimal f, and much cheaper.
@@ -86,10 +132,15 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
     open.emplace(n.f, index);
     if (n.f <= focal_bound) focal_set.emplace(n.conflicts, n.f, -n.t, index);
   };
+  const auto drop = [&](int index) {  // focal lists only; the queue skips stale entries
+    const Node& n = nodes[static_cast<std::size_t>(index)];
+    open.erase({n.f, index});
+    focal_set.erase({n.conflicts, n.f, -n.t, index});
+  };
   const int f0 = hval(start, 0);
   if (f0 > latest) return result;
-  nodes.push_back({start, 0, f0, 0, -1});
-  seen.emplace(2 * key(start, 0), 0);
+  nodes.push_back({start, 0, f0, 0, -1, key(start, 0, false)});
+  seen.slot(nodes[0].key) = 0;
   focal_bound = static_cast<int>(w * f0 + 1e-9);
   push(0);
 
@@ -104,6 +155,7 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
       index = std::get<3>(queue.top());
       f_min = std::get<0>(queue.top());
       queue.pop();
+      if (seen.slot(nodes[static_cast<std::size_t>(index)].key) != index) continue;  // replaced
     } else {
       f_min = open.begin()->first;
       const int bound = static_cast<int>(w * f_min + 1e-9);
@@ -134,7 +186,6 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
       }
       return result;
     }
-    if (node.t >= horizon) continue;
     const int t = node.t + 1;
     const auto generate = [&](Cell next) {
       if (constraints.vertexBlocked(next, t) || constraints.edgeBlocked(node.cell, next, node.t)) {
@@ -142,15 +193,16 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
       }
       const int f = t + hval(next, t);
       if (f > latest || !h.reachable(next)) return;
-      // Waiting into the goal and moving into it are different states: only the second can
-      // be an arrival.
-      const bool wait_at_goal = next == goal && node.cell == goal;
-      const auto [it, inserted] =
-          seen.emplace(2 * key(next, t) + (wait_at_goal ? 1 : 0), static_cast<int>(nodes.size()));
-      if (!inserted) return;
+      const std::uint64_t k = key(next, t, next == goal && node.cell == goal);
+      int& slot = seen.slot(k);
+      if (slot >= 0) {
+        if (nodes[static_cast<std::size_t>(slot)].t <= t) return;
+        if (focal) drop(slot);
+      }
       const int c = node.conflicts + (cat ? cat->conflicts(node.cell, next, node.t) : 0);
-      nodes.push_back({next, t, f, c, index});
-      push(it->second);
+      slot = static_cast<int>(nodes.size());
+      nodes.push_back({next, t, f, c, index, k});
+      push(slot);
     };
     generate(node.cell);
     for (const Cell n : grid.neighbours(node.cell))
