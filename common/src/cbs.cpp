@@ -133,6 +133,7 @@ class Search {
   bool ecbs_;
   bool timed_out_ = false;
   std::int64_t next_id_ = 0;
+  std::map<std::pair<std::pair<int, int>, std::vector<Constraint>>, int> wdg_memo_;
 };
 
 Replan Search::replan(HlNode& n, int agent, const ConstraintTable& t) {
@@ -304,6 +305,12 @@ int Search::pairWeight(HlNode& n, int a, int b) {
       }
     }
   }
+  // Sibling and cousin nodes often pose the same sub-problem: the weight depends only on the two
+  // agents and their constraints (their current costs are optimal under them).
+  std::sort(sub.begin(), sub.end());
+  sub.erase(std::unique(sub.begin(), sub.end()), sub.end());
+  auto memo_key = std::make_pair(std::make_pair(a, b), sub);
+  if (const auto it = wdg_memo_.find(memo_key); it != wdg_memo_.end()) return it->second;
   CbsOptions sub_options = options_;
   sub_options.wdg_heuristic = false;
   sub_options.max_hl_nodes = kWdgNodeLimit;
@@ -316,10 +323,14 @@ int Search::pairWeight(HlNode& n, int a, int b) {
   ++stats_.wdg_subproblems;
   stats_.ll_expanded += sub_stats.ll_expanded;
   stats_.ll_searches += sub_stats.ll_searches;
-  if (o.status == PlanStatus::NoPath) return -1;
-  const std::int64_t base = pathCost(*paths[0]) + pathCost(*paths[1]);
-  const std::int64_t bound = o.status == PlanStatus::Solved ? o.cost : o.lower_bound;
-  return static_cast<int>(std::max<std::int64_t>(0, bound - base));
+  int weight = -1;
+  if (o.status != PlanStatus::NoPath) {
+    const std::int64_t base = pathCost(*paths[0]) + pathCost(*paths[1]);
+    const std::int64_t bound = o.status == PlanStatus::Solved ? o.cost : o.lower_bound;
+    weight = static_cast<int>(std::max<std::int64_t>(0, bound - base));
+  }
+  if (!deadline_.expired()) wdg_memo_.emplace(std::move(memo_key), weight);
+  return weight;
 }
 
 bool Search::computeHeuristic(HlNode& n) {
