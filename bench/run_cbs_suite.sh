@@ -15,11 +15,13 @@ limit=${TIME_LIMIT:-30}
 for map in $maps; do
   for s in $scens; do
     scen="$bench_root/scen/$map-random-$s.scen"
+    available=$(($(wc -l < "$scen") - 1))  # first line is "version 1"
     for solver in $solvers; do
       for k in $agents; do
+        if ((k > available)); then break; fi
         echo "cbs suite: $map random-$s $solver K=$k" >&2
         line=$("$exe" cbs --map "$bench_root/maps/$map.map" --scen "$scen" --agents "$k" \
-          --solver "$solver" --w "$w" --time-limit "$limit")
+          --solver "$solver" --w "$w" --time-limit "$limit") || { echo "$line"; exit 1; }
         echo "$line"
         case "$line" in
           *'"solved":true'*) ;;
