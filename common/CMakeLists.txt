@@ -21,6 +21,7 @@ add_library(mrp_common
   src/cbs_conflicts.cpp
   src/mdd.cpp
   src/weighted_vertex_cover.cpp
+  src/cbs_rectangle.cpp
   src/cbs.cpp
 )
 add_library(mrp::common ALIAS mrp_common)

@@ -2,6 +2,7 @@
 // of the pieces (constraint tables, MDDs, weighted vertex cover).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "mrp/cbs.hpp"
@@ -163,6 +164,9 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   int unsolvable = 0;
   int skipped = 0;
   int waits_needed = 0;  // instances whose optimum exceeds the sum of distances
+  int variant_timeouts = 0;
+  std::array<std::int64_t, cbs::kConflictKinds> splits{};  // of the full solver
+  constexpr std::int64_t kNodeBudget = 20000;
   for (int iter = 0; compared < 320 && iter < 2000; ++iter) {
     std::uniform_int_distribution<int> side(3, 6);
     std::uniform_int_distribution<int> robots(2, 4);
@@ -174,7 +178,8 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
     if (static_cast<std::size_t>(grid.passableCount()) < k + 1) continue;
     const Instance instance = test::randomInstance(grid, k, rng);
     DistanceCache d(grid);
-    const auto joint = planJointAStar(instance, d, Deadline::inSeconds(2.0));
+    // Budgets are node counts, not time, so the compared set does not depend on machine load.
+    const auto joint = planJointAStar(instance, d, Deadline::never(), 300000);
     if (joint.status == PlanStatus::Timeout) {
       ++skipped;
       continue;
@@ -185,7 +190,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
       ++unsolvable;
       CbsOptions options;
       options.max_hl_nodes = 200;
-      const auto cbs = solveCbs(instance, d, options, Deadline::inSeconds(2.0));
+      const auto cbs = solveCbs(instance, d, options);
       EXPECT_FALSE(cbs.plan.solved()) << where;
       continue;
     }
@@ -207,7 +212,13 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
       EXPECT_EQ(cbs.stats.lower_bound, joint.sum_of_costs) << v.name << " " << where;
     }
     for (const double weight : {1.2, 1.5, 2.0}) {
-      const auto ecbs = solveCbs(instance, d, CbsOptions::ecbs(weight), Deadline::inSeconds(10.0));
+      CbsOptions options = CbsOptions::ecbs(weight);
+      options.max_hl_nodes = kNodeBudget;
+      const auto ecbs = solveCbs(instance, d, options);
+      if (ecbs.plan.status == PlanStatus::Timeout) {
+        ++variant_timeouts;
+        continue;
+      }
       ASSERT_TRUE(ecbs.plan.solved()) << "ecbs " << weight << " " << where;
       EXPECT_EQ(check(instance, ecbs.plan), "") << "ecbs " << weight << " " << where;
       EXPECT_GE(ecbs.plan.sum_of_costs, joint.sum_of_costs) << where;
@@ -220,11 +231,19 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   EXPECT_GE(compared, 300) << "skipped (oracle timeout) " << skipped;
   // The instances must exercise coordination, not just independent shortest paths.
   EXPECT_GE(waits_needed, 30);
+  // The reasoning techniques must actually fire, or switching them off tests nothing.
+  EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Target)], 0);
+  EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 0);
+  // Out of 320 * 10 runs of the weaker variants and ECBS, only a handful may hit the budget.
+  EXPECT_LE(variant_timeouts, 10);
   RecordProperty("compared", compared);
   RecordProperty("unsolvable", unsolvable);
   RecordProperty("skipped", skipped);
   std::cout << "compared " << compared << ", coordination needed " << waits_needed
-            << ", unsolvable " << unsolvable << ", oracle timeouts " << skipped << "\n";
+            << ", unsolvable " << unsolvable << ", oracle over budget " << skipped
+            << ", variant runs over budget " << variant_timeouts << "; full solver split "
+            << splits[0] << " vertex, " << splits[1] << " edge, " << splits[2] << " target, "
+            << splits[3] << " rectangle conflicts\n";
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "mrp/cbs_low_level.hpp"
+#include "mrp/cbs_rectangle.hpp"
 #include "mrp/mdd.hpp"
 #include "mrp/weighted_vertex_cover.hpp"
 
@@ -461,6 +462,17 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
     ++stats_.hl_expanded;
     AgentConflict conflict = choose(*n);
     split(conflict);
+    if (options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex &&
+        conflict.cardinality != Cardinality::NonCardinal) {
+      const AgentInfo& a = agents_[static_cast<std::size_t>(conflict.a)];
+      const AgentInfo& b = agents_[static_cast<std::size_t>(conflict.b)];
+      AgentConflict rectangle;
+      if (findRectangleConflict(grid_, conflict, a.start, a.goal,
+                                *n->paths[static_cast<std::size_t>(conflict.a)], b.start, b.goal,
+                                *n->paths[static_cast<std::size_t>(conflict.b)], rectangle)) {
+        conflict = std::move(rectangle);
+      }
+    }
     ++stats_.conflicts_split[static_cast<std::size_t>(conflict.kind)];
     if (conflict.cardinality == Cardinality::Cardinal) ++stats_.cardinal_splits;
     std::unique_ptr<HlNode> children[2] = {child(*n, conflict.first), child(*n, conflict.second)};

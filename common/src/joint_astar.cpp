@@ -89,7 +89,7 @@ bool goalsReachable(const Grid& grid, const Codec& codec, const std::vector<Cell
 }  // namespace
 
 MultiAgentResult planJointAStar(const Instance& instance, DistanceCache& distances,
-                                const Deadline& deadline) {
+                                const Deadline& deadline, std::int64_t max_expansions) {
   const Stopwatch watch;
   MultiAgentResult result;
   const Grid& grid = instance.grid;
@@ -142,8 +142,9 @@ MultiAgentResult planJointAStar(const Instance& instance, DistanceCache& distanc
   open.push({heuristic(starts), 0, 0});
   best_g[codec.key(nodes[0].state)] = 0;
   while (!open.empty()) {
-    if ((result.stats.expansions & 1023) == 0 && deadline.expired()) {
-      return finish(PlanStatus::Timeout, "deadline");
+    if (((result.stats.expansions & 1023) == 0 && deadline.expired()) ||
+        (max_expansions >= 0 && result.stats.expansions >= max_expansions)) {
+      return finish(PlanStatus::Timeout, "deadline or expansion limit");
     }
     const Entry top = open.top();
     open.pop();

@@ -26,8 +26,10 @@ struct CbsOptions {
   bool wdg_heuristic = true;
   /// Target reasoning (Li et al., AIJ 2021): target conflicts split on the goal agent's length.
   bool target_reasoning = true;
-  /// Rectangle reasoning (Li et al., ICAPS 2019/AIJ 2021) for cardinal vertex conflicts of agents
-  /// moving monotonically towards their goals.
+  /// Rectangle reasoning (Li et al., AAAI 2019), start-cell version (no MDD-based RM): cardinal
+  /// and semi-cardinal vertex conflicts of agents whose starts and goals span a rectangle are
+  /// split with barrier constraints (see mrp/cbs_rectangle.hpp). Corridor reasoning and
+  /// disjoint splitting are not implemented.
   bool rectangle_reasoning = true;
   /// Suboptimality bound w: 1 is CBS; w > 1 is ECBS (sum of costs <= w * optimal), which
   /// ignores the ICBS, bypass and WDG switches.

@@ -16,7 +16,9 @@ namespace mrp {
 /// A* a breadth-first search over joint configurations decides whether the goals are reachable.
 /// Throws std::invalid_argument if the state does not fit in 64 bits (roughly: more than 4
 /// robots or more than 64 cells).
+/// `max_expansions` (< 0: none) bounds the A* deterministically; reaching it returns Timeout.
 MultiAgentResult planJointAStar(const Instance& instance, DistanceCache& distances,
-                                const Deadline& deadline = Deadline::never());
+                                const Deadline& deadline = Deadline::never(),
+                                std::int64_t max_expansions = -1);
 
 }  // namespace mrp
