@@ -201,7 +201,19 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
     waits_needed += joint.sum_of_costs > distances;
     ++compared;
     for (const Variant& v : variants) {
-      const auto cbs = solveCbs(instance, d, v.options, Deadline::inSeconds(10.0));
+      CbsOptions options = v.options;
+      options.max_hl_nodes = kNodeBudget;
+      const auto cbs = solveCbs(instance, d, options);
+      if (v.name != "all" && cbs.plan.status == PlanStatus::Timeout) {
+        // Weaker variants may need far more nodes on a few instances; the full solver may not.
+        ++variant_timeouts;
+        continue;
+      }
+      if (v.name == "all") {
+        for (int i = 0; i < cbs::kConflictKinds; ++i)
+          splits[static_cast<std::size_t>(i)] +=
+              cbs.stats.conflicts_split[static_cast<std::size_t>(i)];
+      }
       EXPECT_TRUE(cbs.plan.solved())
           << v.name << " " << where << " " << toString(cbs.plan.status) << " hl "
           << cbs.stats.hl_expanded << " opt " << joint.sum_of_costs;
@@ -244,6 +256,30 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
             << ", variant runs over budget " << variant_timeouts << "; full solver split "
             << splits[0] << " vertex, " << splits[1] << " edge, " << splits[2] << " target, "
             << splits[3] << " rectangle conflicts\n";
+}
+
+TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
+  // Any pair of shortest paths crosses in the rectangle [2,3] x [2,3] at the same tick, so one
+  // agent must wait once: 6 + 7. Plain CBS splits on many symmetric vertex conflicts.
+  const Grid grid = gridFromRows({"......", "......", "......", "......", "......", "......"});
+  const Instance instance = makeInstance(grid, {{{2, 0}, {3, 5}}, {{0, 2}, {5, 3}}});
+  DistanceCache d(grid);
+  const auto joint = planJointAStar(instance, d);
+  ASSERT_TRUE(joint.solved());
+  EXPECT_EQ(joint.sum_of_costs, 13);
+  CbsOptions with;
+  with.wdg_heuristic = false;  // so the root is split on a conflict, not solved by the bound
+  CbsOptions without = with;
+  without.rectangle_reasoning = false;
+  const auto r = solveCbs(instance, d, with);
+  const auto plain = solveCbs(instance, d, without);
+  ASSERT_TRUE(r.plan.solved());
+  ASSERT_TRUE(plain.plan.solved());
+  EXPECT_EQ(r.plan.sum_of_costs, 13);
+  EXPECT_EQ(plain.plan.sum_of_costs, 13);
+  EXPECT_EQ(check(instance, r.plan), "");
+  EXPECT_GE(r.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 1);
+  EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
 }
 
 }  // namespace

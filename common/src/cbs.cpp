@@ -462,8 +462,7 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
     ++stats_.hl_expanded;
     AgentConflict conflict = choose(*n);
     split(conflict);
-    if (options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex &&
-        conflict.cardinality != Cardinality::NonCardinal) {
+    if (options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex) {
       const AgentInfo& a = agents_[static_cast<std::size_t>(conflict.a)];
       const AgentInfo& b = agents_[static_cast<std::size_t>(conflict.b)];
       AgentConflict rectangle;

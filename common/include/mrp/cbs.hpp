@@ -26,8 +26,8 @@ struct CbsOptions {
   bool wdg_heuristic = true;
   /// Target reasoning (Li et al., AIJ 2021): target conflicts split on the goal agent's length.
   bool target_reasoning = true;
-  /// Rectangle reasoning (Li et al., AAAI 2019), start-cell version (no MDD-based RM): cardinal
-  /// and semi-cardinal vertex conflicts of agents whose starts and goals span a rectangle are
+  /// Rectangle reasoning (Li et al., AAAI 2019), start-cell version (no MDD-based RM): vertex
+  /// conflicts of agents whose starts and goals span a rectangle are
   /// split with barrier constraints (see mrp/cbs_rectangle.hpp). Corridor reasoning and
   /// disjoint splitting are not implemented.
   bool rectangle_reasoning = true;
