@@ -379,7 +379,6 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
   allConflicts(*root);
   root->h_computed = !options_.wdg_heuristic;
   ++stats_.hl_generated;
-  const bool track_root = true;
   bool root_seen = false;
 
   // CBS: best-first on f = g + h, ties to fewer conflicts, then the newest node.
@@ -447,7 +446,7 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
         continue;
       }
     }
-    if (track_root && !root_seen) {
+    if (!root_seen) {  // the first node expanded is the root, with its heuristic
       root_seen = true;
       if (!ecbs_) stats_.root_lower_bound = n->f();
     }

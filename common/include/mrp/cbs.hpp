@@ -32,7 +32,8 @@ struct CbsOptions {
   /// disjoint splitting are not implemented.
   bool rectangle_reasoning = true;
   /// Suboptimality bound w: 1 is CBS; w > 1 is ECBS (sum of costs <= w * optimal), which
-  /// ignores the ICBS, bypass and WDG switches.
+  /// ignores the ICBS, bypass, WDG and rectangle switches and always counts conflicts in the low
+  /// level (its focal lists need them); target reasoning still applies.
   double suboptimality = 1.0;
   /// High-level node budget (< 0: none); reaching it returns Timeout.
   std::int64_t max_hl_nodes = -1;
