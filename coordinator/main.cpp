@@ -1,33 +1,188 @@
-// coordinator: the optional central planner (Conflict-Based Search over DDS plan requests).
-// This version answers --help and checks a scenario; the CBS solver and DDS shell come later.
+// coordinator: the optional central planner (DESIGN.md section 6). Collects plan requests over
+// DDS, solves them jointly with Conflict-Based Search under a deadline, publishes each robot's
+// plan, and stays (so late readers still get the plans) until the runner's STOP or a signal.
+// Robots that hear nothing in time plan by themselves, so the coordinator may fail at any point.
 #include <CLI/CLI.hpp>
+#include <condition_variable>
+#include <csignal>
 #include <iostream>
+#include <map>
+#include <mutex>
+#include <thread>
 
-#include "RobotStatePubSubTypes.h"
+#include "Control.h"
+#include "Coordination.h"
+#include "mrp/cbs.hpp"
+#include "mrp/dds/participant.hpp"
+#include "mrp/dds/validation.hpp"
+#include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/scenario.hpp"
 
-int main(int argc, char** argv) {
-  CLI::App app{"mrp coordinator: collects plan requests over DDS and publishes optimal plans"};
+namespace {
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) {
+  g_stop = true;
+}
+
+struct Options {
   std::string scenario_file;
   int domain = 0;
-  app.add_option("--scenario", scenario_file, "Scenario YAML file")->required();
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+  std::size_t fleet = 0;
+  int step_ms = 0;
+  int collect_ms = -1;
+  int deadline_ms = -1;
+  int stall_ms = 0;
+  double w = 1.0;
+};
+
+/// What the DDS callbacks learn, under one lock.
+struct Inbox {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::map<mrp::RobotId, mrp::msg::PlanRequest> requests;
+  std::chrono::steady_clock::time_point first_request{};
+  bool stop = false;
+  int rejected = 0;
+};
+
+void say(const std::string& line) {
+  std::cout << line << std::endl;
+}  // the runner reads this
+
+int run(const Options& opt) {
+  mrp::Scenario scenario = mrp::loadScenario(opt.scenario_file);
+  scenario.keepFirstRobots(opt.fleet);
+  if (opt.step_ms > 0) scenario.step_ms = opt.step_ms;
+  const int collect_ms = opt.collect_ms >= 0 ? opt.collect_ms : scenario.coordinator.collect_ms;
+  const int deadline_ms = opt.deadline_ms >= 0 ? opt.deadline_ms : scenario.coordinator.deadline_ms;
+  const mrp::Instance fleet_instance = scenario.instance();
+  const std::size_t n = fleet_instance.agents.size();
+  std::set<mrp::RobotId> fleet;
+  for (const auto& a : fleet_instance.agents)
+    fleet.insert(a.id);
+  const mrp::dds::SampleLimits limits{&fleet_instance.grid, &fleet, 1, 0};
+
+  mrp::dds::ParticipantConfig pc;
+  pc.domain = opt.domain;
+  pc.name = "mrp_coordinator";
+  pc.step_ms = scenario.step_ms;
+  pc.max_robots = static_cast<int>(n) + 8;
+  if (n + 1 <= 110) pc.participant_id = static_cast<int>(n) + 1;  // after the robots' ids
+  mrp::dds::Participant participant(pc);
+  auto* plans_writer = participant.createWriter(mrp::dds::kCoordinatedPlanTopic);
+  Inbox inbox;
+  mrp::dds::Subscription<mrp::msg::PlanRequest> requests(
+      participant, mrp::dds::kPlanRequestTopic, [&](const auto& r, const auto&) {
+        std::lock_guard lock(inbox.mutex);
+        if (mrp::dds::checkPlanRequest(r, limits)) {
+          ++inbox.rejected;
+          return;
+        }
+        if (inbox.requests.empty()) inbox.first_request = std::chrono::steady_clock::now();
+        inbox.requests[r.robot_id()] = r;
+        inbox.changed.notify_all();
+      });
+  mrp::dds::Subscription<mrp::msg::Control> control(participant, mrp::dds::kControlTopic,
+                                                    [&](const auto& c, const auto&) {
+                                                      if (c.command() != 1) return;
+                                                      std::lock_guard lock(inbox.mutex);
+                                                      inbox.stop = true;
+                                                      inbox.changed.notify_all();
+                                                    });
+  const auto stopped = [&] { return inbox.stop || g_stop.load(); };
+  const auto poll = std::chrono::milliseconds(100);  // signals cannot notify a condition
+
+  // Collect: every robot of the fleet, or whoever asked within collect_ms of the first request.
+  std::map<mrp::RobotId, mrp::msg::PlanRequest> collected;
+  {
+    std::unique_lock lock(inbox.mutex);
+    while (!stopped()) {
+      if (inbox.requests.size() == n) break;
+      if (!inbox.requests.empty() && std::chrono::steady_clock::now() - inbox.first_request >=
+                                         std::chrono::milliseconds(collect_ms)) {
+        break;
+      }
+      inbox.changed.wait_for(lock, poll);
+    }
+    collected = inbox.requests;
+  }
+  if (stopped()) return 0;
+  say("collected " + std::to_string(collected.size()) + " of " + std::to_string(n) +
+      " plan requests");
+
+  mrp::Instance instance{fleet_instance.grid, {}};
+  for (const auto& [id, r] : collected)
+    instance.agents.push_back({id, r.start(), r.goal()});
+  say("solving " + std::to_string(instance.agents.size()) + " robots");
+  // Fault injection for tests: a solver that is slow, so the runner can kill it mid-solve.
+  for (int waited = 0; waited < opt.stall_ms && !g_stop; waited += 50)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  mrp::DistanceCache distances(instance.grid);
+  const mrp::CbsOptions options = opt.w > 1.0 ? mrp::CbsOptions::ecbs(opt.w) : mrp::CbsOptions{};
+  const mrp::CbsResult result =
+      mrp::solveCbs(instance, distances, options, mrp::Deadline::inSeconds(deadline_ms / 1000.0));
+  if (!result.plan.solved()) {
+    say(std::string("no solution (") + mrp::toString(result.plan.status) + ") within " +
+        std::to_string(deadline_ms) + " ms: robots plan by themselves");
+  } else {
+    const auto solution_id =
+        static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                       std::chrono::system_clock::now().time_since_epoch())
+                                       .count() &
+                                   0x7fffffff);
+    for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+      mrp::msg::CoordinatedPlan plan;
+      plan.robot_id(instance.agents[i].id);
+      plan.solution_id(solution_id);
+      plan.robots_in_solution(static_cast<std::uint32_t>(instance.agents.size()));
+      plan.sum_of_costs(result.plan.sum_of_costs);
+      const mrp::Path& path = result.plan.paths[i];
+      plan.cells(std::vector<std::int32_t>(path.begin(), path.end()));
+      plans_writer->write(&plan);
+    }
+    say("published " + std::to_string(instance.agents.size()) + " plans, sum of costs " +
+        std::to_string(result.plan.sum_of_costs) + ", makespan " +
+        std::to_string(result.plan.makespan) + ", solved in " +
+        std::to_string(result.stats.runtime_s) + " s");
+  }
+  std::unique_lock lock(inbox.mutex);
+  while (!stopped())
+    inbox.changed.wait_for(lock, poll);
+  if (inbox.rejected > 0) say("rejected " + std::to_string(inbox.rejected) + " plan requests");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mrp coordinator: collects plan requests over DDS and publishes CBS-optimal plans"};
+  Options opt;
+  app.add_option("--scenario", opt.scenario_file, "Scenario YAML file")->required();
+  app.add_option("--domain", opt.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--fleet", opt.fleet, "Only the first N robots of the scenario take part")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--step-ms", opt.step_ms, "Tick length (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--collect-ms", opt.collect_ms,
+                 "Solve this long after the first request even if robots are missing "
+                 "(default: the scenario's coordinator.collect_ms)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--deadline-ms", opt.deadline_ms,
+                 "Solver deadline (default: the scenario's coordinator.deadline_ms)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--w", opt.w, "Suboptimality bound: > 1 solves with ECBS")
+      ->check(CLI::Range(1.0, 100.0));
+  app.add_option("--stall-ms", opt.stall_ms,
+                 "Fault injection: wait this long before solving (a slow solver)")
+      ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
-    const mrp::Scenario scenario = mrp::loadScenario(scenario_file);
-    // The state type is registered by the DDS shell; constructing it here proves the link.
-    mrp::msg::RobotStatePubSubType state_type;
-    std::cout << "scenario " << scenario.name << ": " << scenario.robots.size()
-              << " robots; topic type " << state_type.getName() << "\n";
-    std::cerr << "error: the coordinator's CBS solver is not built yet\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  return mrp::guardedMain([&] { return run(opt); });
 }

@@ -93,6 +93,20 @@ RobotAgent::RobotAgent(AgentConfig config)
   state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
       *participant_, dds::kStateTopic, [this](const auto& s, const auto& w) { onState(s, w); },
       [this](const auto& w) { onWriterLost(w); });
+  if (config_.coordinated) {
+    coordinator_deadline_ =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.coordinator_wait_ms);
+    coordinated_sub_ = std::make_unique<dds::Subscription<mrp::msg::CoordinatedPlan>>(
+        *participant_, dds::kCoordinatedPlanTopic,
+        [this](const auto& p, const auto&) { onCoordinatedPlan(p); });
+    plan_request_writer_ = participant_->createWriter(dds::kPlanRequestTopic);
+    mrp::msg::PlanRequest request;
+    request.robot_id(self_.id);
+    request.start(self_.start);
+    request.goal(self_.goal);
+    plan_request_writer_->write(&request);
+    ++messages_sent_;
+  }
   control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
       *participant_, dds::kControlTopic, [this](const auto& c, const auto&) { onControl(c); });
 }
@@ -154,6 +168,42 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   }
   peers_changed_ = true;
   wake_.notify_all();
+}
+
+void RobotAgent::onCoordinatedPlan(const mrp::msg::CoordinatedPlan& p) {
+  std::lock_guard lock(mutex_);
+  ++messages_received_;
+  if (p.robot_id() != self_.id) return;  // someone else's part of the solution
+  if (auto why = dds::checkCoordinatedPlan(p, limits_, self_.start, self_.goal))
+    return reject("coordinated plan: " + *why);
+  // Too late once we plan by ourselves or the run has started: keep what the others know.
+  if (coordinated_version_ != 0 || coordinator_given_up_ || currentTick() >= 0) return;
+  coordinated_path_ = Path(p.cells().begin(), p.cells().end());
+  coordinator_soc_ = p.sum_of_costs();
+  peers_changed_ = true;
+  wake_.notify_all();
+}
+
+bool RobotAgent::followCoordinator(int now) {
+  if (!config_.coordinated || coordinator_given_up_ || coordinated_version_ != 0) return false;
+  if (coordinated_path_) {
+    // Its plan becomes our reservation, executed like any other (precedence, acknowledgements).
+    OwnPlan p{self_.id, priority_, next_version_++, TimedPath{0, *coordinated_path_}};
+    coordinated_version_ = p.version;
+    planned_against_ = higherPriorityVersions();
+    publishReservation(p);
+    pending_ = std::move(p);
+    peers_changed_ = true;
+    return true;
+  }
+  if (now < 0 && std::chrono::steady_clock::now() < coordinator_deadline_) return true;
+  coordinator_given_up_ = true;  // absent, dead or too slow: plan by ourselves
+  return false;
+}
+
+bool RobotAgent::holdsCoordinatedPlan() const {
+  const OwnPlan* ref = pending_ ? &*pending_ : executing_ ? &*executing_ : nullptr;
+  return ref && coordinated_version_ != 0 && ref->version == coordinated_version_;
 }
 
 void RobotAgent::onControl(const mrp::msg::Control& c) {
@@ -223,6 +273,7 @@ std::vector<const PeerView*> RobotAgent::peersView() const {
 void RobotAgent::replanIfNeeded(int now) {
   // A late robot plans only once it knows the clock: its plan must start in the present.
   if (config_.join_late && !epoch_ms_) return;
+  if (followCoordinator(now)) return;
   const int from = std::max(now, 0);
   bool need = !executing_ && !pending_;
   const OwnPlan* ref = pending_ ? &*pending_ : executing_ ? &*executing_ : nullptr;
@@ -254,7 +305,9 @@ void RobotAgent::replanIfNeeded(int now) {
   // converges to exactly the in-process prioritized plan, whatever order messages came in. To
   // keep that from rippling (a robot would replan on every change of every robot above it),
   // wait until everyone above has settled.
-  if (now < 0 && !need && higherPriorityVersions() != planned_against_ && higherPrioritySettled()) {
+  // The coordinator's joint plan is kept unless it conflicts (a robot above fell back).
+  if (now < 0 && !need && !holdsCoordinatedPlan() && higherPriorityVersions() != planned_against_ &&
+      higherPrioritySettled()) {
     need = true;
   }
   const bool escape = blocked_ticks_ >= config_.patience_ticks;
@@ -287,6 +340,7 @@ bool RobotAgent::higherPrioritySettled() const {
 }
 
 bool RobotAgent::settled() const {
+  if (holdsCoordinatedPlan()) return true;  // a joint solution does not wait for the others
   return (pending_ || executing_) && planned_against_ == higherPriorityVersions() &&
          higherPrioritySettled();
 }
@@ -504,6 +558,9 @@ void RobotAgent::writeSummary() {
       {"rejected_by_reason", rejected},
       {"dead_peers_detected", dead},
       {"revived_peers", revived_peers_},
+      {"coordinated_plan", coordinated_version_ != 0},
+      {"coordinator_fallback", coordinator_given_up_},
+      {"coordinator_solution_soc", coordinator_soc_},
       {"loss_probability", config_.loss},
       {"rtps_messages_out", participant_->lossCounters().sent.load()},
       {"rtps_messages_dropped", participant_->lossCounters().dropped.load()},

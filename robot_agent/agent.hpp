@@ -15,6 +15,7 @@
 #include <set>
 
 #include "Control.h"
+#include "Coordination.h"
 #include "Reservation.h"
 #include "RobotState.h"
 #include "mrp/dds/participant.hpp"
@@ -44,6 +45,9 @@ struct AgentConfig {
   std::uint64_t loss_seed = 1;
   /// The worst loss of any robot in the run (leases are lengthened for it).
   double link_loss = 0.0;
+  /// Ask the coordinator for a plan and wait this long for it before planning by ourselves.
+  bool coordinated = false;
+  int coordinator_wait_ms = 10000;
 };
 
 class RobotAgent {
@@ -70,6 +74,11 @@ class RobotAgent {
   int currentTick() const;
   void replanIfNeeded(int now);
   bool plan(int now, bool escape);
+  void onCoordinatedPlan(const mrp::msg::CoordinatedPlan& p);
+  /// Coordinated mode before the start: adopt the coordinator's plan, or wait for it. True
+  /// while the robot must not plan by itself.
+  bool followCoordinator(int now);
+  bool holdsCoordinatedPlan() const;
   void switchIfAcknowledged();
   bool acknowledgedByAll(std::uint32_t version) const;
   void executeTick(std::unique_lock<std::mutex>& lock, int now);
@@ -111,6 +120,15 @@ class RobotAgent {
   // For the partition filter, which runs on Fast DDS threads without our lock (0: no epoch).
   std::atomic<std::uint64_t> shared_epoch_ms_{0};
   std::vector<RobotId> robot_by_participant_;  // participant id - 1 -> robot
+  // Coordinated mode: the coordinator's plan for us, once received and checked; the version
+  // under which we adopted it; whether we gave up waiting and plan by ourselves.
+  eprosima::fastdds::dds::DataWriter* plan_request_writer_ = nullptr;
+  std::unique_ptr<dds::Subscription<mrp::msg::CoordinatedPlan>> coordinated_sub_;
+  std::optional<Path> coordinated_path_;
+  std::int64_t coordinator_soc_ = -1;
+  std::uint32_t coordinated_version_ = 0;
+  bool coordinator_given_up_ = false;
+  std::chrono::steady_clock::time_point coordinator_deadline_{};
   bool stop_commanded_ = false;
   std::atomic<bool> stop_requested_{false};
   bool peers_changed_ = true;

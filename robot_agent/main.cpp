@@ -53,6 +53,12 @@ int run(int argc, char** argv) {
   app.add_option("--partition", partitions,
                  "Robots in different groups cannot hear each other from FROM to TO "
                  "(GROUP/GROUP[/...]:FROM:TO, GROUP = id,id,...; repeatable)");
+  app.add_flag("--coordinated", config.coordinated,
+               "Ask the coordinator for a plan first (also: the scenario's coordinator.enabled)");
+  app.add_option("--coordinator-wait-ms", config.coordinator_wait_ms,
+                 "How long to wait for the coordinator's plan before planning by ourselves")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_flag("--join-late", config.join_late,
                "Started after the others: enter the start cell only when it is safe");
   try {
@@ -63,6 +69,7 @@ int run(int argc, char** argv) {
   config.scenario = mrp::loadScenario(scenario_file);
   config.scenario.keepFirstRobots(fleet);
   if (step_ms > 0) config.scenario.step_ms = step_ms;
+  if (config.scenario.coordinator.enabled) config.coordinated = true;
   if (config.scenario.indexOf(config.robot) < 0) {
     throw mrp::InputError(scenario_file + ": no robot with id " + std::to_string(config.robot));
   }

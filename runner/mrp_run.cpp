@@ -90,6 +90,7 @@ struct Child {
   pid_t pid = -1;
   bool exited = false;
   int status = 0;
+  bool coordinator = false;
 };
 
 pid_t spawn(const std::vector<std::string>& args, const fs::path& output) {
@@ -249,6 +250,9 @@ struct RunOptions {
   double loss = -1.0;                   // < 0: the scenario's faults.loss
   std::vector<std::string> partitions;  // "GROUP/GROUP:FROM:TO"
   std::int64_t seed = -1;               // < 0: the scenario's
+  bool coordinator = false;             // also from the scenario's coordinator.enabled
+  std::string kill_coordinator;         // "launch" or "solving"
+  int coordinator_stall_ms = 0;
 };
 
 /// Loss probability of each robot's outgoing messages: the scenario's faults.loss entries (the
@@ -365,6 +369,11 @@ int run(const RunOptions& opt) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   std::vector<Child> children;
+  const bool coordinated = scenario.coordinator.enabled || opt.coordinator;
+  // Agents wait this long for the coordinator's plans before planning by themselves.
+  const int coordinator_wait_ms = scenario.coordinator.collect_ms +
+                                  scenario.coordinator.deadline_ms + opt.coordinator_stall_ms +
+                                  2000 + 40 * static_cast<int>(n);
   const auto agentArgs = [&](const mrp::RobotSpec& r, bool late) {
     std::vector<std::string> args{exe,
                                   "--scenario",
@@ -380,6 +389,10 @@ int run(const RunOptions& opt) {
                                   "--step-ms",
                                   std::to_string(scenario.step_ms)};
     if (late) args.push_back("--join-late");
+    if (coordinated) {
+      args.insert(args.end(),
+                  {"--coordinated", "--coordinator-wait-ms", std::to_string(coordinator_wait_ms)});
+    }
     for (const std::string& text : opt.partitions)
       args.insert(args.end(), {"--partition", text});
     if (link_loss > 0.0) args.insert(args.end(), {"--link-loss", std::to_string(link_loss)});
@@ -430,6 +443,42 @@ int run(const RunOptions& opt) {
       initial.push_back(r.id);
     }
   }
+  const fs::path coordinator_out = log_dir / "coordinator.out";
+  bool coordinator_killed = false;
+  if (coordinated && !opt.watch_only) {
+    std::vector<std::string> args{(fs::canonical("/proc/self/exe").parent_path().parent_path() /
+                                   "coordinator" / "coordinator")
+                                      .string(),
+                                  "--scenario",
+                                  fs::absolute(opt.scenario_file).string(),
+                                  "--domain",
+                                  std::to_string(domain.domain()),
+                                  "--fleet",
+                                  std::to_string(n),
+                                  "--step-ms",
+                                  std::to_string(scenario.step_ms)};
+    if (opt.coordinator_stall_ms > 0)
+      args.insert(args.end(), {"--stall-ms", std::to_string(opt.coordinator_stall_ms)});
+    children.push_back({0, spawn(args, coordinator_out), false, 0, true});
+  }
+  // Fault injection: SIGKILL the coordinator at once, or once it says it is solving.
+  const auto killCoordinatorIfDue = [&] {
+    if (opt.kill_coordinator.empty() || coordinator_killed) return;
+    for (auto& c : children) {
+      if (!c.coordinator || c.exited) continue;
+      bool due = opt.kill_coordinator == "launch";
+      if (!due) {
+        std::ifstream out(coordinator_out);
+        const std::string text((std::istreambuf_iterator<char>(out)), {});
+        due = text.find("solving") != std::string::npos;
+      }
+      if (due) {
+        ::kill(c.pid, SIGKILL);
+        coordinator_killed = true;
+      }
+    }
+  };
+  killCoordinatorIfDue();
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   const auto progress = [&](const std::string& line, bool final_line) {
     if (opt.quiet) return;
@@ -455,8 +504,10 @@ int run(const RunOptions& opt) {
     reap();
     if (g_interrupted) failure = "interrupted";
     for (const auto& c : children) {
-      if (c.exited) failure = "robot " + std::to_string(c.robot) + " exited before the start";
+      if (c.exited && !c.coordinator)
+        failure = "robot " + std::to_string(c.robot) + " exited before the start";
     }
+    killCoordinatorIfDue();
     if (elapsed > start_timeout)
       failure = "no acknowledged conflict-free plan for every robot within " +
                 std::to_string(static_cast<int>(start_timeout)) + " s";
@@ -472,15 +523,17 @@ int run(const RunOptions& opt) {
   // Memory of every agent at the moment the fleet is planned (discovery done, plans held).
   nlohmann::json memory = nlohmann::json::object();
   if (failure.empty() && !children.empty()) {
-    long rss_sum = 0, pss_sum = 0, rss_max = 0, pss_max = 0;
+    long rss_sum = 0, pss_sum = 0, rss_max = 0, pss_max = 0, count = 0;
     for (const auto& c : children) {
+      if (c.coordinator || c.exited) continue;
       const auto [rss, pss] = memoryKb(c.pid);
       rss_sum += rss;
       pss_sum += pss;
       rss_max = std::max(rss_max, rss);
       pss_max = std::max(pss_max, pss);
+      ++count;
     }
-    const long count = static_cast<long>(children.size());
+    count = std::max(count, 1L);
     memory = {{"rss_kb_mean", rss_sum / count},
               {"rss_kb_max", rss_max},
               {"pss_kb_mean", pss_sum / count},
@@ -530,7 +583,7 @@ int run(const RunOptions& opt) {
       for (auto& [id, at] : kill_schedule) {
         if (tick < at || killed.count(id)) continue;
         for (auto& c : children) {
-          if (c.robot == id && !c.exited) {
+          if (c.robot == id && !c.coordinator && !c.exited) {
             ::kill(c.pid, SIGKILL);  // no goodbye: the robot stops where it is
             ::waitpid(c.pid, &c.status, 0);
             c.exited = true;
@@ -625,6 +678,8 @@ int run(const RunOptions& opt) {
       {"rtps_messages_out", 0}, {"rtps_messages_dropped", 0}, {"rtps_messages_partitioned", 0},
       {"replans", 0},           {"waiting_ticks", 0},         {"messages_sent", 0},
       {"messages_received", 0}, {"rejected_samples", 0},      {"planning_time_s", 0.0}};
+  int adopted_coordinated = 0;  // robots that started on the coordinator's plan
+  std::int64_t coordinator_soc = -1;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& r = scenario.robots[i];
     const mrp::Agent& a = instance.agents[i];
@@ -682,6 +737,12 @@ int run(const RunOptions& opt) {
           totals_agent[key] = totals_agent[key].get<std::int64_t>() + summary.value(key, 0);
         }
         robot["planning_time_s"] = summary.value("planning_time_s", 0.0);
+        if (coordinated) {
+          robot["coordinated_plan"] = summary.value("coordinated_plan", false);
+          adopted_coordinated += summary.value("coordinated_plan", false);
+          if (summary.value("coordinator_solution_soc", -1) >= 0)
+            coordinator_soc = summary.value("coordinator_solution_soc", -1);
+        }
         totals_agent["planning_time_s"] =
             totals_agent["planning_time_s"].get<double>() + summary.value("planning_time_s", 0.0);
       }
@@ -738,6 +799,16 @@ int run(const RunOptions& opt) {
                         {"agent_memory", memory},
                         {"robots", robots}};
   report.update(totals_agent);
+  if (coordinated) {
+    std::ifstream out(coordinator_out);
+    std::vector<std::string> said;
+    for (std::string line; std::getline(out, line);)
+      said.push_back(line);
+    report["coordinator"] = {{"killed", coordinator_killed},
+                             {"robots_on_its_plan", adopted_coordinated},
+                             {"solution_sum_of_costs", coordinator_soc},
+                             {"output", said}};
+  }
   if (!opt.report_file.empty()) writeFile(opt.report_file, report.dump(2) + "\n");
   if (!opt.svg_file.empty()) {
     mrp::SvgOptions svg;
@@ -762,6 +833,13 @@ int run(const RunOptions& opt) {
             << "result   " << arrived << "/" << n << " arrived, collisions " << conflicts.size()
             << ", sum of costs " << soc << " (planned " << planned_soc << "), makespan " << makespan
             << ", replans " << totals_agent["replans"] << "\n";
+  if (coordinated) {
+    std::cout << "coord    " << adopted_coordinated << "/" << n
+              << " robots started on the coordinator's plan"
+              << (coordinator_soc >= 0 ? ", its sum of costs " + std::to_string(coordinator_soc)
+                                       : "")
+              << (coordinator_killed ? " (coordinator killed)" : "") << "\n";
+  }
   if (!kill_schedule.empty()) {
     std::cout << "faults   killed " << killed_count << ", survivors whose goal became unreachable "
               << excused_count << ", dead-peer detections " << latencies.size();
@@ -812,6 +890,14 @@ int main(int argc, char** argv) {
                  "Robots in different groups cannot hear each other from tick FROM to TO "
                  "(GROUP/GROUP[/...]:FROM:TO, GROUP = id,id,...; repeatable)");
   app.add_option("--seed", opt.seed, "Seed of random kills and loss (default: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--coordinator", opt.coordinator,
+               "Launch the CBS coordinator (also: the scenario's coordinator.enabled)");
+  app.add_option("--kill-coordinator", opt.kill_coordinator,
+                 "SIGKILL the coordinator right after its launch, or once it is solving")
+      ->check(CLI::IsMember({"launch", "solving"}));
+  app.add_option("--coordinator-stall-ms", opt.coordinator_stall_ms,
+                 "Fault injection: the coordinator waits this long before solving")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--watch-only", opt.watch_only,
                "Launch nothing: watch agents started elsewhere (give them the same --log-dir)");

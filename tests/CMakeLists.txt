@@ -37,7 +37,7 @@ target_link_libraries(test_integration PRIVATE mrp::common GTest::gtest_main nlo
 target_compile_definitions(test_integration PRIVATE
   MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
-add_dependencies(test_integration mrp-run robot_agent)
+add_dependencies(test_integration mrp-run robot_agent coordinator)
 gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)
 
 add_test(NAME docker_compose_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_compose.sh ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "mrp/cbs.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/trajectory_log.hpp"
@@ -211,6 +212,67 @@ TEST_F(MultiProcess, LossyLinksStillDeliverEveryPlan) {
   const double out = r.report["rtps_messages_out"].get<double>();
   EXPECT_NEAR(dropped / out, 0.2, 0.03);
   EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+}
+
+// ---- the optional coordinator (CBS over DDS) ----
+
+/// Sum of costs of the executed paths, read from the trajectory logs.
+std::int64_t executedSumOfCosts(const mrp::Scenario& s, const fs::path& log_dir) {
+  std::int64_t soc = 0;
+  for (const auto& robot : s.robots) {
+    const auto log =
+        mrp::readTrajectoryLog(log_dir / ("robot-" + std::to_string(robot.id) + ".log"));
+    mrp::Path path;
+    for (const auto& e : log.entries)
+      path.push_back(e.cell);
+    soc += mrp::pathCost(path);
+  }
+  return soc;
+}
+
+std::int64_t optimalSumOfCosts(const mrp::Scenario& s) {
+  const mrp::Instance instance = s.instance();
+  mrp::DistanceCache distances(instance.grid);
+  const auto result = mrp::solveCbs(instance, distances);
+  EXPECT_TRUE(result.plan.solved());
+  return result.plan.sum_of_costs;
+}
+
+TEST_F(MultiProcess, CoordinatedRunExecutesTheCbsOptimum) {
+  const auto r = run("random-30.yaml", 71, "--agents 12 --coordinator");
+  const auto s = scenario("random-30.yaml", 12);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["coordinator"]["robots_on_its_plan"], 12);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  const std::int64_t optimum = optimalSumOfCosts(s);
+  EXPECT_EQ(executedSumOfCosts(s, r.log_dir), optimum);
+  EXPECT_EQ(r.report["coordinator"]["solution_sum_of_costs"], optimum);
+}
+
+TEST_F(MultiProcess, CoordinatorKilledBeforePlanningRobotsPlanThemselves) {
+  const auto r = run("random-30.yaml", 72, "--agents 12 --coordinator --kill-coordinator launch");
+  const auto s = scenario("random-30.yaml", 12);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["coordinator"]["killed"], true);
+  EXPECT_EQ(r.report["coordinator"]["robots_on_its_plan"], 0);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  expectSameCostsAsInProcess(s, r.report);  // the decentralized prioritized plans
+}
+
+TEST_F(MultiProcess, CoordinatorKilledWhileSolvingRobotsPlanThemselves) {
+  // It stalls 2 s before solving (a slow solver) and is killed once it says it is solving.
+  const auto r = run("random-30.yaml", 73,
+                     "--agents 12 --coordinator --kill-coordinator solving "
+                     "--coordinator-stall-ms 2000");
+  const auto s = scenario("random-30.yaml", 12);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["coordinator"]["killed"], true);
+  EXPECT_EQ(r.report["coordinator"]["robots_on_its_plan"], 0);
+  const auto said = r.report["coordinator"]["output"].dump();
+  EXPECT_NE(said.find("solving"), std::string::npos) << said;
+  EXPECT_EQ(said.find("published"), std::string::npos) << said;
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  expectSameCostsAsInProcess(s, r.report);
 }
 
 }  // namespace

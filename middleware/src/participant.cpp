@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "ControlPubSubTypes.h"
+#include "CoordinationPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
 
@@ -129,6 +130,8 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   reservations_ = make_topic(new mrp::msg::ReservationPubSubType(), kReservationTopic);
   states_ = make_topic(new mrp::msg::RobotStatePubSubType(), kStateTopic);
   control_ = make_topic(new mrp::msg::ControlPubSubType(), kControlTopic);
+  plan_requests_ = make_topic(new mrp::msg::PlanRequestPubSubType(), kPlanRequestTopic);
+  coordinated_plans_ = make_topic(new mrp::msg::CoordinatedPlanPubSubType(), kCoordinatedPlanTopic);
   publisher_ = check(participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "a publisher");
   subscriber_ =
       check(participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "a subscriber");
@@ -160,6 +163,8 @@ fdds::Topic* Participant::topic(const std::string& name) const {
   if (name == kReservationTopic) return reservations_;
   if (name == kStateTopic) return states_;
   if (name == kControlTopic) return control_;
+  if (name == kPlanRequestTopic) return plan_requests_;
+  if (name == kCoordinatedPlanTopic) return coordinated_plans_;
   throw std::invalid_argument("unknown topic " + name);
 }
 

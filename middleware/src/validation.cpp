@@ -39,4 +39,27 @@ std::optional<std::string> checkState(const mrp::msg::RobotState& s, const Sampl
   return std::nullopt;
 }
 
+std::optional<std::string> checkPlanRequest(const mrp::msg::PlanRequest& r,
+                                            const SampleLimits& limits) {
+  if (!limits.robots->count(r.robot_id())) return "unknown robot id";
+  if (!limits.grid->passable(r.start()) || !limits.grid->passable(r.goal()))
+    return "cell outside the map or blocked";
+  return std::nullopt;
+}
+
+std::optional<std::string> checkCoordinatedPlan(const mrp::msg::CoordinatedPlan& p,
+                                                const SampleLimits& limits, Cell start, Cell goal) {
+  if (!limits.robots->count(p.robot_id())) return "unknown robot id";
+  const auto& cells = p.cells();
+  if (cells.empty()) return "empty plan";
+  if (static_cast<int>(cells.size()) > limits.max_plan_length) return "oversized plan";
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (!limits.grid->passable(cells[k])) return "cell outside the map or blocked";
+    if (k > 0 && cells[k] != cells[k - 1] && !limits.grid->adjacent(cells[k - 1], cells[k]))
+      return "plan jumps between non-adjacent cells";
+  }
+  if (cells.front() != start || cells.back() != goal) return "plan not from our start to our goal";
+  return std::nullopt;
+}
+
 }  // namespace mrp::dds

@@ -22,6 +22,8 @@ namespace mrp::dds {
 inline constexpr const char* kReservationTopic = "mrp/reservations";
 inline constexpr const char* kStateTopic = "mrp/robot_state";
 inline constexpr const char* kControlTopic = "mrp/control";
+inline constexpr const char* kPlanRequestTopic = "mrp/plan_requests";
+inline constexpr const char* kCoordinatedPlanTopic = "mrp/coordinated_plans";
 
 struct ParticipantConfig {
   int domain = 0;
@@ -88,6 +90,8 @@ class Participant {
   eprosima::fastdds::dds::Topic* reservations_ = nullptr;
   eprosima::fastdds::dds::Topic* states_ = nullptr;
   eprosima::fastdds::dds::Topic* control_ = nullptr;
+  eprosima::fastdds::dds::Topic* plan_requests_ = nullptr;
+  eprosima::fastdds::dds::Topic* coordinated_plans_ = nullptr;
 };
 
 /// Takes every sample of one topic as it arrives and hands valid ones to `on_sample` (on a

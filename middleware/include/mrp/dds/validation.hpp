@@ -7,6 +7,7 @@
 #include <string>
 
 #include "Control.h"
+#include "Coordination.h"
 #include "Reservation.h"
 #include "RobotState.h"
 #include "mrp/grid.hpp"
@@ -26,5 +27,10 @@ std::optional<std::string> checkReservation(const mrp::msg::Reservation& r,
                                             const SampleLimits& limits, int now_tick);
 std::optional<std::string> checkState(const mrp::msg::RobotState& s, const SampleLimits& limits,
                                       int now_tick);
+std::optional<std::string> checkPlanRequest(const mrp::msg::PlanRequest& r,
+                                            const SampleLimits& limits);
+/// A coordinated plan must also lead from `start` to `goal` (the robot's own).
+std::optional<std::string> checkCoordinatedPlan(const mrp::msg::CoordinatedPlan& p,
+                                                const SampleLimits& limits, Cell start, Cell goal);
 
 }  // namespace mrp::dds
