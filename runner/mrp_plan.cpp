@@ -5,6 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "mrp/cbs.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/plan_report.hpp"
@@ -33,8 +34,11 @@ int run(int argc, char** argv) {
   std::string report_file;
   std::string svg_file;
   app.add_option("scenario", scenario_file, "Scenario YAML file")->required();
-  app.add_option("--solver", solver, "Single-robot planner")
-      ->check(CLI::IsMember({"sipp", "astar"}))
+  std::size_t agents = 0;
+  double w = 1.2;
+  app.add_option("--solver", solver,
+                 "Prioritized planning with SIPP or space-time A*, or CBS (optimal), or ECBS")
+      ->check(CLI::IsMember({"sipp", "astar", "cbs", "ecbs"}))
       ->capture_default_str();
   app.add_option("--order", order, "Priority order (default: the scenario's planner.order)")
       ->check(CLI::IsMember({"id", "longest_first"}));
@@ -45,6 +49,10 @@ int run(int argc, char** argv) {
   app.add_option("--time-limit", time_limit_s, "Deadline in seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--agents", agents, "Use only the first N robots")->check(CLI::PositiveNumber);
+  app.add_option("--w", w, "ECBS suboptimality bound")
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
   app.add_option("--report", report_file, "Write the JSON report here");
   app.add_option("--svg", svg_file, "Write an animated SVG of the paths here");
   try {
@@ -53,7 +61,8 @@ int run(int argc, char** argv) {
     return app.exit(e);
   }
 
-  const mrp::Scenario scenario = mrp::loadScenario(scenario_file);
+  mrp::Scenario scenario = mrp::loadScenario(scenario_file);
+  scenario.keepFirstRobots(agents);
   const mrp::Instance instance = scenario.instance();
   mrp::PrioritizedOptions options;
   options.order = order.empty() ? scenario.planner.order : mrp::parsePriorityOrder(order);
@@ -63,8 +72,14 @@ int run(int argc, char** argv) {
                                        : mrp::SingleAgentAlgorithm::SpaceTimeAStar;
 
   mrp::DistanceCache distances(instance.grid);
+  const bool central = solver == "cbs" || solver == "ecbs";
+  const std::string label = central ? solver : "pp-" + solver;
+  const mrp::Deadline deadline = mrp::Deadline::inSeconds(time_limit_s);
   const mrp::MultiAgentResult result =
-      mrp::planPrioritized(instance, distances, options, mrp::Deadline::inSeconds(time_limit_s));
+      solver == "cbs" ? mrp::solveCbs(instance, distances, {}, deadline).plan
+      : solver == "ecbs"
+          ? mrp::solveCbs(instance, distances, mrp::CbsOptions::ecbs(w), deadline).plan
+          : mrp::planPrioritized(instance, distances, options, deadline);
   mrp::ValidationReport validation;
   if (result.solved()) validation = mrp::validateSolution(instance, result.paths);
 
@@ -74,7 +89,7 @@ int run(int argc, char** argv) {
                         {"width", instance.grid.width()},
                         {"height", instance.grid.height()},
                         {"robots_count", instance.agents.size()},
-                        {"solver", "pp-" + solver},
+                        {"solver", label},
                         {"order", mrp::toString(options.order)},
                         {"rpp", options.avoid_lower_priority_starts}};
   report.update(mrp::resultJson(result, validation));
@@ -83,7 +98,7 @@ int run(int argc, char** argv) {
   std::cout << "scenario " << scenario.name << ": " << instance.agents.size() << " robots on "
             << instance.grid.width() << "x" << instance.grid.height() << " map ("
             << scenario.map_source << ")\n";
-  std::cout << "planner  pp-" << solver << ", order " << mrp::toString(options.order)
+  std::cout << "planner  " << label << ", order " << mrp::toString(options.order)
             << (options.avoid_lower_priority_starts ? ", rpp" : "") << "\n";
   if (result.solved()) {
     std::cout << "result   solved in " << result.stats.runtime_s << " s, sum of costs "
@@ -104,7 +119,7 @@ int run(int argc, char** argv) {
   }
   if (!svg_file.empty()) {
     mrp::SvgOptions svg;
-    svg.title = scenario.name + ": pp-" + solver + ", sum of costs " +
+    svg.title = scenario.name + ": " + label + ", sum of costs " +
                 std::to_string(result.sum_of_costs) + ", makespan " +
                 std::to_string(result.makespan);
     writeFile(svg_file, mrp::renderSvg(instance, result.paths, svg));

@@ -154,12 +154,17 @@ def check_run(mrp_run, p, out_dir, timeout_s):
 
 
 def baseline_makespan(mrp_run, p, out_dir, timeout_s):
-    """Makespan of the same robots without faults, for the makespan increase."""
+    """Makespan of the same robots without faults. A fault-free run executes exactly the
+    in-process prioritized plan (tests/test_integration.cpp checks this), so mrp-plan gives it
+    in milliseconds instead of a second multi-process run."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    report = out_dir / "plan.json"
+    mrp_plan = pathlib.Path(mrp_run).parent / "mrp-plan"
     try:
-        subprocess.run(command(mrp_run, p, out_dir, faults=False), capture_output=True,
-                       timeout=timeout_s)
-        return json.loads((out_dir / "report.json").read_text())["makespan"]
-    except (subprocess.TimeoutExpired, FileNotFoundError, json.JSONDecodeError):
+        subprocess.run([str(mrp_plan), str(SOURCE / p["scenario"]), "--agents", str(p["agents"]),
+                        "--report", str(report)], capture_output=True, timeout=timeout_s)
+        return json.loads(report.read_text())["makespan"]
+    except (subprocess.TimeoutExpired, FileNotFoundError, json.JSONDecodeError, KeyError):
         return None
 
 
@@ -176,7 +181,7 @@ def main():
     ap.add_argument("--seed", type=seed_range, default=[1], help="seed S or range A-B")
     ap.add_argument("--quick", action="store_true", help="smaller fleets (the CI subset)")
     ap.add_argument("--baseline", action="store_true",
-                    help="also run each seed without faults (makespan increase)")
+                    help="also plan each seed without faults (makespan increase)")
     ap.add_argument("--timeout", type=float, default=400, help="seconds per run before a hang")
     ap.add_argument("--results", help="append one JSON line per run here")
     ap.add_argument("--keep", help="keep each run's logs and report under this directory")
