@@ -350,6 +350,22 @@ bool RobotAgent::unpublishedNews() const {
          next_version_ - 1 != published_latest_version_;
 }
 
+void RobotAgent::reserveOverduePath(ReservationTable& table, const PeerView& p, int now,
+                                    int anchor_tick) const {
+  // A robot above us that is behind its schedule (waiting for someone, perhaps us) will still
+  // walk the rest of its plan, later than planned: keep out of its way as if it went on from
+  // where it is at our first tick, so that we step aside instead of both waiting for ever.
+  if (now < 0 || !p.has_state || p.executing_version == 0 ||
+      p.latestVersion() != p.executing_version)
+    return;
+  const TimedPath& path = p.plans.at(p.executing_version);
+  const int step = std::max(p.step_index, 0);
+  if (step >= static_cast<int>(path.cells.size()) || path.first_tick + step >= anchor_tick) return;
+  const Path rest(path.cells.begin() + step, path.cells.end());
+  table.reserveVertexRange(rest.front(), std::max(now, 0), anchor_tick);
+  table.reservePath(rest, anchor_tick);
+}
+
 bool RobotAgent::plan(int now, bool escape) {
   const Stopwatch watch;
   planned_against_ = higherPriorityVersions();
@@ -368,6 +384,7 @@ bool RobotAgent::plan(int now, bool escape) {
       if (const TimedPath* theirs = p.latestPlan()) {
         table.reservePath(theirs->cells, theirs->first_tick);
         table.reserveVertexRange(theirs->cells.front(), from, theirs->first_tick - 1);
+        reserveOverduePath(table, p, now, anchor_tick);
       }
     } else if (config_.scenario.planner.avoid_lower_priority_starts && !p.plans.empty()) {
       table.reserveForever(p.plans.begin()->second.cells.front(), 0);  // RPP

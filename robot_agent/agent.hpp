@@ -23,6 +23,7 @@
 #include "mrp/distance_table.hpp"
 #include "mrp/fleet_view.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/reservation_table.hpp"
 #include "mrp/scenario.hpp"
 
 namespace mrp::agent {
@@ -74,6 +75,8 @@ class RobotAgent {
   int currentTick() const;
   void replanIfNeeded(int now);
   bool plan(int now, bool escape);
+  void reserveOverduePath(ReservationTable& table, const PeerView& p, int now,
+                          int anchor_tick) const;
   void onCoordinatedPlan(const mrp::msg::CoordinatedPlan& p);
   /// Coordinated mode before the start: adopt the coordinator's plan, or wait for it. True
   /// while the robot must not plan by itself.
