@@ -8,7 +8,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libgtest-dev
   nlohmann-json3-dev libcli11-dev
-  docker-compose librsvg2-bin
+  docker-compose librsvg2-bin python3
 )
 
 missing=()
