@@ -18,6 +18,7 @@ add_library(mrp_common
   src/partition.cpp
   src/task_sequence.cpp
   src/auction.cpp
+  src/market_node.cpp
   src/hungarian.cpp
   src/joint_astar.cpp
   src/cbs_constraints.cpp

@@ -17,6 +17,7 @@ mrp_unit_test(test_scenario test_scenario.cpp)
 mrp_unit_test(test_movingai test_movingai.cpp)
 mrp_unit_test(test_precedence test_precedence.cpp)
 mrp_unit_test(test_market test_market.cpp random_instances.cpp)
+mrp_unit_test(test_market_node test_market_node.cpp random_instances.cpp)
 mrp_unit_test(test_cbs test_cbs.cpp random_instances.cpp)
 
 # The executables as a user runs them: exit codes, one-line errors, reports.
