@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "market_agent.hpp"
 #include "mrp/dds/fleet_updates.hpp"
 #include "mrp/partition.hpp"
 #include "mrp/reservation_table.hpp"
@@ -63,6 +64,7 @@ RobotAgent::RobotAgent(AgentConfig config)
   pc.name = "mrp_robot_" + std::to_string(self_.id);
   pc.step_ms = config_.scenario.step_ms;
   pc.max_robots = static_cast<int>(fleet_.size()) + 8;
+  pc.max_tasks = std::max(1, static_cast<int>(config_.scenario.tasks.size()));
   pc.loss = config_.loss;
   pc.link_loss = std::max(config_.loss, config_.link_loss);
   // Fixed, distinct ports per robot: index in the fleet + 1 (0 is the runner's).
@@ -95,11 +97,29 @@ RobotAgent::RobotAgent(AgentConfig config)
       [this](const auto& w) { onWriterLost(w); });
   control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
       *participant_, dds::kControlTopic, [this](const auto& c, const auto&) { onControl(c); });
+  // --- task market hook (market_agent.cpp) ---
+  if (!config_.scenario.tasks.empty()) {
+    market_ = std::make_unique<MarketAgent>(config_.scenario, self_.id, self_.start, *participant_,
+                                            config_.log_dir, [this] {
+                                              std::lock_guard lock(mutex_);
+                                              peers_changed_ = true;
+                                              wake_.notify_all();
+                                            });
+  }
+}
+
+bool RobotAgent::marketReplanDue() const {
+  // Replan when the cells to visit are no longer what is left of the planned ones.
+  const std::vector<Cell> now = market_->waypoints();
+  if (now.size() > planned_waypoints_.size()) return true;
+  return !std::equal(now.begin(), now.end(),
+                     planned_waypoints_.end() - static_cast<long>(now.size()));
 }
 
 RobotAgent::~RobotAgent() {
   // Subscriptions must go before the participant that owns their readers stops calling them.
   participant_.reset();
+  market_.reset();
 }
 
 PeerView& RobotAgent::peer(RobotId id) {
@@ -151,6 +171,7 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
     dirty_peers_.insert(p.id);
     higher_versions_dirty_ = true;
     ++revived_peers_;
+    if (market_) market_->peerAlive(p.id);
   }
   peers_changed_ = true;
   wake_.notify_all();
@@ -191,6 +212,7 @@ void RobotAgent::declareDead(PeerView& p) {
   higher_versions_dirty_ = true;
   dead_detected_.push_back({p.id, currentTick()});
   peers_changed_ = true;
+  if (market_) market_->peerDead(p.id);
 }
 
 void RobotAgent::detectSilentPeers() {
@@ -224,7 +246,11 @@ void RobotAgent::replanIfNeeded(int now) {
   // A late robot plans only once it knows the clock: its plan must start in the present.
   if (config_.join_late && !epoch_ms_) return;
   const int from = std::max(now, 0);
-  bool need = !executing_ && !pending_;
+  if (market_) {
+    market_->poll(now);
+    if (!executing_ && !pending_ && !market_->ready()) return;  // first plan after the market
+  }
+  bool need = (!executing_ && !pending_) || (market_ && marketReplanDue());
   const OwnPlan* ref = pending_ ? &*pending_ : executing_ ? &*executing_ : nullptr;
   if (ref) {
     // Only what changed since the last look needs checking (a plan found conflict-free stays
@@ -327,8 +353,13 @@ bool RobotAgent::plan(int now, bool escape) {
       }
     }
   }
+  std::vector<Cell> waypoints;
+  if (market_) waypoints = market_->waypoints();
   const SingleAgentResult result =
-      planSipp(table, distances_, {anchor, self_.goal, anchor_tick}, Deadline::inSeconds(1.0));
+      market_ ? market_->planThrough(table, anchor, anchor_tick, waypoints, self_.goal,
+                                     Deadline::inSeconds(1.0))
+              : planSipp(table, distances_, {anchor, self_.goal, anchor_tick},
+                         Deadline::inSeconds(1.0));
   planning_time_s_ += watch.seconds();
   blocked_ticks_ = 0;
   if (!result.solved()) {
@@ -336,6 +367,7 @@ bool RobotAgent::plan(int now, bool escape) {
     last_plan_failure_tick_ = now;
     return false;
   }
+  planned_waypoints_ = std::move(waypoints);
   OwnPlan p{self_.id, priority_, next_version_++, TimedPath{anchor_tick, result.path}};
   if (p.version > 1) ++replans_;
   publishReservation(p);
@@ -417,6 +449,7 @@ void RobotAgent::executeTick(std::unique_lock<std::mutex>& lock, int now) {
   } else {
     blocked_ticks_ = 0;
   }
+  if (market_ && entered_) market_->onCell(cell_, now);
   if (cell_ != before && cell_ == self_.goal) arrival_tick_ = now;
   if (cell_ != self_.goal) arrival_tick_ = -1;
   if (now == 0 && cell_ == self_.goal) arrival_tick_ = 0;
@@ -511,8 +544,10 @@ void RobotAgent::writeSummary() {
       {"last_tick", last_tick_done_},
       {"peers_with_plans", std::count_if(peers_.begin(), peers_.end(),
                                          [](const auto& kv) { return !kv.second.plans.empty(); })}};
+  nlohmann::json out = summary;
+  if (market_) out["market"] = market_->summary();
   std::ofstream(config_.log_dir / ("robot-" + std::to_string(self_.id) + ".summary.json"))
-      << summary.dump(2) << "\n";
+      << out.dump(2) << "\n";
 }
 
 int RobotAgent::run() {

@@ -26,6 +26,8 @@
 
 namespace mrp::agent {
 
+class MarketAgent;
+
 struct AgentConfig {
   Scenario scenario;
   RobotId robot = 0;
@@ -151,6 +153,12 @@ class RobotAgent {
   double planning_time_s_ = 0.0;
   std::map<std::string, std::int64_t> rejected_by_reason_;
   std::ofstream trajectory_;
+
+  // Task market (scenarios with tasks; robot_agent/market_agent.hpp): the cells to visit before
+  // the goal, and those the current plan was made for.
+  std::unique_ptr<MarketAgent> market_;
+  std::vector<Cell> planned_waypoints_;
+  bool marketReplanDue() const;
 };
 
 }  // namespace mrp::agent

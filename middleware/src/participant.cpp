@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "ControlPubSubTypes.h"
+#include "MarketPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
 
@@ -129,6 +130,7 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   reservations_ = make_topic(new mrp::msg::ReservationPubSubType(), kReservationTopic);
   states_ = make_topic(new mrp::msg::RobotStatePubSubType(), kStateTopic);
   control_ = make_topic(new mrp::msg::ControlPubSubType(), kControlTopic);
+  market_ = make_topic(new mrp::msg::MarketMessagePubSubType(), kMarketTopic);
   publisher_ = check(participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "a publisher");
   subscriber_ =
       check(participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "a subscriber");
@@ -160,6 +162,7 @@ fdds::Topic* Participant::topic(const std::string& name) const {
   if (name == kReservationTopic) return reservations_;
   if (name == kStateTopic) return states_;
   if (name == kControlTopic) return control_;
+  if (name == kMarketTopic) return market_;
   throw std::invalid_argument("unknown topic " + name);
 }
 
@@ -173,6 +176,12 @@ void Participant::applyCommonQos(Qos& qos, const std::string& topic_name) const 
   qos.resource_limits().max_instances = config_.max_robots;
   qos.resource_limits().max_samples_per_instance = 1;
   qos.resource_limits().max_samples = config_.max_robots;
+  if (topic_name == kMarketTopic) {
+    // One instance per sender, task and message kind (mrp/market's key).
+    const int instances = config_.max_robots * std::max(1, config_.max_tasks) * 5;
+    qos.resource_limits().max_instances = instances;
+    qos.resource_limits().max_samples = instances;
+  }
   qos.liveliness().kind = livelinessKind(topic_name);
   qos.liveliness().lease_duration = millis(livelinessLeaseMs());
 }
@@ -194,7 +203,7 @@ fdds::DataReader* Participant::createReader(const std::string& topic_name,
   // Room for samples that arrive while an earlier one is being repaired: a reliable reader
   // holds them until the gap is filled, and with one slot per robot it stalls under loss.
   qos.resource_limits().max_samples_per_instance = 8;
-  qos.resource_limits().max_samples = 8 * config_.max_robots;
+  qos.resource_limits().max_samples = 8 * qos.resource_limits().max_instances;
   fdds::StatusMask mask = fdds::StatusMask::data_available();
   mask << fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched();
   return check(subscriber_->create_datareader(topic(topic_name), qos, listener, mask),

@@ -22,6 +22,7 @@ namespace mrp::dds {
 inline constexpr const char* kReservationTopic = "mrp/reservations";
 inline constexpr const char* kStateTopic = "mrp/robot_state";
 inline constexpr const char* kControlTopic = "mrp/control";
+inline constexpr const char* kMarketTopic = "mrp/market";
 
 struct ParticipantConfig {
   int domain = 0;
@@ -31,6 +32,8 @@ struct ParticipantConfig {
   /// Instances per keyed topic (one per robot; Fast DDS defaults to 10) and the number of
   /// participant ids probed on loopback during discovery.
   int max_robots = 64;
+  /// Tasks of the market: its topic keeps one instance per sender, task and message kind.
+  int max_tasks = 64;
   /// Drop each outgoing RTPS message with this probability (fault injection below DDS
   /// reliability: lost samples are repaired by heartbeats and acknacks, as on a lossy network).
   /// Participant id, which fixes the UDP ports (7400 + 250 * domain + 10 + 2 * id): processes
@@ -88,6 +91,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* reservations_ = nullptr;
   eprosima::fastdds::dds::Topic* states_ = nullptr;
   eprosima::fastdds::dds::Topic* control_ = nullptr;
+  eprosima::fastdds::dds::Topic* market_ = nullptr;
 };
 
 /// Takes every sample of one topic as it arrives and hands valid ones to `on_sample` (on a

@@ -1,0 +1,236 @@
+#include "market_agent.hpp"
+
+#include <chrono>
+
+#include "mrp/input_error.hpp"
+#include "mrp/single_agent_planner.hpp"
+
+namespace mrp::agent {
+
+namespace {
+
+MarketMessage fromWire(const mrp::msg::MarketMessage& w) {
+  MarketMessage m;
+  // Out-of-range kinds survive the cast and are rejected by MarketNode::check.
+  m.kind = static_cast<MarketMsgKind>(w.kind());
+  m.task = w.task_id();
+  m.sender = w.sender();
+  m.record = {w.epoch(), static_cast<RecordKind>(w.record_kind()), w.owner()};
+  m.to = w.to();
+  m.auction = w.auction();
+  m.amount = w.amount();
+  return m;
+}
+
+mrp::msg::MarketMessage toWire(const MarketMessage& m) {
+  mrp::msg::MarketMessage w;
+  w.kind(static_cast<std::uint32_t>(m.kind));
+  w.task_id(m.task);
+  w.sender(m.sender);
+  w.epoch(m.record.epoch);
+  w.record_kind(static_cast<std::uint32_t>(m.record.kind));
+  w.owner(m.record.owner);
+  w.to(m.to);
+  w.auction(m.auction);
+  w.amount(m.amount);
+  return w;
+}
+
+}  // namespace
+
+std::vector<Task> scenarioTasks(const Scenario& scenario) {
+  std::vector<Task> tasks;
+  for (const TaskSpec& spec : scenario.tasks) {
+    Task t;
+    t.id = spec.id;
+    if (spec.pickup) t.pickup = scenario.grid.cellOf(*spec.pickup);
+    t.delivery = scenario.grid.cellOf(spec.goal);
+    t.release_tick = spec.release_tick;
+    tasks.push_back(t);
+  }
+  return tasks;
+}
+
+MarketAgent::MarketAgent(const Scenario& scenario, RobotId self, Cell start,
+                         dds::Participant& participant, const std::filesystem::path& log_dir,
+                         std::function<void()> on_change)
+    : scenario_(scenario), grid_(scenario.grid), on_change_(std::move(on_change)) {
+  distances_ = std::make_unique<DistanceCache>(grid_);
+  model_ = std::make_unique<TaskCostModel>(*distances_);
+  std::vector<RobotId> fleet;
+  for (const RobotSpec& r : scenario.robots)
+    fleet.push_back(r.id);
+  MarketOptions options;
+  // Long enough for discovery and, under loss, for a repair or two of every bid.
+  options.bid_timeout_ms = std::max<std::int64_t>(1000, 5 * scenario.step_ms);
+  options.resend_ms = std::max<std::int64_t>(200, scenario.step_ms);
+  node_ =
+      std::make_unique<MarketNode>(self, fleet, scenarioTasks(scenario), *model_, start, options);
+  started_ms_ = nowMs();
+  log_.open(log_dir / ("robot-" + std::to_string(self) + ".tasks.log"));
+  if (!log_) throw InputError(log_dir.string() + ": cannot write the task log");
+  log_ << "# robot " << self << " tasks: pickup|done TASK TICK\n" << std::flush;
+  writer_ = participant.createWriter(dds::kMarketTopic);
+  own_writers_.insert(writer_->get_instance_handle());
+  sub_ = std::make_unique<dds::Subscription<mrp::msg::MarketMessage>>(
+      participant, dds::kMarketTopic, [this](const auto& m, const auto& w) { onSample(m, w); });
+}
+
+MarketAgent::~MarketAgent() = default;
+
+std::int64_t MarketAgent::nowMs() const {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void MarketAgent::publish(const std::vector<MarketMessage>& out) {
+  for (const MarketMessage& m : out) {
+    mrp::msg::MarketMessage w = toWire(m);
+    writer_->write(&w);
+  }
+}
+
+void MarketAgent::notifyIfChanged(std::unique_lock<std::mutex>& lock) {
+  const std::uint64_t v = node_->routeVersion() + version_;
+  if (v == notified_version_) return;
+  notified_version_ = v;
+  lock.unlock();  // the agent takes its own lock: never hold ours then
+  if (on_change_) on_change_();
+}
+
+void MarketAgent::onSample(const mrp::msg::MarketMessage& w, const dds::Handle& writer) {
+  std::unique_lock lock(mutex_);
+  if (own_writers_.count(writer)) return;
+  MarketMessage m = fromWire(w);
+  if (m.sender == node_->self()) {
+    // Our id from a foreign writer: count it as MarketNode counts its rejections.
+    m.sender = static_cast<RobotId>(-1);
+  }
+  publish(node_->handle(m, nowMs()));
+  notifyIfChanged(lock);
+}
+
+void MarketAgent::poll(int tick) {
+  std::unique_lock lock(mutex_);
+  const std::int64_t now = nowMs();
+  publish(node_->poll(now, tick));
+  if (node_->quiet()) {
+    if (quiet_since_ms_ < 0) quiet_since_ms_ = now;
+    if (first_quiet_ms_ < 0) first_quiet_ms_ = now - started_ms_;
+  } else {
+    quiet_since_ms_ = -1;
+  }
+  // No callback here: the agent calls us with its lock held and looks at version() itself.
+  notified_version_ = node_->routeVersion() + version_;
+}
+
+void MarketAgent::peerDead(RobotId id) {
+  std::lock_guard lock(mutex_);
+  publish(node_->peerDead(id));
+  // The agent calls this with its own lock held and replans on version() anyway.
+}
+
+void MarketAgent::peerAlive(RobotId id) {
+  std::lock_guard lock(mutex_);
+  node_->peerAlive(id);
+}
+
+void MarketAgent::onCell(Cell c, int tick) {
+  std::lock_guard lock(mutex_);
+  const std::vector<Task> route = node_->route();
+  for (const Task& t : route) {
+    int& reached = progress_[t.id];
+    const bool at_pickup = t.hasPickup() && reached == 0;
+    if (c != (at_pickup ? t.pickup : t.delivery) || !node_->mayComplete(t.id)) continue;
+    if (at_pickup) {
+      reached = 1;
+      node_->lock(t.id);  // under way: no longer for sale
+      ++version_;
+      log_ << "pickup " << t.id << ' ' << tick << '\n' << std::flush;
+    } else {
+      publish(node_->markDone(t.id));
+      ++done_count_;
+      log_ << "done " << t.id << ' ' << tick << '\n' << std::flush;
+    }
+  }
+}
+
+std::vector<Cell> MarketAgent::waypoints() const {
+  std::lock_guard lock(mutex_);
+  std::vector<Cell> cells;
+  for (const Task& t : node_->route()) {
+    const auto it = progress_.find(t.id);
+    if (t.hasPickup() && (it == progress_.end() || it->second == 0)) cells.push_back(t.pickup);
+    cells.push_back(t.delivery);
+  }
+  return cells;
+}
+
+std::uint64_t MarketAgent::version() const {
+  std::lock_guard lock(mutex_);
+  return node_->routeVersion() + version_;
+}
+
+bool MarketAgent::ready() const {
+  std::lock_guard lock(mutex_);
+  const std::int64_t now = nowMs();
+  return (quiet_since_ms_ >= 0 && now - quiet_since_ms_ >= 1000) || now - started_ms_ >= 20000;
+}
+
+nlohmann::json MarketAgent::summary() const {
+  std::lock_guard lock(mutex_);
+  const MarketStats& s = node_->stats();
+  std::vector<TaskId> route;
+  for (const Task& t : node_->route())
+    route.push_back(t.id);
+  return {{"passes", s.passes},
+          {"auctions", s.auctions},
+          {"sold", s.sold},
+          {"bought", s.bought},
+          {"declined", s.declined},
+          {"reclaimed", s.reclaimed},
+          {"sent", s.sent},
+          {"sent_total", s.sent_total},
+          {"received", s.received},
+          {"rejected", s.rejected},
+          {"rejected_total", s.rejected_total},
+          {"first_quiet_ms", first_quiet_ms_},
+          {"route_cost", node_->cost()},
+          {"route_left", route},
+          {"tasks_done", done_count_}};
+}
+
+SingleAgentResult MarketAgent::planThrough(const ReservationTable& table, Cell anchor,
+                                           int anchor_tick, const std::vector<Cell>& waypoints,
+                                           Cell goal, const Deadline& deadline) {
+  // Each segment ends where the robot could stay for ever: stricter than needed for a
+  // waypoint, so a plan may wait longer than it must, but every plan found is safe.
+  SingleAgentResult out;
+  out.start_tick = anchor_tick;
+  Cell from = anchor;
+  std::vector<Cell> targets = waypoints;
+  targets.push_back(goal);
+  for (const Cell target : targets) {
+    const DistanceTable* h = nullptr;
+    {
+      std::lock_guard lock(mutex_);
+      h = &distances_->get(target);
+    }
+    const int tick = anchor_tick + static_cast<int>(std::max<std::size_t>(out.path.size(), 1)) - 1;
+    SingleAgentResult seg = planSipp(table, *h, {from, target, tick}, deadline);
+    out.stats.expansions += seg.stats.expansions;
+    if (!seg.solved()) {
+      out.status = seg.status;
+      return out;
+    }
+    if (!out.path.empty()) seg.path.erase(seg.path.begin());
+    out.path.insert(out.path.end(), seg.path.begin(), seg.path.end());
+    from = target;
+  }
+  out.status = PlanStatus::Solved;
+  out.arrival_tick = anchor_tick + static_cast<int>(out.path.size()) - 1;
+  return out;
+}
+
+}  // namespace mrp::agent
