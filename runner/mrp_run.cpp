@@ -313,6 +313,26 @@ std::map<RobotId, int> killSchedule(const mrp::Scenario& scenario, const RunOpti
   return kills;
 }
 
+// --- task market: completions from the agents' task logs (robot_agent/market_agent.cpp) ---
+// Lines "done TASK TICK" in robot-ID.tasks.log; returns how often each task was done.
+std::map<std::uint32_t, int> taskCompletions(const fs::path& log_dir) {
+  std::map<std::uint32_t, int> done;
+  if (!fs::is_directory(log_dir)) return done;
+  for (const auto& entry : fs::directory_iterator(log_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.ends_with(".tasks.log")) continue;
+    std::ifstream in(entry.path());
+    std::string word;
+    std::uint32_t task = 0;
+    int tick = 0;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream fields(line);
+      if (fields >> word >> task >> tick && word == "done") ++done[task];
+    }
+  }
+  return done;
+}
+
 int run(const RunOptions& opt) {
   mrp::Scenario scenario = mrp::loadScenario(opt.scenario_file);
   scenario.keepFirstRobots(opt.agents);
@@ -512,6 +532,7 @@ int run(const RunOptions& opt) {
     control->write(&go);
     std::vector<bool> launched(n, false);
     int all_arrived_since = -1;
+    bool tasks_all_done = false;
     int last_shown = -2;  // the tick of the last progress line
     std::set<mrp::Cell> dead_cells;
     for (;;) {
@@ -560,7 +581,13 @@ int run(const RunOptions& opt) {
       const bool everyone_launched =
           std::all_of(scenario.robots.begin(), scenario.robots.end(),
                       [&](const auto& r) { return r.launch_tick <= std::max(tick, 0); });
-      if (arrived + static_cast<int>(killed.size()) == static_cast<int>(n) && everyone_launched) {
+      // With tasks, arriving at the parking goals is not enough: every task must be done.
+      if (!scenario.tasks.empty() && tick != last_shown &&
+          arrived + static_cast<int>(killed.size()) == static_cast<int>(n)) {
+        tasks_all_done = taskCompletions(log_dir).size() == scenario.tasks.size();
+      }
+      if (arrived + static_cast<int>(killed.size()) == static_cast<int>(n) && everyone_launched &&
+          (scenario.tasks.empty() || tasks_all_done)) {
         if (all_arrived_since < 0) all_arrived_since = tick;
       } else {
         all_arrived_since = -1;
@@ -705,9 +732,21 @@ int run(const RunOptions& opt) {
   for (const auto& c : conflicts) {
     if (conflict_lines.size() < 50) conflict_lines.push_back(mrp::describe(c, instance));
   }
+  // Every task done exactly once (the market's invariant, DESIGN.md 5), from the task logs.
+  const std::map<std::uint32_t, int> completions = taskCompletions(log_dir);
+  int tasks_done = 0;
+  int tasks_lost = 0;
+  int tasks_doubled = 0;
+  for (const mrp::TaskSpec& t : scenario.tasks) {
+    const auto it = completions.find(t.id);
+    const int times = it == completions.end() ? 0 : it->second;
+    tasks_done += times >= 1;
+    tasks_lost += times == 0;
+    tasks_doubled += times > 1;
+  }
   const bool success = failure.empty() &&
                        arrived + killed_count + excused_count == static_cast<int>(n) &&
-                       conflicts.empty();
+                       conflicts.empty() && tasks_lost == 0 && tasks_doubled == 0;
   nlohmann::json detection{{"detections", latencies.size()}};
   if (!latencies.empty()) {
     detection["mean_ticks"] = std::accumulate(latencies.begin(), latencies.end(), 0.0) /
@@ -730,6 +769,10 @@ int run(const RunOptions& opt) {
                         {"goal_unreachable", excused_count},
                         {"dead_detection_latency", detection},
                         {"collisions", conflicts.size()},
+                        {"tasks", scenario.tasks.size()},
+                        {"tasks_done", tasks_done},
+                        {"tasks_lost", tasks_lost},
+                        {"tasks_doubled", tasks_doubled},
                         {"conflicts", conflict_lines},
                         {"sum_of_costs", soc},
                         {"makespan", makespan},
