@@ -75,3 +75,12 @@ foreach(first RANGE 1 91 10)
                    --results ${CMAKE_BINARY_DIR}/soak-results.jsonl)
   set_tests_properties(soak_${first}_${last} PROPERTIES LABELS soak TIMEOUT 4000)
 endforeach()
+
+# The task market over DDS (docs/market.md): own executable, DDS domains 80-89.
+add_executable(test_market_integration test_market_integration.cpp)
+target_link_libraries(test_market_integration PRIVATE mrp::common GTest::gtest_main nlohmann_json::nlohmann_json mrp_warnings)
+target_compile_definitions(test_market_integration PRIVATE
+  MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
+add_dependencies(test_market_integration mrp-run robot_agent)
+gtest_discover_tests(test_market_integration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)

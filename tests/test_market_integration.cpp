@@ -1,0 +1,135 @@
+// The task market over DDS (docs/market.md): mrp-run launches one robot_agent per robot on
+// scenarios/tasks-demo.yaml; the robots trade the tasks and do them. Each test has its own DDS
+// domain id (80-89) and checks the logs itself: no collision, every task done exactly once.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "mrp/scenario.hpp"
+#include "mrp/trajectory_log.hpp"
+#include "mrp/validator.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class MarketOverDds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("mrp_market_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    scenario_ = mrp::loadScenario(MRP_SOURCE_DIR "/scenarios/tasks-demo.yaml");
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);  // keep a failed run's logs
+  }
+
+  int run(int domain, const std::string& extra) {
+    const std::string cmd = std::string(MRP_RUN_EXE) +
+                            " " MRP_SOURCE_DIR "/scenarios/tasks-demo.yaml --quiet --domain " +
+                            std::to_string(domain) + " --report " +
+                            (dir_ / "report.json").string() + " --log-dir " + logs().string() +
+                            " " + extra + " > " + (dir_ / "out.txt").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(dir_ / "report.json");
+    if (in) report_ = nlohmann::json::parse(in);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  fs::path logs() const { return dir_ / "logs"; }
+
+  /// Who did each task, from the task logs ("done TASK TICK").
+  std::map<std::uint32_t, std::vector<std::uint32_t>> doers() const {
+    std::map<std::uint32_t, std::vector<std::uint32_t>> out;
+    for (const auto& r : scenario_.robots) {
+      std::ifstream in(logs() / ("robot-" + std::to_string(r.id) + ".tasks.log"));
+      std::string word;
+      std::uint32_t task = 0;
+      int tick = 0;
+      for (std::string line; std::getline(in, line);) {
+        std::istringstream f(line);
+        if (f >> word >> task >> tick && word == "done") out[task].push_back(r.id);
+      }
+    }
+    return out;
+  }
+
+  void expectEveryTaskDoneOnce() const {
+    const auto done = doers();
+    for (const auto& t : scenario_.tasks) {
+      const auto it = done.find(t.id);
+      EXPECT_EQ(it == done.end() ? 0u : it->second.size(), 1u) << "task " << t.id;
+    }
+  }
+
+  std::size_t collisionsInLogs() const {
+    std::vector<mrp::TrajectoryLog> logs_read;
+    int horizon = 0;
+    for (const auto& r : scenario_.robots) {
+      logs_read.push_back(
+          mrp::readTrajectoryLog(logs() / ("robot-" + std::to_string(r.id) + ".log")));
+      if (!logs_read.back().entries.empty())
+        horizon = std::max(horizon, logs_read.back().entries.back().tick);
+    }
+    std::vector<mrp::Path> paths;
+    for (const auto& log : logs_read)
+      paths.push_back(mrp::executedPath(log, horizon));
+    return mrp::findConflicts(paths, scenario_.grid.size()).size();
+  }
+
+  fs::path dir_;
+  mrp::Scenario scenario_;
+  nlohmann::json report_;
+};
+
+TEST_F(MarketOverDds, WithoutFaultsEveryTaskIsDoneExactlyOnce) {
+  EXPECT_EQ(run(80, ""), 0);
+  EXPECT_EQ(collisionsInLogs(), 0u);
+  expectEveryTaskDoneOnce();
+  EXPECT_EQ(report_.value("tasks_done", -1), static_cast<int>(scenario_.tasks.size()));
+  EXPECT_EQ(report_.value("tasks_lost", -1), 0);
+  EXPECT_EQ(report_.value("tasks_doubled", -1), 0);
+  // The market traded: some task was done by a robot other than its initial owner.
+  const auto done = doers();
+  int moved = 0;
+  for (std::size_t k = 0; k < scenario_.tasks.size(); ++k) {
+    const auto it = done.find(scenario_.tasks[k].id);
+    if (it != done.end() && it->second.front() != scenario_.robots[k % scenario_.robots.size()].id)
+      ++moved;
+  }
+  EXPECT_GT(moved, 0);
+}
+
+TEST_F(MarketOverDds, KilledOwnersTasksAreReauctionedAndDoneOnceBySurvivors) {
+  // Robot 1 (the lowest id, so robot 2 reclaims) still owns task 7 at tick 30.
+  EXPECT_EQ(run(81, "--kill 1:30"), 0);
+  EXPECT_EQ(collisionsInLogs(), 0u);
+  expectEveryTaskDoneOnce();
+  EXPECT_EQ(report_.value("tasks_lost", -1), 0);
+  EXPECT_EQ(report_.value("tasks_doubled", -1), 0);
+  std::int64_t reclaimed = 0;
+  for (const auto& r : scenario_.robots) {
+    std::ifstream in(logs() / ("robot-" + std::to_string(r.id) + ".summary.json"));
+    if (!in) continue;  // the killed robot wrote none
+    reclaimed += nlohmann::json::parse(in)["market"].value("reclaimed", 0);
+  }
+  EXPECT_GT(reclaimed, 0);
+}
+
+TEST_F(MarketOverDds, WithTwentyPercentLossEveryTaskIsDoneExactlyOnce) {
+  EXPECT_EQ(run(82, "--loss 0.2"), 0);
+  EXPECT_EQ(collisionsInLogs(), 0u);
+  expectEveryTaskDoneOnce();
+  EXPECT_EQ(report_.value("tasks_lost", -1), 0);
+  EXPECT_EQ(report_.value("tasks_doubled", -1), 0);
+}
+
+}  // namespace
