@@ -123,6 +123,14 @@ void MarketAgent::poll(int tick) {
   }
   // No callback here: the agent calls us with its lock held and looks at version() itself.
   notified_version_ = node_->routeVersion() + version_;
+  if (node_->routeVersion() != logged_route_version_) {
+    // What we own, for tests and post-mortems (a comment line: the runner skips it).
+    logged_route_version_ = node_->routeVersion();
+    log_ << "# route " << tick;
+    for (const Task& t : node_->route())
+      log_ << ' ' << t.id;
+    log_ << '\n' << std::flush;
+  }
 }
 
 void MarketAgent::peerDead(RobotId id) {

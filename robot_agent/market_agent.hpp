@@ -73,6 +73,7 @@ class MarketAgent {
   std::function<void()> on_change_;
   std::uint64_t notified_version_ = 0;
   std::uint64_t version_ = 0;
+  std::uint64_t logged_route_version_ = 0;
   std::int64_t started_ms_ = 0;
   std::int64_t quiet_since_ms_ = -1;
   std::int64_t first_quiet_ms_ = -1;  // since start: the time our market took to go quiet
