@@ -84,3 +84,17 @@ target_compile_definitions(test_market_integration PRIVATE
   MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
 add_dependencies(test_market_integration mrp-run robot_agent)
 gtest_discover_tests(test_market_integration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)
+# The task market under loss and kills: every task done exactly once (checked by the runner
+# from the agents' task logs), 0 collisions. Three runs by default, twenty in the soak.
+foreach(seed RANGE 1 3)
+  add_test(NAME soak_market_ci_${seed}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
+                   --mrp-run $<TARGET_FILE:mrp-run> --market --seed ${seed} --timeout 240)
+  set_tests_properties(soak_market_ci_${seed} PROPERTIES LABELS integration TIMEOUT 300)
+endforeach()
+add_test(NAME soak_market_1_20 CONFIGURATIONS soak
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
+                 --mrp-run $<TARGET_FILE:mrp-run> --market --seed 1-20 --timeout 400
+                 --results ${CMAKE_BINARY_DIR}/soak-market-results.jsonl)
+set_tests_properties(soak_market_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
+

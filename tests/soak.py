@@ -25,9 +25,15 @@ SOURCE = pathlib.Path(__file__).resolve().parent.parent
 SCENARIOS = [("scenarios/random-30.yaml", 30), ("scenarios/warehouse-demo.yaml", 20)]
 
 
-def run_parameters(seed, quick):
+def run_parameters(seed, quick, market=False):
     """Everything a run does, drawn from its seed."""
     rng = random.Random(seed)
+    if market:
+        # The task market (issue 6): all 8 robots of the demo, loss and at most one kill.
+        return {"seed": seed, "scenario": "scenarios/tasks-demo.yaml", "agents": 8,
+                "loss": rng.choice([0.0, 0.1, 0.2, 0.3]),
+                "kills": 1 if rng.random() < 0.5 else 0, "kill_window": [4, 20],
+                "partition": None}
     scenario, most = rng.choice(SCENARIOS)
     n = rng.randint(5, 10 if quick else min(30, most))
     loss = rng.choice([0.0, 0.1, 0.2, 0.3] if quick else [0.0, 0.1, 0.2, 0.3, 0.4])
@@ -63,6 +69,8 @@ def read_logs(log_dir):
     """robot id -> (goal, {tick: cell}) from the agents' trajectory logs."""
     robots = {}
     for log in sorted(log_dir.glob("robot-*.log")):
+        if not log.name.split("-")[1].split(".")[0].isdigit() or log.name.count(".") != 1:
+            continue  # robot-ID.tasks.log and the like
         goal, cells = None, {}
         for line in log.read_text().splitlines():
             if line.startswith("# robot"):
@@ -141,6 +149,12 @@ def check_run(mrp_run, p, out_dir, timeout_s):
                   rtps_out=report["rtps_messages_out"], rtps_dropped=report["rtps_messages_dropped"],
                   rtps_partitioned=report["rtps_messages_partitioned"],
                   failure=report.get("failure", ""))
+    if "tasks" in report:
+        result.update(tasks=report["tasks"], tasks_done=report["tasks_done"],
+                      tasks_lost=report["tasks_lost"], tasks_doubled=report["tasks_doubled"])
+        if report["tasks_lost"] or report["tasks_doubled"]:
+            result["problems"].append("tasks lost {}, done twice {}".format(
+                report["tasks_lost"], report["tasks_doubled"]))
     if conflicts:
         result["problems"].append("collisions in the logs: " + "; ".join(conflicts[:3]))
     if report["collisions"]:
@@ -180,6 +194,8 @@ def main():
     ap.add_argument("--mrp-run", required=True, help="mrp-run executable")
     ap.add_argument("--seed", type=seed_range, default=[1], help="seed S or range A-B")
     ap.add_argument("--quick", action="store_true", help="smaller fleets (the CI subset)")
+    ap.add_argument("--market", action="store_true",
+                    help="task-market runs (scenarios/tasks-demo.yaml): every task done once")
     ap.add_argument("--baseline", action="store_true",
                     help="also plan each seed without faults (makespan increase)")
     ap.add_argument("--timeout", type=float, default=400, help="seconds per run before a hang")
@@ -188,7 +204,7 @@ def main():
     args = ap.parse_args()
     failed = []
     for seed in args.seed:
-        p = run_parameters(seed, args.quick)
+        p = run_parameters(seed, args.quick, args.market)
         work = pathlib.Path(tempfile.mkdtemp(prefix="mrp-soak-{}-".format(seed)))
         r = check_run(args.mrp_run, p, work, args.timeout)
         if args.baseline:
