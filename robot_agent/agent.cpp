@@ -337,8 +337,14 @@ void RobotAgent::replanIfNeeded(int now) {
     need = true;
   }
   const bool escape = blocked_ticks_ >= config_.patience_ticks;
+  const std::optional<RobotId> yield_to = peerWaitingForOurCell(now);
   conflict_unresolved_ = false;
-  if ((need || escape) && now != last_plan_failure_tick_) {
+  if (yield_to && !pending_ && now != last_plan_failure_tick_) {
+    yielding_to_ = *yield_to;
+    plan(now, false);
+    yielding_to_.reset();
+    waiting_for_us_.clear();
+  } else if ((need || escape) && now != last_plan_failure_tick_) {
     if (!plan(now, escape) && need) conflict_unresolved_ = true;  // try again next tick
   } else if (need) {
     conflict_unresolved_ = true;
@@ -392,6 +398,84 @@ void RobotAgent::reserveOverduePath(ReservationTable& table, const PeerView& p, 
   table.reservePath(rest, anchor_tick);
 }
 
+SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
+                                                    int anchor_tick) const {
+  // When dead robots cut us off from our goal for ever, staying where we are may block the
+  // way of others: go as close to the goal as we still can, where we are out of the way.
+  std::vector<std::uint8_t> open(static_cast<std::size_t>(instance_.grid.size()));
+  for (Cell c = 0; c < instance_.grid.size(); ++c)
+    open[static_cast<std::size_t>(c)] = instance_.grid.passable(c);
+  for (const auto& [id, p] : peers_) {
+    if (p.alive) continue;
+    for (const Cell c : p.deadCells())
+      open[static_cast<std::size_t>(c)] = 0;
+  }
+  const Grid without_dead(instance_.grid.width(), instance_.grid.height(), open);
+  if (!without_dead.passable(anchor) || DistanceTable(without_dead, self_.goal).reachable(anchor))
+    return {};  // not cut off: only busy, keep trying as usual
+  const DistanceTable from_here(without_dead, anchor);
+  std::vector<Cell> candidates;
+  for (Cell c = 0; c < without_dead.size(); ++c) {
+    if (from_here.reachable(c) && distances_.reachable(c)) candidates.push_back(c);
+  }
+  std::sort(candidates.begin(), candidates.end(), [&](Cell a, Cell b) {
+    return std::pair(distances_.at(a), from_here.at(a)) <
+           std::pair(distances_.at(b), from_here.at(b));
+  });
+  for (std::size_t k = 0; k < std::min<std::size_t>(candidates.size(), 5); ++k) {
+    const DistanceTable to(instance_.grid, candidates[k]);
+    SingleAgentResult r =
+        planSipp(table, to, {anchor, candidates[k], anchor_tick}, Deadline::inSeconds(0.2));
+    if (r.solved()) return r;
+  }
+  return {};
+}
+
+std::optional<RobotId> RobotAgent::peerWaitingForOurCell(int now) {
+  // A robot parked on its goal (or done with its plan) never leaves it by itself; one that
+  // waits to enter that cell for `patience` ticks would wait for ever.
+  if (now < 0 || !executing_ || pending_ ||
+      step_ + 1 < static_cast<int>(executing_->path.cells.size()))
+    return std::nullopt;
+  for (const auto& [id, p] : peers_) {
+    const auto it = p.plans.find(p.executing_version);
+    const bool waits_for_us = p.alive && p.status == PeerStatus::Waiting && it != p.plans.end() &&
+                              p.step_index + 1 < static_cast<int>(it->second.cells.size()) &&
+                              it->second.cells[static_cast<std::size_t>(p.step_index + 1)] == cell_;
+    int& ticks = waiting_for_us_[id];
+    if (!waits_for_us) {
+      ticks = 0;
+    } else if (now != last_yield_check_tick_ && ++ticks >= config_.patience_ticks) {
+      last_yield_check_tick_ = now;
+      return id;
+    }
+  }
+  last_yield_check_tick_ = now;
+  return std::nullopt;
+}
+
+void RobotAgent::keepOutOfTheWayOf(ReservationTable& table, const PeerView& p, int now,
+                                   int anchor_tick) const {
+  // It goes first wherever it is still to pass (its visits are planned before any of our new
+  // ones), so stay out of each cell of its remaining path until it has passed it, and out of
+  // the cell where it waits for us from the tick after our first.
+  const auto it = p.plans.find(p.executing_version);
+  if (it == p.plans.end()) return;
+  const TimedPath& path = it->second;
+  const int step = std::max(p.step_index, 0);
+  const int n = static_cast<int>(path.cells.size());
+  for (int k = step; k < n; ++k) {
+    const Cell c = path.cells[static_cast<std::size_t>(k)];
+    const int lo = c == cell_ ? anchor_tick + 1 : std::max(now, 0);
+    const int passed = anchor_tick + (k - step) + 1;
+    if (k + 1 == n) {
+      table.reserveForever(c, lo);
+    } else if (lo <= passed) {
+      table.reserveVertexRange(c, lo, passed);
+    }
+  }
+}
+
 bool RobotAgent::plan(int now, bool escape) {
   const Stopwatch watch;
   planned_against_ = higherPriorityVersions();
@@ -401,6 +485,7 @@ bool RobotAgent::plan(int now, bool escape) {
   const int anchor_tick = now < 0 ? 0 : now + kReplanLeadTicks;
   ReservationTable table(instance_.grid);
   for (const auto& [id, p] : peers_) {
+    if (yielding_to_ == id) keepOutOfTheWayOf(table, p, now, anchor_tick);
     if (!p.alive) {
       for (const Cell dead : p.deadCells())
         table.reserveForever(dead, 0);
@@ -426,11 +511,13 @@ bool RobotAgent::plan(int now, bool escape) {
   }
   std::vector<Cell> waypoints;
   if (market_) waypoints = market_->waypoints();
-  const SingleAgentResult result =
-      market_ ? market_->planThrough(table, anchor, anchor_tick, waypoints, self_.goal,
-                                     Deadline::inSeconds(1.0))
-              : planSipp(table, distances_, {anchor, self_.goal, anchor_tick},
-                         Deadline::inSeconds(1.0));
+  SingleAgentResult result = market_
+                                 ? market_->planThrough(table, anchor, anchor_tick, waypoints,
+                                                        self_.goal, Deadline::inSeconds(1.0))
+                                 : planSipp(table, distances_, {anchor, self_.goal, anchor_tick},
+                                            Deadline::inSeconds(1.0));
+  if (!result.solved() && !market_ && now >= 0)
+    result = planTowardsCutOffGoal(table, anchor, anchor_tick);
   planning_time_s_ += watch.seconds();
   blocked_ticks_ = 0;
   if (!result.solved()) {

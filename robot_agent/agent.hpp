@@ -25,6 +25,7 @@
 #include "mrp/input_error.hpp"
 #include "mrp/reservation_table.hpp"
 #include "mrp/scenario.hpp"
+#include "mrp/single_agent_planner.hpp"
 
 namespace mrp::agent {
 
@@ -77,6 +78,12 @@ class RobotAgent {
   int currentTick() const;
   void replanIfNeeded(int now);
   bool plan(int now, bool escape);
+  /// A peer that has waited `patience` ticks to enter the cell where we stay for good.
+  std::optional<RobotId> peerWaitingForOurCell(int now);
+  void keepOutOfTheWayOf(ReservationTable& table, const PeerView& p, int now,
+                         int anchor_tick) const;
+  SingleAgentResult planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
+                                          int anchor_tick) const;
   void reserveOverduePath(ReservationTable& table, const PeerView& p, int now,
                           int anchor_tick) const;
   void onCoordinatedPlan(const mrp::msg::CoordinatedPlan& p);
@@ -168,6 +175,10 @@ class RobotAgent {
   int plan_failures_ = 0;
   int waiting_ticks_ = 0;
   std::map<std::string, int> waiting_by_reason_;  // ticks, by why we could not move
+  // Yielding: how long each peer has waited for the cell we stay in, and whom we plan for.
+  std::map<RobotId, int> waiting_for_us_;
+  int last_yield_check_tick_ = -1;
+  std::optional<RobotId> yielding_to_;
   std::int64_t rejected_samples_ = 0;
   std::int64_t messages_sent_ = 0;
   std::int64_t messages_received_ = 0;
