@@ -26,6 +26,7 @@ add_library(mrp_common
   src/mdd.cpp
   src/weighted_vertex_cover.cpp
   src/cbs_rectangle.cpp
+  src/cbs_corridor.cpp
   src/cbs.cpp
 )
 add_library(mrp::common ALIAS mrp_common)

@@ -139,7 +139,9 @@ class Search {
 
 Replan Search::replan(HlNode& n, int agent, const ConstraintTable& t) {
   const auto i = static_cast<std::size_t>(agent);
-  ConflictAvoidanceTable cat;
+  // One table per thread, rebuilt for each search (sub-searches of the WDG never nest in here).
+  thread_local ConflictAvoidanceTable cat;
+  cat.reset(grid_.size());
   if (options_.conflict_avoidance) {
     for (std::size_t j = 0; j < n.paths.size(); ++j) {
       if (j != i && n.paths[j]) cat.addPath(*n.paths[j]);

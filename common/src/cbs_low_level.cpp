@@ -6,30 +6,61 @@
 #include <queue>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 namespace mrp::cbs {
 
+void ConflictAvoidanceTable::reset(int cells) {
+  if (cells != cells_) {
+    cells_ = cells;
+    slots_.clear();
+    parked_head_.assign(static_cast<std::size_t>(cells), {0, -1});
+    generation_ = 0;
+  }
+  ++generation_;
+  paths_ = 0;
+  parked_.clear();
+}
+
+ConflictAvoidanceTable::Slot& ConflictAvoidanceTable::slotForWrite(Cell c, int t) {
+  const std::size_t i =
+      static_cast<std::size_t>(t) * static_cast<std::size_t>(cells_) + static_cast<std::size_t>(c);
+  if (i >= slots_.size())
+    slots_.resize((static_cast<std::size_t>(t) + 8) * static_cast<std::size_t>(cells_));
+  Slot& s = slots_[i];
+  if (s.stamp != generation_) s = Slot{generation_, 0, {}};
+  return s;
+}
+
 void ConflictAvoidanceTable::addPath(const Path& path) {
   if (path.empty()) return;
+  ++paths_;
   const int last = static_cast<int>(path.size()) - 1;
   for (int t = 0; t < last; ++t) {
-    ++vertex_[key(path[static_cast<std::size_t>(t)], t)];
     const Cell a = path[static_cast<std::size_t>(t)];
     const Cell b = path[static_cast<std::size_t>(t + 1)];
-    if (a != b) ++edge_[edgeKey(b, a, t)];
+    Slot& s = slotForWrite(a, t);
+    ++s.agents;
+    if (a != b) ++s.moves[static_cast<std::size_t>(direction(b - a))];
   }
-  parked_.emplace(path.back(), last);
+  auto& head = parked_head_[static_cast<std::size_t>(path.back())];
+  if (head.first != generation_) head = {generation_, -1};
+  parked_.emplace_back(last, head.second);
+  head.second = static_cast<int>(parked_.size()) - 1;
 }
 
 int ConflictAvoidanceTable::conflicts(Cell from, Cell to, int t) const {
   int n = 0;
-  if (const auto it = vertex_.find(key(to, t + 1)); it != vertex_.end()) n += it->second;
+  if (const Slot* s = slot(to, t + 1)) n += s->agents;
   if (from != to) {
-    if (const auto it = edge_.find(edgeKey(from, to, t)); it != edge_.end()) n += it->second;
+    // Someone moving from `to` to `from` between t and t+1.
+    if (const Slot* s = slot(to, t)) n += s->moves[static_cast<std::size_t>(direction(from - to))];
   }
-  const auto [lo, hi] = parked_.equal_range(to);
-  for (auto it = lo; it != hi; ++it) {
-    if (it->second <= t + 1) ++n;
+  const auto& head = parked_head_[static_cast<std::size_t>(to)];
+  if (head.first == generation_) {
+    for (int i = head.second; i >= 0; i = parked_[static_cast<std::size_t>(i)].second) {
+      if (parked_[static_cast<std::size_t>(i)].first <= t + 1) ++n;
+    }
   }
   return n;
 }
@@ -114,19 +145,27 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
   DuplicateTable& seen = duplicateTable();
   seen.reset(static_cast<std::uint64_t>(static_from + 1) * static_cast<std::uint64_t>(grid.size()) *
              2);
-  std::vector<Node> nodes;
+  // Node storage and the queue are reused across the searches of a thread (no allocation once
+  // they have grown); planAgent never nests.
+  thread_local std::vector<Node> nodes;
+  nodes.clear();
   const bool focal = w > 1.0;
   // w == 1: one queue ordered by (f, conflicts, deeper first) is exactly a focal list of the
   // nodes with minimal f, and much cheaper.
   using Entry = std::tuple<int, int, int, int>;  // f, conflicts, -t, node
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  thread_local std::vector<Entry> heap;
+  heap.clear();
+  const auto heapPush = [&](const Entry& e) {
+    heap.push_back(e);
+    std::push_heap(heap.begin(), heap.end(), std::greater<>{});
+  };
   std::set<std::pair<int, int>> open;                  // (f, node)
   std::set<std::tuple<int, int, int, int>> focal_set;  // (conflicts, f, -t, node)
   int focal_bound = 0;
   const auto push = [&](int index) {
     const Node& n = nodes[static_cast<std::size_t>(index)];
     if (!focal) {
-      queue.emplace(n.f, n.conflicts, -n.t, index);
+      heapPush({n.f, n.conflicts, -n.t, index});
       return;
     }
     open.emplace(n.f, index);
@@ -144,7 +183,7 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
   focal_bound = static_cast<int>(w * f0 + 1e-9);
   push(0);
 
-  while (focal ? !open.empty() : !queue.empty()) {
+  while (focal ? !open.empty() : !heap.empty()) {
     if ((result.expansions & 1023) == 0 && deadline.expired()) {
       result.status = PlanStatus::Timeout;
       return result;
@@ -152,9 +191,10 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
     int index;
     int f_min;
     if (!focal) {
-      index = std::get<3>(queue.top());
-      f_min = std::get<0>(queue.top());
-      queue.pop();
+      std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
+      index = std::get<3>(heap.back());
+      f_min = std::get<0>(heap.back());
+      heap.pop_back();
       if (seen.slot(nodes[static_cast<std::size_t>(index)].key) != index) continue;  // replaced
     } else {
       f_min = open.begin()->first;

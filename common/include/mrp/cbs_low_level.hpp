@@ -2,8 +2,8 @@
 // ConstraintTable, breaking ties towards fewer conflicts with the other agents' paths.
 #pragma once
 
+#include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "mrp/cbs_constraints.hpp"
@@ -14,25 +14,41 @@
 namespace mrp::cbs {
 
 /// Where the other agents are: counts the conflicts a move would cause (vertex, swap, and
-/// entering a cell where an agent sits at its goal for ever).
+/// entering a cell where an agent sits at its goal for ever). Dense tables indexed by (tick,
+/// cell) with a generation stamp, so that rebuilding one for every low-level search costs only
+/// the cells of the paths added (no allocation once it has grown).
 class ConflictAvoidanceTable {
  public:
+  /// Forgets every path; `cells` is the grid's size.
+  void reset(int cells);
   void addPath(const Path& path);
   /// Conflicts of moving (or waiting) from `from` at tick t to `to` at tick t+1.
   int conflicts(Cell from, Cell to, int t) const;
-  bool empty() const { return vertex_.empty() && parked_.empty(); }
+  bool empty() const { return paths_ == 0; }
 
  private:
-  static std::uint64_t key(Cell c, int t) {
-    return (static_cast<std::uint64_t>(t) << 32) | static_cast<std::uint32_t>(c);
+  struct Slot {
+    std::uint32_t stamp = 0;
+    std::uint16_t agents = 0;             // agents in the cell at the tick (before parking)
+    std::array<std::uint8_t, 4> moves{};  // of those, how many leave by each direction
+  };
+  static int direction(int delta) { return delta == 1 ? 0 : delta == -1 ? 1 : delta > 0 ? 2 : 3; }
+  const Slot* slot(Cell c, int t) const {
+    const std::size_t i = static_cast<std::size_t>(t) * static_cast<std::size_t>(cells_) +
+                          static_cast<std::size_t>(c);
+    if (i >= slots_.size() || slots_[i].stamp != generation_) return nullptr;
+    return &slots_[i];
   }
-  static std::uint64_t edgeKey(Cell from, Cell to, int t) {
-    return (static_cast<std::uint64_t>(t) << 42) | (static_cast<std::uint64_t>(from) << 21) |
-           static_cast<std::uint64_t>(to);
-  }
-  std::unordered_map<std::uint64_t, int> vertex_;
-  std::unordered_map<std::uint64_t, int> edge_;  // keyed by the reverse move
-  std::unordered_multimap<Cell, int> parked_;    // goal cell -> tick from which it is held
+  Slot& slotForWrite(Cell c, int t);
+
+  int cells_ = 0;
+  int paths_ = 0;
+  std::uint32_t generation_ = 0;
+  std::vector<Slot> slots_;
+  /// Agents parked at their goal for good: per cell the stamp and head of a list of
+  /// (tick from which it is held, next index).
+  std::vector<std::pair<std::uint32_t, int>> parked_head_;
+  std::vector<std::pair<int, int>> parked_;
 };
 
 struct LowLevelResult {

@@ -1,0 +1,137 @@
+#include "mrp/cbs_corridor.hpp"
+
+#include <algorithm>
+#include <queue>
+#include <tuple>
+#include <unordered_set>
+
+namespace mrp::cbs {
+namespace {
+
+int degree(const Grid& grid, Cell c) { return static_cast<int>(grid.neighbours(c).size()); }
+
+/// Walks from `from` into `next` along degree-2 cells; appends the interior cells passed and
+/// returns the first cell that does not have degree 2 (kNoCell if the walk returns to `origin`).
+Cell walk(const Grid& grid, Cell origin, Cell from, Cell next, std::vector<Cell>& interior) {
+  while (degree(grid, next) == 2) {
+    if (next == origin) return kNoCell;  // a cycle of degree-2 cells
+    interior.push_back(next);
+    const auto nb = grid.neighbours(next);
+    const Cell step = nb[0] == from ? nb[1] : nb[0];
+    from = next;
+    next = step;
+  }
+  return next;
+}
+
+int firstVisit(const Path& path, Cell c) {
+  for (std::size_t t = 0; t < path.size(); ++t) {
+    if (path[t] == c) return static_cast<int>(t);
+  }
+  return -1;
+}
+
+}  // namespace
+
+bool findCorridor(const Grid& grid, Cell c, Corridor& out) {
+  if (!grid.passable(c) || degree(grid, c) != 2) return false;
+  const auto nb = grid.neighbours(c);
+  std::vector<Cell> left;
+  std::vector<Cell> right;
+  const Cell end0 = walk(grid, c, c, nb[0], left);
+  if (end0 == kNoCell) return false;
+  const Cell end1 = walk(grid, c, c, nb[1], right);
+  if (end1 == kNoCell || end0 == end1) return false;
+  out.interior.assign(left.rbegin(), left.rend());
+  out.interior.push_back(c);
+  out.interior.insert(out.interior.end(), right.begin(), right.end());
+  out.end[0] = end0;
+  out.end[1] = end1;
+  return true;
+}
+
+int earliestVisit(const Grid& grid, const DistanceTable& h, Cell start,
+                  const ConstraintTable& constraints, Cell banned_from, int bound) {
+  const Cell target = h.goal();
+  if (!h.reachable(start) || constraints.vertexBlocked(start, 0)) return bound + 1;
+  // After the last constrained tick the world is static: earlier is better, key by cell alone.
+  const int static_from = constraints.lastConstrainedTick() + 1;
+  const auto key = [&](Cell c, int t) {
+    return static_cast<std::uint64_t>(std::min(t, static_from)) *
+               static_cast<std::uint64_t>(grid.size()) +
+           static_cast<std::uint64_t>(c);
+  };
+  using Entry = std::tuple<int, int, Cell>;  // f, -t, cell
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::unordered_set<std::uint64_t> seen;
+  if (h.at(start) > bound) return bound + 1;
+  open.emplace(h.at(start), 0, start);
+  seen.insert(key(start, 0));
+  while (!open.empty()) {
+    const auto [f, neg_t, cell] = open.top();
+    open.pop();
+    const int t = -neg_t;
+    if (cell == target) return t;
+    const auto generate = [&](Cell next) {
+      const int nt = t + 1;
+      if (nt + h.at(next) > bound || !h.reachable(next)) return;
+      if (next == target && cell == banned_from) return;
+      if (constraints.vertexBlocked(next, nt) || constraints.edgeBlocked(cell, next, t)) return;
+      if (!seen.insert(key(next, nt)).second) return;
+      open.emplace(nt + h.at(next), -nt, next);
+    };
+    generate(cell);
+    for (const Cell n : grid.neighbours(cell))
+      generate(n);
+  }
+  return bound + 1;
+}
+
+bool findCorridorConflict(const Grid& grid, const AgentConflict& conflict, DistanceCache& distances,
+                          const CorridorAgent& a, const CorridorAgent& b, AgentConflict& out) {
+  Cell where = kNoCell;
+  if (conflict.kind == ConflictKind::Vertex) {
+    where = conflict.cell;
+  } else if (conflict.kind == ConflictKind::Edge) {
+    where = degree(grid, conflict.cell) == 2 ? conflict.cell : conflict.cell2;
+  } else {
+    return false;
+  }
+  Corridor corridor;
+  if (!findCorridor(grid, where, corridor)) return false;
+  const auto inside = [&](Cell c) {
+    return std::find(corridor.interior.begin(), corridor.interior.end(), c) !=
+           corridor.interior.end();
+  };
+  if (inside(a.start) || inside(b.start)) return false;
+  const int k = static_cast<int>(corridor.interior.size());
+  for (int side = 0; side < 2; ++side) {
+    // a leaves through end[side], b through the other end.
+    const Cell exit_a = corridor.end[side];
+    const Cell exit_b = corridor.end[1 - side];
+    const int now_a = firstVisit(*a.path, exit_a);
+    const int now_b = firstVisit(*b.path, exit_b);
+    if (now_a < 0 || now_b < 0) continue;
+    const DistanceTable& ha = distances.get(exit_a);
+    const DistanceTable& hb = distances.get(exit_b);
+    // The current paths reach the exits, so these are found within their bounds.
+    const int ta = earliestVisit(grid, ha, a.start, *a.constraints, kNoCell, now_a);
+    const int tb = earliestVisit(grid, hb, b.start, *b.constraints, kNoCell, now_b);
+    // Later than now + 1 makes no difference to whether the current paths break the ranges.
+    const int ta_around =
+        earliestVisit(grid, ha, a.start, *a.constraints, corridor.inner(side), now_a + 1);
+    const int tb_around =
+        earliestVisit(grid, hb, b.start, *b.constraints, corridor.inner(1 - side), now_b + 1);
+    const int t1 = std::min(ta_around - 1, tb + k + 1);
+    const int t2 = std::min(tb_around - 1, ta + k + 1);
+    if (now_a > t1 || now_b > t2) continue;
+    out = conflict;
+    out.kind = ConflictKind::Corridor;
+    out.first = {Constraint::range(a.agent, exit_a, 0, t1)};
+    out.second = {Constraint::range(b.agent, exit_b, 0, t2)};
+    return true;
+  }
+  return false;
+}
+
+}  // namespace mrp::cbs
