@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mrp/cbs.hpp"
+#include "mrp/cbs_corridor.hpp"
 #include "mrp/cbs_low_level.hpp"
 #include "mrp/joint_astar.hpp"
 #include "mrp/mdd.hpp"
@@ -154,6 +155,7 @@ std::vector<Variant> ablations() {
   off("wdg", &CbsOptions::wdg_heuristic);
   off("target", &CbsOptions::target_reasoning);
   off("rectangle", &CbsOptions::rectangle_reasoning);
+  off("corridor", &CbsOptions::corridor_reasoning);
   return v;
 }
 
@@ -246,7 +248,8 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   // The reasoning techniques must actually fire, or switching them off tests nothing.
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Target)], 0);
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 0);
-  // Out of 320 * 10 runs of the weaker variants and ECBS, only a handful may hit the budget.
+  EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 0);
+  // Out of 320 * 11 runs of the weaker variants and ECBS, only a handful may hit the budget.
   EXPECT_LE(variant_timeouts, 10);
   RecordProperty("compared", compared);
   RecordProperty("unsolvable", unsolvable);
@@ -255,7 +258,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
             << ", unsolvable " << unsolvable << ", oracle over budget " << skipped
             << ", variant runs over budget " << variant_timeouts << "; full solver split "
             << splits[0] << " vertex, " << splits[1] << " edge, " << splits[2] << " target, "
-            << splits[3] << " rectangle conflicts\n";
+            << splits[3] << " rectangle, " << splits[4] << " corridor conflicts\n";
 }
 
 TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
@@ -280,6 +283,63 @@ TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
   EXPECT_EQ(check(instance, r.plan), "");
   EXPECT_GE(r.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 1);
   EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
+}
+
+TEST(Corridor, FindsTheChainAndItsEnds) {
+  const Grid grid = gridFromRows({"..@@@@@..", ".........", "..@@@@@.."});
+  cbs::Corridor c;
+  ASSERT_TRUE(cbs::findCorridor(grid, grid.cellOf({4, 1}), c));
+  ASSERT_EQ(c.interior.size(), 5u);
+  const std::array<Cell, 2> ends = {c.end[0], c.end[1]};
+  EXPECT_TRUE((ends == std::array<Cell, 2>{grid.cellOf({1, 1}), grid.cellOf({7, 1})}) ||
+              (ends == std::array<Cell, 2>{grid.cellOf({7, 1}), grid.cellOf({1, 1})}));
+  EXPECT_FALSE(cbs::findCorridor(grid, grid.cellOf({1, 1}), c));  // degree 3
+  // A ring of degree-2 cells has no ends.
+  const Grid ring = gridFromRows({"...", ".@.", "..."});
+  EXPECT_FALSE(cbs::findCorridor(ring, ring.cellOf({1, 0}), c));
+}
+
+TEST(Corridor, EarliestVisitAvoidingTheCorridorGoesAround) {
+  // From (0,1) to (8,1): 8 through the corridor; entering (8,1) not from (7,1) costs 10 (via row 0
+  // or 2 at the right end); a range ban on the target until tick 8 delays it to 9.
+  const Grid grid = gridFromRows({"..@@@@@..", ".........", "..@@@@@.."});
+  const Cell target = grid.cellOf({8, 1});
+  DistanceTable h(grid, target);
+  cbs::ConstraintTable t(0, target);
+  EXPECT_EQ(cbs::earliestVisit(grid, h, grid.cellOf({0, 1}), t, kNoCell, 100), 8);
+  EXPECT_EQ(cbs::earliestVisit(grid, h, grid.cellOf({0, 1}), t, grid.cellOf({7, 1}), 100), 10);
+  EXPECT_EQ(cbs::earliestVisit(grid, h, grid.cellOf({0, 1}), t, kNoCell, 5), 6);  // over bound
+  t.add(cbs::Constraint::range(0, target, 0, 8));
+  EXPECT_EQ(cbs::earliestVisit(grid, h, grid.cellOf({0, 1}), t, kNoCell, 100), 9);
+}
+
+TEST(Cbs, CorridorConflictIsSplitOnceOnTheExits) {
+  // Two robots swap ends of a corridor of 5 cells; one must let the other through first. Plain
+  // CBS splits on one vertex or swap conflict at a time along the corridor.
+  const Grid grid = gridFromRows({"..@@@@@..", ".........", "..@@@@@.."});
+  const Instance instance = makeInstance(grid, {{{0, 1}, {8, 1}}, {{8, 1}, {0, 1}}});
+  DistanceCache d(grid);
+  const auto joint = planJointAStar(instance, d);
+  ASSERT_TRUE(joint.solved());
+  CbsOptions with;
+  with.wdg_heuristic = false;  // so that nodes are split, not solved by the root bound
+  CbsOptions without = with;
+  without.corridor_reasoning = false;
+  const auto r = solveCbs(instance, d, with);
+  const auto plain = solveCbs(instance, d, without);
+  ASSERT_TRUE(r.plan.solved());
+  ASSERT_TRUE(plain.plan.solved());
+  EXPECT_EQ(r.plan.sum_of_costs, joint.sum_of_costs);
+  EXPECT_EQ(plain.plan.sum_of_costs, joint.sum_of_costs);
+  EXPECT_EQ(check(instance, r.plan), "");
+  EXPECT_GE(r.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 1);
+  EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
+  std::cout << "corridor: HL expanded " << r.stats.hl_expanded << " with, "
+            << plain.stats.hl_expanded << " without corridor reasoning (SOC " << joint.sum_of_costs
+            << ")\n";
+  const auto full = solveCbs(instance, d);
+  ASSERT_TRUE(full.plan.solved());
+  EXPECT_EQ(full.plan.sum_of_costs, joint.sum_of_costs);
 }
 
 }  // namespace

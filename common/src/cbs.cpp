@@ -10,6 +10,7 @@
 #include <set>
 #include <tuple>
 
+#include "mrp/cbs_corridor.hpp"
 #include "mrp/cbs_low_level.hpp"
 #include "mrp/cbs_rectangle.hpp"
 #include "mrp/mdd.hpp"
@@ -56,9 +57,11 @@ enum class Replan { Ok, NoPath, Timeout };
 
 class Search {
  public:
-  Search(const Grid& grid, std::vector<AgentInfo> agents, std::vector<Constraint> initial,
-         const CbsOptions& options, const Deadline& deadline, CbsStats& stats)
+  Search(const Grid& grid, DistanceCache& distances, std::vector<AgentInfo> agents,
+         std::vector<Constraint> initial, const CbsOptions& options, const Deadline& deadline,
+         CbsStats& stats)
       : grid_(grid),
+        distances_(distances),
         agents_(std::move(agents)),
         initial_(std::move(initial)),
         options_(options),
@@ -71,6 +74,7 @@ class Search {
       options_.bypass = false;
       options_.wdg_heuristic = false;
       options_.rectangle_reasoning = false;
+      options_.corridor_reasoning = false;
       options_.conflict_avoidance = true;  // ECBS's focal lists order by conflicts
     }
   }
@@ -125,6 +129,7 @@ class Search {
   int pairWeight(HlNode& n, int a, int b);
 
   const Grid& grid_;
+  DistanceCache& distances_;
   std::vector<AgentInfo> agents_;
   std::vector<Constraint> initial_;
   CbsOptions options_;
@@ -318,7 +323,8 @@ int Search::pairWeight(HlNode& n, int a, int b) {
   sub_options.wdg_heuristic = false;
   sub_options.max_hl_nodes = kWdgNodeLimit;
   CbsStats sub_stats;
-  Search search(grid_, {agents_[static_cast<std::size_t>(a)], agents_[static_cast<std::size_t>(b)]},
+  Search search(grid_, distances_,
+                {agents_[static_cast<std::size_t>(a)], agents_[static_cast<std::size_t>(b)]},
                 std::move(sub), sub_options, deadline_, sub_stats);
   const std::vector<std::shared_ptr<const Path>> paths{n.paths[static_cast<std::size_t>(a)],
                                                        n.paths[static_cast<std::size_t>(b)]};
@@ -463,7 +469,22 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
     ++stats_.hl_expanded;
     AgentConflict conflict = choose(*n);
     split(conflict);
-    if (options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex) {
+    bool corridor = false;
+    if (options_.corridor_reasoning &&
+        (conflict.kind == ConflictKind::Vertex || conflict.kind == ConflictKind::Edge)) {
+      const auto ia = static_cast<std::size_t>(conflict.a);
+      const auto ib = static_cast<std::size_t>(conflict.b);
+      const ConstraintTable ta = table(*n, conflict.a);
+      const ConstraintTable tb = table(*n, conflict.b);
+      AgentConflict found;
+      if (findCorridorConflict(grid_, conflict, distances_,
+                               {conflict.a, agents_[ia].start, n->paths[ia].get(), &ta},
+                               {conflict.b, agents_[ib].start, n->paths[ib].get(), &tb}, found)) {
+        conflict = std::move(found);
+        corridor = true;
+      }
+    }
+    if (!corridor && options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex) {
       const AgentInfo& a = agents_[static_cast<std::size_t>(conflict.a)];
       const AgentInfo& b = agents_[static_cast<std::size_t>(conflict.b)];
       AgentConflict rectangle;
@@ -537,7 +558,7 @@ CbsResult solveCbs(const Instance& instance, DistanceCache& distances, const Cbs
     }
     agents.push_back({a.start, a.goal, &h});
   }
-  Search search(instance.grid, std::move(agents), {}, options, deadline, result.stats);
+  Search search(instance.grid, distances, std::move(agents), {}, options, deadline, result.stats);
   Outcome o = search.run(nullptr);
   MultiAgentResult& plan = result.plan;
   plan.status = o.status;

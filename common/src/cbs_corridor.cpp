@@ -8,7 +8,9 @@
 namespace mrp::cbs {
 namespace {
 
-int degree(const Grid& grid, Cell c) { return static_cast<int>(grid.neighbours(c).size()); }
+int degree(const Grid& grid, Cell c) {
+  return static_cast<int>(grid.neighbours(c).size());
+}
 
 /// Walks from `from` into `next` along degree-2 cells; appends the interior cells passed and
 /// returns the first cell that does not have degree 2 (kNoCell if the walk returns to `origin`).

@@ -28,17 +28,21 @@ struct CbsOptions {
   bool target_reasoning = true;
   /// Rectangle reasoning (Li et al., AAAI 2019), start-cell version (no MDD-based RM): vertex
   /// conflicts of agents whose starts and goals span a rectangle are
-  /// split with barrier constraints (see mrp/cbs_rectangle.hpp). Corridor reasoning and
-  /// disjoint splitting are not implemented.
+  /// split with barrier constraints (see mrp/cbs_rectangle.hpp). Disjoint splitting is not
+  /// implemented.
   bool rectangle_reasoning = true;
+  /// Corridor reasoning (Li et al., AIJ 2021): vertex and swap conflicts inside a chain of
+  /// degree-2 cells are split with range constraints on the corridor's exits (see
+  /// mrp/cbs_corridor.hpp).
+  bool corridor_reasoning = true;
   /// Suboptimality bound w: 1 is CBS; w > 1 is ECBS (sum of costs <= w * optimal), which
-  /// ignores the ICBS, bypass, WDG and rectangle switches and always counts conflicts in the low
-  /// level (its focal lists need them); target reasoning still applies.
+  /// ignores the ICBS, bypass, WDG, rectangle and corridor switches and always counts conflicts
+  /// in the low level (its focal lists need them); target reasoning still applies.
   double suboptimality = 1.0;
   /// High-level node budget (< 0: none); reaching it returns Timeout.
   std::int64_t max_hl_nodes = -1;
 
-  static CbsOptions none() { return {false, false, false, false, false, false, 1.0, -1}; }
+  static CbsOptions none() { return {false, false, false, false, false, false, false, 1.0, -1}; }
   static CbsOptions ecbs(double w) {
     CbsOptions o;
     o.suboptimality = w;
