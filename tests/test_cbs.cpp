@@ -261,6 +261,62 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
             << splits[3] << " rectangle, " << splits[4] << " corridor conflicts\n";
 }
 
+TEST(Cbs, CorridorReasoningMatchesJointAStarOnDenseGrids) {
+  // Dense obstacles leave many chains of degree-2 cells, so corridor splits are frequent here;
+  // with and without them (and with everything else on or off) CBS must find the optimum.
+  std::mt19937_64 rng(77);
+  int compared = 0;
+  std::int64_t corridor_splits = 0;
+  int timeouts = 0;
+  for (int iter = 0; compared < 150 && iter < 2000; ++iter) {
+    std::uniform_int_distribution<int> side(4, 7);
+    std::uniform_int_distribution<int> robots(2, 4);
+    std::uniform_real_distribution<double> density(0.3, 0.5);
+    const Grid grid = test::randomGrid(side(rng), side(rng), density(rng), rng);
+    const auto k = static_cast<std::size_t>(robots(rng));
+    if (static_cast<std::size_t>(grid.passableCount()) < k + 2) continue;
+    const Instance instance = test::randomInstance(grid, k, rng);
+    DistanceCache d(grid);
+    const auto joint = planJointAStar(instance, d, Deadline::never(), 300000);
+    if (joint.status != PlanStatus::Solved) continue;
+    CbsOptions no_corridor;
+    no_corridor.corridor_reasoning = false;
+    no_corridor.max_hl_nodes = 5000;
+    // Instances too hard for CBS without corridor reasoning (trees of dead ends, say) are
+    // skipped: they say nothing about it.
+    const auto reference = solveCbs(instance, d, no_corridor);
+    if (reference.plan.status == PlanStatus::Timeout) continue;
+    ++compared;
+    ASSERT_TRUE(reference.plan.solved()) << "iter " << iter;
+    EXPECT_EQ(reference.plan.sum_of_costs, joint.sum_of_costs) << "iter " << iter;
+    CbsOptions only_corridor = CbsOptions::none();
+    only_corridor.corridor_reasoning = true;
+    for (CbsOptions options : {CbsOptions{}, only_corridor}) {
+      // The full solver gets the same budget as the reference; plain CBS may need more.
+      options.max_hl_nodes = 5000;
+      const auto cbs = solveCbs(instance, d, options);
+      if (cbs.plan.status == PlanStatus::Timeout && !options.wdg_heuristic) {
+        ++timeouts;
+        continue;
+      }
+      ASSERT_TRUE(cbs.plan.solved())
+          << "iter " << iter << " opt " << joint.sum_of_costs << " " << toString(cbs.plan.status)
+          << " corridor " << options.corridor_reasoning << " wdg " << options.wdg_heuristic
+          << " hl " << cbs.stats.hl_expanded << " lb " << cbs.stats.lower_bound;
+      EXPECT_EQ(check(instance, cbs.plan), "") << "iter " << iter;
+      EXPECT_EQ(cbs.plan.sum_of_costs, joint.sum_of_costs) << "iter " << iter;
+      EXPECT_EQ(cbs.stats.lower_bound, joint.sum_of_costs) << "iter " << iter;
+      corridor_splits +=
+          cbs.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Corridor)];
+    }
+  }
+  EXPECT_GE(compared, 150);
+  EXPECT_GE(corridor_splits, 20);
+  EXPECT_LE(timeouts, 15);
+  std::cout << "dense grids: compared " << compared << ", corridor splits " << corridor_splits
+            << ", plain-variant runs over budget " << timeouts << "\n";
+}
+
 TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
   // Any pair of shortest paths crosses in the rectangle [2,3] x [2,3] at the same tick, so one
   // agent must wait once: 6 + 7. Plain CBS splits on many symmetric vertex conflicts.
