@@ -3,6 +3,7 @@
 //   mrp-bench sipp-query --map M.map --reserved 100 --queries 1000
 //   mrp-bench market [--map M.map] --robots 10,25,50 --tasks-per-robot 1,3 --seeds 5
 //   mrp-bench cbs --map M.map --scen S.scen --agents 10,20 [--solver cbs-all|cbs-none|ecbs --w 1.2]
+//     [--off corridor,rectangle,...]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <fstream>
@@ -81,11 +82,20 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
 
 int runCbs(const std::string& map_file, const std::string& scen_file,
            const std::vector<std::size_t>& agent_counts, const std::string& solver, double w,
-           double time_limit_s) {
+           double time_limit_s, const std::vector<std::string>& off) {
   const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
   mrp::CbsOptions options;
   if (solver == "cbs-none") options = mrp::CbsOptions::none();
   if (solver == "ecbs") options = mrp::CbsOptions::ecbs(w);
+  for (const std::string& name : off) {
+    if (name == "icbs") options.prioritize_conflicts = false;
+    if (name == "bypass") options.bypass = false;
+    if (name == "cat") options.conflict_avoidance = false;
+    if (name == "wdg") options.wdg_heuristic = false;
+    if (name == "target") options.target_reasoning = false;
+    if (name == "rectangle") options.rectangle_reasoning = false;
+    if (name == "corridor") options.corridor_reasoning = false;
+  }
   for (const std::size_t k : agent_counts) {
     const mrp::Instance instance = scenInstance(grid, scen_file, k);
     mrp::DistanceCache distances(grid);
@@ -103,6 +113,7 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
                         {"scen", std::filesystem::path(scen_file).filename().string()},
                         {"K", k},
                         {"solver", solver},
+                        {"off", off},
                         {"w", solver == "ecbs" ? w : 1.0},
                         {"status", mrp::toString(result.plan.status)},
                         {"solved", result.plan.solved()},
@@ -397,6 +408,10 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
   cbs->add_option("--time-limit", cbs_limit_s, "Seconds per run")->capture_default_str();
+  std::vector<std::string> cbs_off;
+  cbs->add_option("--off", cbs_off, "Switch improvements off (ablation), comma separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"icbs", "bypass", "cat", "wdg", "target", "rectangle", "corridor"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -409,7 +424,7 @@ int run(int argc, char** argv) {
   if (*market) {
     return runMarket(market_map, robots, per_robot, seeds, first_seed, epsilon, max_resales);
   }
-  if (*cbs) return runCbs(cbs_map, cbs_scen, cbs_agents, cbs_solver, cbs_w, cbs_limit_s);
+  if (*cbs) return runCbs(cbs_map, cbs_scen, cbs_agents, cbs_solver, cbs_w, cbs_limit_s, cbs_off);
   return runSippQuery(query_map, reserved, queries, seed);
 }
 
