@@ -123,6 +123,34 @@ TEST(Mdd, CorridorIsSingletonAndOpenGridIsNot) {
   EXPECT_TRUE(m2.singleton(2, 3));
 }
 
+TEST(ConflictAvoidanceTable, CountsAndTakesBackPaths) {
+  // 4x1 corridor cells 0..3: a sits at 0 then moves right to park at 2; b moves 3 -> 1.
+  const Path a{0, 0, 1, 2};
+  const Path b{3, 2, 1};
+  cbs::ConflictAvoidanceTable cat;
+  cat.reset(4);
+  cat.addPath(a);
+  EXPECT_EQ(cat.conflicts(1, 0, 0), 1);  // into a's cell at tick 1
+  EXPECT_EQ(cat.conflicts(1, 2, 2), 1);  // a parks at 2 from tick 3
+  EXPECT_EQ(cat.conflicts(1, 0, 2), 0);
+  EXPECT_EQ(cat.conflicts(3, 2, 5), 1);  // a is parked at 2 from tick 3 on
+  EXPECT_EQ(cat.conflicts(3, 2, 1), 0);
+  cat.addPath(b);
+  EXPECT_EQ(cat.conflicts(3, 2, 0), 1);  // b is in 2 at tick 1
+  EXPECT_EQ(cat.conflicts(1, 2, 1), 1);  // swap with b's move 2 -> 1 between ticks 1 and 2
+  EXPECT_EQ(cat.conflicts(0, 1, 1), 2);  // a is in 1 at tick 2, and b parks there from tick 2
+  cat.removePath(b);
+  cbs::ConflictAvoidanceTable only_a;
+  only_a.reset(4);
+  only_a.addPath(a);
+  for (Cell from = 0; from < 4; ++from) {
+    for (Cell to = std::max(0, from - 1); to <= std::min(3, from + 1); ++to) {
+      for (int t = 0; t < 6; ++t)
+        EXPECT_EQ(cat.conflicts(from, to, t), only_a.conflicts(from, to, t)) << from << to << t;
+    }
+  }
+}
+
 TEST(WeightedVertexCover, SmallGraphs) {
   using cbs::WeightedEdge;
   EXPECT_EQ(cbs::minWeightedVertexCover(3, {}), 0);

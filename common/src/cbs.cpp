@@ -128,6 +128,12 @@ class Search {
   /// Cost increase of a and b over their current costs, -1 if they cannot be solved together.
   int pairWeight(HlNode& n, int a, int b);
 
+  static std::uint64_t nextSerial() {
+    thread_local std::uint64_t serial = 0;
+    return ++serial;
+  }
+
+  const std::uint64_t serial_ = nextSerial();  // tells the searches of a thread apart
   const Grid& grid_;
   DistanceCache& distances_;
   std::vector<AgentInfo> agents_;
@@ -144,16 +150,31 @@ class Search {
 
 Replan Search::replan(HlNode& n, int agent, const ConstraintTable& t) {
   const auto i = static_cast<std::size_t>(agent);
-  // One table per thread, rebuilt for each search (sub-searches of the WDG never nest in here).
-  thread_local ConflictAvoidanceTable cat;
-  cat.reset(grid_.size());
+  // One table per thread, holding the paths of the last search that used it: brought up to
+  // date with this node's paths (all but the agent's own) by taking out and adding only the
+  // paths that differ, which after the sibling or parent is a few of them.
+  struct CatCache {
+    std::uint64_t owner = 0;
+    std::vector<std::shared_ptr<const Path>> paths;  // held, so pointers stay unique
+    ConflictAvoidanceTable cat;
+  };
+  thread_local CatCache cache;
   if (options_.conflict_avoidance) {
+    if (cache.owner != serial_ || cache.paths.size() != n.paths.size()) {
+      cache.owner = serial_;
+      cache.cat.reset(grid_.size());
+      cache.paths.assign(n.paths.size(), nullptr);
+    }
     for (std::size_t j = 0; j < n.paths.size(); ++j) {
-      if (j != i && n.paths[j]) cat.addPath(*n.paths[j]);
+      const std::shared_ptr<const Path>& want = j == i ? nullptr : n.paths[j];
+      if (cache.paths[j] == want) continue;
+      if (cache.paths[j]) cache.cat.removePath(*cache.paths[j]);
+      if (want) cache.cat.addPath(*want);
+      cache.paths[j] = want;
     }
   }
   LowLevelResult r = planAgent(grid_, *agents_[i].h, agents_[i].start, t,
-                               options_.conflict_avoidance ? &cat : nullptr, w_, deadline_);
+                               options_.conflict_avoidance ? &cache.cat : nullptr, w_, deadline_);
   stats_.ll_expanded += r.expansions;
   ++stats_.ll_searches;
   if (r.status == PlanStatus::Timeout) return Replan::Timeout;
@@ -470,8 +491,7 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
     AgentConflict conflict = choose(*n);
     split(conflict);
     bool corridor = false;
-    if (options_.corridor_reasoning &&
-        (conflict.kind == ConflictKind::Vertex || conflict.kind == ConflictKind::Edge)) {
+    if (options_.corridor_reasoning && mayBeCorridorConflict(grid_, conflict)) {
       const auto ia = static_cast<std::size_t>(conflict.a);
       const auto ib = static_cast<std::size_t>(conflict.b);
       const ConstraintTable ta = table(*n, conflict.a);

@@ -89,6 +89,14 @@ int earliestVisit(const Grid& grid, const DistanceTable& h, Cell start,
   return bound + 1;
 }
 
+bool mayBeCorridorConflict(const Grid& grid, const AgentConflict& conflict) {
+  if (conflict.kind == ConflictKind::Vertex) return degree(grid, conflict.cell) == 2;
+  if (conflict.kind == ConflictKind::Edge) {
+    return degree(grid, conflict.cell) == 2 || degree(grid, conflict.cell2) == 2;
+  }
+  return false;
+}
+
 bool findCorridorConflict(const Grid& grid, const AgentConflict& conflict, DistanceCache& distances,
                           const CorridorAgent& a, const CorridorAgent& b, AgentConflict& out) {
   Cell where = kNoCell;

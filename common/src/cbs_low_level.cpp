@@ -14,19 +14,22 @@ void ConflictAvoidanceTable::reset(int cells) {
   if (cells != cells_) {
     cells_ = cells;
     slots_.clear();
-    parked_head_.assign(static_cast<std::size_t>(cells), {0, -1});
+    parked_.assign(static_cast<std::size_t>(cells), {});
     generation_ = 0;
+  } else {
+    for (auto& p : parked_)
+      p.clear();
   }
   ++generation_;
   paths_ = 0;
-  parked_.clear();
 }
 
 ConflictAvoidanceTable::Slot& ConflictAvoidanceTable::slotForWrite(Cell c, int t) {
   const std::size_t i =
       static_cast<std::size_t>(t) * static_cast<std::size_t>(cells_) + static_cast<std::size_t>(c);
-  if (i >= slots_.size())
+  if (i >= slots_.size()) {
     slots_.resize((static_cast<std::size_t>(t) + 8) * static_cast<std::size_t>(cells_));
+  }
   Slot& s = slots_[i];
   if (s.stamp != generation_) s = Slot{generation_, 0, {}};
   return s;
@@ -43,10 +46,26 @@ void ConflictAvoidanceTable::addPath(const Path& path) {
     ++s.agents;
     if (a != b) ++s.moves[static_cast<std::size_t>(direction(b - a))];
   }
-  auto& head = parked_head_[static_cast<std::size_t>(path.back())];
-  if (head.first != generation_) head = {generation_, -1};
-  parked_.emplace_back(last, head.second);
-  head.second = static_cast<int>(parked_.size()) - 1;
+  parked_[static_cast<std::size_t>(path.back())].push_back(last);
+}
+
+void ConflictAvoidanceTable::removePath(const Path& path) {
+  if (path.empty()) return;
+  --paths_;
+  const int last = static_cast<int>(path.size()) - 1;
+  for (int t = 0; t < last; ++t) {
+    const Cell a = path[static_cast<std::size_t>(t)];
+    const Cell b = path[static_cast<std::size_t>(t + 1)];
+    Slot& s = slotForWrite(a, t);
+    --s.agents;
+    if (a != b) --s.moves[static_cast<std::size_t>(direction(b - a))];
+  }
+  auto& p = parked_[static_cast<std::size_t>(path.back())];
+  const auto it = std::find(p.begin(), p.end(), last);
+  if (it != p.end()) {
+    *it = p.back();
+    p.pop_back();
+  }
 }
 
 int ConflictAvoidanceTable::conflicts(Cell from, Cell to, int t) const {
@@ -56,11 +75,8 @@ int ConflictAvoidanceTable::conflicts(Cell from, Cell to, int t) const {
     // Someone moving from `to` to `from` between t and t+1.
     if (const Slot* s = slot(to, t)) n += s->moves[static_cast<std::size_t>(direction(from - to))];
   }
-  const auto& head = parked_head_[static_cast<std::size_t>(to)];
-  if (head.first == generation_) {
-    for (int i = head.second; i >= 0; i = parked_[static_cast<std::size_t>(i)].second) {
-      if (parked_[static_cast<std::size_t>(i)].first <= t + 1) ++n;
-    }
+  for (const int from_tick : parked_[static_cast<std::size_t>(to)]) {
+    if (from_tick <= t + 1) ++n;
   }
   return n;
 }

@@ -33,6 +33,10 @@ bool findCorridor(const Grid& grid, Cell c, Corridor& out);
 int earliestVisit(const Grid& grid, const DistanceTable& h, Cell start,
                   const ConstraintTable& constraints, Cell banned_from, int bound);
 
+/// Whether a vertex or swap conflict touches a cell with exactly two neighbours (a cheap test
+/// before findCorridorConflict, which needs the agents' constraint tables).
+bool mayBeCorridorConflict(const Grid& grid, const AgentConflict& conflict);
+
 /// The inputs about one agent of the conflict.
 struct CorridorAgent {
   int agent;

@@ -22,6 +22,8 @@ class ConflictAvoidanceTable {
   /// Forgets every path; `cells` is the grid's size.
   void reset(int cells);
   void addPath(const Path& path);
+  /// Takes back an addPath of the same path.
+  void removePath(const Path& path);
   /// Conflicts of moving (or waiting) from `from` at tick t to `to` at tick t+1.
   int conflicts(Cell from, Cell to, int t) const;
   bool empty() const { return paths_ == 0; }
@@ -45,10 +47,8 @@ class ConflictAvoidanceTable {
   int paths_ = 0;
   std::uint32_t generation_ = 0;
   std::vector<Slot> slots_;
-  /// Agents parked at their goal for good: per cell the stamp and head of a list of
-  /// (tick from which it is held, next index).
-  std::vector<std::pair<std::uint32_t, int>> parked_head_;
-  std::vector<std::pair<int, int>> parked_;
+  /// Per cell, the ticks from which agents sit there at their goal for good.
+  std::vector<std::vector<int>> parked_;
 };
 
 struct LowLevelResult {
