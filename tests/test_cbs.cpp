@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mrp/cbs.hpp"
+#include "mrp/cbs_corridor.hpp"
 #include "mrp/cbs_low_level.hpp"
 #include "mrp/joint_astar.hpp"
 #include "mrp/mdd.hpp"
@@ -122,6 +123,34 @@ TEST(Mdd, CorridorIsSingletonAndOpenGridIsNot) {
   EXPECT_TRUE(m2.singleton(2, 3));
 }
 
+TEST(ConflictAvoidanceTable, CountsAndTakesBackPaths) {
+  // 4x1 corridor cells 0..3: a sits at 0 then moves right to park at 2; b moves 3 -> 1.
+  const Path a{0, 0, 1, 2};
+  const Path b{3, 2, 1};
+  cbs::ConflictAvoidanceTable cat;
+  cat.reset(4);
+  cat.addPath(a);
+  EXPECT_EQ(cat.conflicts(1, 0, 0), 1);  // into a's cell at tick 1
+  EXPECT_EQ(cat.conflicts(1, 2, 2), 1);  // a parks at 2 from tick 3
+  EXPECT_EQ(cat.conflicts(1, 0, 2), 0);
+  EXPECT_EQ(cat.conflicts(3, 2, 5), 1);  // a is parked at 2 from tick 3 on
+  EXPECT_EQ(cat.conflicts(3, 2, 1), 0);
+  cat.addPath(b);
+  EXPECT_EQ(cat.conflicts(3, 2, 0), 1);  // b is in 2 at tick 1
+  EXPECT_EQ(cat.conflicts(1, 2, 1), 1);  // swap with b's move 2 -> 1 between ticks 1 and 2
+  EXPECT_EQ(cat.conflicts(0, 1, 1), 2);  // a is in 1 at tick 2, and b parks there from tick 2
+  cat.removePath(b);
+  cbs::ConflictAvoidanceTable only_a;
+  only_a.reset(4);
+  only_a.addPath(a);
+  for (Cell from = 0; from < 4; ++from) {
+    for (Cell to = std::max(0, from - 1); to <= std::min(3, from + 1); ++to) {
+      for (int t = 0; t < 6; ++t)
+        EXPECT_EQ(cat.conflicts(from, to, t), only_a.conflicts(from, to, t)) << from << to << t;
+    }
+  }
+}
+
 TEST(WeightedVertexCover, SmallGraphs) {
   using cbs::WeightedEdge;
   EXPECT_EQ(cbs::minWeightedVertexCover(3, {}), 0);
@@ -154,6 +183,7 @@ std::vector<Variant> ablations() {
   off("wdg", &CbsOptions::wdg_heuristic);
   off("target", &CbsOptions::target_reasoning);
   off("rectangle", &CbsOptions::rectangle_reasoning);
+  off("corridor", &CbsOptions::corridor_reasoning);
   return v;
 }
 
@@ -246,7 +276,8 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   // The reasoning techniques must actually fire, or switching them off tests nothing.
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Target)], 0);
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 0);
-  // Out of 320 * 10 runs of the weaker variants and ECBS, only a handful may hit the budget.
+  EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 0);
+  // Out of 320 * 11 runs of the weaker variants and ECBS, only a handful may hit the budget.
   EXPECT_LE(variant_timeouts, 10);
   RecordProperty("compared", compared);
   RecordProperty("unsolvable", unsolvable);
@@ -255,7 +286,63 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
             << ", unsolvable " << unsolvable << ", oracle over budget " << skipped
             << ", variant runs over budget " << variant_timeouts << "; full solver split "
             << splits[0] << " vertex, " << splits[1] << " edge, " << splits[2] << " target, "
-            << splits[3] << " rectangle conflicts\n";
+            << splits[3] << " rectangle, " << splits[4] << " corridor conflicts\n";
+}
+
+TEST(Cbs, CorridorReasoningMatchesJointAStarOnDenseGrids) {
+  // Dense obstacles leave many chains of degree-2 cells, so corridor splits are frequent here;
+  // with and without them (and with everything else on or off) CBS must find the optimum.
+  std::mt19937_64 rng(77);
+  int compared = 0;
+  std::int64_t corridor_splits = 0;
+  int timeouts = 0;
+  for (int iter = 0; compared < 150 && iter < 2000; ++iter) {
+    std::uniform_int_distribution<int> side(4, 7);
+    std::uniform_int_distribution<int> robots(2, 4);
+    std::uniform_real_distribution<double> density(0.3, 0.5);
+    const Grid grid = test::randomGrid(side(rng), side(rng), density(rng), rng);
+    const auto k = static_cast<std::size_t>(robots(rng));
+    if (static_cast<std::size_t>(grid.passableCount()) < k + 2) continue;
+    const Instance instance = test::randomInstance(grid, k, rng);
+    DistanceCache d(grid);
+    const auto joint = planJointAStar(instance, d, Deadline::never(), 300000);
+    if (joint.status != PlanStatus::Solved) continue;
+    CbsOptions no_corridor;
+    no_corridor.corridor_reasoning = false;
+    no_corridor.max_hl_nodes = 5000;
+    // Instances too hard for CBS without corridor reasoning (trees of dead ends, say) are
+    // skipped: they say nothing about it.
+    const auto reference = solveCbs(instance, d, no_corridor);
+    if (reference.plan.status == PlanStatus::Timeout) continue;
+    ++compared;
+    ASSERT_TRUE(reference.plan.solved()) << "iter " << iter;
+    EXPECT_EQ(reference.plan.sum_of_costs, joint.sum_of_costs) << "iter " << iter;
+    CbsOptions only_corridor = CbsOptions::none();
+    only_corridor.corridor_reasoning = true;
+    for (CbsOptions options : {CbsOptions{}, only_corridor}) {
+      // The full solver gets the same budget as the reference; plain CBS may need more.
+      options.max_hl_nodes = 5000;
+      const auto cbs = solveCbs(instance, d, options);
+      if (cbs.plan.status == PlanStatus::Timeout && !options.wdg_heuristic) {
+        ++timeouts;
+        continue;
+      }
+      ASSERT_TRUE(cbs.plan.solved())
+          << "iter " << iter << " opt " << joint.sum_of_costs << " " << toString(cbs.plan.status)
+          << " corridor " << options.corridor_reasoning << " wdg " << options.wdg_heuristic
+          << " hl " << cbs.stats.hl_expanded << " lb " << cbs.stats.lower_bound;
+      EXPECT_EQ(check(instance, cbs.plan), "") << "iter " << iter;
+      EXPECT_EQ(cbs.plan.sum_of_costs, joint.sum_of_costs) << "iter " << iter;
+      EXPECT_EQ(cbs.stats.lower_bound, joint.sum_of_costs) << "iter " << iter;
+      corridor_splits +=
+          cbs.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Corridor)];
+    }
+  }
+  EXPECT_GE(compared, 150);
+  EXPECT_GE(corridor_splits, 20);
+  EXPECT_LE(timeouts, 15);
+  std::cout << "dense grids: compared " << compared << ", corridor splits " << corridor_splits
+            << ", plain-variant runs over budget " << timeouts << "\n";
 }
 
 TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
@@ -280,6 +367,63 @@ TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
   EXPECT_EQ(check(instance, r.plan), "");
   EXPECT_GE(r.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 1);
   EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
+}
+
+TEST(Corridor, FindsTheChainAndItsEnds) {
+  const Grid grid = gridFromRows({"..@@@@@..", ".........", "..@@@@@.."});
+  cbs::Corridor c;
+  ASSERT_TRUE(cbs::findCorridor(grid, grid.cellOf({4, 1}), c));
+  ASSERT_EQ(c.interior.size(), 5u);
+  const std::array<Cell, 2> ends = {c.end[0], c.end[1]};
+  EXPECT_TRUE((ends == std::array<Cell, 2>{grid.cellOf({1, 1}), grid.cellOf({7, 1})}) ||
+              (ends == std::array<Cell, 2>{grid.cellOf({7, 1}), grid.cellOf({1, 1})}));
+  EXPECT_FALSE(cbs::findCorridor(grid, grid.cellOf({1, 1}), c));  // degree 3
+  // A ring of degree-2 cells has no ends.
+  const Grid ring = gridFromRows({"...", ".@.", "..."});
+  EXPECT_FALSE(cbs::findCorridor(ring, ring.cellOf({1, 0}), c));
+}
+
+TEST(Corridor, EarliestVisitAvoidingTheCorridorGoesAround) {
+  // From (0,1) to (8,1): 8 through the corridor; entering (8,1) not from (7,1) costs 10 (via row 0
+  // or 2 at the right end); a range ban on the target until tick 8 delays it to 9.
+  const Grid grid = gridFromRows({"..@@@@@..", ".........", "..@@@@@.."});
+  const Cell target = grid.cellOf({8, 1});
+  DistanceTable h(grid, target);
+  cbs::ConstraintTable t(0, target);
+  EXPECT_EQ(cbs::earliestVisit(grid, h, grid.cellOf({0, 1}), t, kNoCell, 100), 8);
+  EXPECT_EQ(cbs::earliestVisit(grid, h, grid.cellOf({0, 1}), t, grid.cellOf({7, 1}), 100), 10);
+  EXPECT_EQ(cbs::earliestVisit(grid, h, grid.cellOf({0, 1}), t, kNoCell, 5), 6);  // over bound
+  t.add(cbs::Constraint::range(0, target, 0, 8));
+  EXPECT_EQ(cbs::earliestVisit(grid, h, grid.cellOf({0, 1}), t, kNoCell, 100), 9);
+}
+
+TEST(Cbs, CorridorConflictIsSplitOnceOnTheExits) {
+  // Two robots swap ends of a corridor of 5 cells; one must let the other through first. Plain
+  // CBS splits on one vertex or swap conflict at a time along the corridor.
+  const Grid grid = gridFromRows({"..@@@@@..", ".........", "..@@@@@.."});
+  const Instance instance = makeInstance(grid, {{{0, 1}, {8, 1}}, {{8, 1}, {0, 1}}});
+  DistanceCache d(grid);
+  const auto joint = planJointAStar(instance, d);
+  ASSERT_TRUE(joint.solved());
+  CbsOptions with;
+  with.wdg_heuristic = false;  // so that nodes are split, not solved by the root bound
+  CbsOptions without = with;
+  without.corridor_reasoning = false;
+  const auto r = solveCbs(instance, d, with);
+  const auto plain = solveCbs(instance, d, without);
+  ASSERT_TRUE(r.plan.solved());
+  ASSERT_TRUE(plain.plan.solved());
+  EXPECT_EQ(r.plan.sum_of_costs, joint.sum_of_costs);
+  EXPECT_EQ(plain.plan.sum_of_costs, joint.sum_of_costs);
+  EXPECT_EQ(check(instance, r.plan), "");
+  EXPECT_GE(r.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 1);
+  EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
+  std::cout << "corridor: HL expanded " << r.stats.hl_expanded << " with, "
+            << plain.stats.hl_expanded << " without corridor reasoning (SOC " << joint.sum_of_costs
+            << ")\n";
+  const auto full = solveCbs(instance, d);
+  ASSERT_TRUE(full.plan.solved());
+  EXPECT_EQ(full.plan.sum_of_costs, joint.sum_of_costs);
 }
 
 }  // namespace

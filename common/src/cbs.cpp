@@ -10,6 +10,7 @@
 #include <set>
 #include <tuple>
 
+#include "mrp/cbs_corridor.hpp"
 #include "mrp/cbs_low_level.hpp"
 #include "mrp/cbs_rectangle.hpp"
 #include "mrp/mdd.hpp"
@@ -56,9 +57,11 @@ enum class Replan { Ok, NoPath, Timeout };
 
 class Search {
  public:
-  Search(const Grid& grid, std::vector<AgentInfo> agents, std::vector<Constraint> initial,
-         const CbsOptions& options, const Deadline& deadline, CbsStats& stats)
+  Search(const Grid& grid, DistanceCache& distances, std::vector<AgentInfo> agents,
+         std::vector<Constraint> initial, const CbsOptions& options, const Deadline& deadline,
+         CbsStats& stats)
       : grid_(grid),
+        distances_(distances),
         agents_(std::move(agents)),
         initial_(std::move(initial)),
         options_(options),
@@ -71,6 +74,7 @@ class Search {
       options_.bypass = false;
       options_.wdg_heuristic = false;
       options_.rectangle_reasoning = false;
+      options_.corridor_reasoning = false;
       options_.conflict_avoidance = true;  // ECBS's focal lists order by conflicts
     }
   }
@@ -124,7 +128,14 @@ class Search {
   /// Cost increase of a and b over their current costs, -1 if they cannot be solved together.
   int pairWeight(HlNode& n, int a, int b);
 
+  static std::uint64_t nextSerial() {
+    thread_local std::uint64_t serial = 0;
+    return ++serial;
+  }
+
+  const std::uint64_t serial_ = nextSerial();  // tells the searches of a thread apart
   const Grid& grid_;
+  DistanceCache& distances_;
   std::vector<AgentInfo> agents_;
   std::vector<Constraint> initial_;
   CbsOptions options_;
@@ -139,14 +150,31 @@ class Search {
 
 Replan Search::replan(HlNode& n, int agent, const ConstraintTable& t) {
   const auto i = static_cast<std::size_t>(agent);
-  ConflictAvoidanceTable cat;
+  // One table per thread, holding the paths of the last search that used it: brought up to
+  // date with this node's paths (all but the agent's own) by taking out and adding only the
+  // paths that differ, which after the sibling or parent is a few of them.
+  struct CatCache {
+    std::uint64_t owner = 0;
+    std::vector<std::shared_ptr<const Path>> paths;  // held, so pointers stay unique
+    ConflictAvoidanceTable cat;
+  };
+  thread_local CatCache cache;
   if (options_.conflict_avoidance) {
+    if (cache.owner != serial_ || cache.paths.size() != n.paths.size()) {
+      cache.owner = serial_;
+      cache.cat.reset(grid_.size());
+      cache.paths.assign(n.paths.size(), nullptr);
+    }
     for (std::size_t j = 0; j < n.paths.size(); ++j) {
-      if (j != i && n.paths[j]) cat.addPath(*n.paths[j]);
+      const std::shared_ptr<const Path>& want = j == i ? nullptr : n.paths[j];
+      if (cache.paths[j] == want) continue;
+      if (cache.paths[j]) cache.cat.removePath(*cache.paths[j]);
+      if (want) cache.cat.addPath(*want);
+      cache.paths[j] = want;
     }
   }
   LowLevelResult r = planAgent(grid_, *agents_[i].h, agents_[i].start, t,
-                               options_.conflict_avoidance ? &cat : nullptr, w_, deadline_);
+                               options_.conflict_avoidance ? &cache.cat : nullptr, w_, deadline_);
   stats_.ll_expanded += r.expansions;
   ++stats_.ll_searches;
   if (r.status == PlanStatus::Timeout) return Replan::Timeout;
@@ -316,7 +344,8 @@ int Search::pairWeight(HlNode& n, int a, int b) {
   sub_options.wdg_heuristic = false;
   sub_options.max_hl_nodes = kWdgNodeLimit;
   CbsStats sub_stats;
-  Search search(grid_, {agents_[static_cast<std::size_t>(a)], agents_[static_cast<std::size_t>(b)]},
+  Search search(grid_, distances_,
+                {agents_[static_cast<std::size_t>(a)], agents_[static_cast<std::size_t>(b)]},
                 std::move(sub), sub_options, deadline_, sub_stats);
   const std::vector<std::shared_ptr<const Path>> paths{n.paths[static_cast<std::size_t>(a)],
                                                        n.paths[static_cast<std::size_t>(b)]};
@@ -461,7 +490,21 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
     ++stats_.hl_expanded;
     AgentConflict conflict = choose(*n);
     split(conflict);
-    if (options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex) {
+    bool corridor = false;
+    if (options_.corridor_reasoning && mayBeCorridorConflict(grid_, conflict)) {
+      const auto ia = static_cast<std::size_t>(conflict.a);
+      const auto ib = static_cast<std::size_t>(conflict.b);
+      const ConstraintTable ta = table(*n, conflict.a);
+      const ConstraintTable tb = table(*n, conflict.b);
+      AgentConflict found;
+      if (findCorridorConflict(grid_, conflict, distances_,
+                               {conflict.a, agents_[ia].start, n->paths[ia].get(), &ta},
+                               {conflict.b, agents_[ib].start, n->paths[ib].get(), &tb}, found)) {
+        conflict = std::move(found);
+        corridor = true;
+      }
+    }
+    if (!corridor && options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex) {
       const AgentInfo& a = agents_[static_cast<std::size_t>(conflict.a)];
       const AgentInfo& b = agents_[static_cast<std::size_t>(conflict.b)];
       AgentConflict rectangle;
@@ -535,7 +578,7 @@ CbsResult solveCbs(const Instance& instance, DistanceCache& distances, const Cbs
     }
     agents.push_back({a.start, a.goal, &h});
   }
-  Search search(instance.grid, std::move(agents), {}, options, deadline, result.stats);
+  Search search(instance.grid, distances, std::move(agents), {}, options, deadline, result.stats);
   Outcome o = search.run(nullptr);
   MultiAgentResult& plan = result.plan;
   plan.status = o.status;
