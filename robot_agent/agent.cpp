@@ -131,9 +131,13 @@ bool RobotAgent::marketReplanDue() const {
 }
 
 RobotAgent::~RobotAgent() {
-  // Subscriptions must go before the participant that owns their readers stops calling them.
-  participant_.reset();
+  // Readers (and their listeners) before the participant that owns them.
   market_.reset();
+  coordinated_sub_.reset();
+  control_sub_.reset();
+  state_sub_.reset();
+  reservation_sub_.reset();
+  participant_.reset();
 }
 
 PeerView& RobotAgent::peer(RobotId id) {

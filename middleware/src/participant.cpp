@@ -215,4 +215,8 @@ fdds::DataReader* Participant::createReader(const std::string& topic_name,
                "a reader on " + topic_name);
 }
 
+void Participant::deleteReader(fdds::DataReader* reader) {
+  subscriber_->delete_datareader(reader);
+}
+
 }  // namespace mrp::dds

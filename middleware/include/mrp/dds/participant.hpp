@@ -80,6 +80,7 @@ class Participant {
   eprosima::fastdds::dds::DataWriter* createWriter(const std::string& topic);
   eprosima::fastdds::dds::DataReader* createReader(const std::string& topic,
                                                    eprosima::fastdds::dds::DataReaderListener* l);
+  void deleteReader(eprosima::fastdds::dds::DataReader* reader);
 
  private:
   template <class Qos>
@@ -110,7 +111,18 @@ class Subscription : public eprosima::fastdds::dds::DataReaderListener {
                LostCallback on_writer_lost = {})
       : on_sample_(std::move(on_sample)), on_lost_(std::move(on_writer_lost)) {
     reader_ = participant.createReader(topic, this);
+    participant_ = &participant;
   }
+  // The reader goes first: Fast DDS calls its listener until the reader is deleted (writers
+  // leaving at the end of a run do call it), and a listener freed before its reader was a
+  // use-after-free that hung mrp-run on exit once in 100 soak runs.
+  ~Subscription() override {
+    if (reader_ == nullptr) return;
+    reader_->set_listener(nullptr);
+    participant_->deleteReader(reader_);
+  }
+  Subscription(const Subscription&) = delete;
+  Subscription& operator=(const Subscription&) = delete;
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     Msg msg;
@@ -136,6 +148,7 @@ class Subscription : public eprosima::fastdds::dds::DataReaderListener {
   SampleCallback on_sample_;
   LostCallback on_lost_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  Participant* participant_ = nullptr;
 };
 
 }  // namespace mrp::dds
