@@ -394,7 +394,9 @@ void RobotAgent::reserveOverduePath(ReservationTable& table, const PeerView& p, 
   if (now < 0 || !p.has_state || p.executing_version == 0 ||
       p.latestVersion() != p.executing_version)
     return;
-  const TimedPath& path = p.plans.at(p.executing_version);
+  const TimedPath* plan = p.executingPlan();
+  if (!plan) return;
+  const TimedPath& path = *plan;
   const int step = std::max(p.step_index, 0);
   if (step >= static_cast<int>(path.cells.size()) || path.first_tick + step >= anchor_tick) return;
   const Path rest(path.cells.begin() + step, path.cells.end());
@@ -406,15 +408,13 @@ SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& tabl
                                                     int anchor_tick) const {
   // When dead robots cut us off from our goal for ever, staying where we are may block the
   // way of others: go as close to the goal as we still can, where we are out of the way.
-  std::vector<std::uint8_t> open(static_cast<std::size_t>(instance_.grid.size()));
-  for (Cell c = 0; c < instance_.grid.size(); ++c)
-    open[static_cast<std::size_t>(c)] = instance_.grid.passable(c);
+  std::vector<Cell> dead;
   for (const auto& [id, p] : peers_) {
     if (p.alive) continue;
-    for (const Cell c : p.deadCells())
-      open[static_cast<std::size_t>(c)] = 0;
+    const std::vector<Cell> cells = p.deadCells();
+    dead.insert(dead.end(), cells.begin(), cells.end());
   }
-  const Grid without_dead(instance_.grid.width(), instance_.grid.height(), open);
+  const Grid without_dead = instance_.grid.withBlocked(dead);
   if (!without_dead.passable(anchor) || DistanceTable(without_dead, self_.goal).reachable(anchor))
     return {};  // not cut off: only busy, keep trying as usual
   const DistanceTable from_here(without_dead, anchor);
@@ -442,10 +442,10 @@ std::optional<RobotId> RobotAgent::peerWaitingForOurCell(int now) {
       step_ + 1 < static_cast<int>(executing_->path.cells.size()))
     return std::nullopt;
   for (const auto& [id, p] : peers_) {
-    const auto it = p.plans.find(p.executing_version);
-    const bool waits_for_us = p.alive && p.status == PeerStatus::Waiting && it != p.plans.end() &&
-                              p.step_index + 1 < static_cast<int>(it->second.cells.size()) &&
-                              it->second.cells[static_cast<std::size_t>(p.step_index + 1)] == cell_;
+    const TimedPath* plan = p.executingPlan();
+    const bool waits_for_us = p.alive && p.status == PeerStatus::Waiting && plan &&
+                              p.step_index + 1 < static_cast<int>(plan->cells.size()) &&
+                              plan->cells[static_cast<std::size_t>(p.step_index + 1)] == cell_;
     int& ticks = waiting_for_us_[id];
     if (!waits_for_us) {
       ticks = 0;
@@ -463,9 +463,9 @@ void RobotAgent::keepOutOfTheWayOf(ReservationTable& table, const PeerView& p, i
   // It goes first wherever it is still to pass (its visits are planned before any of our new
   // ones), so stay out of each cell of its remaining path until it has passed it, and out of
   // the cell where it waits for us from the tick after our first.
-  const auto it = p.plans.find(p.executing_version);
-  if (it == p.plans.end()) return;
-  const TimedPath& path = it->second;
+  const TimedPath* plan = p.executingPlan();
+  if (!plan) return;
+  const TimedPath& path = *plan;
   const int step = std::max(p.step_index, 0);
   const int n = static_cast<int>(path.cells.size());
   for (int k = step; k < n; ++k) {

@@ -705,6 +705,14 @@ int run(const RunOptions& opt) {
       {"rtps_messages_out", 0}, {"rtps_messages_dropped", 0}, {"rtps_messages_partitioned", 0},
       {"replans", 0},           {"waiting_ticks", 0},         {"messages_sent", 0},
       {"messages_received", 0}, {"rejected_samples", 0},      {"planning_time_s", 0.0}};
+  // Where the others believe each dead robot may be (mrp::PeerView::deadCells), and its last
+  // logged cell: a survivor cut off from its goal by these is excused.
+  std::vector<mrp::Cell> dead_cells;
+  for (const auto& [id, t] : killed) {
+    const std::vector<mrp::Cell> cells = final_peers.at(id).deadCells();
+    dead_cells.insert(dead_cells.end(), cells.begin(), cells.end());
+    dead_cells.push_back(executed[static_cast<std::size_t>(scenario.indexOf(id))].back());
+  }
   int adopted_coordinated = 0;  // robots that started on the coordinator's plan
   std::int64_t coordinator_soc = -1;
   for (std::size_t i = 0; i < n; ++i) {
@@ -716,21 +724,10 @@ int run(const RunOptions& opt) {
     // Excused: a survivor whose goal a dead robot holds for ever, or cut off by dead robots.
     bool excused = false;
     if (!was_killed && !at_goal && !path.empty() && path.back() != mrp::kNoCell) {
-      std::vector<std::uint8_t> free_cells(static_cast<std::size_t>(instance.grid.size()));
-      for (mrp::Cell c = 0; c < instance.grid.size(); ++c)
-        free_cells[static_cast<std::size_t>(c)] = instance.grid.passable(c);
-      for (const auto& [id, t] : killed) {
-        // Where the others believe the dead robot may be: its last logged cell, its last
-        // reported cell and the next cell of its plan (mrp::PeerView::deadCells).
-        std::vector<mrp::Cell> cells = final_peers.at(id).deadCells();
-        cells.push_back(executed[static_cast<std::size_t>(scenario.indexOf(id))].back());
-        for (const mrp::Cell c : cells) {
-          if (c != mrp::kNoCell) free_cells[static_cast<std::size_t>(c)] = 0;
-        }
-      }
-      free_cells[static_cast<std::size_t>(path.back())] = 1;
-      const mrp::Grid without_dead(instance.grid.width(), instance.grid.height(), free_cells);
-      excused = !mrp::DistanceTable(without_dead, a.goal).reachable(path.back());
+      std::vector<mrp::Cell> blocked = dead_cells;
+      std::erase(blocked, path.back());  // where it stands is not in its way
+      excused =
+          !mrp::DistanceTable(instance.grid.withBlocked(blocked), a.goal).reachable(path.back());
     }
     const int cost = at_goal && !was_killed ? mrp::pathCost(path) : -1;
     arrived += at_goal && !was_killed;  // a robot killed on its goal counts as killed

@@ -48,4 +48,12 @@ std::string toString(Point p) {
   return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")";
 }
 
+Grid Grid::withBlocked(const std::vector<Cell>& cells) const {
+  std::vector<std::uint8_t> open = passable_;
+  for (const Cell c : cells) {
+    if (inBounds(c)) open[static_cast<std::size_t>(c)] = 0;
+  }
+  return Grid(width_, height_, std::move(open));
+}
+
 }  // namespace mrp

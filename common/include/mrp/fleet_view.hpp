@@ -66,6 +66,11 @@ struct PeerView {
 
   std::uint32_t latestVersion() const { return plans.empty() ? 0 : plans.rbegin()->first; }
   const TimedPath* latestPlan() const { return plans.empty() ? nullptr : &plans.rbegin()->second; }
+  /// The plan it reports executing, if we hold it.
+  const TimedPath* executingPlan() const {
+    const auto it = plans.find(executing_version);
+    return it == plans.end() ? nullptr : &it->second;
+  }
   /// Where a robot declared dead may be for ever. It moves at most kUnconfirmedSteps beyond
   /// what we confirmed, and we confirm only what it reported, so: its reported cell and the
   /// next kUnconfirmedSteps + 1 steps of its plan, and the first steps of any newer plan it

@@ -37,6 +37,8 @@ class Grid {
   /// False for cells outside the map too.
   bool passable(Cell c) const { return inBounds(c) && passable_[static_cast<std::size_t>(c)] != 0; }
   bool passable(Point p) const { return inBounds(p) && passable(cellOf(p)); }
+  /// This map with the given cells blocked too (kNoCell and cells outside are ignored).
+  Grid withBlocked(const std::vector<Cell>& cells) const;
 
   Cell cellOf(Point p) const { return p.y * width_ + p.x; }
   Point pointOf(Cell c) const { return {c % width_, c / width_}; }
