@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mrp/cbs.hpp"
+#include "mrp/fleet_view.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/trajectory_log.hpp"
@@ -191,14 +192,14 @@ TEST_F(MultiProcess, PartitionedMinorityHoldsStillAndEveryoneArrives) {
   for (const int robot : {1, 2, 3}) {
     const auto log =
         mrp::readTrajectoryLog(r.log_dir / ("robot-" + std::to_string(robot) + ".log"));
+    // Cut off from tick 3 on, a robot moves at most mrp::kUnconfirmedSteps + 1 steps beyond
+    // what the others last confirmed, however late it runs; then it holds until tick 15.
+    int moves_while_cut_off = 0;
     for (std::size_t k = 1; k < log.entries.size(); ++k) {
       const auto& e = log.entries[k];
-      // Two unconfirmed steps are allowed after the cut (mrp::kUnconfirmedSteps + 1).
-      if (e.tick >= 6 && e.tick <= 15) {
-        EXPECT_EQ(e.cell, log.entries[k - 1].cell)
-            << "robot " << robot << " moved at tick " << e.tick;
-      }
+      if (e.tick >= 3 && e.tick <= 15 && e.cell != log.entries[k - 1].cell) ++moves_while_cut_off;
     }
+    EXPECT_LE(moves_while_cut_off, mrp::kUnconfirmedSteps + 1) << "robot " << robot;
   }
 }
 
