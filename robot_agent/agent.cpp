@@ -126,8 +126,15 @@ bool RobotAgent::marketReplanDue() const {
   // Replan when the cells to visit are no longer what is left of the planned ones.
   const std::vector<Cell> now = market_->waypoints();
   if (now.size() > planned_waypoints_.size()) return true;
-  return !std::equal(now.begin(), now.end(),
-                     planned_waypoints_.end() - static_cast<long>(now.size()));
+  if (!std::equal(now.begin(), now.end(), planned_waypoints_.end() - static_cast<long>(now.size())))
+    return true;
+  // And the plan must still pass them: a robot that crossed a task cell while it was auctioning
+  // that task (it may not complete it then) keeps the task if the award is declined, and has to
+  // go back for it.
+  if (pending_) return !visitsInOrder(pending_->path.cells, 0, now);
+  if (executing_)
+    return !visitsInOrder(executing_->path.cells, static_cast<std::size_t>(step_), now);
+  return false;
 }
 
 RobotAgent::~RobotAgent() {

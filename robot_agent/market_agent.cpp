@@ -64,6 +64,7 @@ MarketAgent::MarketAgent(const Scenario& scenario, RobotId self, Cell start,
   // Long enough for discovery and, under loss, for a repair or two of every bid.
   options.bid_timeout_ms = std::max<std::int64_t>(1000, 5 * scenario.step_ms);
   options.resend_ms = std::max<std::int64_t>(200, scenario.step_ms);
+  options.orphan_grace_ms = options.bid_timeout_ms;
   node_ =
       std::make_unique<MarketNode>(self, fleet, scenarioTasks(scenario), *model_, start, options);
   started_ms_ = nowMs();
@@ -150,7 +151,12 @@ void MarketAgent::onCell(Cell c, int tick) {
   for (const Task& t : route) {
     int& reached = progress_[t.id];
     const bool at_pickup = t.hasPickup() && reached == 0;
-    if (c != (at_pickup ? t.pickup : t.delivery) || !node_->mayComplete(t.id)) continue;
+    if (c != (at_pickup ? t.pickup : t.delivery)) continue;
+    if (!node_->mayComplete(t.id)) {
+      // Being awarded away: the agent comes back for it if the award is declined.
+      log_ << "# passed " << t.id << ' ' << tick << " (award open)\n" << std::flush;
+      continue;
+    }
     if (at_pickup) {
       reached = 1;
       node_->lock(t.id);  // under way: no longer for sale

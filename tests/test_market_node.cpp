@@ -324,6 +324,34 @@ TEST(MarketNode, AsManyTasksAsRobotsComparedWithTheHungarianOptimum) {
   std::cout << "market / Hungarian over 10 instances: mean " << mean << ", worst " << worst << "\n";
 }
 
+TEST(MarketNode, AnOrphanOnlySomeSurvivorsKnowOfIsReclaimedAfterTheGrace) {
+  // Robot 12 accepts task 101 from its owner 11 and dies; its Accept reached 11 but not 10, the
+  // lowest live id, which therefore sees no orphan. 11 must not wait for 10 for ever.
+  MarketOptions options;
+  options.orphan_grace_ms = 500;
+  Net net(3, 3, 1, {}, options);
+  MarketNode& lowest = *net.nodes[0];
+  MarketNode& seller = *net.nodes[1];
+  MarketMessage accept;
+  accept.kind = MarketMsgKind::Ownership;
+  accept.task = 101;
+  accept.sender = 12;
+  accept.record = {2, RecordKind::Accept, 12};
+  seller.handle(accept, 0);
+  net.alive[2] = false;
+  net.broadcast(0, lowest.peerDead(12));      // reclaims 102, which 12 had from the start
+  EXPECT_TRUE(seller.peerDead(12).empty());   // not the lowest: no reclaim yet
+  EXPECT_EQ(lowest.record(101)->owner, 11u);  // and 10 believes 11 has it
+  EXPECT_FALSE(seller.owns(101));
+  ASSERT_TRUE(net.runToQuiet(10000, 1000));
+  EXPECT_TRUE(seller.owns(101));
+  EXPECT_EQ(lowest.record(101)->owner, 11u);
+  EXPECT_EQ(*seller.record(101), (OwnershipRecord{3, RecordKind::Reclaim, 11}));
+  EXPECT_EQ(seller.stats().reclaimed, 1);
+  net.expectOneOwnerEach();
+  net.finishAndExpectEachDoneOnce();
+}
+
 TEST(MarketNode, RejectsImplausibleAndStaleMessagesAndAnswersDuplicatesAlike) {
   Net net(3, 3, 1, {});
   MarketNode& b = *net.nodes[1];  // robot 11; task 100 starts with robot 10

@@ -30,6 +30,15 @@ TEST(Validator, CostIsTheLastArrivalAtTheGoal) {
   EXPECT_EQ(pathCost({0, 1, 1, 1}), 1);
 }
 
+TEST(Validator, VisitsInOrderLooksOnlyAtWhatIsLeftOfThePath) {
+  const Path path{0, 1, 2, 3, 2, 5};
+  EXPECT_TRUE(visitsInOrder(path, 0, {1, 3, 5}));
+  EXPECT_TRUE(visitsInOrder(path, 3, {2}));      // passes 2 again on the way back
+  EXPECT_FALSE(visitsInOrder(path, 2, {1}));     // already behind
+  EXPECT_FALSE(visitsInOrder(path, 0, {3, 1}));  // wrong order
+  EXPECT_TRUE(visitsInOrder(path, 6, {}));
+}
+
 TEST(Validator, CatchesVertexConflict) {
   const Instance instance{open4x3(), {{1, 4, 6}, {2, 1, 9}}};
   const std::vector<Path> paths{{4, 5, 6}, {1, 5, 9}};  // both in 5 at tick 1

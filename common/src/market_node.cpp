@@ -173,10 +173,29 @@ void MarketNode::reclaimOrphans(std::vector<MarketMessage>& out) {
   for (std::size_t k = 0; k < tasks_.size(); ++k) {
     const OwnershipRecord& r = state_[k].record;
     if (r.kind == RecordKind::Done || live_.count(r.owner)) continue;
-    adopt(k, {r.epoch + 1, RecordKind::Reclaim, self_}, out);
-    ++stats_.reclaimed;
-    send(ownership(k), out);
+    reclaim(k, out);
   }
+}
+
+void MarketNode::reclaimLongOrphans(std::int64_t now_ms, std::vector<MarketMessage>& out) {
+  for (std::size_t k = 0; k < tasks_.size(); ++k) {
+    TaskState& s = state_[k];
+    if (s.record.kind == RecordKind::Done || live_.count(s.record.owner)) {
+      s.orphaned_ms = -1;
+    } else if (s.orphaned_ms < 0) {
+      s.orphaned_ms = now_ms;
+    } else if (now_ms - s.orphaned_ms >= options_.orphan_grace_ms) {
+      // If several of us do this, they write the same epoch and the smaller id wins everywhere.
+      reclaim(k, out);
+    }
+  }
+}
+
+void MarketNode::reclaim(std::size_t k, std::vector<MarketMessage>& out) {
+  adopt(k, {state_[k].record.epoch + 1, RecordKind::Reclaim, self_}, out);
+  state_[k].orphaned_ms = -1;
+  ++stats_.reclaimed;
+  send(ownership(k), out);
 }
 
 void MarketNode::finishAuction() {
@@ -425,6 +444,7 @@ std::vector<MarketMessage> MarketNode::poll(std::int64_t now_ms, int tick) {
       send(m, out);
     }
   }
+  reclaimLongOrphans(now_ms, out);
   if (!auction_ && !quiet_) startNextAuction(now_ms, out);
   if (options_.announce_ms > 0 && now_ms - last_announce_ms_ >= options_.announce_ms) {
     last_announce_ms_ = now_ms;

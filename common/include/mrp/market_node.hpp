@@ -74,6 +74,10 @@ struct MarketOptions {
   /// Every record this robot wrote is sent again this often; 0: never (over DDS the records are
   /// TRANSIENT_LOCAL and reliable, so this is for transports that lose messages for good).
   std::int64_t announce_ms = 0;
+  /// A task whose record names a dead robot is reclaimed at once by the lowest live id; any
+  /// other robot that still sees it orphaned this long later reclaims it itself (the lowest may
+  /// never have heard the dead robot's last record: it reached only some survivors).
+  std::int64_t orphan_grace_ms = 1000;
   /// Greatest epoch jump over our view that is still plausible (a forged one would hijack).
   std::uint32_t max_epoch_jump = 1000;
 };
@@ -137,6 +141,7 @@ class MarketNode {
     OwnershipRecord record;
     bool released = false;
     bool locked = false;
+    std::int64_t orphaned_ms = -1;  // since when the record names a dead robot; -1: it does not
   };
   struct Auction {
     TaskId task = 0;
@@ -157,6 +162,8 @@ class MarketNode {
   /// Takes `r` as the task's record if it supersedes ours; true if it did.
   bool adopt(std::size_t k, const OwnershipRecord& r, std::vector<MarketMessage>& out);
   void reclaimOrphans(std::vector<MarketMessage>& out);
+  void reclaimLongOrphans(std::int64_t now_ms, std::vector<MarketMessage>& out);
+  void reclaim(std::size_t k, std::vector<MarketMessage>& out);
   void closeAuction(std::int64_t now_ms, std::vector<MarketMessage>& out);
   void finishAuction();
   void startNextAuction(std::int64_t now_ms, std::vector<MarketMessage>& out);

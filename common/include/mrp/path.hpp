@@ -24,4 +24,7 @@ inline Cell cellAt(const Path& path, int t) {
 /// Drops the waits at the end of a path (they do not change where the robot is).
 void trimTrailingWaits(Path& path);
 
+/// True if path[from..] passes through `cells` in that order (other cells may come between).
+bool visitsInOrder(const Path& path, std::size_t from, const std::vector<Cell>& cells);
+
 }  // namespace mrp
