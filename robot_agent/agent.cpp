@@ -273,7 +273,16 @@ void RobotAgent::declareDead(PeerView& p) {
   higher_versions_dirty_ = true;
   dead_detected_.push_back({p.id, currentTick()});
   peers_changed_ = true;
-  if (market_) market_->peerDead(p.id);
+  if (market_) {
+    // Where the dead may be is closed for ever, to the market's costs too.
+    std::vector<Cell> blocked;
+    for (const auto& [id, q] : peers_) {
+      if (q.alive) continue;
+      const std::vector<Cell> cells = q.deadCells();
+      blocked.insert(blocked.end(), cells.begin(), cells.end());
+    }
+    market_->peerDead(p.id, blocked);
+  }
 }
 
 void RobotAgent::detectSilentPeers() {

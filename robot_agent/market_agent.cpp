@@ -54,9 +54,15 @@ std::vector<Task> scenarioTasks(const Scenario& scenario) {
 MarketAgent::MarketAgent(const Scenario& scenario, RobotId self, Cell start,
                          dds::Participant& participant, const std::filesystem::path& log_dir,
                          std::function<void()> on_change)
-    : scenario_(scenario), grid_(scenario.grid), on_change_(std::move(on_change)) {
+    : scenario_(scenario),
+      grid_(scenario.grid),
+      market_grid_(scenario.grid),
+      start_(start),
+      cell_(start),
+      on_change_(std::move(on_change)) {
   distances_ = std::make_unique<DistanceCache>(grid_);
-  model_ = std::make_unique<TaskCostModel>(*distances_);
+  market_distances_ = std::make_unique<DistanceCache>(market_grid_);
+  model_ = std::make_unique<TaskCostModel>(*market_distances_);
   std::vector<RobotId> fleet;
   for (const RobotSpec& r : scenario.robots)
     fleet.push_back(r.id);
@@ -109,13 +115,30 @@ void MarketAgent::onSample(const mrp::msg::MarketMessage& w, const dds::Handle& 
     m.sender = static_cast<RobotId>(-1);
   }
   publish(node_->handle(m, nowMs()));
+  logRecordChanges();
   notifyIfChanged(lock);
+}
+
+void MarketAgent::logRecordChanges() {
+  // Every ownership change we saw, for post-mortems (comment lines: the runner skips them).
+  const std::vector<Task>& tasks = node_->tasks();
+  logged_records_.resize(tasks.size());
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const OwnershipRecord& r = *node_->record(tasks[k].id);
+    if (r == logged_records_[k]) continue;
+    logged_records_[k] = r;
+    log_ << "# record " << tick_ << ' ' << tasks[k].id << ' ' << r.epoch << ' '
+         << static_cast<int>(r.kind) << ' ' << r.owner << '\n';
+  }
+  log_ << std::flush;
 }
 
 void MarketAgent::poll(int tick) {
   std::unique_lock lock(mutex_);
   const std::int64_t now = nowMs();
+  tick_ = tick;
   publish(node_->poll(now, tick));
+  logRecordChanges();
   if (node_->quiet()) {
     if (quiet_since_ms_ < 0) quiet_since_ms_ = now;
     if (first_quiet_ms_ < 0) first_quiet_ms_ = now - started_ms_;
@@ -134,9 +157,17 @@ void MarketAgent::poll(int tick) {
   }
 }
 
-void MarketAgent::peerDead(RobotId id) {
+void MarketAgent::peerDead(RobotId id, const std::vector<Cell>& blocked) {
   std::lock_guard lock(mutex_);
+  // Not our own cell, nor our start (the origin of the route costs, long left behind).
+  std::vector<Cell> closed = blocked;
+  std::erase(closed, cell_);
+  std::erase(closed, start_);
+  market_grid_ = grid_.withBlocked(closed);
+  market_distances_->reset(market_grid_);
+  node_->costsChanged();
   publish(node_->peerDead(id));
+  logRecordChanges();
   // The agent calls this with its own lock held and replans on version() anyway.
 }
 
@@ -147,6 +178,7 @@ void MarketAgent::peerAlive(RobotId id) {
 
 void MarketAgent::onCell(Cell c, int tick) {
   std::lock_guard lock(mutex_);
+  cell_ = c;
   const std::vector<Task> route = node_->route();
   for (const Task& t : route) {
     int& reached = progress_[t.id];
@@ -164,6 +196,7 @@ void MarketAgent::onCell(Cell c, int tick) {
       log_ << "pickup " << t.id << ' ' << tick << '\n' << std::flush;
     } else {
       publish(node_->markDone(t.id));
+      logRecordChanges();
       ++done_count_;
       log_ << "done " << t.id << ' ' << tick << '\n' << std::flush;
     }
@@ -173,10 +206,17 @@ void MarketAgent::onCell(Cell c, int tick) {
 std::vector<Cell> MarketAgent::waypoints() const {
   std::lock_guard lock(mutex_);
   std::vector<Cell> cells;
+  Cell from = cell_;
   for (const Task& t : node_->route()) {
     const auto it = progress_.find(t.id);
-    if (t.hasPickup() && (it == progress_.end() || it->second == 0)) cells.push_back(t.pickup);
+    const bool pickup_due = t.hasPickup() && (it == progress_.end() || it->second == 0);
+    // A task dead robots made impossible stays ours (nobody else can do it) but is skipped.
+    const TaskCost to_pickup = pickup_due ? model_->legCost(from, t.pickup) : 0;
+    const TaskCost to_delivery = model_->legCost(pickup_due ? t.pickup : from, t.delivery);
+    if (to_pickup >= kInfeasibleTaskCost || to_delivery >= kInfeasibleTaskCost) continue;
+    if (pickup_due) cells.push_back(t.pickup);
     cells.push_back(t.delivery);
+    from = t.delivery;
   }
   return cells;
 }

@@ -36,7 +36,9 @@ class MarketAgent {
 
   /// Time passes (tick -1 before the run): releases tasks, runs our auctions.
   void poll(int tick);
-  void peerDead(RobotId id);
+  /// `blocked`: every cell a dead robot may hold; tasks on or behind them cost "infeasible"
+  /// (nobody bids for them) and leave the waypoints.
+  void peerDead(RobotId id, const std::vector<Cell>& blocked);
   void peerAlive(RobotId id);
   /// The robot is in cell `c` at `tick`: a task whose next cell this is makes progress.
   void onCell(Cell c, int tick);
@@ -59,12 +61,17 @@ class MarketAgent {
   void publish(const std::vector<MarketMessage>& out);
   void notifyIfChanged(std::unique_lock<std::mutex>& lock);
   std::int64_t nowMs() const;
+  void logRecordChanges();
 
   mutable std::mutex mutex_;
   const Scenario& scenario_;
   Grid grid_;
-  std::unique_ptr<DistanceCache> distances_;
+  std::unique_ptr<DistanceCache> distances_;  // static map: the planner's heuristic
+  Grid market_grid_;                          // the map less the dead robots' cells
+  std::unique_ptr<DistanceCache> market_distances_;
   std::unique_ptr<TaskCostModel> model_;
+  Cell start_;
+  Cell cell_;  // where the robot is (its start before the run)
   std::unique_ptr<MarketNode> node_;
   std::map<TaskId, int> progress_;  // cells of the task reached so far
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
@@ -79,6 +86,8 @@ class MarketAgent {
   std::int64_t first_quiet_ms_ = -1;  // since start: the time our market took to go quiet
   std::int64_t done_count_ = 0;
   std::ofstream log_;
+  std::vector<OwnershipRecord> logged_records_;
+  int tick_ = -1;
 };
 
 }  // namespace mrp::agent

@@ -337,6 +337,31 @@ std::map<std::uint32_t, int> taskCompletions(const fs::path& log_dir) {
   return done;
 }
 
+// Tasks not done that dead robots made impossible: a cell of the task is where a dead robot may
+// be (`dead_cells`), or no survivor (at `survivors`) can reach the task's cells around them.
+// Such a task is excused, like a survivor's goal held by a dead robot; it is not lost.
+std::set<std::uint32_t> impossibleTasks(const mrp::Scenario& scenario,
+                                        const std::map<std::uint32_t, int>& done,
+                                        std::vector<mrp::Cell> dead_cells,
+                                        const std::vector<mrp::Cell>& survivors) {
+  std::set<std::uint32_t> out;
+  if (dead_cells.empty()) return out;
+  for (const mrp::Cell s : survivors)
+    std::erase(dead_cells, s);  // a survivor stands there, so no dead robot does
+  const mrp::Grid grid = scenario.grid.withBlocked(dead_cells);
+  for (const mrp::TaskSpec& t : scenario.tasks) {
+    if (done.count(t.id)) continue;
+    const mrp::Cell delivery = scenario.grid.cellOf(t.goal);
+    const mrp::Cell first = t.pickup ? scenario.grid.cellOf(*t.pickup) : delivery;
+    const mrp::DistanceTable to_first(grid, first);
+    bool possible = mrp::DistanceTable(grid, delivery).reachable(first);
+    possible = possible && std::any_of(survivors.begin(), survivors.end(),
+                                       [&](mrp::Cell s) { return to_first.reachable(s); });
+    if (!possible) out.insert(t.id);
+  }
+  return out;
+}
+
 int run(const RunOptions& opt) {
   mrp::Scenario scenario = mrp::loadScenario(opt.scenario_file);
   scenario.keepFirstRobots(opt.agents);
@@ -637,7 +662,13 @@ int run(const RunOptions& opt) {
       // With tasks, arriving at the parking goals is not enough: every task must be done.
       if (!scenario.tasks.empty() && tick != last_shown &&
           arrived + static_cast<int>(killed.size()) == static_cast<int>(n)) {
-        tasks_all_done = taskCompletions(log_dir).size() == scenario.tasks.size();
+        const auto done = taskCompletions(log_dir);
+        std::vector<mrp::Cell> survivors;
+        for (const auto& [id, p] : peers)
+          if (!killed.count(id) && p.cell != mrp::kNoCell) survivors.push_back(p.cell);
+        const auto impossible =
+            impossibleTasks(scenario, done, {dead_cells.begin(), dead_cells.end()}, survivors);
+        tasks_all_done = done.size() + impossible.size() == scenario.tasks.size();
       }
       if (arrived + static_cast<int>(killed.size()) == static_cast<int>(n) && everyone_launched &&
           (scenario.tasks.empty() || tasks_all_done)) {
@@ -792,15 +823,24 @@ int run(const RunOptions& opt) {
   }
   // Every task done exactly once (the market's invariant, DESIGN.md 5), from the task logs.
   const std::map<std::uint32_t, int> completions = taskCompletions(log_dir);
+  std::vector<mrp::Cell> survivor_cells;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!killed.count(scenario.robots[i].id) && !executed[i].empty())
+      survivor_cells.push_back(executed[i].back());
+  }
+  const std::set<std::uint32_t> impossible =
+      impossibleTasks(scenario, completions, dead_cells, survivor_cells);
   int tasks_done = 0;
   int tasks_lost = 0;
   int tasks_doubled = 0;
+  nlohmann::json tasks_impossible = nlohmann::json::array();
   for (const mrp::TaskSpec& t : scenario.tasks) {
     const auto it = completions.find(t.id);
     const int times = it == completions.end() ? 0 : it->second;
     tasks_done += times >= 1;
-    tasks_lost += times == 0;
+    tasks_lost += times == 0 && !impossible.count(t.id);
     tasks_doubled += times > 1;
+    if (impossible.count(t.id)) tasks_impossible.push_back(t.id);
   }
   const bool success = failure.empty() &&
                        arrived + killed_count + excused_count == static_cast<int>(n) &&
@@ -830,6 +870,7 @@ int run(const RunOptions& opt) {
                         {"tasks", scenario.tasks.size()},
                         {"tasks_done", tasks_done},
                         {"tasks_lost", tasks_lost},
+                        {"tasks_impossible", tasks_impossible},
                         {"tasks_doubled", tasks_doubled},
                         {"conflicts", conflict_lines},
                         {"sum_of_costs", soc},
@@ -886,6 +927,11 @@ int run(const RunOptions& opt) {
     if (!latencies.empty())
       std::cout << " (mean latency " << detection["mean_ticks"].get<double>() << " ticks)";
     std::cout << "\n";
+  }
+  if (!scenario.tasks.empty()) {
+    std::cout << "tasks    " << tasks_done << "/" << scenario.tasks.size() << " done, lost "
+              << tasks_lost << ", done twice " << tasks_doubled
+              << ", made impossible by dead robots " << tasks_impossible.size() << "\n";
   }
   if (!failure.empty()) std::cout << "failure  " << failure << "\n";
   for (const auto& line : conflict_lines)

@@ -83,21 +83,15 @@ target_compile_definitions(test_market_integration PRIVATE
   MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
 add_dependencies(test_market_integration mrp-run robot_agent)
-# Known bug (issue 6, open): with the owner of a task killed, the task is sometimes never done
-# (1 run in 3 under load). These runs stay out of the default suite until it is fixed, and run
-# with the soak: ctest --test-dir build -C soak -L soak.
-gtest_discover_tests(test_market_integration DISCOVERY_TIMEOUT 60 TEST_FILTER -*Killed*
+gtest_discover_tests(test_market_integration DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration TIMEOUT 300)
-add_test(NAME market_killed_owner CONFIGURATIONS soak
-         COMMAND test_market_integration --gtest_filter=*Killed*)
-set_tests_properties(market_killed_owner PROPERTIES LABELS soak TIMEOUT 300)
-# The task market under loss and kills: every task done exactly once (checked by the runner
-# from the agents' task logs), 0 collisions.
+# The task market under loss and kills: every task done exactly once (checked from the agents'
+# task logs), 0 collisions.
 foreach(seed RANGE 1 3)
-  add_test(NAME soak_market_ci_${seed} CONFIGURATIONS soak
+  add_test(NAME soak_market_ci_${seed}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
                    --mrp-run $<TARGET_FILE:mrp-run> --market --seed ${seed} --timeout 240)
-  set_tests_properties(soak_market_ci_${seed} PROPERTIES LABELS soak TIMEOUT 300)
+  set_tests_properties(soak_market_ci_${seed} PROPERTIES LABELS integration TIMEOUT 300)
 endforeach()
 add_test(NAME soak_market_1_20 CONFIGURATIONS soak
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py

@@ -83,6 +83,17 @@ def read_logs(log_dir):
     return robots
 
 
+def task_completions(log_dir):
+    """task id -> how often a robot logged it done (robot-ID.tasks.log lines "done TASK TICK")."""
+    done = {}
+    for log in sorted(log_dir.glob("robot-*.tasks.log")):
+        for line in log.read_text().splitlines():
+            words = line.split()
+            if len(words) == 3 and words[0] == "done":
+                done[int(words[1])] = done.get(int(words[1]), 0) + 1
+    return done
+
+
 def collisions_in_logs(robots):
     """Vertex and swap conflicts of the executed paths; after its last line a robot stays put."""
     last = max((max(c) for _, c in robots.values() if c), default=0)
@@ -152,9 +163,16 @@ def check_run(mrp_run, p, out_dir, timeout_s):
     if "tasks" in report:
         result.update(tasks=report["tasks"], tasks_done=report["tasks_done"],
                       tasks_lost=report["tasks_lost"], tasks_doubled=report["tasks_doubled"])
-        if report["tasks_lost"] or report["tasks_doubled"]:
-            result["problems"].append("tasks lost {}, done twice {}".format(
-                report["tasks_lost"], report["tasks_doubled"]))
+        # From the task logs, not the runner's count: every task done once, unless the report
+        # names it as made impossible by dead robots (its cell is where one may be).
+        done = task_completions(out_dir / "logs")
+        impossible = set(report.get("tasks_impossible", []))
+        lost = [t for t in range(report["tasks"]) if t not in done and t not in impossible]
+        twice = [t for t, k in done.items() if k > 1]
+        result.update(tasks_impossible=sorted(impossible))
+        if lost or twice or report["tasks_lost"] or report["tasks_doubled"]:
+            result["problems"].append("tasks lost {}, done twice {} (report: {} and {})".format(
+                lost, twice, report["tasks_lost"], report["tasks_doubled"]))
     if conflicts:
         result["problems"].append("collisions in the logs: " + "; ".join(conflicts[:3]))
     if report["collisions"]:

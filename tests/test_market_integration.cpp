@@ -5,12 +5,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
+#include "mrp/distance_table.hpp"
+#include "mrp/fleet_view.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/trajectory_log.hpp"
 #include "mrp/validator.hpp"
@@ -62,11 +66,14 @@ class MarketOverDds : public ::testing::Test {
     return out;
   }
 
-  void expectEveryTaskDoneOnce() const {
+  /// Every task done exactly once; with `excused`, a task not done may instead be one of them.
+  void expectEveryTaskDoneOnce(const std::set<std::uint32_t>& excused = {}) const {
     const auto done = doers();
     for (const auto& t : scenario_.tasks) {
       const auto it = done.find(t.id);
-      EXPECT_EQ(it == done.end() ? 0u : it->second.size(), 1u) << "task " << t.id;
+      const std::size_t times = it == done.end() ? 0u : it->second.size();
+      if (times == 0 && excused.count(t.id)) continue;
+      EXPECT_EQ(times, 1u) << "task " << t.id;
     }
   }
 
@@ -112,7 +119,26 @@ TEST_F(MarketOverDds, KilledOwnersTasksAreReauctionedAndDoneOnceBySurvivors) {
   // Robot 4 ends up with many tasks in this scenario; robot 1, the lowest live id, reclaims.
   EXPECT_EQ(run(81, "--kill 4:12"), 0);
   EXPECT_EQ(collisionsInLogs(), 0u);
-  expectEveryTaskDoneOnce();
+  // A task may be left undone only if the runner says the dead robot made it impossible, and
+  // then, by our own check, a cell of it is one the dead robot may hold in the survivors' view
+  // (mrp::PeerView::deadCells: kUnconfirmedSteps + 1 steps past its last reported cell, which
+  // may be one behind its last logged cell if it died between logging and reporting).
+  const mrp::TrajectoryLog dead = mrp::readTrajectoryLog(logs() / "robot-4.log");
+  ASSERT_FALSE(dead.entries.empty());
+  constexpr int kNear = mrp::kUnconfirmedSteps + 2;
+  const mrp::DistanceTable from_dead(scenario_.grid, dead.entries.back().cell);
+  std::set<std::uint32_t> excused;
+  for (const auto& id : report_.value("tasks_impossible", nlohmann::json::array())) {
+    const auto t =
+        std::find_if(scenario_.tasks.begin(), scenario_.tasks.end(),
+                     [&](const auto& spec) { return spec.id == id.get<std::uint32_t>(); });
+    ASSERT_NE(t, scenario_.tasks.end());
+    const bool near = from_dead.at(scenario_.grid.cellOf(t->goal)) <= kNear ||
+                      (t->pickup && from_dead.at(scenario_.grid.cellOf(*t->pickup)) <= kNear);
+    EXPECT_TRUE(near) << "task " << t->id << " called impossible, far from the dead robot";
+    excused.insert(t->id);
+  }
+  expectEveryTaskDoneOnce(excused);
   EXPECT_EQ(report_.value("tasks_lost", -1), 0);
   EXPECT_EQ(report_.value("tasks_doubled", -1), 0);
   std::int64_t reclaimed = 0;
@@ -140,6 +166,7 @@ TEST_F(MarketOverDds, KilledOwnersTasksAreReauctionedAndDoneOnceBySurvivors) {
     const auto it = done.find(id);
     if (it != done.end() && it->second.front() == 4u) continue;
     ++orphans;
+    if (excused.count(id)) continue;
     ASSERT_NE(it, done.end()) << "task " << id;
     EXPECT_NE(it->second.front(), 4u);
   }

@@ -31,6 +31,12 @@ const DistanceTable& DistanceCache::get(Cell goal) {
   return *slot;
 }
 
+void DistanceCache::reset(const Grid& grid) {
+  std::lock_guard lock(mutex_);
+  grid_ = &grid;
+  tables_.clear();
+}
+
 std::size_t DistanceCache::size() const {
   std::lock_guard lock(mutex_);
   return tables_.size();

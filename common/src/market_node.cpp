@@ -228,6 +228,16 @@ void MarketNode::lock(TaskId id) {
   if (const std::size_t k = indexOf(id); k < tasks_.size()) state_[k].locked = true;
 }
 
+void MarketNode::costsChanged() {
+  const std::vector<Task> before = bundle_.route();
+  bundle_.refresh();
+  if (bundle_.route().size() != before.size() ||
+      !std::equal(before.begin(), before.end(), bundle_.route().begin(),
+                  [](const Task& a, const Task& b) { return a.id == b.id; }))
+    ++route_version_;
+  changed();
+}
+
 std::vector<MarketMessage> MarketNode::markDone(TaskId id) {
   std::vector<MarketMessage> out;
   const std::size_t k = indexOf(id);

@@ -115,6 +115,11 @@ Task TaskBundle::removeAt(std::size_t index) {
   return task;
 }
 
+void TaskBundle::refresh() {
+  cost_ = model_->routeCost(start_, route_);
+  reorder();
+}
+
 TaskCost TaskBundle::reorder() {
   const TaskCost before = cost_;
   route_ = orderByInsertion(*model_, start_, route_);

@@ -35,6 +35,9 @@ class DistanceCache {
   explicit DistanceCache(const Grid& grid) : grid_(&grid) {}
   const DistanceTable& get(Cell goal);
   std::size_t size() const;
+  /// Forgets every table; later ones are computed on `grid` (which must outlive the cache).
+  /// Tables handed out before are invalid afterwards.
+  void reset(const Grid& grid);
 
  private:
   const Grid* grid_;

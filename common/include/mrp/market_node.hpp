@@ -117,6 +117,9 @@ class MarketNode {
   std::vector<MarketMessage> markDone(TaskId id);
   /// The task is under way (pickup reached): never offered again.
   void lock(TaskId id);
+  /// The cost model's distances changed (a dead robot blocks cells for ever): our route's cost
+  /// and order are recomputed, and our tasks are offered again at their new prices.
+  void costsChanged();
 
   /// nullopt if the message is plausible, else why not (one short phrase).
   std::optional<std::string> check(const MarketMessage& m) const;

@@ -90,6 +90,8 @@ class TaskBundle {
   Task removeAt(std::size_t index);
   /// Re-orders the route by orderByInsertion; returns how much the cost dropped (>= 0).
   TaskCost reorder();
+  /// The model's distances changed (cells blocked for ever): recomputes the cost and re-orders.
+  void refresh();
 
  private:
   const TaskCostModel* model_;
