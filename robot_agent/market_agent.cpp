@@ -38,19 +38,6 @@ mrp::msg::MarketMessage toWire(const MarketMessage& m) {
 
 }  // namespace
 
-std::vector<Task> scenarioTasks(const Scenario& scenario) {
-  std::vector<Task> tasks;
-  for (const TaskSpec& spec : scenario.tasks) {
-    Task t;
-    t.id = spec.id;
-    if (spec.pickup) t.pickup = scenario.grid.cellOf(*spec.pickup);
-    t.delivery = scenario.grid.cellOf(spec.goal);
-    t.release_tick = spec.release_tick;
-    tasks.push_back(t);
-  }
-  return tasks;
-}
-
 MarketAgent::MarketAgent(const Scenario& scenario, RobotId self, Cell start,
                          dds::Participant& participant, const std::filesystem::path& log_dir,
                          std::function<void()> on_change)

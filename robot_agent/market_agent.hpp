@@ -24,9 +24,6 @@
 
 namespace mrp::agent {
 
-/// The scenario's tasks in the wire order every robot uses (as listed).
-std::vector<Task> scenarioTasks(const Scenario& scenario);
-
 class MarketAgent {
  public:
   /// `on_change` is called (without our lock) when the cells to visit changed.

@@ -1,7 +1,7 @@
 add_executable(mrp-plan mrp_plan.cpp)
 target_link_libraries(mrp-plan PRIVATE mrp::common CLI11::CLI11 mrp_warnings)
 
-add_executable(mrp-run mrp_run.cpp)
+add_executable(mrp-run mrp_run.cpp task_report.cpp)
 target_link_libraries(mrp-run PRIVATE mrp::common mrp::middleware CLI11::CLI11 mrp_warnings)
 add_dependencies(mrp-run robot_agent)
 

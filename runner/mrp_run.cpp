@@ -37,6 +37,7 @@
 #include "mrp/timed_path.hpp"
 #include "mrp/trajectory_log.hpp"
 #include "mrp/validator.hpp"
+#include "task_report.hpp"
 
 namespace {
 
@@ -315,51 +316,6 @@ std::map<RobotId, int> killSchedule(const mrp::Scenario& scenario, const RunOpti
       kills[candidates[static_cast<std::size_t>(i)]] = tick(rng);
   }
   return kills;
-}
-
-// --- task market: completions from the agents' task logs (robot_agent/market_agent.cpp) ---
-// Lines "done TASK TICK" in robot-ID.tasks.log; returns how often each task was done.
-std::map<std::uint32_t, int> taskCompletions(const fs::path& log_dir) {
-  std::map<std::uint32_t, int> done;
-  if (!fs::is_directory(log_dir)) return done;
-  for (const auto& entry : fs::directory_iterator(log_dir)) {
-    const std::string name = entry.path().filename().string();
-    if (!name.ends_with(".tasks.log")) continue;
-    std::ifstream in(entry.path());
-    std::string word;
-    std::uint32_t task = 0;
-    int tick = 0;
-    for (std::string line; std::getline(in, line);) {
-      std::istringstream fields(line);
-      if (fields >> word >> task >> tick && word == "done") ++done[task];
-    }
-  }
-  return done;
-}
-
-// Tasks not done that dead robots made impossible: a cell of the task is where a dead robot may
-// be (`dead_cells`), or no survivor (at `survivors`) can reach the task's cells around them.
-// Such a task is excused, like a survivor's goal held by a dead robot; it is not lost.
-std::set<std::uint32_t> impossibleTasks(const mrp::Scenario& scenario,
-                                        const std::map<std::uint32_t, int>& done,
-                                        std::vector<mrp::Cell> dead_cells,
-                                        const std::vector<mrp::Cell>& survivors) {
-  std::set<std::uint32_t> out;
-  if (dead_cells.empty()) return out;
-  for (const mrp::Cell s : survivors)
-    std::erase(dead_cells, s);  // a survivor stands there, so no dead robot does
-  const mrp::Grid grid = scenario.grid.withBlocked(dead_cells);
-  for (const mrp::TaskSpec& t : scenario.tasks) {
-    if (done.count(t.id)) continue;
-    const mrp::Cell delivery = scenario.grid.cellOf(t.goal);
-    const mrp::Cell first = t.pickup ? scenario.grid.cellOf(*t.pickup) : delivery;
-    const mrp::DistanceTable to_first(grid, first);
-    bool possible = mrp::DistanceTable(grid, delivery).reachable(first);
-    possible = possible && std::any_of(survivors.begin(), survivors.end(),
-                                       [&](mrp::Cell s) { return to_first.reachable(s); });
-    if (!possible) out.insert(t.id);
-  }
-  return out;
 }
 
 int run(const RunOptions& opt) {
@@ -662,12 +618,12 @@ int run(const RunOptions& opt) {
       // With tasks, arriving at the parking goals is not enough: every task must be done.
       if (!scenario.tasks.empty() && tick != last_shown &&
           arrived + static_cast<int>(killed.size()) == static_cast<int>(n)) {
-        const auto done = taskCompletions(log_dir);
+        const auto done = mrp::runner::taskCompletions(log_dir);
         std::vector<mrp::Cell> survivors;
         for (const auto& [id, p] : peers)
           if (!killed.count(id) && p.cell != mrp::kNoCell) survivors.push_back(p.cell);
-        const auto impossible =
-            impossibleTasks(scenario, done, {dead_cells.begin(), dead_cells.end()}, survivors);
+        const auto impossible = mrp::runner::impossibleTasks(
+            scenario, done, {dead_cells.begin(), dead_cells.end()}, survivors);
         tasks_all_done = done.size() + impossible.size() == scenario.tasks.size();
       }
       if (arrived + static_cast<int>(killed.size()) == static_cast<int>(n) && everyone_launched &&
@@ -822,14 +778,14 @@ int run(const RunOptions& opt) {
     if (conflict_lines.size() < 50) conflict_lines.push_back(mrp::describe(c, instance));
   }
   // Every task done exactly once (the market's invariant, DESIGN.md 5), from the task logs.
-  const std::map<std::uint32_t, int> completions = taskCompletions(log_dir);
+  const std::map<std::uint32_t, int> completions = mrp::runner::taskCompletions(log_dir);
   std::vector<mrp::Cell> survivor_cells;
   for (std::size_t i = 0; i < n; ++i) {
     if (!killed.count(scenario.robots[i].id) && !executed[i].empty())
       survivor_cells.push_back(executed[i].back());
   }
   const std::set<std::uint32_t> impossible =
-      impossibleTasks(scenario, completions, dead_cells, survivor_cells);
+      mrp::runner::impossibleTasks(scenario, completions, dead_cells, survivor_cells);
   int tasks_done = 0;
   int tasks_lost = 0;
   int tasks_doubled = 0;
@@ -880,6 +836,7 @@ int run(const RunOptions& opt) {
                         {"agent_memory", memory},
                         {"robots", robots}};
   report.update(totals_agent);
+  if (!scenario.tasks.empty()) report["market"] = mrp::runner::marketFigures(scenario, log_dir);
   if (coordinated) {
     std::ifstream out(coordinator_out);
     std::vector<std::string> said;
@@ -932,6 +889,12 @@ int run(const RunOptions& opt) {
     std::cout << "tasks    " << tasks_done << "/" << scenario.tasks.size() << " done, lost "
               << tasks_lost << ", done twice " << tasks_doubled
               << ", made impossible by dead robots " << tasks_impossible.size() << "\n";
+    const auto& m = report["market"];
+    std::cout << "market   allocation cost " << m["executed_cost"] << " (initial "
+              << m["initial_cost"] << ", in-process market " << m["in_process_cost"];
+    if (m.contains("optimum")) std::cout << ", one-task-per-robot optimum " << m["optimum"];
+    std::cout << "), trades " << m["trades"] << ", market messages " << m["messages"]
+              << ", slowest robot quiet after " << m["slowest_quiet_s"] << " s\n";
   }
   if (!failure.empty()) std::cout << "failure  " << failure << "\n";
   for (const auto& line : conflict_lines)

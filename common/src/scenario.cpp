@@ -637,6 +637,19 @@ int Scenario::indexOf(RobotId id) const {
   return -1;
 }
 
+std::vector<Task> scenarioTasks(const Scenario& scenario) {
+  std::vector<Task> tasks;
+  for (const TaskSpec& spec : scenario.tasks) {
+    Task t;
+    t.id = spec.id;
+    if (spec.pickup) t.pickup = scenario.grid.cellOf(*spec.pickup);
+    t.delivery = scenario.grid.cellOf(spec.goal);
+    t.release_tick = spec.release_tick;
+    tasks.push_back(t);
+  }
+  return tasks;
+}
+
 Scenario loadScenario(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::error_code ec;

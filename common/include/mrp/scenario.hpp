@@ -11,6 +11,7 @@
 #include "mrp/grid.hpp"
 #include "mrp/instance.hpp"
 #include "mrp/prioritized_planner.hpp"
+#include "mrp/task.hpp"
 
 namespace mrp {
 
@@ -106,5 +107,7 @@ struct Scenario {
 Scenario loadScenario(const std::filesystem::path& file);
 /// Same from text; `origin` names the file in messages and anchors relative paths.
 Scenario parseScenario(const std::string& yaml_text, const std::filesystem::path& origin);
+/// The scenario's tasks as the market sees them, in the order listed (every robot uses it).
+std::vector<Task> scenarioTasks(const Scenario& scenario);
 
 }  // namespace mrp

@@ -1,0 +1,38 @@
+// What the runner reports about the task market (docs/market.md), from the agents' task logs
+// (robot-ID.tasks.log, lines "done TASK TICK") and summaries, with references computed here on
+// the same instance.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <vector>
+
+#include "mrp/grid.hpp"
+#include "mrp/scenario.hpp"
+
+namespace mrp::runner {
+
+/// How often each task was done.
+std::map<std::uint32_t, int> taskCompletions(const std::filesystem::path& log_dir);
+
+/// Tasks not done that dead robots made impossible: a cell of the task is where a dead robot may
+/// be (`dead_cells`), or no survivor (at `survivors`) can reach the task's cells around them.
+/// Such a task is excused, like a survivor's goal held by a dead robot; it is not lost.
+std::set<std::uint32_t> impossibleTasks(const Scenario& scenario,
+                                        const std::map<std::uint32_t, int>& done,
+                                        std::vector<Cell> dead_cells,
+                                        const std::vector<Cell>& survivors);
+
+/// The allocation the robots reached over DDS against references on the same instance:
+/// `executed_cost`, the route cost (moves, BFS distances) of the tasks each robot did, in the
+/// order it did them, from its start; `initial_cost` and `in_process_cost` of the in-process
+/// market (mrp::simulateAuction, the same protocol: single-task trades, unlimited capacity, the
+/// same initial allocation); `optimum` (Hungarian, one task per robot) when there are as many
+/// tasks as robots; and the agents' own market figures (trades, rounds, messages, time to go
+/// quiet).
+nlohmann::json marketFigures(const Scenario& scenario, const std::filesystem::path& log_dir);
+
+}  // namespace mrp::runner
