@@ -278,8 +278,8 @@ void RobotAgent::declareDead(PeerView& p) {
     std::vector<Cell> blocked;
     for (const auto& [id, q] : peers_) {
       if (q.alive) continue;
-      const std::vector<Cell> cells = q.deadCells();
-      blocked.insert(blocked.end(), cells.begin(), cells.end());
+      for (const Cell c : q.deadCells())
+        if (!standsOn(c)) blocked.push_back(c);
     }
     market_->peerDead(p.id, blocked);
   }
@@ -336,6 +336,7 @@ void RobotAgent::replanIfNeeded(int now) {
         // A dead robot is an obstacle for ever: replan if it stands on what is left of our way.
         const int first_step = ref == &*executing_ ? step_ : 0;
         for (const Cell dead : p.deadCells()) {
+          if (standsOn(dead)) continue;
           for (std::size_t k = static_cast<std::size_t>(first_step); k < ref->path.cells.size();
                ++k) {
             if (ref->path.cells[k] == dead) need = true;
@@ -365,7 +366,10 @@ void RobotAgent::replanIfNeeded(int now) {
     yielding_to_.reset();
     waiting_for_us_.clear();
   } else if ((need || escape) && now != last_plan_failure_tick_) {
-    if (!plan(now, escape) && need) conflict_unresolved_ = true;  // try again next tick
+    // No way past the robots parked for good above us: plan through their cells anyway. We
+    // then wait at such a cell and its robot steps aside (peerWaitingForOurCell).
+    const bool planned = plan(now, escape) || (now >= 0 && plan(now, escape, true));
+    if (!planned && need) conflict_unresolved_ = true;  // try again next tick
   } else if (need) {
     conflict_unresolved_ = true;
   }
@@ -427,8 +431,8 @@ SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& tabl
   std::vector<Cell> dead;
   for (const auto& [id, p] : peers_) {
     if (p.alive) continue;
-    const std::vector<Cell> cells = p.deadCells();
-    dead.insert(dead.end(), cells.begin(), cells.end());
+    for (const Cell c : p.deadCells())
+      if (!standsOn(c)) dead.push_back(c);
   }
   const Grid without_dead = instance_.grid.withBlocked(dead);
   if (!without_dead.passable(anchor) || DistanceTable(without_dead, self_.goal).reachable(anchor))
@@ -496,7 +500,14 @@ void RobotAgent::keepOutOfTheWayOf(ReservationTable& table, const PeerView& p, i
   }
 }
 
-bool RobotAgent::plan(int now, bool escape) {
+bool RobotAgent::parkedForGood(const PeerView& p) const {
+  if (p.status == PeerStatus::Arrived) return true;
+  const TimedPath* plan = p.executingPlan();
+  return plan && p.latestVersion() == p.executing_version &&
+         p.step_index + 1 >= static_cast<int>(plan->cells.size());
+}
+
+bool RobotAgent::plan(int now, bool escape, bool through_parked) {
   const Stopwatch watch;
   planned_against_ = higherPriorityVersions();
   const int from = std::max(now, 0);
@@ -508,7 +519,11 @@ bool RobotAgent::plan(int now, bool escape) {
     if (yielding_to_ == id) keepOutOfTheWayOf(table, p, now, anchor_tick);
     if (!p.alive) {
       for (const Cell dead : p.deadCells())
-        table.reserveForever(dead, 0);
+        if (!standsOn(dead)) table.reserveForever(dead, 0);
+      continue;
+    }
+    if (through_parked && p.cell != kNoCell && parkedForGood(p)) {
+      table.reserveVertexRange(p.cell, from, from + config_.patience_ticks);
       continue;
     }
     if (p.priority < priority_) {

@@ -77,7 +77,11 @@ class RobotAgent {
   // Main loop steps, called with mutex_ held.
   int currentTick() const;
   void replanIfNeeded(int now);
-  bool plan(int now, bool escape);
+  /// `through_parked`: robots parked for good (parkedForGood) hold their cells only for the
+  /// patience window, not for ever.
+  bool plan(int now, bool escape, bool through_parked = false);
+  /// At its goal, or at the end of the plan it executes: it will not move by itself.
+  bool parkedForGood(const PeerView& p) const;
   /// A peer that has waited `patience` ticks to enter the cell where we stay for good.
   std::optional<RobotId> peerWaitingForOurCell(int now);
   void keepOutOfTheWayOf(ReservationTable& table, const PeerView& p, int now,
@@ -162,6 +166,8 @@ class RobotAgent {
   std::uint32_t checked_version_ = 0;  // own plan version last checked for conflicts
   bool conflict_unresolved_ = false;
   Cell cell_;
+  /// True for the cell we are in: a dead robot's possible cells that we hold are not its.
+  bool standsOn(Cell c) const { return entered_ && c == cell_; }
   int step_ = 0;
   bool entered_ = true;
   int blocked_ticks_ = 0;
