@@ -290,7 +290,11 @@ void RobotAgent::detectSilentPeers() {
   // the same kind is alive (eProsima/Fast-DDS#4373), so the lease is also kept here, on the
   // arrival times of state samples, which every robot sends each tick.
   const auto now = std::chrono::steady_clock::now();
-  const auto lease = std::chrono::milliseconds(participant_->livelinessLeaseMs());
+  // Before the start a false death costs much (the market reclaims the robot's tasks, everyone
+  // below replans, and the extra traffic starves more processes) and a real one little (nobody
+  // moves yet): a longer lease then.
+  const int lease_ms = participant_->livelinessLeaseMs() * (currentTick() < 0 ? 3 : 1);
+  const auto lease = std::chrono::milliseconds(lease_ms);
   for (auto& [id, p] : peers_) {
     if (p.alive && p.has_state && now - p.last_heard > lease) declareDead(p);
   }

@@ -216,7 +216,12 @@ std::uint64_t MarketAgent::version() const {
 bool MarketAgent::ready() const {
   std::lock_guard lock(mutex_);
   const std::int64_t now = nowMs();
-  return (quiet_since_ms_ >= 0 && now - quiet_since_ms_ >= 1000) || now - started_ms_ >= 20000;
+  // The cap is a safety net only: planning while the market still trades makes every trade
+  // ripple through the plans of all robots below, and the acknowledgements that follow starve
+  // a small machine until live robots look dead (25 robots on 2 cores: hundreds of false
+  // deaths a minute). So it grows with the fleet.
+  const std::int64_t cap_ms = 20000 + 2000 * static_cast<std::int64_t>(scenario_.robots.size());
+  return (quiet_since_ms_ >= 0 && now - quiet_since_ms_ >= 1000) || now - started_ms_ >= cap_ms;
 }
 
 nlohmann::json MarketAgent::summary() const {
