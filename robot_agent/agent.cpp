@@ -196,6 +196,7 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
     dirty_peers_.insert(p.id);
     higher_versions_dirty_ = true;
     ++revived_peers_;
+    revived_since_plan_ = true;
     if (market_) market_->peerAlive(p.id);
   }
   peers_changed_ = true;
@@ -327,6 +328,10 @@ void RobotAgent::replanIfNeeded(int now) {
   }
   bool need = (!executing_ && !pending_) || (market_ && marketReplanDue());
   const OwnPlan* ref = pending_ ? &*pending_ : executing_ ? &*executing_ : nullptr;
+  // A plan that stops short of our goal was made while dead robots cut us off from it; a robot
+  // we took for dead (only cut off from us, or starved) that reports again may reopen the way.
+  if (revived_since_plan_ && ref && ref->path.cells.back() != self_.goal) need = true;
+  revived_since_plan_ = false;
   if (ref) {
     // Only what changed since the last look needs checking (a plan found conflict-free stays
     // so for later ticks); a new plan of ours is checked against everyone.

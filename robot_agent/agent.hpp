@@ -168,6 +168,7 @@ class RobotAgent {
   Cell cell_;
   /// True for the cell we are in: a dead robot's possible cells that we hold are not its.
   bool standsOn(Cell c) const { return entered_ && c == cell_; }
+  bool revived_since_plan_ = false;  // a peer we had declared dead reported again
   int step_ = 0;
   bool entered_ = true;
   int blocked_ticks_ = 0;

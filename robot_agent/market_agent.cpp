@@ -56,7 +56,10 @@ MarketAgent::MarketAgent(const Scenario& scenario, RobotId self, Cell start,
   MarketOptions options;
   // Long enough for discovery and, under loss, for a repair or two of every bid.
   options.bid_timeout_ms = std::max<std::int64_t>(1000, 5 * scenario.step_ms);
-  options.resend_ms = std::max<std::int64_t>(200, scenario.step_ms);
+  // DDS delivers reliably (and TRANSIENT_LOCAL to late joiners): a resend is for a peer that
+  // restarted, not for lost samples, and every resent offer draws every bid again.
+  options.resend_ms = 5 * options.bid_timeout_ms;
+  options.silent_losing_bids = true;
   options.orphan_grace_ms = options.bid_timeout_ms;
   node_ =
       std::make_unique<MarketNode>(self, fleet, scenarioTasks(scenario), *model_, start, options);
@@ -238,6 +241,7 @@ nlohmann::json MarketAgent::summary() const {
           {"reclaimed", s.reclaimed},
           {"sent", s.sent},
           {"sent_total", s.sent_total},
+          {"bids_withheld", s.bids_withheld},
           {"received", s.received},
           {"rejected", s.rejected},
           {"rejected_total", s.rejected_total},

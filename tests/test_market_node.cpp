@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <random>
@@ -238,6 +239,34 @@ TEST(MarketNode, WithoutFaultsEveryTaskEndsWithOneOwnerAndTheCostDrops) {
     EXPECT_GT(sold, 0) << "seed " << seed;
     net.finishAndExpectEachDoneOnce();
   }
+}
+
+TEST(MarketNode, SilentLosingBidsReachTheSameKindOfAllocationWithFarFewerBids) {
+  // As over DDS: bids that cannot beat the price stay home, offers are not re-sent.
+  MarketOptions silent;
+  silent.silent_losing_bids = true;
+  silent.resend_ms = 5 * silent.bid_timeout_ms;
+  std::int64_t bids_loud = 0;
+  std::int64_t bids_silent = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Net loud(8, 16, seed, {});
+    Net quiet(8, 16, seed, {}, silent);
+    ASSERT_TRUE(loud.runToQuiet(120000)) << "seed " << seed;
+    ASSERT_TRUE(quiet.runToQuiet(600000)) << "seed " << seed;
+    quiet.expectOneOwnerEach();
+    EXPECT_LE(quiet.totalCost(), quiet.initialCost()) << "seed " << seed;
+    const AuctionResult sim = simulateAuction(*quiet.cache, quiet.starts, quiet.tasks,
+                                              quiet.initialOwnerIndex(), 0.5, {});
+    EXPECT_LE(quiet.totalCost(), sim.total_cost * 3 / 2 + 2) << "seed " << seed;
+    for (const auto& n : loud.nodes)
+      bids_loud += n->stats().sent.count("bid") ? n->stats().sent.at("bid") : 0;
+    for (const auto& n : quiet.nodes)
+      bids_silent += n->stats().sent.count("bid") ? n->stats().sent.at("bid") : 0;
+    quiet.finishAndExpectEachDoneOnce();
+  }
+  std::cout << "bids sent over 10 instances: " << bids_loud << " loud, " << bids_silent
+            << " silent\n";
+  EXPECT_LT(bids_silent * 4, bids_loud);
 }
 
 TEST(MarketNode, LossDuplicationAndReorderingStillGiveOneOwnerEach) {

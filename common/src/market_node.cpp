@@ -275,6 +275,10 @@ std::vector<MarketMessage> MarketNode::handle(const MarketMessage& m, std::int64
       bid.amount = ins.added_cost >= kInfeasibleTaskCost
                        ? kNoBid
                        : static_cast<double>(ins.added_cost) + options_.epsilon;
+      if (options_.silent_losing_bids && !(bid.amount < m.amount)) {
+        ++stats_.bids_withheld;
+        break;
+      }
       send(bid, out);
       break;
     }

@@ -71,6 +71,10 @@ struct MarketOptions {
   std::int64_t bid_timeout_ms = 1000;
   /// Open offers and awards are sent again this often (their answers may have been lost).
   std::int64_t resend_ms = 200;
+  /// A robot whose bid would not beat the offer's price sends none: it could not win, and
+  /// every bid reaches every robot on a broadcast transport (N - 1 bids to N - 1 readers per
+  /// offer). The auction then closes at its timeout unless every live peer did bid.
+  bool silent_losing_bids = false;
   /// Every record this robot wrote is sent again this often; 0: never (over DDS the records are
   /// TRANSIENT_LOCAL and reliable, so this is for transports that lose messages for good).
   std::int64_t announce_ms = 0;
@@ -91,6 +95,7 @@ struct MarketStats {
   std::int64_t reclaimed = 0;
   std::map<std::string, std::int64_t> sent;  // by message kind
   std::int64_t sent_total = 0;
+  std::int64_t bids_withheld = 0;  // silent_losing_bids: bids that could not have won
   std::int64_t received = 0;
   std::map<std::string, std::int64_t> rejected;  // by reason
   std::int64_t rejected_total = 0;
