@@ -339,6 +339,8 @@ void RobotAgent::replanIfNeeded(int now) {
     for (const auto& [id, p] : peers_) {
       if (!all && !dirty_peers_.count(id)) continue;
       if (p.alive && p.priority < priority_) {
+        // A plan made through parked robots conflicts with them on purpose: they will yield.
+        if (ref->through_parked && parkedForGood(p)) continue;
         const TimedPath* theirs = p.latestPlan();
         if (theirs && firstConflict(ref->path, *theirs, from)) need = true;
       } else if (!p.alive) {
@@ -571,6 +573,7 @@ bool RobotAgent::plan(int now, bool escape, bool through_parked) {
   }
   planned_waypoints_ = std::move(waypoints);
   OwnPlan p{self_.id, priority_, next_version_++, TimedPath{anchor_tick, result.path}};
+  p.through_parked = through_parked;
   if (p.version > 1) ++replans_;
   publishReservation(p);
   pending_ = std::move(p);

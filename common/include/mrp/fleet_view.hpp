@@ -88,6 +88,9 @@ struct OwnPlan {
   PriorityKey priority;
   std::uint32_t version = 0;
   TimedPath path;
+  /// Planned through the cells of robots parked for good, which will step aside when we wait
+  /// at them: conflicts with those robots are expected and no reason to replan.
+  bool through_parked = false;
 };
 
 /// Why a move is not allowed now, for logs and statistics.
