@@ -330,7 +330,14 @@ void RobotAgent::replanIfNeeded(int now) {
   const OwnPlan* ref = pending_ ? &*pending_ : executing_ ? &*executing_ : nullptr;
   // A plan that stops short of our goal was made while dead robots cut us off from it; a robot
   // we took for dead (only cut off from us, or starved) that reports again may reopen the way.
-  if (revived_since_plan_ && ref && ref->path.cells.back() != self_.goal) need = true;
+  // The plan may also have been made with a view of the dead that changed since: look again
+  // every patience ticks whether the way is open.
+  if (ref && ref->path.cells.back() != self_.goal && now >= 0) {
+    if (revived_since_plan_ || now - last_cut_off_check_tick_ >= config_.patience_ticks) {
+      last_cut_off_check_tick_ = now;
+      if (!cutOffFromGoal(entered_ ? cell_ : self_.start)) need = true;
+    }
+  }
   revived_since_plan_ = false;
   if (ref) {
     // Only what changed since the last look needs checking (a plan found conflict-free stays
@@ -435,19 +442,27 @@ void RobotAgent::reserveOverduePath(ReservationTable& table, const PeerView& p, 
   table.reservePath(rest, anchor_tick);
 }
 
-SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
-                                                    int anchor_tick) const {
-  // When dead robots cut us off from our goal for ever, staying where we are may block the
-  // way of others: go as close to the goal as we still can, where we are out of the way.
+std::vector<Cell> RobotAgent::deadCellsNotOurs() const {
   std::vector<Cell> dead;
   for (const auto& [id, p] : peers_) {
     if (p.alive) continue;
     for (const Cell c : p.deadCells())
       if (!standsOn(c)) dead.push_back(c);
   }
-  const Grid without_dead = instance_.grid.withBlocked(dead);
-  if (!without_dead.passable(anchor) || DistanceTable(without_dead, self_.goal).reachable(anchor))
-    return {};  // not cut off: only busy, keep trying as usual
+  return dead;
+}
+
+bool RobotAgent::cutOffFromGoal(Cell from) const {
+  const Grid without_dead = instance_.grid.withBlocked(deadCellsNotOurs());
+  return without_dead.passable(from) && !DistanceTable(without_dead, self_.goal).reachable(from);
+}
+
+SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
+                                                    int anchor_tick) const {
+  // When dead robots cut us off from our goal for ever, staying where we are may block the
+  // way of others: go as close to the goal as we still can, where we are out of the way.
+  if (!cutOffFromGoal(anchor)) return {};  // only busy: keep trying as usual
+  const Grid without_dead = instance_.grid.withBlocked(deadCellsNotOurs());
   const DistanceTable from_here(without_dead, anchor);
   std::vector<Cell> candidates;
   for (Cell c = 0; c < without_dead.size(); ++c) {

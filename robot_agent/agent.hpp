@@ -169,6 +169,11 @@ class RobotAgent {
   /// True for the cell we are in: a dead robot's possible cells that we hold are not its.
   bool standsOn(Cell c) const { return entered_ && c == cell_; }
   bool revived_since_plan_ = false;  // a peer we had declared dead reported again
+  int last_cut_off_check_tick_ = -1;
+  /// Every cell a dead robot may hold, less the one we stand in.
+  std::vector<Cell> deadCellsNotOurs() const;
+  /// True if dead robots close every way from `from` to our goal.
+  bool cutOffFromGoal(Cell from) const;
   int step_ = 0;
   bool entered_ = true;
   int blocked_ticks_ = 0;
