@@ -276,13 +276,7 @@ void RobotAgent::declareDead(PeerView& p) {
   peers_changed_ = true;
   if (market_) {
     // Where the dead may be is closed for ever, to the market's costs too.
-    std::vector<Cell> blocked;
-    for (const auto& [id, q] : peers_) {
-      if (q.alive) continue;
-      for (const Cell c : q.deadCells())
-        if (!standsOn(c)) blocked.push_back(c);
-    }
-    market_->peerDead(p.id, blocked);
+    market_->peerDead(p.id, deadCellsNotOurs());
   }
 }
 
@@ -335,7 +329,8 @@ void RobotAgent::replanIfNeeded(int now) {
   if (ref && ref->path.cells.back() != self_.goal && now >= 0) {
     if (revived_since_plan_ || now - last_cut_off_check_tick_ >= config_.patience_ticks) {
       last_cut_off_check_tick_ = now;
-      if (!cutOffFromGoal(entered_ ? cell_ : self_.start)) need = true;
+      const Grid without_dead = instance_.grid.withBlocked(deadCellsNotOurs());
+      if (!cutOffFromGoal(without_dead, entered_ ? cell_ : self_.start)) need = true;
     }
   }
   revived_since_plan_ = false;
@@ -452,8 +447,7 @@ std::vector<Cell> RobotAgent::deadCellsNotOurs() const {
   return dead;
 }
 
-bool RobotAgent::cutOffFromGoal(Cell from) const {
-  const Grid without_dead = instance_.grid.withBlocked(deadCellsNotOurs());
+bool RobotAgent::cutOffFromGoal(const Grid& without_dead, Cell from) const {
   return without_dead.passable(from) && !DistanceTable(without_dead, self_.goal).reachable(from);
 }
 
@@ -461,8 +455,8 @@ SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& tabl
                                                     int anchor_tick) const {
   // When dead robots cut us off from our goal for ever, staying where we are may block the
   // way of others: go as close to the goal as we still can, where we are out of the way.
-  if (!cutOffFromGoal(anchor)) return {};  // only busy: keep trying as usual
   const Grid without_dead = instance_.grid.withBlocked(deadCellsNotOurs());
+  if (!cutOffFromGoal(without_dead, anchor)) return {};  // only busy: keep trying as usual
   const DistanceTable from_here(without_dead, anchor);
   std::vector<Cell> candidates;
   for (Cell c = 0; c < without_dead.size(); ++c) {

@@ -172,8 +172,9 @@ class RobotAgent {
   int last_cut_off_check_tick_ = -1;
   /// Every cell a dead robot may hold, less the one we stand in.
   std::vector<Cell> deadCellsNotOurs() const;
-  /// True if dead robots close every way from `from` to our goal.
-  bool cutOffFromGoal(Cell from) const;
+  /// True if the dead robots' cells (closed in `without_dead`) close every way from `from` to
+  /// our goal.
+  bool cutOffFromGoal(const Grid& without_dead, Cell from) const;
   int step_ = 0;
   bool entered_ = true;
   int blocked_ticks_ = 0;

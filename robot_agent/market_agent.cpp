@@ -111,6 +111,9 @@ void MarketAgent::onSample(const mrp::msg::MarketMessage& w, const dds::Handle& 
 
 void MarketAgent::logRecordChanges() {
   // Every ownership change we saw, for post-mortems (comment lines: the runner skips them).
+  // Called after every sample and poll: look only when some record changed.
+  if (node_->recordVersion() == logged_record_version_) return;
+  logged_record_version_ = node_->recordVersion();
   const std::vector<Task>& tasks = node_->tasks();
   logged_records_.resize(tasks.size());
   for (std::size_t k = 0; k < tasks.size(); ++k) {

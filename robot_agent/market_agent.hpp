@@ -84,6 +84,7 @@ class MarketAgent {
   std::int64_t done_count_ = 0;
   std::ofstream log_;
   std::vector<OwnershipRecord> logged_records_;
+  std::uint64_t logged_record_version_ = static_cast<std::uint64_t>(-1);
   int tick_ = -1;
 };
 

@@ -70,7 +70,7 @@ std::set<std::uint32_t> impossibleTasks(const Scenario& scenario,
     const Cell delivery = scenario.grid.cellOf(t.goal);
     const Cell first = t.pickup ? scenario.grid.cellOf(*t.pickup) : delivery;
     const DistanceTable to_first(grid, first);
-    bool possible = DistanceTable(grid, delivery).reachable(first);
+    bool possible = first == delivery || DistanceTable(grid, delivery).reachable(first);
     possible = possible && std::any_of(survivors.begin(), survivors.end(),
                                        [&](Cell s) { return to_first.reachable(s); });
     if (!possible) out.insert(t.id);

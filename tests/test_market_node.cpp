@@ -366,7 +366,9 @@ TEST(MarketNode, AnOrphanOnlySomeSurvivorsKnowOfIsReclaimedAfterTheGrace) {
   accept.task = 101;
   accept.sender = 12;
   accept.record = {2, RecordKind::Accept, 12};
+  const std::uint64_t records_before = seller.recordVersion();
   seller.handle(accept, 0);
+  EXPECT_NE(seller.recordVersion(), records_before);
   net.alive[2] = false;
   net.broadcast(0, lowest.peerDead(12));      // reclaims 102, which 12 had from the start
   EXPECT_TRUE(seller.peerDead(12).empty());   // not the lowest: no reclaim yet

@@ -90,6 +90,27 @@ void MarketNode::send(MarketMessage m, std::vector<MarketMessage>& out) {
   out.push_back(m);
 }
 
+MarketMessage MarketNode::auctionMessage() const {
+  MarketMessage m;
+  m.kind = auction_->awarding ? MarketMsgKind::Award : MarketMsgKind::Offer;
+  m.task = auction_->task;
+  m.record = auction_->record;
+  m.auction = auction_->number;
+  m.to = auction_->awarding ? auction_->winner : 0;
+  m.amount = std::max(0.0, auction_->price);
+  return m;
+}
+
+MarketMessage MarketNode::answerTo(const MarketMessage& m, MarketMsgKind kind) {
+  MarketMessage answer;
+  answer.kind = kind;
+  answer.task = m.task;
+  answer.record = m.record;
+  answer.to = m.sender;
+  answer.auction = m.auction;
+  return answer;
+}
+
 MarketMessage MarketNode::ownership(std::size_t k) const {
   MarketMessage m;
   m.kind = MarketMsgKind::Ownership;
@@ -144,6 +165,7 @@ bool MarketNode::adopt(std::size_t k, const OwnershipRecord& r, std::vector<Mark
   const TaskId id = tasks_[k].id;
   const bool was_mine = mine(s);
   s.record = r;
+  ++record_version_;
   const bool is_mine = mine(s);
   if (was_mine && !is_mine) {
     if (const std::size_t i = bundle_.find(id); i < bundle_.size()) {
@@ -265,12 +287,7 @@ std::vector<MarketMessage> MarketNode::handle(const MarketMessage& m, std::int64
         reject("stale epoch");
         break;
       }
-      MarketMessage bid;
-      bid.kind = MarketMsgKind::Bid;
-      bid.task = m.task;
-      bid.record = m.record;
-      bid.to = m.sender;
-      bid.auction = m.auction;
+      MarketMessage bid = answerTo(m, MarketMsgKind::Bid);
       const TaskInsertion ins = bundle_.insertion(tasks_[k]);
       bid.amount = ins.added_cost >= kInfeasibleTaskCost
                        ? kNoBid
@@ -303,12 +320,7 @@ std::vector<MarketMessage> MarketNode::handle(const MarketMessage& m, std::int64
         send(again, out);
         break;
       }
-      MarketMessage answer;
-      answer.kind = MarketMsgKind::Decline;
-      answer.task = m.task;
-      answer.record = m.record;
-      answer.to = m.sender;
-      answer.auction = m.auction;
+      const MarketMessage answer = answerTo(m, MarketMsgKind::Decline);
       if (declined_.count(key)) {
         send(answer, out);
         break;
@@ -373,14 +385,7 @@ void MarketNode::closeAuction(std::int64_t now_ms, std::vector<MarketMessage>& o
   a.winner = best;
   a.price = price;
   a.sent_ms = now_ms;
-  MarketMessage award;
-  award.kind = MarketMsgKind::Award;
-  award.task = a.task;
-  award.record = a.record;
-  award.to = best;
-  award.auction = a.number;
-  award.amount = price;
-  send(award, out);
+  send(auctionMessage(), out);
 }
 
 void MarketNode::startNextAuction(std::int64_t now_ms, std::vector<MarketMessage>& out) {
@@ -421,14 +426,8 @@ void MarketNode::startNextAuction(std::int64_t now_ms, std::vector<MarketMessage
   a.opened_ms = now_ms;
   a.sent_ms = now_ms;
   ++stats_.auctions;
-  MarketMessage offer;
-  offer.kind = MarketMsgKind::Offer;
-  offer.task = a.task;
-  offer.record = a.record;
-  offer.auction = a.number;
-  offer.amount = std::max(0.0, a.price);
   auction_ = std::move(a);
-  send(offer, out);
+  send(auctionMessage(), out);
 }
 
 std::vector<MarketMessage> MarketNode::poll(std::int64_t now_ms, int tick) {
@@ -448,14 +447,7 @@ std::vector<MarketMessage> MarketNode::poll(std::int64_t now_ms, int tick) {
     if (!a.awarding) closeAuction(now_ms, out);
     if (auction_ && now_ms - auction_->sent_ms >= options_.resend_ms) {
       auction_->sent_ms = now_ms;
-      MarketMessage m;
-      m.kind = auction_->awarding ? MarketMsgKind::Award : MarketMsgKind::Offer;
-      m.task = auction_->task;
-      m.record = auction_->record;
-      m.auction = auction_->number;
-      m.to = auction_->awarding ? auction_->winner : 0;
-      m.amount = std::max(0.0, auction_->price);
-      send(m, out);
+      send(auctionMessage(), out);
     }
   }
   reclaimLongOrphans(now_ms, out);

@@ -135,6 +135,8 @@ class MarketNode {
   TaskCost cost() const { return bundle_.cost(); }
   /// Changes whenever route() does.
   std::uint64_t routeVersion() const { return route_version_; }
+  /// Changes whenever record() of any task does.
+  std::uint64_t recordVersion() const { return record_version_; }
   /// True if we own the task and may do it now (not while it is being awarded away).
   bool mayComplete(TaskId id) const;
   bool owns(TaskId id) const;
@@ -177,6 +179,10 @@ class MarketNode {
   void startNextAuction(std::int64_t now_ms, std::vector<MarketMessage>& out);
   void send(MarketMessage m, std::vector<MarketMessage>& out);
   MarketMessage ownership(std::size_t k) const;
+  /// The open auction's offer, or its award once awarding.
+  MarketMessage auctionMessage() const;
+  /// An answer (bid or decline) to the offer or award `m`.
+  static MarketMessage answerTo(const MarketMessage& m, MarketMsgKind kind);
   void changed();
   void reject(const std::string& why);
 
@@ -189,6 +195,7 @@ class MarketNode {
   MarketOptions options_;
   TaskBundle bundle_;
   std::uint64_t route_version_ = 0;
+  std::uint64_t record_version_ = 0;
 
   std::optional<Auction> auction_;
   std::uint32_t next_auction_ = 1;
