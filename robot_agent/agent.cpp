@@ -91,10 +91,10 @@ RobotAgent::RobotAgent(AgentConfig config)
   reservation_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
       *participant_, dds::kReservationTopic,
       [this](const auto& r, const auto& w) { onReservation(r, w); },
-      [this](const auto& w) { onWriterLost(w); });
+      [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); });
   state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
       *participant_, dds::kStateTopic, [this](const auto& s, const auto& w) { onState(s, w); },
-      [this](const auto& w) { onWriterLost(w); });
+      [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); });
   if (config_.coordinated) {
     coordinator_deadline_ =
         std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.coordinator_wait_ms);
@@ -259,8 +259,12 @@ void RobotAgent::onControl(const mrp::msg::Control& c) {
   wake_.notify_all();
 }
 
-void RobotAgent::onWriterLost(const dds::Handle& writer) {
+void RobotAgent::onWriterLost(const dds::Handle& writer, dds::WriterLoss why) {
   std::lock_guard lock(mutex_);
+  // Before the start, a large fleet starves processes of CPU for longer than the DDS lease, and
+  // a false death costs a round of replanning for everyone below; there the longer lease of
+  // detectSilentPeers decides, and only a participant that left counts at once.
+  if (why == dds::WriterLoss::LivelinessLost && currentTick() < 0) return;
   const auto it = writers_.find(writer);
   if (it == writers_.end()) return;
   declareDead(peer(it->second));
@@ -288,11 +292,23 @@ void RobotAgent::detectSilentPeers() {
   // Before the start a false death costs much (the market reclaims the robot's tasks, everyone
   // below replans, and the extra traffic starves more processes) and a real one little (nobody
   // moves yet): a longer lease then.
-  const int lease_ms = participant_->livelinessLeaseMs() * (currentTick() < 0 ? 3 : 1);
-  const auto lease = std::chrono::milliseconds(lease_ms);
+  const auto lease = silenceLease();
   for (auto& [id, p] : peers_) {
     if (p.alive && p.has_state && now - p.last_heard > lease) declareDead(p);
   }
+}
+
+std::chrono::milliseconds RobotAgent::silenceLease() const {
+  return std::chrono::milliseconds(participant_->livelinessLeaseMs() * (currentTick() < 0 ? 3 : 1));
+}
+
+std::chrono::microseconds RobotAgent::newsGap() const {
+  // Each state sample is one datagram per robot, so the fleet's extra states cost N^2 datagrams
+  // per round: keep them within about 20000 datagrams a second (50 us each), which two cores
+  // carry beside the per-tick states, but never wait longer than a tick.
+  const auto step = std::chrono::microseconds(1000 * config_.scenario.step_ms);
+  const auto fleet = static_cast<std::int64_t>(fleet_.size());
+  return std::clamp(std::chrono::microseconds(50 * fleet * fleet), step / 16, step);
 }
 
 int RobotAgent::currentTick() const {
@@ -401,9 +417,22 @@ const std::map<RobotId, std::uint32_t>& RobotAgent::higherPriorityVersions() con
 }
 
 bool RobotAgent::higherPrioritySettled() const {
+  // The plans above us are final when each was made against exactly the plans above it that we
+  // hold: then none of them has a reason to change. Checked from their reservations alone, so
+  // it holds one message after the last of them replanned, not one hop per robot later.
+  std::vector<const PeerView*> above;
   for (const auto& [id, p] : peers_) {
     if (!p.alive || !(p.priority < priority_) || p.plans.empty()) continue;
-    if (!p.settled || p.reported_latest_version != p.latestVersion()) return false;
+    if (p.reported_latest_version != p.latestVersion()) return false;  // a newer one is coming
+    above.push_back(&p);
+  }
+  std::sort(above.begin(), above.end(),
+            [](const PeerView* a, const PeerView* b) { return a->priority < b->priority; });
+  std::map<RobotId, std::uint32_t> versions_above;
+  for (const PeerView* p : above) {
+    const auto basis = p->bases.find(p->latestVersion());
+    if (basis == p->bases.end() || basis->second != versions_above) return false;
+    versions_above[p->id] = p->latestVersion();
   }
   return true;
 }
@@ -684,6 +713,15 @@ void RobotAgent::publishReservation(const OwnPlan& plan) {
   r.plan_version(plan.version);
   r.first_tick(plan.path.first_tick);
   r.cells(std::vector<std::int32_t>(plan.path.cells.begin(), plan.path.cells.end()));
+  std::vector<mrp::msg::BasisEntry> basis;
+  basis.reserve(planned_against_.size());
+  for (const auto& [id, version] : planned_against_) {
+    mrp::msg::BasisEntry b;
+    b.robot_id(id);
+    b.plan_version(version);
+    basis.push_back(b);
+  }
+  r.basis(std::move(basis));
   reservation_writer_->write(&r);
   ++messages_sent_;
 }
@@ -787,11 +825,16 @@ int RobotAgent::run() {
     // Before the epoch, and between decisions, keep the others informed. Acknowledgements and
     // changes of our own plan or settledness go out at once (a little throttled): the robots
     // below wait for them.
+    // Before the start nobody moves: between news a keep-alive within the silence lease is
+    // enough, and every sample saved is N datagrams saved while the fleet plans.
     const auto since_publish = Clock::now() - last_state_publish_;
-    if ((unpublishedNews() && since_publish >= step / 16) || since_publish >= step) {
+    const auto keep_alive = currentTick() < 0 ? std::max<Clock::duration>(step, silenceLease() / 4)
+                                              : Clock::duration(step);
+    if ((unpublishedNews() && since_publish >= newsGap()) || since_publish >= keep_alive) {
       publishState(std::max(last_tick_done_, -1));
     }
-    Clock::time_point wake_at = Clock::now() + (unpublishedNews() ? step / 16 : step / 2);
+    Clock::time_point wake_at =
+        Clock::now() + (unpublishedNews() ? Clock::duration(newsGap()) : Clock::duration(step / 2));
     if (epoch_ms_) {
       const auto next_tick = std::chrono::milliseconds(
           *epoch_ms_ + static_cast<std::uint64_t>(last_tick_done_ + 1) *

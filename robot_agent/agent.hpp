@@ -70,9 +70,13 @@ class RobotAgent {
   void onReservation(const mrp::msg::Reservation& r, const dds::Handle& writer);
   void onState(const mrp::msg::RobotState& s, const dds::Handle& writer);
   void onControl(const mrp::msg::Control& c);
-  void onWriterLost(const dds::Handle& writer);
+  void onWriterLost(const dds::Handle& writer, dds::WriterLoss why);
   void declareDead(PeerView& p);
   void detectSilentPeers();
+  // How long a peer may stay silent before it counts as dead.
+  std::chrono::milliseconds silenceLease() const;
+  // The shortest time between two state samples sent for news rather than for a tick.
+  std::chrono::microseconds newsGap() const;
 
   // Main loop steps, called with mutex_ held.
   int currentTick() const;

@@ -60,7 +60,18 @@ int main(int argc, char** argv) {
       reservation(live, {-5, 1000000}, 0);                           // outside the map
       if (blocked != mrp::kNoCell) reservation(live, {blocked}, 0);  // on an obstacle
       reservation(live, {0}, 100000000);                             // far in the future
-      reservation(live, std::vector<std::int32_t>(200000, 0), 0);    // oversized
+      {
+        mrp::msg::Reservation r;  // a plausible plan with a basis naming strangers
+        r.robot_id(live);
+        r.plan_version(1000 + static_cast<std::uint32_t>(round));
+        r.cells({scenario.grid.cellOf(scenario.robots.front().start)});
+        mrp::msg::BasisEntry stranger;
+        stranger.robot_id(9999);
+        stranger.plan_version(1);
+        r.basis(std::vector<mrp::msg::BasisEntry>(5000, stranger));
+        reservations->write(&r);
+      }
+      reservation(live, std::vector<std::int32_t>(200000, 0), 0);  // oversized
       mrp::msg::RobotState s;
       s.robot_id(live);  // forged id of a live robot
       s.tick(100000000);

@@ -57,12 +57,16 @@ std::uint64_t unixMs() {
 }
 
 /// Holds an flock on /tmp/mrp-domain-D.lock so parallel runs on one host use distinct domains.
+/// Picked domains come from 100-232 only: below that, tests and users fix their own (the
+/// integration tests use 60-89), and a picked one must not take theirs.
 class DomainLock {
+  static constexpr int kFirstPicked = 100, kPickable = 133;
+
  public:
   explicit DomainLock(int requested) {
-    const int first = requested >= 0 ? requested : 1 + static_cast<int>(::getpid() % 200);
-    for (int i = 0; i < (requested >= 0 ? 1 : 200); ++i) {
-      const int d = requested >= 0 ? requested : 1 + (first - 1 + i) % 200;
+    const int first = requested >= 0 ? requested : static_cast<int>(::getpid() % kPickable);
+    for (int i = 0; i < (requested >= 0 ? 1 : kPickable); ++i) {
+      const int d = requested >= 0 ? requested : kFirstPicked + (first + i) % kPickable;
       const std::string path = "/tmp/mrp-domain-" + std::to_string(d) + ".lock";
       fd_ = ::open(path.c_str(), O_CREAT | O_RDWR, 0666);
       if (fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) == 0) {
@@ -183,6 +187,29 @@ class Monitor {
       }
     }
     return true;
+  }
+
+  /// How far the fleet is from the start: robots with a plan, with a settled plan that they
+  /// execute, and with a plan that every other robot has seen.
+  struct Readiness {
+    int planned = 0, settled = 0, acknowledged = 0;
+  };
+  Readiness readiness(const std::vector<RobotId>& robots) const {
+    std::lock_guard lock(mutex_);
+    Readiness out;
+    for (RobotId r : robots) {
+      const mrp::PeerView& p = peers_.at(r);
+      if (p.plans.empty()) continue;
+      ++out.planned;
+      if (p.has_state && p.settled && p.executing_version == p.latestVersion()) ++out.settled;
+      const bool seen_by_all = std::all_of(robots.begin(), robots.end(), [&](RobotId o) {
+        if (o == r) return true;
+        const auto seen = peers_.at(o).seen.find(r);
+        return seen != peers_.at(o).seen.end() && seen->second.plan_version >= p.latestVersion();
+      });
+      if (seen_by_all) ++out.acknowledged;
+    }
+    return out;
   }
 
   std::map<RobotId, mrp::PeerView> peers() const {
@@ -514,8 +541,11 @@ int run(const RunOptions& opt) {
                 std::to_string(static_cast<int>(start_timeout)) + " s";
     if (!failure.empty()) break;
     if (polls % 25 == 0) {
-      progress("planning: " + std::to_string(monitor.planned()) + "/" + std::to_string(n) +
-                   " plans, " + std::to_string(static_cast<int>(elapsed)) + " s",
+      const auto ready = monitor.readiness(initial);
+      progress("planning: " + std::to_string(ready.planned) + "/" + std::to_string(n) + " plans, " +
+                   std::to_string(ready.settled) + " settled, " +
+                   std::to_string(ready.acknowledged) + " seen by all, " +
+                   std::to_string(static_cast<int>(elapsed)) + " s",
                false);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

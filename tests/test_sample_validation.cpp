@@ -44,6 +44,21 @@ TEST_F(SampleValidation, RejectsBadReservations) {
   auto v0 = reservation(1, {0});
   v0.plan_version(0);
   EXPECT_EQ(checkReservation(v0, limits_, 0), "plan version 0");
+  const auto entry = [](RobotId id) {
+    mrp::msg::BasisEntry b;
+    b.robot_id(id);
+    b.plan_version(1);
+    return b;
+  };
+  auto basis = reservation(3, {0});
+  basis.basis({entry(1), entry(2)});
+  EXPECT_FALSE(checkReservation(basis, limits_, 0));
+  basis.basis({entry(1), entry(7)});
+  EXPECT_EQ(checkReservation(basis, limits_, 0), "unknown robot id in basis");
+  basis.basis({entry(3)});
+  EXPECT_EQ(checkReservation(basis, limits_, 0), "unknown robot id in basis");
+  basis.basis(std::vector<mrp::msg::BasisEntry>(4, entry(1)));
+  EXPECT_EQ(checkReservation(basis, limits_, 0), "oversized basis");
 }
 
 TEST_F(SampleValidation, RejectsBadStates) {

@@ -36,6 +36,11 @@ int messagesPerLease(double loss, int at_least) {
   return std::max(at_least, static_cast<int>(std::ceil(std::log(1e-5) / std::log(loss))));
 }
 
+// The kernel's default 208 KiB socket buffer overflows when a fleet of 100 starts: a third of
+// all datagrams were dropped there (RcvbufErrors in /proc/net/snmp), and each drop costs a
+// repair. Linux caps the request at net.core.rmem_max / wmem_max (docs/benchmarks.md).
+constexpr std::uint32_t kSocketBufferBytes = 4u << 20;
+
 template <class T>
 T* check(T* entity, const std::string& what) {
   if (entity == nullptr) throw std::runtime_error("Fast DDS could not create " + what);
@@ -56,7 +61,9 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   // A killed process must be noticed within a few ticks, not the default 20 s; a large fleet
   // on a small machine needs more slack, or starved but live processes get declared dead.
   // Under injected loss, more announcements must fit in a lease.
-  const int announce_ms = std::max(5 * config.step_ms, 1000 + 40 * config.max_robots) / 4;
+  // Kills are detected on the state topic's liveliness, not on this lease, so announcements can
+  // be rare: each one is a datagram to every peer, and a large fleet drowned in them.
+  const int announce_ms = std::max(5 * config.step_ms, 1000 + 100 * config.max_robots) / 4;
   const int lease_ms = announce_ms * messagesPerLease(config.link_loss, 4);
   qos.wire_protocol().builtin.discovery_config.leaseDuration = millis(lease_ms);
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
@@ -71,7 +78,9 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
     // delivery; a random messages_filter_ does not.)
     auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
     lossy->interfaceWhiteList = {"127.0.0.1"};
-    lossy->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots + 8);
+    lossy->receiveBufferSize = kSocketBufferBytes;
+    lossy->sendBufferSize = kSocketBufferBytes;
+    lossy->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots);
     auto rng = std::make_shared<std::pair<std::mutex, std::mt19937_64>>();
     rng->second.seed(config.loss_seed);
     const double p = config.loss;
@@ -102,7 +111,9 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   } else {
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList = {"127.0.0.1"};
-    udp->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots + 8);
+    udp->receiveBufferSize = kSocketBufferBytes;
+    udp->sendBufferSize = kSocketBufferBytes;
+    udp->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots);
     qos.transport().user_transports.push_back(udp);
   }
   // One initial peer per participant id, with its metatraffic port spelled out (RTPS port
@@ -110,7 +121,7 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   // maxInitialPeersRange, which Fast DDS's test transport ignores (it keeps the default 4), so
   // under injected loss robots with ids above 3 never announced themselves to each other.
   const auto& ports = qos.wire_protocol().port;
-  for (int id = 0; id < config.max_robots + 8; ++id) {
+  for (int id = 0; id < config.max_robots; ++id) {
     eprosima::fastrtps::rtps::Locator_t peer;
     eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
     peer.port = ports.portBase + ports.domainIDGain * static_cast<std::uint32_t>(config.domain) +
@@ -188,7 +199,11 @@ void Participant::applyCommonQos(Qos& qos, const std::string& topic_name) const 
     qos.resource_limits().max_samples = instances;
   }
   qos.liveliness().kind = livelinessKind(topic_name);
-  qos.liveliness().lease_duration = millis(livelinessLeaseMs());
+  // Only the state topic's liveliness is watched. A finite lease on the others would make every
+  // participant announce AUTOMATIC liveliness to every other one several times a lease: at
+  // N = 100 that was some 30000 datagrams a second for nothing.
+  qos.liveliness().lease_duration =
+      topic_name == kStateTopic ? millis(livelinessLeaseMs()) : eprosima::fastrtps::c_TimeInfinite;
 }
 
 fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
@@ -197,7 +212,9 @@ fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
   // The default 3 s heartbeat would make a lost sample wait 3 s for its repair; one tick keeps
   // repairs within a tick without flooding a large fleet with heartbeats.
   qos.reliable_writer_qos().times.heartbeatPeriod = millis(std::max(50, config_.step_ms));
-  qos.liveliness().announcement_period = millis(livelinessLeaseMs() / 4);
+  qos.liveliness().announcement_period = topic_name == kStateTopic
+                                             ? millis(livelinessLeaseMs() / 4)
+                                             : eprosima::fastrtps::c_TimeInfinite;
   return check(publisher_->create_datawriter(topic(topic_name), qos), "a writer on " + topic_name);
 }
 

@@ -14,6 +14,11 @@ std::optional<std::string> checkReservation(const mrp::msg::Reservation& r,
   if (r.first_tick() < 0 || r.first_tick() > now + limits.tick_window)
     return "implausible first tick";
   if (r.plan_version() == 0) return "plan version 0";
+  if (r.basis().size() > limits.robots->size()) return "oversized basis";
+  for (const auto& b : r.basis()) {
+    if (!limits.robots->count(b.robot_id()) || b.robot_id() == r.robot_id())
+      return "unknown robot id in basis";
+  }
   const Grid& grid = *limits.grid;
   for (std::size_t k = 0; k < cells.size(); ++k) {
     if (!grid.passable(cells[k])) return "cell outside the map or blocked";

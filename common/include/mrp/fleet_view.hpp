@@ -51,6 +51,8 @@ struct PeerView {
   bool alive = true;
   /// Plans by version; versions older than the one the peer reports executing are dropped.
   std::map<std::uint32_t, TimedPath> plans;
+  /// For each plan version held, the higher-priority plan versions it was made against.
+  std::map<std::uint32_t, std::map<RobotId, std::uint32_t>> bases;
   // Latest state report (tick -1: sent before the epoch).
   bool has_state = false;
   std::chrono::steady_clock::time_point last_heard{};

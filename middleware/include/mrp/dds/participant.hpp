@@ -100,12 +100,15 @@ class Participant {
 };
 
 /// Takes every sample of one topic as it arrives and hands valid ones to `on_sample` (on a
-/// Fast DDS thread); `on_writer_lost` is told the handle of a writer whose liveliness expired.
+/// Fast DDS thread); `on_writer_lost` is told the handle of a writer whose liveliness expired
+/// or that went away (its participant left or its lease expired).
+enum class WriterLoss { LivelinessLost, Unmatched };
+
 template <class Msg>
 class Subscription : public eprosima::fastdds::dds::DataReaderListener {
  public:
   using SampleCallback = std::function<void(const Msg&, const Handle& writer)>;
-  using LostCallback = std::function<void(const Handle& writer)>;
+  using LostCallback = std::function<void(const Handle& writer, WriterLoss why)>;
 
   Subscription(Participant& participant, const std::string& topic, SampleCallback on_sample,
                LostCallback on_writer_lost = {})
@@ -134,14 +137,16 @@ class Subscription : public eprosima::fastdds::dds::DataReaderListener {
 
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
-    if (s.not_alive_count_change > 0 && on_lost_) on_lost_(s.last_publication_handle);
+    if (s.not_alive_count_change > 0 && on_lost_)
+      on_lost_(s.last_publication_handle, WriterLoss::LivelinessLost);
   }
 
   // A writer also goes when its participant's lease expires.
   void on_subscription_matched(
       eprosima::fastdds::dds::DataReader*,
       const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
-    if (s.current_count_change < 0 && on_lost_) on_lost_(s.last_publication_handle);
+    if (s.current_count_change < 0 && on_lost_)
+      on_lost_(s.last_publication_handle, WriterLoss::Unmatched);
   }
 
  private:
