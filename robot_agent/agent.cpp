@@ -423,7 +423,7 @@ bool RobotAgent::higherPrioritySettled() const {
   std::vector<const PeerView*> above;
   for (const auto& [id, p] : peers_) {
     if (!p.alive || !(p.priority < priority_) || p.plans.empty()) continue;
-    if (p.reported_latest_version != p.latestVersion()) return false;  // a newer one is coming
+    if (p.reported_latest_version > p.latestVersion()) return false;  // a newer one is coming
     above.push_back(&p);
   }
   std::sort(above.begin(), above.end(),
