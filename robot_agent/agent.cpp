@@ -170,7 +170,7 @@ void RobotAgent::onReservation(const mrp::msg::Reservation& r, const dds::Handle
   writers_[writer] = p.id;
   if (!dds::recordReservation(p, r, kMaxKeptVersions)) return;
   dirty_peers_.insert(p.id);
-  higher_versions_dirty_ = true;
+  higher_dirty_ = true;
   peers_changed_ = true;
   ack_due_ = true;
   wake_.notify_all();
@@ -186,15 +186,16 @@ void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& write
   if (auto why = dds::checkState(s, limits_, currentTick())) return reject(*why);
   PeerView& p = peer(s.robot_id());
   writers_[writer] = p.id;
+  const std::uint32_t reported_before = p.reported_latest_version;
   const dds::StateUpdate update = dds::recordState(p, s);
   if (!update.accepted) return;  // older than what we have
-  if (update.plans_dropped) higher_versions_dirty_ = true;
+  if (update.plans_dropped || p.reported_latest_version != reported_before) higher_dirty_ = true;
   // A killed process sends nothing new (each sample reaches a reader once), so a report after
   // we declared the peer dead means it was only starved or its messages were lost.
   if (!p.alive) {
     p.alive = true;
     dirty_peers_.insert(p.id);
-    higher_versions_dirty_ = true;
+    higher_dirty_ = true;
     ++revived_peers_;
     revived_since_plan_ = true;
     if (market_) market_->peerAlive(p.id);
@@ -275,7 +276,7 @@ void RobotAgent::declareDead(PeerView& p) {
   if (!p.alive) return;
   p.alive = false;
   dirty_peers_.insert(p.id);
-  higher_versions_dirty_ = true;
+  higher_dirty_ = true;
   dead_detected_.push_back({p.id, currentTick()});
   peers_changed_ = true;
   if (market_) {
@@ -404,37 +405,25 @@ void RobotAgent::replanIfNeeded(int now) {
   }
 }
 
-const std::map<RobotId, std::uint32_t>& RobotAgent::higherPriorityVersions() const {
-  if (higher_versions_dirty_) {
-    higher_versions_.clear();
-    for (const auto& [id, p] : peers_) {
-      if (p.alive && p.priority < priority_ && !p.plans.empty())
-        higher_versions_[id] = p.latestVersion();
-    }
-    higher_versions_dirty_ = false;
+void RobotAgent::refreshHigherView() const {
+  if (!higher_dirty_) return;
+  higher_versions_.clear();
+  for (const auto& [id, p] : peers_) {
+    if (p.alive && p.priority < priority_ && !p.plans.empty())
+      higher_versions_[id] = p.latestVersion();
   }
+  higher_final_ = plansAboveAreFinal(peersView(), priority_);
+  higher_dirty_ = false;
+}
+
+const std::map<RobotId, std::uint32_t>& RobotAgent::higherPriorityVersions() const {
+  refreshHigherView();
   return higher_versions_;
 }
 
 bool RobotAgent::higherPrioritySettled() const {
-  // The plans above us are final when each was made against exactly the plans above it that we
-  // hold: then none of them has a reason to change. Checked from their reservations alone, so
-  // it holds one message after the last of them replanned, not one hop per robot later.
-  std::vector<const PeerView*> above;
-  for (const auto& [id, p] : peers_) {
-    if (!p.alive || !(p.priority < priority_) || p.plans.empty()) continue;
-    if (p.reported_latest_version > p.latestVersion()) return false;  // a newer one is coming
-    above.push_back(&p);
-  }
-  std::sort(above.begin(), above.end(),
-            [](const PeerView* a, const PeerView* b) { return a->priority < b->priority; });
-  std::map<RobotId, std::uint32_t> versions_above;
-  for (const PeerView* p : above) {
-    const auto basis = p->bases.find(p->latestVersion());
-    if (basis == p->bases.end() || basis->second != versions_above) return false;
-    versions_above[p->id] = p->latestVersion();
-  }
-  return true;
+  refreshHigherView();
+  return higher_final_;
 }
 
 bool RobotAgent::settled() const {

@@ -164,8 +164,12 @@ class RobotAgent {
   std::optional<OwnPlan> pending_;
   std::uint32_t next_version_ = 1;
   std::map<RobotId, std::uint32_t> planned_against_;  // higher-priority versions of our last plan
+  // Derived from peers_ whenever one of them changes (plans, liveness, reported version): asked
+  // several times per loop turn, and the finality check sorts the robots above us.
+  void refreshHigherView() const;
   mutable std::map<RobotId, std::uint32_t> higher_versions_;
-  mutable bool higher_versions_dirty_ = true;
+  mutable bool higher_final_ = false;
+  mutable bool higher_dirty_ = true;
   std::set<RobotId> dirty_peers_;      // plan or liveness changed since the last check
   std::uint32_t checked_version_ = 0;  // own plan version last checked for conflicts
   bool conflict_unresolved_ = false;

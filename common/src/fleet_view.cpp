@@ -28,6 +28,23 @@ std::vector<Cell> PeerView::deadCells() const {
   return cells;
 }
 
+bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below) {
+  std::vector<const PeerView*> above;
+  for (const PeerView* p : peers) {
+    if (!p->alive || !(p->priority < below) || p->plans.empty()) continue;
+    if (p->reported_latest_version > p->latestVersion()) return false;  // a newer one is coming
+    above.push_back(p);
+  }
+  std::sort(above.begin(), above.end(),
+            [](const PeerView* a, const PeerView* b) { return a->priority < b->priority; });
+  std::map<RobotId, std::uint32_t> versions_above;
+  for (const PeerView* p : above) {
+    if (p->latest_basis != versions_above) return false;
+    versions_above[p->id] = p->latestVersion();
+  }
+  return true;
+}
+
 namespace {
 
 /// Visits of a plan to one cell: maximal runs of consecutive steps in it.

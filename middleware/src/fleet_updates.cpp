@@ -9,13 +9,13 @@ bool recordReservation(PeerView& peer, const mrp::msg::Reservation& r, std::size
   if (r.plan_version() < peer.executing_version || peer.plans.count(r.plan_version())) return false;
   peer.plans[r.plan_version()] =
       TimedPath{r.first_tick(), Path(r.cells().begin(), r.cells().end())};
-  auto& basis = peer.bases[r.plan_version()];
-  for (const auto& b : r.basis())
-    basis[b.robot_id()] = b.plan_version();
-  while (peer.plans.size() > max_versions) {
-    peer.bases.erase(peer.plans.begin()->first);
-    peer.plans.erase(peer.plans.begin());
+  if (r.plan_version() == peer.latestVersion()) {
+    peer.latest_basis.clear();
+    for (const auto& b : r.basis())
+      peer.latest_basis[b.robot_id()] = b.plan_version();
   }
+  while (peer.plans.size() > max_versions)
+    peer.plans.erase(peer.plans.begin());
   return true;
 }
 
@@ -35,7 +35,6 @@ StateUpdate recordState(PeerView& peer, const mrp::msg::RobotState& s) {
     peer.seen[v.robot_id()] = {v.plan_version(), v.executing_version(), v.step_index()};
   const auto dropped =
       std::erase_if(peer.plans, [&](const auto& kv) { return kv.first < peer.executing_version; });
-  std::erase_if(peer.bases, [&](const auto& kv) { return kv.first < peer.executing_version; });
   return {true, dropped > 0};
 }
 

@@ -51,8 +51,9 @@ struct PeerView {
   bool alive = true;
   /// Plans by version; versions older than the one the peer reports executing are dropped.
   std::map<std::uint32_t, TimedPath> plans;
-  /// For each plan version held, the higher-priority plan versions it was made against.
-  std::map<std::uint32_t, std::map<RobotId, std::uint32_t>> bases;
+  /// The higher-priority plan versions that latestPlan() was made against (its reservation's
+  /// basis). Only the latest plan's is kept: plans are pruned from the oldest, never the latest.
+  std::map<RobotId, std::uint32_t> latest_basis;
   // Latest state report (tick -1: sent before the epoch).
   bool has_state = false;
   std::chrono::steady_clock::time_point last_heard{};
@@ -83,6 +84,13 @@ struct PeerView {
   /// switch to before we hear about it.
   std::vector<std::pair<std::uint32_t, const TimedPath*>> candidatePlans() const;
 };
+
+/// True when the plans of the live robots above `below` are final: each was made against
+/// exactly the latest plans that `peers` holds of the live robots above it, and none reports a
+/// plan newer than the one held. None of them then has a reason to change, so a robot below may
+/// replan once against them; decided from their reservations alone, without news rippling
+/// down the priority order robot by robot.
+bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below);
 
 /// This robot's own plan as the execution rule needs it.
 struct OwnPlan {

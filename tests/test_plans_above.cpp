@@ -1,0 +1,63 @@
+// mrp::plansAboveAreFinal: the pre-start rule that lets a robot replan once the plans above it
+// are a fixed point of prioritized planning, read from the reservations' bases.
+#include <gtest/gtest.h>
+
+#include "mrp/fleet_view.hpp"
+
+namespace mrp {
+namespace {
+
+using Basis = std::map<RobotId, std::uint32_t>;
+
+/// A peer of priority `id` (smaller is higher) holding plan `version`, made against `basis`.
+PeerView peer(RobotId id, std::uint32_t version, Basis basis) {
+  PeerView p;
+  p.id = id;
+  p.priority = {id, id};
+  p.plans[version] = TimedPath{0, {0}};
+  p.latest_basis = std::move(basis);
+  p.reported_latest_version = version;
+  return p;
+}
+
+bool finalAbove(const std::vector<PeerView>& peers, RobotId below) {
+  std::vector<const PeerView*> view;
+  for (const PeerView& p : peers)
+    view.push_back(&p);
+  return plansAboveAreFinal(view, {below, below});
+}
+
+TEST(PlansAbove, FinalWhenEachWasMadeAgainstTheCurrentPlansAboveIt) {
+  EXPECT_TRUE(finalAbove({}, 1));
+  EXPECT_TRUE(finalAbove({peer(1, 3, {})}, 2));
+  EXPECT_TRUE(finalAbove({peer(3, 1, {{1, 3}, {2, 5}}), peer(1, 3, {}), peer(2, 5, {{1, 3}})}, 4));
+}
+
+TEST(PlansAbove, NotFinalWhileOneWasMadeAgainstAnOlderOrMissingPlan) {
+  // Robot 3 planned against version 4 of robot 2, which now has version 5.
+  EXPECT_FALSE(finalAbove({peer(1, 3, {}), peer(2, 5, {{1, 3}}), peer(3, 1, {{1, 3}, {2, 4}})}, 4));
+  // Robot 2 planned before it knew robot 1.
+  EXPECT_FALSE(finalAbove({peer(1, 3, {}), peer(2, 5, {})}, 4));
+  // Robot 2 planned against a robot 1 we have not heard of: it may come, or be dead for us.
+  EXPECT_FALSE(finalAbove({peer(2, 5, {{1, 3}})}, 4));
+}
+
+TEST(PlansAbove, NotFinalWhileARobotAboveReportsAPlanWeDoNotHold) {
+  PeerView top = peer(1, 3, {});
+  top.reported_latest_version = 4;
+  EXPECT_FALSE(finalAbove({top}, 2));
+  top.reported_latest_version = 2;  // a stale state: the plan we hold is newer
+  EXPECT_TRUE(finalAbove({top}, 2));
+}
+
+TEST(PlansAbove, OnlyLiveRobotsAboveCount) {
+  PeerView dead = peer(2, 5, {});
+  dead.alive = false;
+  EXPECT_TRUE(finalAbove({peer(1, 3, {}), dead, peer(3, 1, {{1, 3}})}, 4));
+  // Robots at or below us may hold anything.
+  EXPECT_TRUE(finalAbove({peer(1, 3, {}), peer(5, 1, {})}, 4));
+  EXPECT_FALSE(finalAbove({peer(1, 3, {}), peer(5, 1, {})}, 6));
+}
+
+}  // namespace
+}  // namespace mrp
