@@ -166,17 +166,7 @@ class Monitor {
   bool converged(const std::vector<RobotId>& robots) const {
     std::lock_guard lock(mutex_);
     for (RobotId r : robots) {
-      const mrp::PeerView& p = peers_.at(r);
-      if (!p.has_state || p.plans.empty() || p.executing_version != p.latestVersion() ||
-          p.reported_latest_version != p.executing_version || !p.settled) {
-        return false;
-      }
-      for (RobotId o : robots) {
-        if (o == r) continue;
-        const auto seen = peers_.at(o).seen.find(r);
-        if (seen == peers_.at(o).seen.end() || seen->second.plan_version < p.latestVersion())
-          return false;
-      }
+      if (!executesSettledPlan(peers_.at(r)) || !seenByAll(r, robots)) return false;
     }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       for (std::size_t j = i + 1; j < robots.size(); ++j) {
@@ -189,8 +179,8 @@ class Monitor {
     return true;
   }
 
-  /// How far the fleet is from the start: robots with a plan, with a settled plan that they
-  /// execute, and with a plan that every other robot has seen.
+  /// How far the fleet is from the start: robots with a plan, robots that pass the start's
+  /// first condition (a settled plan they execute) and its second (a plan every robot has seen).
   struct Readiness {
     int planned = 0, settled = 0, acknowledged = 0;
   };
@@ -198,16 +188,10 @@ class Monitor {
     std::lock_guard lock(mutex_);
     Readiness out;
     for (RobotId r : robots) {
-      const mrp::PeerView& p = peers_.at(r);
-      if (p.plans.empty()) continue;
+      if (peers_.at(r).plans.empty()) continue;
       ++out.planned;
-      if (p.has_state && p.settled && p.executing_version == p.latestVersion()) ++out.settled;
-      const bool seen_by_all = std::all_of(robots.begin(), robots.end(), [&](RobotId o) {
-        if (o == r) return true;
-        const auto seen = peers_.at(o).seen.find(r);
-        return seen != peers_.at(o).seen.end() && seen->second.plan_version >= p.latestVersion();
-      });
-      if (seen_by_all) ++out.acknowledged;
+      if (executesSettledPlan(peers_.at(r))) ++out.settled;
+      if (seenByAll(r, robots)) ++out.acknowledged;
     }
     return out;
   }
@@ -216,17 +200,26 @@ class Monitor {
     std::lock_guard lock(mutex_);
     return peers_;
   }
-  std::size_t planned() const {
-    std::lock_guard lock(mutex_);
-    return static_cast<std::size_t>(std::count_if(
-        peers_.begin(), peers_.end(), [](const auto& kv) { return !kv.second.plans.empty(); }));
-  }
   std::int64_t rejected() const {
     std::lock_guard lock(mutex_);
     return rejected_;
   }
 
  private:
+  // Both with mutex_ held.
+  static bool executesSettledPlan(const mrp::PeerView& p) {
+    return p.has_state && !p.plans.empty() && p.executing_version == p.latestVersion() &&
+           p.reported_latest_version == p.executing_version && p.settled;
+  }
+  bool seenByAll(RobotId r, const std::vector<RobotId>& robots) const {
+    const std::uint32_t latest = peers_.at(r).latestVersion();
+    return std::all_of(robots.begin(), robots.end(), [&](RobotId o) {
+      if (o == r) return true;
+      const auto seen = peers_.at(o).seen.find(r);
+      return seen != peers_.at(o).seen.end() && seen->second.plan_version >= latest;
+    });
+  }
+
   mutable std::mutex mutex_;
   std::set<RobotId> fleet_;
   mrp::dds::SampleLimits limits_;
