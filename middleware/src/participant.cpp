@@ -58,11 +58,9 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name(config.name);
   if (config.participant_id >= 0) qos.wire_protocol().participant_id = config.participant_id;
-  // A killed process must be noticed within a few ticks, not the default 20 s; a large fleet
-  // on a small machine needs more slack, or starved but live processes get declared dead.
-  // Under injected loss, more announcements must fit in a lease.
-  // Kills are detected on the state topic's liveliness, not on this lease, so announcements can
-  // be rare: each one is a datagram to every peer, and a large fleet drowned in them.
+  // Kills are detected on the state topic's liveliness, not on this participant lease, so its
+  // announcements can be rare: each one is a datagram to every peer, and a large fleet drowned
+  // in them. Under injected loss, more announcements must fit in a lease.
   const int announce_ms = std::max(5 * config.step_ms, 1000 + 100 * config.max_robots) / 4;
   const int lease_ms = announce_ms * messagesPerLease(config.link_loss, 4);
   qos.wire_protocol().builtin.discovery_config.leaseDuration = millis(lease_ms);
@@ -72,15 +70,18 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   // by killed processes, and injected loss hits a real transport. Discovery is unicast to the
   // well-known ports of every participant id on 127.0.0.1 (loopback has no multicast).
   qos.transport().use_builtin_transports = false;
+  const auto on_loopback = [&](eprosima::fastdds::rtps::SocketTransportDescriptor& transport) {
+    transport.interfaceWhiteList = {"127.0.0.1"};
+    transport.receiveBufferSize = kSocketBufferBytes;
+    transport.sendBufferSize = kSocketBufferBytes;
+    transport.maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots);
+  };
   if (config.loss > 0.0 || config.link_down) {
     // Fast DDS's test transport drops whole RTPS messages before they reach the socket, so
     // reliability has to repair them. (Its dropDataMessagesPercentage stalls reliable
     // delivery; a random messages_filter_ does not.)
     auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
-    lossy->interfaceWhiteList = {"127.0.0.1"};
-    lossy->receiveBufferSize = kSocketBufferBytes;
-    lossy->sendBufferSize = kSocketBufferBytes;
-    lossy->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots);
+    on_loopback(*lossy);
     auto rng = std::make_shared<std::pair<std::mutex, std::mt19937_64>>();
     rng->second.seed(config.loss_seed);
     const double p = config.loss;
@@ -110,10 +111,7 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
     qos.transport().user_transports.push_back(lossy);
   } else {
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList = {"127.0.0.1"};
-    udp->receiveBufferSize = kSocketBufferBytes;
-    udp->sendBufferSize = kSocketBufferBytes;
-    udp->maxInitialPeersRange = static_cast<std::uint32_t>(config.max_robots);
+    on_loopback(*udp);
     qos.transport().user_transports.push_back(udp);
   }
   // One initial peer per participant id, with its metatraffic port spelled out (RTPS port
