@@ -46,32 +46,27 @@ int main(int argc, char** argv) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     int round = 0;
     while (std::chrono::steady_clock::now() < until) {
-      const auto reservation = [&](mrp::RobotId id, std::vector<std::int32_t> cells,
-                                   int first_tick) {
+      const auto reservation = [&](mrp::RobotId id, std::vector<std::int32_t> cells, int first_tick,
+                                   std::vector<mrp::msg::BasisEntry> basis = {}) {
         mrp::msg::Reservation r;
         r.robot_id(id);
         r.priority(0);  // claims the highest priority
         r.plan_version(1000 + static_cast<std::uint32_t>(round));
         r.first_tick(first_tick);
         r.cells(std::move(cells));
+        r.basis(std::move(basis));
         reservations->write(&r);
       };
+      mrp::msg::BasisEntry stranger;
+      stranger.robot_id(9999);
+      stranger.plan_version(1);
       reservation(9999, {0, 1, 2}, 0);                               // unknown robot
       reservation(live, {-5, 1000000}, 0);                           // outside the map
       if (blocked != mrp::kNoCell) reservation(live, {blocked}, 0);  // on an obstacle
       reservation(live, {0}, 100000000);                             // far in the future
-      {
-        mrp::msg::Reservation r;  // a plausible plan with a basis naming strangers
-        r.robot_id(live);
-        r.plan_version(1000 + static_cast<std::uint32_t>(round));
-        r.cells({scenario.grid.cellOf(scenario.robots.front().start)});
-        mrp::msg::BasisEntry stranger;
-        stranger.robot_id(9999);
-        stranger.plan_version(1);
-        r.basis(std::vector<mrp::msg::BasisEntry>(5000, stranger));
-        reservations->write(&r);
-      }
-      reservation(live, std::vector<std::int32_t>(200000, 0), 0);  // oversized
+      reservation(live, {scenario.grid.cellOf(scenario.robots.front().start)}, 0,
+                  std::vector<mrp::msg::BasisEntry>(5000, stranger));  // a basis of strangers
+      reservation(live, std::vector<std::int32_t>(200000, 0), 0);      // oversized
       mrp::msg::RobotState s;
       s.robot_id(live);  // forged id of a live robot
       s.tick(100000000);
