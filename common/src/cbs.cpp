@@ -3,6 +3,8 @@
 // table is rebuilt by walking up to the root.
 #include "mrp/cbs.hpp"
 
+#include <cstdlib>
+
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -508,10 +510,24 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
       const AgentInfo& a = agents_[static_cast<std::size_t>(conflict.a)];
       const AgentInfo& b = agents_[static_cast<std::size_t>(conflict.b)];
       AgentConflict rectangle;
-      if (findRectangleConflict(grid_, conflict, a.start, a.goal,
-                                *n->paths[static_cast<std::size_t>(conflict.a)], b.start, b.goal,
-                                *n->paths[static_cast<std::size_t>(conflict.b)], rectangle)) {
-        conflict = std::move(rectangle);
+      if (findRectangleConflict(grid_, conflict,
+                                {conflict.a, n->paths[static_cast<std::size_t>(conflict.a)].get(),
+                                 &distances_.get(a.start)},
+                                {conflict.b, n->paths[static_cast<std::size_t>(conflict.b)].get(),
+                                 &distances_.get(b.start)},
+                                rectangle)) {
+        // A barrier that some optimal path slips past (a hole, or a route around the rectangle)
+        // does not raise the cost; such splits only multiply the nodes, so they are not taken.
+        const bool raise_first =
+            mdd(*n, rectangle.first.front().agent).everyPathMeets(grid_, rectangle.first);
+        const bool raise_second =
+            mdd(*n, rectangle.second.front().agent).everyPathMeets(grid_, rectangle.second);
+        if (raise_first || raise_second) {
+          rectangle.cardinality = raise_first && raise_second   ? Cardinality::Cardinal
+                                  : raise_first || raise_second ? Cardinality::SemiCardinal
+                                                                : Cardinality::NonCardinal;
+          conflict = std::move(rectangle);
+        }
       }
     }
     ++stats_.conflicts_split[static_cast<std::size_t>(conflict.kind)];

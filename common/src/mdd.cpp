@@ -1,5 +1,7 @@
 #include "mrp/mdd.hpp"
 
+#include <algorithm>
+
 namespace mrp::cbs {
 
 Mdd::Mdd(const Grid& grid, const DistanceTable& h, Cell start, const ConstraintTable& constraints,
@@ -57,6 +59,40 @@ Mdd::Mdd(const Grid& grid, const DistanceTable& h, Cell start, const ConstraintT
       next_keep[static_cast<std::size_t>(c)] = 1;
     std::sort(levels_[t].begin(), levels_[t].end());
   }
+}
+
+bool Mdd::everyPathMeets(const Grid& grid, const std::vector<Constraint>& cells) const {
+  if (levels_.front().empty()) return true;
+  int last = cost();
+  for (const Constraint& c : cells)
+    last = std::max(last, c.t);
+  auto met = [&](Cell cell, int t) {
+    return std::any_of(cells.begin(), cells.end(),
+                       [&](const Constraint& c) { return c.t == t && c.cell == cell; });
+  };
+  // Forward over the levels through the cells not met: a path that gets past the last tick
+  // avoids them all.
+  std::vector<int> stamp(static_cast<std::size_t>(grid.size()), -1);
+  std::vector<Cell> current;
+  for (const Cell c : level(0)) {
+    if (met(c, 0)) continue;
+    current.push_back(c);
+    stamp[static_cast<std::size_t>(c)] = 0;
+  }
+  for (int t = 1; t <= last && !current.empty(); ++t) {
+    std::vector<Cell> next;
+    for (const Cell c : level(t)) {
+      if (met(c, t)) continue;
+      bool reached = stamp[static_cast<std::size_t>(c)] == t - 1;
+      for (const Cell m : grid.neighbours(c))
+        reached = reached || stamp[static_cast<std::size_t>(m)] == t - 1;
+      if (reached) next.push_back(c);
+    }
+    for (const Cell c : next)
+      stamp[static_cast<std::size_t>(c)] = t;
+    current = std::move(next);
+  }
+  return current.empty();
 }
 
 }  // namespace mrp::cbs

@@ -1,25 +1,41 @@
-// Rectangle reasoning (after Li et al., AAAI 2019): two agents whose shortest paths cross a
+// Rectangle reasoning (after Li et al., AAAI 2019 and AIJ 2021): two agents whose paths cross a
 // rectangle in perpendicular directions, on time, must collide inside it. Splitting on barrier
 // constraints at the far borders resolves all those symmetric collisions in one branch point.
 #pragma once
 
 #include "mrp/cbs_conflicts.hpp"
+#include "mrp/distance_table.hpp"
 #include "mrp/grid.hpp"
 
 namespace mrp::cbs {
 
-/// For a vertex conflict between agents a and b (paths from tick 0 at their starts): if it is a
-/// rectangle conflict whose barriers both current paths cross, fills `out` (kind Rectangle, the
-/// barrier constraints in first/second) and returns true.
+/// One agent of a conflict as rectangle reasoning needs it.
+struct RectangleAgent {
+  int agent;
+  const Path* path;                 // from tick 0 at its start
+  const DistanceTable* from_start;  // static distances from its start cell
+};
+
+/// For a vertex conflict between agents a and b: if it is a rectangle conflict whose barriers
+/// both current paths cross, fills `out` (kind Rectangle, the barrier constraints in first and
+/// second) and returns true.
 ///
-/// Soundness: in coordinates where both move right/down, let agent p start at (x0, yp) with
-/// yp <= y0 and agent q at (xq, y0) with xq <= x0, and x0 + yp == xq + y0. If p reaches the
-/// bottom row y1 of [x0, x1] x [y0, y1] at its Manhattan time, its path so far crosses the
-/// rectangle top to bottom without a wait; likewise q left to right. The two crossings share a
-/// cell, and both reach it at the same tick. So every solution keeps p off its barrier (bottom
-/// row, at Manhattan times) or q off its barrier (right column).
-bool findRectangleConflict(const Grid& grid, const AgentConflict& vertex, Cell start_a, Cell goal_a,
-                           const Path& path_a, Cell start_b, Cell goal_b, const Path& path_b,
-                           AgentConflict& out);
+/// The rectangle is spanned by an entry cell e (at tick te) and an exit cell of each current
+/// path, between which the path moves monotonically; the entry need not be the start.
+///
+/// Soundness. In coordinates where both move right/down, let p enter at (x0, yp), yp <= y0, and
+/// q at (xq, y0), xq <= x0, with te_p - x0 - yp == te_q - xq - y0 (true of any two entries on
+/// monotone runs through one conflict). p's barrier is the bottom row y1 of [x0, x1] x [y0, y1],
+/// cell c at tick t(c) = te_p + |c - e_p|; q's is the right column x1, likewise. A barrier cell
+/// is kept only if every path of p that is at c at t(c) passes e_p at te_p: t(c) equals the
+/// static distance from p's start to c (so such a path is a shortest path, without waits) and
+/// every shortest path from the start to c passes e_p (checked on the shortest-path DAG; always
+/// true when e_p is the start). Dropping a cell only weakens a child, so it keeps soundness.
+/// Any path violating p's barrier then runs monotonically from e_p at te_p to the bottom row
+/// inside columns [x0, x1], and any path violating q's runs from e_q to the right column inside
+/// rows [y0, y1]. The two runs share a cell, which both reach at the same tick (the offsets
+/// above are equal). So every solution keeps p off its barrier or q off its barrier.
+bool findRectangleConflict(const Grid& grid, const AgentConflict& vertex, const RectangleAgent& a,
+                           const RectangleAgent& b, AgentConflict& out);
 
 }  // namespace mrp::cbs

@@ -32,6 +32,9 @@ class Mdd {
     const auto& l = level(t);
     return l.size() == 1 && l.front() == c;
   }
+  /// Every path of this cost is in one of the (cell, tick) pairs of the vertex constraints
+  /// `cells` (edge constraints are ignored, so a false answer may be pessimistic).
+  bool everyPathMeets(const Grid& grid, const std::vector<Constraint>& cells) const;
 
  private:
   std::vector<std::vector<Cell>> levels_;
