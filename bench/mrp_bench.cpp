@@ -129,6 +129,7 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
                         {"bypasses", s.bypasses},
                         {"wdg_subproblems", s.wdg_subproblems},
                         {"cardinal_splits", s.cardinal_splits},
+                        {"inner_rectangle_splits", s.inner_rectangle_splits},
                         {"conflicts_split", conflicts}};
     std::cout << line.dump() << std::endl;
     if (result.plan.solved() && !validation.valid()) return 1;  // a solver bug

@@ -196,6 +196,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   int waits_needed = 0;  // instances whose optimum exceeds the sum of distances
   int variant_timeouts = 0;
   std::array<std::int64_t, cbs::kConflictKinds> splits{};  // of the full solver
+  std::int64_t inner_rectangle_splits = 0;                 // of the full solver
   constexpr std::int64_t kNodeBudget = 20000;
   for (int iter = 0; compared < 320 && iter < 2000; ++iter) {
     std::uniform_int_distribution<int> side(3, 6);
@@ -240,6 +241,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
         continue;
       }
       if (v.name == "all") {
+        inner_rectangle_splits += cbs.stats.inner_rectangle_splits;
         for (int i = 0; i < cbs::kConflictKinds; ++i)
           splits[static_cast<std::size_t>(i)] +=
               cbs.stats.conflicts_split[static_cast<std::size_t>(i)];
@@ -276,6 +278,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   // The reasoning techniques must actually fire, or switching them off tests nothing.
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Target)], 0);
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 0);
+  EXPECT_GT(inner_rectangle_splits, 0);  // the generalised rule, with its dominator check
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 0);
   // Out of 320 * 11 runs of the weaker variants and ECBS, only a handful may hit the budget.
   EXPECT_LE(variant_timeouts, 10);
@@ -286,7 +289,8 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
             << ", unsolvable " << unsolvable << ", oracle over budget " << skipped
             << ", variant runs over budget " << variant_timeouts << "; full solver split "
             << splits[0] << " vertex, " << splits[1] << " edge, " << splits[2] << " target, "
-            << splits[3] << " rectangle, " << splits[4] << " corridor conflicts\n";
+            << splits[3] << " rectangle (" << inner_rectangle_splits
+            << " entered after the start), " << splits[4] << " corridor conflicts\n";
 }
 
 TEST(Cbs, CorridorReasoningMatchesJointAStarOnDenseGrids) {
@@ -367,6 +371,73 @@ TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
   EXPECT_EQ(check(instance, r.plan), "");
   EXPECT_GE(r.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 1);
   EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
+}
+
+TEST(Cbs, RectangleEnteredThroughADoorIsSplitOnce) {
+  // q leaves its dead end upwards, then turns right at (1,3): its run into the room starts
+  // there, not at its start, and every shortest path of q passes that door. p comes down the
+  // corridor at x = 3. Every pair of shortest paths meets in [3,5] x [3,5] at one tick.
+  const Grid grid =
+      gridFromRows({"@@@.@@@", "@@@.@@@", "@@@....", "@......", "@.@....", "@@@....", "@@@...."});
+  const Instance instance = makeInstance(grid, {{{3, 0}, {5, 6}}, {{1, 4}, {6, 5}}});
+  DistanceCache d(grid);
+  const auto joint = planJointAStar(instance, d);
+  ASSERT_TRUE(joint.solved());
+  EXPECT_EQ(joint.sum_of_costs, 17);
+  for (const bool icbs : {true, false}) {
+    CbsOptions with = CbsOptions::none();
+    with.prioritize_conflicts = icbs;
+    with.rectangle_reasoning = true;
+    CbsOptions without = with;
+    without.rectangle_reasoning = false;
+    const auto r = solveCbs(instance, d, with);
+    const auto plain = solveCbs(instance, d, without);
+    ASSERT_TRUE(r.plan.solved());
+    ASSERT_TRUE(plain.plan.solved());
+    EXPECT_EQ(r.plan.sum_of_costs, 17);
+    EXPECT_EQ(plain.plan.sum_of_costs, 17);
+    EXPECT_EQ(check(instance, r.plan), "");
+    EXPECT_GE(r.stats.inner_rectangle_splits, 1) << "icbs " << icbs;
+    EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded) << "icbs " << icbs;
+  }
+}
+
+TEST(Cbs, RectangleReasoningMatchesJointAStarInRooms) {
+  // Rooms joined by doors: agents enter rooms through doors, so rectangles with entries after
+  // the start (the generalised rule and its dominator check) are frequent here.
+  std::mt19937_64 rng(4242);
+  int compared = 0;
+  std::int64_t rectangle_splits = 0;
+  std::int64_t inner_splits = 0;
+  for (int iter = 0; compared < 120 && iter < 2000; ++iter) {
+    const Grid grid = test::roomsGrid(2, 2, 3, rng);
+    std::uniform_int_distribution<int> robots(2, 3);
+    const Instance instance =
+        test::randomInstance(grid, static_cast<std::size_t>(robots(rng)), rng);
+    DistanceCache d(grid);
+    const auto joint = planJointAStar(instance, d, Deadline::never(), 300000);
+    if (joint.status != PlanStatus::Solved) continue;
+    ++compared;
+    CbsOptions only_rectangle = CbsOptions::none();
+    only_rectangle.rectangle_reasoning = true;
+    CbsOptions icbs_rectangle = only_rectangle;
+    icbs_rectangle.prioritize_conflicts = true;
+    for (CbsOptions options : {CbsOptions{}, only_rectangle, icbs_rectangle}) {
+      options.max_hl_nodes = 20000;
+      const auto cbs = solveCbs(instance, d, options);
+      ASSERT_TRUE(cbs.plan.solved()) << "iter " << iter << " " << toString(cbs.plan.status);
+      EXPECT_EQ(check(instance, cbs.plan), "") << "iter " << iter;
+      EXPECT_EQ(cbs.plan.sum_of_costs, joint.sum_of_costs) << "iter " << iter;
+      EXPECT_EQ(cbs.stats.lower_bound, joint.sum_of_costs) << "iter " << iter;
+      rectangle_splits +=
+          cbs.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)];
+      inner_splits += cbs.stats.inner_rectangle_splits;
+    }
+  }
+  EXPECT_GE(compared, 120);
+  EXPECT_GE(inner_splits, 20);
+  std::cout << "rooms: compared " << compared << ", rectangle splits " << rectangle_splits
+            << ", with an entry after the start " << inner_splits << "\n";
 }
 
 TEST(Corridor, FindsTheChainAndItsEnds) {

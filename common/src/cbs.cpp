@@ -121,6 +121,9 @@ class Search {
     return *slot;
   }
   void classify(HlNode& n, AgentConflict& c);
+  /// Replaces vertex conflict c by a rectangle conflict whose split raises at least one
+  /// agent's cost (its cardinality set from the MDDs); false if there is none.
+  bool toRectangle(HlNode& n, AgentConflict& c);
   AgentConflict& choose(HlNode& n);
   void split(AgentConflict& c) const;
   /// nullptr if a replanned agent has no path; sets timed_out_ on a deadline.
@@ -208,6 +211,16 @@ void Search::classify(HlNode& n, AgentConflict& c) {
       break;
     }
     case ConflictKind::Rectangle:
+      card_a = mdd(n, c.first.front().agent).everyPathMeets(grid_, c.first);
+      card_b = mdd(n, c.second.front().agent).everyPathMeets(grid_, c.second);
+      if (!card_a && !card_b) {  // both barriers can be slipped past now: back to the vertex
+        c.kind = ConflictKind::Vertex;
+        c.first.clear();
+        c.second.clear();
+        classify(n, c);
+        return;
+      }
+      break;
     case ConflictKind::Corridor:
       card_a = card_b = true;
       break;
@@ -215,6 +228,35 @@ void Search::classify(HlNode& n, AgentConflict& c) {
   c.cardinality = card_a && card_b   ? Cardinality::Cardinal
                   : card_a || card_b ? Cardinality::SemiCardinal
                                      : Cardinality::NonCardinal;
+  if (c.kind == ConflictKind::Vertex && c.cardinality != Cardinality::Cardinal &&
+      options_.rectangle_reasoning) {
+    // One rectangle split resolves all the symmetric vertex conflicts inside it.
+    AgentConflict rectangle = c;
+    if (toRectangle(n, rectangle) && rectangle.cardinality <= c.cardinality)
+      c = std::move(rectangle);
+  }
+}
+
+bool Search::toRectangle(HlNode& n, AgentConflict& c) {
+  const auto ia = static_cast<std::size_t>(c.a);
+  const auto ib = static_cast<std::size_t>(c.b);
+  AgentConflict rectangle;
+  if (!findRectangleConflict(grid_, c, {c.a, n.paths[ia].get(), &distances_.get(agents_[ia].start)},
+                             {c.b, n.paths[ib].get(), &distances_.get(agents_[ib].start)},
+                             rectangle)) {
+    return false;
+  }
+  // A barrier that some optimal path slips past (a hole, or a route around the rectangle) does
+  // not raise that agent's cost; if neither does, the split only multiplies the nodes.
+  const bool raise_first =
+      mdd(n, rectangle.first.front().agent).everyPathMeets(grid_, rectangle.first);
+  const bool raise_second =
+      mdd(n, rectangle.second.front().agent).everyPathMeets(grid_, rectangle.second);
+  if (!raise_first && !raise_second) return false;
+  rectangle.cardinality =
+      raise_first && raise_second ? Cardinality::Cardinal : Cardinality::SemiCardinal;
+  c = std::move(rectangle);
+  return true;
 }
 
 AgentConflict& Search::choose(HlNode& n) {
@@ -230,6 +272,7 @@ AgentConflict& Search::choose(HlNode& n) {
 }
 
 void Search::split(AgentConflict& c) const {
+  if (c.kind == ConflictKind::Rectangle || c.kind == ConflictKind::Corridor) return;  // built
   c.first.clear();
   c.second.clear();
   switch (c.kind) {
@@ -253,7 +296,7 @@ void Search::split(AgentConflict& c) const {
       break;
     case ConflictKind::Rectangle:
     case ConflictKind::Corridor:
-      break;  // constraints were set when the conflict was built
+      break;
   }
 }
 
@@ -290,7 +333,8 @@ std::unique_ptr<HlNode> Search::child(const HlNode& parent, const std::vector<Co
     if (!is_replanned[static_cast<std::size_t>(c.a)] &&
         !is_replanned[static_cast<std::size_t>(c.b)]) {
       n->conflicts.push_back(c);
-      n->conflicts.back().cardinality = Cardinality::Unknown;  // MDDs may have changed
+      if (affected[static_cast<std::size_t>(c.a)] || affected[static_cast<std::size_t>(c.b)])
+        n->conflicts.back().cardinality = Cardinality::Unknown;  // an MDD may have changed
     }
   }
   for (const int r : replanned) {
@@ -506,32 +550,13 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
         corridor = true;
       }
     }
-    if (!corridor && options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex) {
-      const AgentInfo& a = agents_[static_cast<std::size_t>(conflict.a)];
-      const AgentInfo& b = agents_[static_cast<std::size_t>(conflict.b)];
-      AgentConflict rectangle;
-      if (findRectangleConflict(grid_, conflict,
-                                {conflict.a, n->paths[static_cast<std::size_t>(conflict.a)].get(),
-                                 &distances_.get(a.start)},
-                                {conflict.b, n->paths[static_cast<std::size_t>(conflict.b)].get(),
-                                 &distances_.get(b.start)},
-                                rectangle)) {
-        // A barrier that some optimal path slips past (a hole, or a route around the rectangle)
-        // does not raise the cost; such splits only multiply the nodes, so they are not taken.
-        const bool raise_first =
-            mdd(*n, rectangle.first.front().agent).everyPathMeets(grid_, rectangle.first);
-        const bool raise_second =
-            mdd(*n, rectangle.second.front().agent).everyPathMeets(grid_, rectangle.second);
-        if (raise_first || raise_second) {
-          rectangle.cardinality = raise_first && raise_second   ? Cardinality::Cardinal
-                                  : raise_first || raise_second ? Cardinality::SemiCardinal
-                                                                : Cardinality::NonCardinal;
-          conflict = std::move(rectangle);
-        }
-      }
+    if (!corridor && !options_.prioritize_conflicts && options_.rectangle_reasoning &&
+        conflict.kind == ConflictKind::Vertex) {
+      toRectangle(*n, conflict);  // with ICBS, classify() has tried it already
     }
     ++stats_.conflicts_split[static_cast<std::size_t>(conflict.kind)];
     if (conflict.cardinality == Cardinality::Cardinal) ++stats_.cardinal_splits;
+    if (conflict.inner_entry) ++stats_.inner_rectangle_splits;
     std::unique_ptr<HlNode> children[2] = {child(*n, conflict.first), child(*n, conflict.second)};
     if (timed_out_) continue;
     if (options_.bypass && conflict.cardinality != Cardinality::Cardinal) {

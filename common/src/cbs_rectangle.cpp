@@ -171,6 +171,7 @@ bool findRectangleConflict(const Grid& grid, const AgentConflict& vertex, const 
         out.kind = ConflictKind::Rectangle;
         out.first = std::move(barrier_p);
         out.second = std::move(barrier_q);
+        out.inner_entry = best_kp > 0 || best_kq > 0;
       }
     }
   }

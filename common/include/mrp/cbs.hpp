@@ -26,10 +26,12 @@ struct CbsOptions {
   bool wdg_heuristic = true;
   /// Target reasoning (Li et al., AIJ 2021): target conflicts split on the goal agent's length.
   bool target_reasoning = true;
-  /// Rectangle reasoning (Li et al., AAAI 2019), start-cell version (no MDD-based RM): vertex
-  /// conflicts of agents whose starts and goals span a rectangle are
-  /// split with barrier constraints (see mrp/cbs_rectangle.hpp). Disjoint splitting is not
-  /// implemented.
+  /// Rectangle reasoning (Li et al., AAAI 2019 and AIJ 2021): a vertex conflict of two agents
+  /// whose paths cross a rectangle monotonically is split with barrier constraints at its far
+  /// borders, when a barrier raises an agent's cost. Entries may lie after the start if every
+  /// shortest path to a barrier cell passes them (see mrp/cbs_rectangle.hpp); the MDD singletons
+  /// of CBSH2-RTC's generalised rule are not used, as they need not hold in a node's subtree.
+  /// Disjoint splitting is not implemented.
   bool rectangle_reasoning = true;
   /// Corridor reasoning (Li et al., AIJ 2021): vertex and swap conflicts inside a chain of
   /// degree-2 cells are split with range constraints on the corridor's exits (see
@@ -65,6 +67,8 @@ struct CbsStats {
   /// Conflicts split on, by ConflictKind, and how many of them were cardinal.
   std::array<std::int64_t, cbs::kConflictKinds> conflicts_split{};
   std::int64_t cardinal_splits = 0;
+  /// Rectangle splits with an entry that is not an agent's start.
+  std::int64_t inner_rectangle_splits = 0;
 };
 
 struct CbsResult {

@@ -23,6 +23,8 @@ struct AgentConflict {
   Cell cell2 = kNoCell;  // edge: a's destination
   int t = 0;             // vertex/target: the tick; edge: the departure tick
   Cardinality cardinality = Cardinality::Unknown;
+  /// Rectangle: some agent enters the rectangle after leaving its start (the generalised rule).
+  bool inner_entry = false;
   /// The constraints of the two children (filled when the conflict is chosen).
   std::vector<Constraint> first;
   std::vector<Constraint> second;
