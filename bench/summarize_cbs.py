@@ -18,6 +18,9 @@ def main(files):
     if not runs:
         sys.exit("no runs")
     invalid = [r for r in runs if r["solved"] and not r["valid"]]
+    for r in runs:  # improvements switched on beyond the defaults name a solver of their own
+        if r.get("on"):
+            r["solver"] += "+" + "+".join(r["on"])
     groups = defaultdict(list)
     for r in runs:
         groups[(r["map"].removesuffix(".map"), r["solver"], r["K"])].append(r)

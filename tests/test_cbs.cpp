@@ -184,6 +184,12 @@ std::vector<Variant> ablations() {
   off("target", &CbsOptions::target_reasoning);
   off("rectangle", &CbsOptions::rectangle_reasoning);
   off("corridor", &CbsOptions::corridor_reasoning);
+  CbsOptions disjoint;
+  disjoint.disjoint_splitting = true;
+  v.push_back({"disjoint", disjoint});
+  CbsOptions only_disjoint = CbsOptions::none();
+  only_disjoint.disjoint_splitting = true;
+  v.push_back({"only-disjoint", only_disjoint});
   return v;
 }
 

@@ -77,6 +77,7 @@ class Search {
       options_.wdg_heuristic = false;
       options_.rectangle_reasoning = false;
       options_.corridor_reasoning = false;
+      options_.disjoint_splitting = false;
       options_.conflict_avoidance = true;  // ECBS's focal lists order by conflicts
     }
   }
@@ -277,8 +278,13 @@ void Search::split(AgentConflict& c) const {
   c.second.clear();
   switch (c.kind) {
     case ConflictKind::Vertex:
-      c.first.push_back(Constraint::vertex(c.a, c.cell, c.t));
-      c.second.push_back(Constraint::vertex(c.b, c.cell, c.t));
+      if (options_.disjoint_splitting) {
+        c.first.push_back(Constraint::positive(c.a, c.cell, c.t));
+        c.second.push_back(Constraint::vertex(c.a, c.cell, c.t));
+      } else {
+        c.first.push_back(Constraint::vertex(c.a, c.cell, c.t));
+        c.second.push_back(Constraint::vertex(c.b, c.cell, c.t));
+      }
       break;
     case ConflictKind::Edge:
       c.first.push_back(Constraint::edge(c.a, c.cell, c.cell2, c.t));
@@ -311,7 +317,16 @@ std::unique_ptr<HlNode> Search::child(const HlNode& parent, const std::vector<Co
   std::vector<char> affected(static_cast<std::size_t>(size()), 0);
   for (const Constraint& c : cs) {
     for (int i = 0; i < size(); ++i) {
-      if (appliesTo(c, i)) affected[static_cast<std::size_t>(i)] = 1;
+      if (!appliesTo(c, i)) continue;
+      const auto ii = static_cast<std::size_t>(i);
+      if (c.kind == ConstraintKind::Positive && c.agent != i) {
+        // Another agent's Positive only bans (cell, t): it changes nothing for an agent whose
+        // path and MDD do not use that cell then.
+        const bool uses = cellAt(*n->paths[ii], c.t) == c.cell ||
+                          (n->mdds[ii] != nullptr && n->mdds[ii]->contains(c.t, c.cell));
+        if (!uses) continue;
+      }
+      affected[ii] = 1;
     }
   }
   std::vector<int> replanned;
@@ -369,6 +384,11 @@ int Search::pairWeight(HlNode& n, int a, int b) {
       if (c.kind == ConstraintKind::LengthAtMost && c.agent != a && c.agent != b) {
         for (int k = 0; k < 2; ++k)
           sub.push_back(Constraint::range(k, c.cell, c.t, kForever));
+        continue;
+      }
+      if (c.kind == ConstraintKind::Positive && c.agent != a && c.agent != b) {
+        for (int k = 0; k < 2; ++k)
+          sub.push_back(Constraint::vertex(k, c.cell, c.t));
         continue;
       }
       for (int k = 0; k < 2; ++k) {

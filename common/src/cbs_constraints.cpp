@@ -33,10 +33,25 @@ void ConstraintTable::add(const Constraint& c) {
     case ConstraintKind::LengthAtLeast:
       if (c.agent == agent_) earliest_arrival_ = std::max(earliest_arrival_, c.t);
       return;
+    case ConstraintKind::Positive:
+      last_tick_ = std::max(last_tick_, c.t);
+      if (c.agent == agent_) {
+        positives_.emplace_back(c.t, c.cell);
+        std::sort(positives_.begin(), positives_.end());
+        // Away from the goal at tick t: the final arrival comes later.
+        if (c.cell != goal_) goal_free_from_ = std::max(goal_free_from_, c.t + 1);
+      } else {
+        ranges_[c.cell].emplace_back(c.t, c.t);
+        if (c.cell == goal_) goal_free_from_ = std::max(goal_free_from_, c.t + 1);
+      }
+      return;
   }
 }
 
 bool ConstraintTable::vertexBlocked(Cell c, int t) const {
+  for (const auto& [tick, cell] : positives_) {
+    if (tick == t && cell != c) return true;
+  }
   const auto it = ranges_.find(c);
   if (it == ranges_.end()) return false;
   for (const auto& [lo, hi] : it->second) {

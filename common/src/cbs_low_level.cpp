@@ -3,6 +3,7 @@
 #include "mrp/cbs_low_level.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <queue>
 #include <set>
 #include <tuple>
@@ -148,7 +149,26 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
   // keyed by the cell alone (a later copy is dropped, an earlier one replaces it). This bounds
   // the search, which matters most when there is no path at all.
   const int static_from = std::max(constraints.lastConstrainedTick(), earliest) + 1;
-  const auto hval = [&](Cell c, int t) { return std::max(h.at(c), earliest - t); };
+  // Positive constraints (disjoint splitting): the agent must be at each such cell at its tick,
+  // so a state that cannot get there in time is dead, and the arrival is no earlier than the
+  // last one's tick plus its distance to the goal.
+  const auto& positives = constraints.positives();
+  const auto meetsPositives = [&](Cell c, int t) {
+    const Point p = grid.pointOf(c);
+    for (const auto& [tick, cell] : positives) {
+      if (tick < t) continue;
+      const Point q = grid.pointOf(cell);
+      if (std::abs(p.x - q.x) + std::abs(p.y - q.y) > tick - t) return false;
+    }
+    return true;
+  };
+  const auto hval = [&](Cell c, int t) {
+    int bound = std::max(h.at(c), earliest - t);
+    for (const auto& [tick, cell] : positives) {
+      if (tick > t) bound = std::max(bound, tick - t + h.at(cell));
+    }
+    return bound;
+  };
   const auto key = [&](Cell c, int t, bool wait_at_goal) {
     // Waiting into the goal and moving into it are different states: only the second can be
     // an arrival.
@@ -247,6 +267,7 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
       if (constraints.vertexBlocked(next, t) || constraints.edgeBlocked(node.cell, next, node.t)) {
         return;
       }
+      if (!positives.empty() && !meetsPositives(next, t)) return;
       const int f = t + hval(next, t);
       if (f > latest || !h.reachable(next)) return;
       const std::uint64_t k = key(next, t, next == goal && node.cell == goal);

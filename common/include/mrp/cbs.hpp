@@ -31,20 +31,25 @@ struct CbsOptions {
   /// borders, when a barrier raises an agent's cost. Entries may lie after the start if every
   /// shortest path to a barrier cell passes them (see mrp/cbs_rectangle.hpp); the MDD singletons
   /// of CBSH2-RTC's generalised rule are not used, as they need not hold in a node's subtree.
-  /// Disjoint splitting is not implemented.
   bool rectangle_reasoning = true;
   /// Corridor reasoning (Li et al., AIJ 2021): vertex and swap conflicts inside a chain of
   /// degree-2 cells are split with range constraints on the corridor's exits (see
   /// mrp/cbs_corridor.hpp).
   bool corridor_reasoning = true;
+  /// Disjoint splitting (Li et al., ICAPS 2019): a vertex conflict of a and b at (v, t) is split
+  /// into "a is at v at t" (so nobody else is) and "a is not at v at t", so the children's
+  /// solution sets are disjoint. Off by default, as in CBSH2-RTC; edge conflicts split as usual.
+  bool disjoint_splitting = false;
   /// Suboptimality bound w: 1 is CBS; w > 1 is ECBS (sum of costs <= w * optimal), which
-  /// ignores the ICBS, bypass, WDG, rectangle and corridor switches and always counts conflicts
-  /// in the low level (its focal lists need them); target reasoning still applies.
+  /// ignores the ICBS, bypass, WDG, rectangle, corridor and disjoint switches and always counts
+  /// conflicts in the low level (its focal lists need them); target reasoning still applies.
   double suboptimality = 1.0;
   /// High-level node budget (< 0: none); reaching it returns Timeout.
   std::int64_t max_hl_nodes = -1;
 
-  static CbsOptions none() { return {false, false, false, false, false, false, false, 1.0, -1}; }
+  static CbsOptions none() {
+    return {false, false, false, false, false, false, false, false, 1.0, -1};
+  }
   static CbsOptions ecbs(double w) {
     CbsOptions o;
     o.suboptimality = w;

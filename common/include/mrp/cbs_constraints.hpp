@@ -27,6 +27,8 @@ enum class ConstraintKind : std::uint8_t {
   LengthAtMost,
   /// Target reasoning: the agent reaches its goal for the last time at tick t or later.
   LengthAtLeast,
+  /// Disjoint splitting: the agent is in `cell` at tick t, so every other agent is not.
+  Positive,
 };
 
 struct Constraint {
@@ -54,11 +56,15 @@ struct Constraint {
   static Constraint lengthAtLeast(int agent, Cell goal, int t) {
     return {ConstraintKind::LengthAtLeast, agent, goal, kNoCell, t, t};
   }
+  static Constraint positive(int agent, Cell c, int t) {
+    return {ConstraintKind::Positive, agent, c, kNoCell, t, t};
+  }
 };
 
-/// Whether `c` restricts `agent` (a LengthAtMost constraint restricts every agent).
+/// Whether `c` restricts `agent` (LengthAtMost and Positive constraints restrict every agent).
 inline bool appliesTo(const Constraint& c, int agent) {
-  return c.agent == agent || c.kind == ConstraintKind::LengthAtMost;
+  return c.agent == agent || c.kind == ConstraintKind::LengthAtMost ||
+         c.kind == ConstraintKind::Positive;
 }
 
 /// Everything one agent must respect, compiled for fast queries.
@@ -70,6 +76,8 @@ class ConstraintTable {
   void add(const Constraint& c);
 
   bool vertexBlocked(Cell c, int t) const;
+  /// The agent's own Positive constraints as (tick, cell), by tick.
+  const std::vector<std::pair<int, Cell>>& positives() const { return positives_; }
   bool edgeBlocked(Cell from, Cell to, int t) const;
   /// The earliest tick at which the agent may reach its goal for good (goal constraints and
   /// LengthAtLeast); kForever if the goal is banned for ever.
@@ -83,7 +91,7 @@ class ConstraintTable {
   /// table and ends at the goal.
   bool satisfiedBy(const Path& path) const;
   bool empty() const {
-    return ranges_.empty() && edges_.empty() && earliest_arrival_ == 0 &&
+    return ranges_.empty() && edges_.empty() && positives_.empty() && earliest_arrival_ == 0 &&
            latest_arrival_ == kForever;
   }
 
@@ -97,6 +105,7 @@ class ConstraintTable {
   Cell goal_;
   std::unordered_map<Cell, std::vector<std::pair<int, int>>> ranges_;
   std::unordered_set<std::uint64_t> edges_;
+  std::vector<std::pair<int, Cell>> positives_;
   int earliest_arrival_ = 0;
   int goal_free_from_ = 0;
   int latest_arrival_ = kForever;
