@@ -3,7 +3,7 @@
 //   mrp-bench sipp-query --map M.map --reserved 100 --queries 1000
 //   mrp-bench market [--map M.map] --robots 10,25,50 --tasks-per-robot 1,3 --seeds 5
 //   mrp-bench cbs --map M.map --scen S.scen --agents 10,20 [--solver cbs-all|cbs-none|ecbs --w 1.2]
-//     [--off corridor,rectangle,...]
+//     [--off corridor,rectangle,disjoint,...]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <fstream>
@@ -82,8 +82,7 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
 
 int runCbs(const std::string& map_file, const std::string& scen_file,
            const std::vector<std::size_t>& agent_counts, const std::string& solver, double w,
-           double time_limit_s, const std::vector<std::string>& off,
-           const std::vector<std::string>& on) {
+           double time_limit_s, const std::vector<std::string>& off) {
   const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
   mrp::CbsOptions options;
   if (solver == "cbs-none") options = mrp::CbsOptions::none();
@@ -96,9 +95,7 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
     if (name == "target") options.target_reasoning = false;
     if (name == "rectangle") options.rectangle_reasoning = false;
     if (name == "corridor") options.corridor_reasoning = false;
-  }
-  for (const std::string& name : on) {
-    if (name == "disjoint") options.disjoint_splitting = true;
+    if (name == "disjoint") options.disjoint_splitting = false;
   }
   for (const std::size_t k : agent_counts) {
     const mrp::Instance instance = scenInstance(grid, scen_file, k);
@@ -118,7 +115,6 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
                         {"K", k},
                         {"solver", solver},
                         {"off", off},
-                        {"on", on},
                         {"w", solver == "ecbs" ? w : 1.0},
                         {"status", mrp::toString(result.plan.status)},
                         {"solved", result.plan.solved()},
@@ -417,11 +413,8 @@ int run(int argc, char** argv) {
   std::vector<std::string> cbs_off;
   cbs->add_option("--off", cbs_off, "Switch improvements off (ablation), comma separated")
       ->delimiter(',')
-      ->check(CLI::IsMember({"icbs", "bypass", "cat", "wdg", "target", "rectangle", "corridor"}));
-  std::vector<std::string> cbs_on;
-  cbs->add_option("--on", cbs_on, "Switch improvements that are off by default on")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"disjoint"}));
+      ->check(CLI::IsMember(
+          {"icbs", "bypass", "cat", "wdg", "target", "rectangle", "corridor", "disjoint"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -434,8 +427,7 @@ int run(int argc, char** argv) {
   if (*market) {
     return runMarket(market_map, robots, per_robot, seeds, first_seed, epsilon, max_resales);
   }
-  if (*cbs)
-    return runCbs(cbs_map, cbs_scen, cbs_agents, cbs_solver, cbs_w, cbs_limit_s, cbs_off, cbs_on);
+  if (*cbs) return runCbs(cbs_map, cbs_scen, cbs_agents, cbs_solver, cbs_w, cbs_limit_s, cbs_off);
   return runSippQuery(query_map, reserved, queries, seed);
 }
 

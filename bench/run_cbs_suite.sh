@@ -12,7 +12,7 @@ agents=${AGENTS:-"10 20 30 40 50"}
 solvers=${SOLVERS:-"cbs-all cbs-none ecbs"}
 w=${W:-1.2}
 limit=${TIME_LIMIT:-30}
-on=${ON:+--on $ON}  # e.g. ON=disjoint: improvements that are off by default
+off=${OFF:+--off $OFF}  # e.g. OFF=disjoint: an ablation of cbs-all
 for map in $maps; do
   for s in $scens; do
     scen="$bench_root/scen/$map-random-$s.scen"
@@ -22,7 +22,7 @@ for map in $maps; do
         if ((k > available)); then break; fi
         echo "cbs suite: $map random-$s $solver K=$k" >&2
         line=$("$exe" cbs --map "$bench_root/maps/$map.map" --scen "$scen" --agents "$k" \
-          --solver "$solver" --w "$w" --time-limit "$limit" $on) || { echo "$line"; exit 1; }
+          --solver "$solver" --w "$w" --time-limit "$limit" $off) || { echo "$line"; exit 1; }
         echo "$line"
         case "$line" in
           *'"solved":true'*) ;;

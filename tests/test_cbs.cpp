@@ -184,9 +184,7 @@ std::vector<Variant> ablations() {
   off("target", &CbsOptions::target_reasoning);
   off("rectangle", &CbsOptions::rectangle_reasoning);
   off("corridor", &CbsOptions::corridor_reasoning);
-  CbsOptions disjoint;
-  disjoint.disjoint_splitting = true;
-  v.push_back({"disjoint", disjoint});
+  off("disjoint", &CbsOptions::disjoint_splitting);
   CbsOptions only_disjoint = CbsOptions::none();
   only_disjoint.disjoint_splitting = true;
   v.push_back({"only-disjoint", only_disjoint});

@@ -38,8 +38,9 @@ struct CbsOptions {
   bool corridor_reasoning = true;
   /// Disjoint splitting (Li et al., ICAPS 2019): a vertex conflict of a and b at (v, t) is split
   /// into "a is at v at t" (so nobody else is) and "a is not at v at t", so the children's
-  /// solution sets are disjoint. Off by default, as in CBSH2-RTC; edge conflicts split as usual.
-  bool disjoint_splitting = false;
+  /// solution sets are disjoint. Edge conflicts split as usual. On the benchmark suite it
+  /// solved one run more and was 0.73x as fast (geometric mean, docs/benchmarks.md).
+  bool disjoint_splitting = true;
   /// Suboptimality bound w: 1 is CBS; w > 1 is ECBS (sum of costs <= w * optimal), which
   /// ignores the ICBS, bypass, WDG, rectangle, corridor and disjoint switches and always counts
   /// conflicts in the low level (its focal lists need them); target reasoning still applies.
