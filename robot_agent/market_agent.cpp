@@ -9,6 +9,10 @@ namespace mrp::agent {
 
 namespace {
 
+/// How long a death seen before the start must last before the market acts on it (plus 100 ms
+/// per robot: larger fleets starve their processes longer while they discover each other).
+constexpr std::int64_t kDeathGraceBeforeStartMs = 10000;
+
 MarketMessage fromWire(const mrp::msg::MarketMessage& w) {
   MarketMessage m;
   // Out-of-range kinds survive the cast and are rejected by MarketNode::check.
@@ -130,6 +134,16 @@ void MarketAgent::poll(int tick) {
   std::unique_lock lock(mutex_);
   const std::int64_t now = nowMs();
   tick_ = tick;
+  const std::int64_t grace_ms =
+      kDeathGraceBeforeStartMs + 100 * static_cast<std::int64_t>(scenario_.robots.size());
+  for (auto it = deaths_before_start_.begin(); it != deaths_before_start_.end();) {
+    if (tick >= 0 || now - it->second.first >= grace_ms) {
+      applyDeath(it->first, it->second.second);
+      it = deaths_before_start_.erase(it);
+    } else {
+      ++it;
+    }
+  }
   publish(node_->poll(now, tick));
   logRecordChanges();
   if (node_->quiet()) {
@@ -152,6 +166,18 @@ void MarketAgent::poll(int tick) {
 
 void MarketAgent::peerDead(RobotId id, const std::vector<Cell>& blocked) {
   std::lock_guard lock(mutex_);
+  if (tick_ < 0) {
+    // Before the start nobody moves, so a dead robot's tasks can wait, while reclaiming those
+    // of a robot that was only starved (50 processes on 2 cores: hundreds of such false deaths
+    // in discovery) piles them on one survivor and makes everyone replan: poll() hands the
+    // death on once it has lasted a while, or at the start.
+    deaths_before_start_[id] = {nowMs(), blocked};
+    return;
+  }
+  applyDeath(id, blocked);
+}
+
+void MarketAgent::applyDeath(RobotId id, const std::vector<Cell>& blocked) {
   // Not our own cell, nor our start (the origin of the route costs, long left behind).
   std::vector<Cell> closed = blocked;
   std::erase(closed, cell_);
@@ -166,6 +192,7 @@ void MarketAgent::peerDead(RobotId id, const std::vector<Cell>& blocked) {
 
 void MarketAgent::peerAlive(RobotId id) {
   std::lock_guard lock(mutex_);
+  deaths_before_start_.erase(id);
   node_->peerAlive(id);
 }
 

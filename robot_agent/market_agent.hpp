@@ -59,6 +59,8 @@ class MarketAgent {
   void notifyIfChanged(std::unique_lock<std::mutex>& lock);
   std::int64_t nowMs() const;
   void logRecordChanges();
+  /// Hands a death to the market: its cells close and its tasks are reclaimed.
+  void applyDeath(RobotId id, const std::vector<Cell>& blocked);
 
   mutable std::mutex mutex_;
   const Scenario& scenario_;
@@ -86,6 +88,8 @@ class MarketAgent {
   std::vector<OwnershipRecord> logged_records_;
   std::uint64_t logged_record_version_ = static_cast<std::uint64_t>(-1);
   int tick_ = -1;
+  /// Deaths seen before the start, not yet handed to the market: (when, where it may be).
+  std::map<RobotId, std::pair<std::int64_t, std::vector<Cell>>> deaths_before_start_;
 };
 
 }  // namespace mrp::agent
