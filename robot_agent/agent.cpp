@@ -300,7 +300,12 @@ void RobotAgent::detectSilentPeers() {
 }
 
 std::chrono::milliseconds RobotAgent::silenceLease() const {
-  return std::chrono::milliseconds(participant_->livelinessLeaseMs() * (currentTick() < 0 ? 3 : 1));
+  const int lease_ms = participant_->livelinessLeaseMs();
+  if (currentTick() >= 0) return std::chrono::milliseconds(lease_ms);
+  // Before the start: three leases, and at least 100 ms per robot beyond 2 s (discovery and
+  // the first plans of 50 processes starve some of them for seconds on 2 cores).
+  const int fleet = static_cast<int>(fleet_.size());
+  return std::chrono::milliseconds(std::max(3 * lease_ms, 2000 + 100 * fleet));
 }
 
 std::chrono::microseconds RobotAgent::newsGap() const {
