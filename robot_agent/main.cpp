@@ -2,6 +2,7 @@
 // higher-priority robots received over DDS, and executes it precedence-safe on the tick clock.
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 
 #include "agent.hpp"
@@ -83,7 +84,13 @@ int run(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   const int code = agent.run();
   g_agent = nullptr;
-  return code;
+  // Leave without tearing DDS down: Fast DDS 2.9 trips its own assertions when many
+  // participants are deleted at once (PDP.cpp:1140, check_remote_participant_liveliness: 9 to
+  // 14 of 100 agents aborted when mrp-run stopped them together). The trajectory log, the task
+  // log and the summary are written and flushed by now, and the sockets close with the process.
+  std::cout.flush();
+  std::cerr.flush();
+  std::_Exit(code);
 }
 
 }  // namespace
