@@ -18,11 +18,8 @@ def main(files):
     if not runs:
         sys.exit("no runs")
     invalid = [r for r in runs if r["solved"] and not r["valid"]]
-    for r in runs:  # ablations and switches beyond the defaults name solvers of their own
-        if r.get("off"):
-            r["solver"] += "".join(" -" + name for name in r["off"])
-        if r.get("on"):  # runs of an older mrp-bench, from before disjoint splitting was default
-            r["solver"] += "".join(" +" + name for name in r["on"])
+    for r in runs:  # an ablation names a solver of its own
+        r["solver"] += "".join(" -" + name for name in r.get("off", []))
     groups = defaultdict(list)
     for r in runs:
         groups[(r["map"].removesuffix(".map"), r["solver"], r["K"])].append(r)

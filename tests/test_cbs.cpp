@@ -353,6 +353,26 @@ TEST(Cbs, CorridorReasoningMatchesJointAStarOnDenseGrids) {
             << ", plain-variant runs over budget " << timeouts << "\n";
 }
 
+/// Solves `instance` with `with` (rectangle reasoning on) and with rectangle reasoning off: both
+/// find `optimum`, the first's plan is valid and takes fewer HL nodes. Returns the first's stats.
+CbsStats expectRectanglesHelp(const Instance& instance, DistanceCache& d, CbsOptions with,
+                              std::int64_t optimum) {
+  with.rectangle_reasoning = true;
+  CbsOptions without = with;
+  without.rectangle_reasoning = false;
+  const auto r = solveCbs(instance, d, with);
+  const auto plain = solveCbs(instance, d, without);
+  EXPECT_TRUE(r.plan.solved());
+  EXPECT_TRUE(plain.plan.solved());
+  EXPECT_EQ(r.plan.sum_of_costs, optimum);
+  EXPECT_EQ(plain.plan.sum_of_costs, optimum);
+  if (r.plan.solved()) {
+    EXPECT_EQ(check(instance, r.plan), "");
+  }
+  EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
+  return r.stats;
+}
+
 TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
   // Any pair of shortest paths crosses in the rectangle [2,3] x [2,3] at the same tick, so one
   // agent must wait once: 6 + 7. Plain CBS splits on many symmetric vertex conflicts.
@@ -364,17 +384,8 @@ TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
   EXPECT_EQ(joint.sum_of_costs, 13);
   CbsOptions with;
   with.wdg_heuristic = false;  // so the root is split on a conflict, not solved by the bound
-  CbsOptions without = with;
-  without.rectangle_reasoning = false;
-  const auto r = solveCbs(instance, d, with);
-  const auto plain = solveCbs(instance, d, without);
-  ASSERT_TRUE(r.plan.solved());
-  ASSERT_TRUE(plain.plan.solved());
-  EXPECT_EQ(r.plan.sum_of_costs, 13);
-  EXPECT_EQ(plain.plan.sum_of_costs, 13);
-  EXPECT_EQ(check(instance, r.plan), "");
-  EXPECT_GE(r.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 1);
-  EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
+  const CbsStats stats = expectRectanglesHelp(instance, d, with, 13);
+  EXPECT_GE(stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 1);
 }
 
 TEST(Cbs, RectangleEnteredThroughADoorIsSplitOnce) {
@@ -389,20 +400,10 @@ TEST(Cbs, RectangleEnteredThroughADoorIsSplitOnce) {
   ASSERT_TRUE(joint.solved());
   EXPECT_EQ(joint.sum_of_costs, 17);
   for (const bool icbs : {true, false}) {
+    SCOPED_TRACE(icbs ? "with ICBS" : "without ICBS");
     CbsOptions with = CbsOptions::none();
     with.prioritize_conflicts = icbs;
-    with.rectangle_reasoning = true;
-    CbsOptions without = with;
-    without.rectangle_reasoning = false;
-    const auto r = solveCbs(instance, d, with);
-    const auto plain = solveCbs(instance, d, without);
-    ASSERT_TRUE(r.plan.solved());
-    ASSERT_TRUE(plain.plan.solved());
-    EXPECT_EQ(r.plan.sum_of_costs, 17);
-    EXPECT_EQ(plain.plan.sum_of_costs, 17);
-    EXPECT_EQ(check(instance, r.plan), "");
-    EXPECT_GE(r.stats.inner_rectangle_splits, 1) << "icbs " << icbs;
-    EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded) << "icbs " << icbs;
+    EXPECT_GE(expectRectanglesHelp(instance, d, with, 17).inner_rectangle_splits, 1);
   }
 }
 

@@ -3,8 +3,6 @@
 // table is rebuilt by walking up to the root.
 #include "mrp/cbs.hpp"
 
-#include <cstdlib>
-
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -121,6 +119,18 @@ class Search {
     }
     return *slot;
   }
+  /// Static distances from an agent's start (rectangle reasoning), looked up once per search.
+  const DistanceTable& fromStart(int agent) {
+    const DistanceTable*& slot = from_start_[static_cast<std::size_t>(agent)];
+    if (slot == nullptr) slot = &distances_.get(agents_[static_cast<std::size_t>(agent)].start);
+    return *slot;
+  }
+  /// Whether each barrier of rectangle conflict c raises its agent's cost (every path of its
+  /// MDD meets the barrier).
+  std::pair<bool, bool> barriersRaiseCost(HlNode& n, const AgentConflict& c) {
+    return {mdd(n, c.first.front().agent).everyPathMeets(grid_, c.first),
+            mdd(n, c.second.front().agent).everyPathMeets(grid_, c.second)};
+  }
   void classify(HlNode& n, AgentConflict& c);
   /// Replaces vertex conflict c by a rectangle conflict whose split raises at least one
   /// agent's cost (its cardinality set from the MDDs); false if there is none.
@@ -143,6 +153,7 @@ class Search {
   const Grid& grid_;
   DistanceCache& distances_;
   std::vector<AgentInfo> agents_;
+  std::vector<const DistanceTable*> from_start_ = std::vector<const DistanceTable*>(agents_.size());
   std::vector<Constraint> initial_;
   CbsOptions options_;
   Deadline deadline_;
@@ -212,8 +223,7 @@ void Search::classify(HlNode& n, AgentConflict& c) {
       break;
     }
     case ConflictKind::Rectangle:
-      card_a = mdd(n, c.first.front().agent).everyPathMeets(grid_, c.first);
-      card_b = mdd(n, c.second.front().agent).everyPathMeets(grid_, c.second);
+      std::tie(card_a, card_b) = barriersRaiseCost(n, c);
       if (!card_a && !card_b) {  // both barriers can be slipped past now: back to the vertex
         c.kind = ConflictKind::Vertex;
         c.first.clear();
@@ -242,17 +252,13 @@ bool Search::toRectangle(HlNode& n, AgentConflict& c) {
   const auto ia = static_cast<std::size_t>(c.a);
   const auto ib = static_cast<std::size_t>(c.b);
   AgentConflict rectangle;
-  if (!findRectangleConflict(grid_, c, {c.a, n.paths[ia].get(), &distances_.get(agents_[ia].start)},
-                             {c.b, n.paths[ib].get(), &distances_.get(agents_[ib].start)},
-                             rectangle)) {
+  if (!findRectangleConflict(grid_, c, {c.a, n.paths[ia].get(), &fromStart(c.a)},
+                             {c.b, n.paths[ib].get(), &fromStart(c.b)}, rectangle)) {
     return false;
   }
   // A barrier that some optimal path slips past (a hole, or a route around the rectangle) does
   // not raise that agent's cost; if neither does, the split only multiplies the nodes.
-  const bool raise_first =
-      mdd(n, rectangle.first.front().agent).everyPathMeets(grid_, rectangle.first);
-  const bool raise_second =
-      mdd(n, rectangle.second.front().agent).everyPathMeets(grid_, rectangle.second);
+  const auto [raise_first, raise_second] = barriersRaiseCost(n, rectangle);
   if (!raise_first && !raise_second) return false;
   rectangle.cardinality =
       raise_first && raise_second ? Cardinality::Cardinal : Cardinality::SemiCardinal;
@@ -273,36 +279,33 @@ AgentConflict& Search::choose(HlNode& n) {
 }
 
 void Search::split(AgentConflict& c) const {
-  if (c.kind == ConflictKind::Rectangle || c.kind == ConflictKind::Corridor) return;  // built
-  c.first.clear();
-  c.second.clear();
+  const auto set = [&c](const Constraint& first, const Constraint& second) {
+    c.first = {first};
+    c.second = {second};
+  };
   switch (c.kind) {
     case ConflictKind::Vertex:
       if (options_.disjoint_splitting) {
-        c.first.push_back(Constraint::positive(c.a, c.cell, c.t));
-        c.second.push_back(Constraint::vertex(c.a, c.cell, c.t));
+        set(Constraint::positive(c.a, c.cell, c.t), Constraint::vertex(c.a, c.cell, c.t));
       } else {
-        c.first.push_back(Constraint::vertex(c.a, c.cell, c.t));
-        c.second.push_back(Constraint::vertex(c.b, c.cell, c.t));
+        set(Constraint::vertex(c.a, c.cell, c.t), Constraint::vertex(c.b, c.cell, c.t));
       }
       break;
     case ConflictKind::Edge:
-      c.first.push_back(Constraint::edge(c.a, c.cell, c.cell2, c.t));
-      c.second.push_back(Constraint::edge(c.b, c.cell2, c.cell, c.t));
+      set(Constraint::edge(c.a, c.cell, c.cell2, c.t), Constraint::edge(c.b, c.cell2, c.cell, c.t));
       break;
     case ConflictKind::Target:
       if (options_.target_reasoning) {
         // Either a reaches its goal for good after t, or by t and then nobody else enters it.
-        c.first.push_back(Constraint::lengthAtLeast(c.a, c.cell, c.t + 1));
-        c.second.push_back(Constraint::lengthAtMost(c.a, c.cell, c.t));
+        set(Constraint::lengthAtLeast(c.a, c.cell, c.t + 1),
+            Constraint::lengthAtMost(c.a, c.cell, c.t));
       } else {
-        c.first.push_back(Constraint::vertex(c.a, c.cell, c.t));
-        c.second.push_back(Constraint::vertex(c.b, c.cell, c.t));
+        set(Constraint::vertex(c.a, c.cell, c.t), Constraint::vertex(c.b, c.cell, c.t));
       }
       break;
     case ConflictKind::Rectangle:
     case ConflictKind::Corridor:
-      break;
+      break;  // constraints were set when the conflict was built
   }
 }
 

@@ -28,7 +28,7 @@ struct Run {
   std::vector<Point> points;  // oriented, points[k] at tick k, up to the run's last tick
   int first_entry = 0;        // entries are the ticks [first_entry, last_entry]
   int last_entry = -1;
-  Point exit;
+  Point exit() const { return points.back(); }  // the run's last cell
 };
 
 std::optional<Run> monotoneRun(const Grid& grid, const Oriented& o, const RectangleAgent& agent,
@@ -36,7 +36,7 @@ std::optional<Run> monotoneRun(const Grid& grid, const Oriented& o, const Rectan
   const Path& path = *agent.path;
   const int size = static_cast<int>(path.size());
   if (t >= size) return std::nullopt;
-  Run run{&agent, {}, t, t, {}};
+  Run run{&agent, {}, t, t};
   auto point = [&](int k) { return o.to(grid.pointOf(path[static_cast<std::size_t>(k)])); };
   while (run.first_entry > 0 && monotoneStep(point(run.first_entry - 1), point(run.first_entry)))
     --run.first_entry;
@@ -54,7 +54,6 @@ std::optional<Run> monotoneRun(const Grid& grid, const Oriented& o, const Rectan
   if (run.first_entry > run.last_entry) return std::nullopt;
   for (int k = 0; k <= last; ++k)
     run.points.push_back(point(k));
-  run.exit = run.points.back();
   return run;
 }
 
@@ -132,8 +131,8 @@ bool findRectangleConflict(const Grid& grid, const AgentConflict& vertex, const 
       for (int pi = 0; pi < 2; ++pi) {
         const Run& p = *runs[pi];      // crosses top to bottom
         const Run& q = *runs[1 - pi];  // crosses left to right
-        const int x1 = std::min(p.exit.x, q.exit.x);
-        const int y1 = std::min(p.exit.y, q.exit.y);
+        const int x1 = std::min(p.exit().x, q.exit().x);
+        const int y1 = std::min(p.exit().y, q.exit().y);
         // The largest rectangle: for each entry of p, the earliest entry of q below its row
         // (later entries of q only shrink the rectangle), if q is still left of p.
         int best_kp = -1;
