@@ -353,13 +353,18 @@ TEST(Cbs, CorridorReasoningMatchesJointAStarOnDenseGrids) {
             << ", plain-variant runs over budget " << timeouts << "\n";
 }
 
-/// Solves `instance` with `with` (rectangle reasoning on) and with rectangle reasoning off: both
-/// find `optimum`, the first's plan is valid and takes fewer HL nodes. Returns the first's stats.
-CbsStats expectRectanglesHelp(const Instance& instance, DistanceCache& d, CbsOptions with,
-                              std::int64_t optimum) {
-  with.rectangle_reasoning = true;
+struct OnOff {
+  CbsStats with;
+  CbsStats without;
+};
+
+/// Solves `instance` with `with`, once with the switch `reasoning` on and once off: both find
+/// `optimum`, the plan with it is valid and takes fewer HL nodes.
+OnOff expectReasoningHelps(const Instance& instance, DistanceCache& d, CbsOptions with,
+                           bool CbsOptions::*reasoning, std::int64_t optimum) {
+  with.*reasoning = true;
   CbsOptions without = with;
-  without.rectangle_reasoning = false;
+  without.*reasoning = false;
   const auto r = solveCbs(instance, d, with);
   const auto plain = solveCbs(instance, d, without);
   EXPECT_TRUE(r.plan.solved());
@@ -370,7 +375,7 @@ CbsStats expectRectanglesHelp(const Instance& instance, DistanceCache& d, CbsOpt
     EXPECT_EQ(check(instance, r.plan), "");
   }
   EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
-  return r.stats;
+  return {r.stats, plain.stats};
 }
 
 TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
@@ -384,7 +389,8 @@ TEST(Cbs, RectangleConflictIsSplitOnceWithBarriers) {
   EXPECT_EQ(joint.sum_of_costs, 13);
   CbsOptions with;
   with.wdg_heuristic = false;  // so the root is split on a conflict, not solved by the bound
-  const CbsStats stats = expectRectanglesHelp(instance, d, with, 13);
+  const CbsStats stats =
+      expectReasoningHelps(instance, d, with, &CbsOptions::rectangle_reasoning, 13).with;
   EXPECT_GE(stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 1);
 }
 
@@ -403,7 +409,9 @@ TEST(Cbs, RectangleEnteredThroughADoorIsSplitOnce) {
     SCOPED_TRACE(icbs ? "with ICBS" : "without ICBS");
     CbsOptions with = CbsOptions::none();
     with.prioritize_conflicts = icbs;
-    EXPECT_GE(expectRectanglesHelp(instance, d, with, 17).inner_rectangle_splits, 1);
+    const OnOff runs =
+        expectReasoningHelps(instance, d, with, &CbsOptions::rectangle_reasoning, 17);
+    EXPECT_GE(runs.with.inner_rectangle_splits, 1);
   }
 }
 
@@ -483,19 +491,11 @@ TEST(Cbs, CorridorConflictIsSplitOnceOnTheExits) {
   ASSERT_TRUE(joint.solved());
   CbsOptions with;
   with.wdg_heuristic = false;  // so that nodes are split, not solved by the root bound
-  CbsOptions without = with;
-  without.corridor_reasoning = false;
-  const auto r = solveCbs(instance, d, with);
-  const auto plain = solveCbs(instance, d, without);
-  ASSERT_TRUE(r.plan.solved());
-  ASSERT_TRUE(plain.plan.solved());
-  EXPECT_EQ(r.plan.sum_of_costs, joint.sum_of_costs);
-  EXPECT_EQ(plain.plan.sum_of_costs, joint.sum_of_costs);
-  EXPECT_EQ(check(instance, r.plan), "");
-  EXPECT_GE(r.stats.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 1);
-  EXPECT_LT(r.stats.hl_expanded, plain.stats.hl_expanded);
-  std::cout << "corridor: HL expanded " << r.stats.hl_expanded << " with, "
-            << plain.stats.hl_expanded << " without corridor reasoning (SOC " << joint.sum_of_costs
+  const OnOff runs =
+      expectReasoningHelps(instance, d, with, &CbsOptions::corridor_reasoning, joint.sum_of_costs);
+  EXPECT_GE(runs.with.conflicts_split[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 1);
+  std::cout << "corridor: HL expanded " << runs.with.hl_expanded << " with, "
+            << runs.without.hl_expanded << " without corridor reasoning (SOC " << joint.sum_of_costs
             << ")\n";
   const auto full = solveCbs(instance, d);
   ASSERT_TRUE(full.plan.solved());
