@@ -356,6 +356,17 @@ void RobotAgent::replanIfNeeded(int now) {
     }
   }
   revived_since_plan_ = false;
+  // The robot in the cell we wait to enter made a new plan: it steps aside for us (it yields
+  // only once we wait for it). Our plan, late by our wait, may now be timed to meet it on its
+  // way out, and precedence would then hold us both for good: plan again against its new one.
+  if (occupied_by_ && now >= 0) {
+    const auto it = peers_.find(occupied_by_->first);
+    if (it != peers_.end() && it->second.alive &&
+        it->second.latestVersion() != occupied_by_->second) {
+      occupied_by_->second = it->second.latestVersion();
+      need = true;
+    }
+  }
   if (ref) {
     // Only what changed since the last look needs checking (a plan found conflict-free stays
     // so for later ticks); a new plan of ours is checked against everyone.
@@ -500,7 +511,10 @@ SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& tabl
 
 std::optional<RobotId> RobotAgent::peerWaitingForOurCell(int now) {
   // A robot parked on its goal (or done with its plan) never leaves it by itself; one that
-  // waits to enter that cell for `patience` ticks would wait for ever.
+  // waits to enter that cell would wait for ever. We step aside after half the waiter's
+  // patience: at full patience the waiter, which hears of its own wait a tick before we do,
+  // always gave up first and replanned through our cell again, and the two of them (and every
+  // robot below the waiter) stood still for good (soak seed 28).
   if (now < 0 || !executing_ || pending_ ||
       step_ + 1 < static_cast<int>(executing_->path.cells.size()))
     return std::nullopt;
@@ -512,7 +526,8 @@ std::optional<RobotId> RobotAgent::peerWaitingForOurCell(int now) {
     int& ticks = waiting_for_us_[id];
     if (!waits_for_us) {
       ticks = 0;
-    } else if (now != last_yield_check_tick_ && ++ticks >= config_.patience_ticks) {
+    } else if (now != last_yield_check_tick_ &&
+               ++ticks >= std::max(1, config_.patience_ticks / 2)) {
       last_yield_check_tick_ = now;
       return id;
     }
@@ -523,22 +538,28 @@ std::optional<RobotId> RobotAgent::peerWaitingForOurCell(int now) {
 
 void RobotAgent::keepOutOfTheWayOf(ReservationTable& table, const PeerView& p, int now,
                                    int anchor_tick) const {
-  // It goes first wherever it is still to pass (its visits are planned before any of our new
-  // ones), so stay out of each cell of its remaining path until it has passed it, and out of
-  // the cell where it waits for us from the tick after our first.
+  // It goes first: it enters our cell the tick after we leave it and walks the rest of its
+  // plan from there. Keep out of each of its cells from then until `patience` ticks after it
+  // would pass, so that a late start of its new plan (it replans against ours) still fits; we
+  // may go ahead of it down a corridor to a side cell. (Keeping out of all its remaining cells
+  // until it had passed them left a robot parked in a corridor nowhere to go: it never
+  // yielded, and the waiter and every robot below it stood still; soak seed 28.)
   const TimedPath* plan = p.executingPlan();
   if (!plan) return;
   const TimedPath& path = *plan;
   const int step = std::max(p.step_index, 0);
   const int n = static_cast<int>(path.cells.size());
-  for (int k = step; k < n; ++k) {
+  if (step >= n) return;
+  const int slack = config_.patience_ticks;
+  table.reserveVertexRange(path.cells[static_cast<std::size_t>(step)], std::max(now, 0),
+                           anchor_tick + slack);
+  for (int k = step + 1; k < n; ++k) {
     const Cell c = path.cells[static_cast<std::size_t>(k)];
-    const int lo = c == cell_ ? anchor_tick + 1 : std::max(now, 0);
-    const int passed = anchor_tick + (k - step) + 1;
+    const int at = anchor_tick + (k - step);
     if (k + 1 == n) {
-      table.reserveForever(c, lo);
-    } else if (lo <= passed) {
-      table.reserveVertexRange(c, lo, passed);
+      table.reserveForever(c, at);
+    } else {
+      table.reserveVertexRange(c, at, at + slack);
     }
   }
 }
@@ -629,13 +650,18 @@ void RobotAgent::switchIfAcknowledged() {
   step_ = 0;
 }
 
-bool RobotAgent::tryAdvance(int now, std::optional<MoveBlock>& block) {
+bool RobotAgent::tryAdvance(int now, std::optional<MoveBlock>& block, bool late) {
+  const MoveBlock too_late{0, "late: the tick was over"};
   block.reset();
   if (!executing_ || pending_) return false;
   const TimedPath& path = executing_->path;
   const int n = static_cast<int>(path.cells.size());
   if (!entered_) {
     if (now < path.first_tick) return false;
+    if (late) {
+      block = too_late;
+      return false;
+    }
     block = moveBlockedBy(*executing_, 0, peersView());
     if (!block) block = progressUnconfirmed(*executing_, 0, peersView(), fleet_.size());
     if (block) return false;
@@ -652,6 +678,10 @@ bool RobotAgent::tryAdvance(int now, std::optional<MoveBlock>& block) {
   if (step_ + 1 >= n || path.first_tick + step_ + 1 > now) return false;
   const Cell next = path.cells[static_cast<std::size_t>(step_ + 1)];
   if (next == cell_) return false;
+  if (late) {
+    block = too_late;
+    return false;
+  }
   block = moveBlockedBy(*executing_, step_ + 1, peersView());
   if (!block) block = progressUnconfirmed(*executing_, step_ + 1, peersView(), fleet_.size());
   if (block) return false;
@@ -670,12 +700,17 @@ void RobotAgent::executeTick(std::unique_lock<std::mutex>& lock, int now) {
       Clock::time_point(tick_start + std::chrono::milliseconds(config_.scenario.step_ms * 6 / 10));
   std::optional<MoveBlock> block;
   const Cell before = cell_;
+  const auto tick_end =
+      Clock::time_point(tick_start + std::chrono::milliseconds(config_.scenario.step_ms));
   for (;;) {
     detectSilentPeers();
     replanIfNeeded(now);
     switchIfAcknowledged();
     peers_changed_ = false;
-    if (tryAdvance(now, block) || !block) break;
+    // A process starved past the end of the tick may already hold the others' reports of the
+    // next one: a move decided on them, logged and reported as this tick's, would put two
+    // robots in one cell in the same tick (seen under full ctest load). Such a tick is waited.
+    if (tryAdvance(now, block, Clock::now() >= tick_end) || !block) break;
     if (Clock::now() >= decide_by || stop_requested_) break;
     wake_.wait_until(lock, decide_by, [&] { return peers_changed_ || stop_requested_.load(); });
   }
@@ -685,6 +720,15 @@ void RobotAgent::executeTick(std::unique_lock<std::mutex>& lock, int now) {
     if (block) ++blocked_ticks_;
   } else {
     blocked_ticks_ = 0;
+  }
+  // Whom we wait for in our next cell, and which plan of theirs we saw then (see replanIfNeeded).
+  if (block && block->reason == "occupied") {
+    if (!occupied_by_ || occupied_by_->first != block->peer) {
+      const auto it = peers_.find(block->peer);
+      occupied_by_ = {block->peer, it == peers_.end() ? 0u : it->second.latestVersion()};
+    }
+  } else if (!block) {
+    occupied_by_.reset();
   }
   if (market_ && entered_) market_->onCell(cell_, now);
   if (cell_ != before && cell_ == self_.goal) arrival_tick_ = now;
@@ -718,6 +762,12 @@ void RobotAgent::publishReservation(const OwnPlan& plan) {
   r.basis(std::move(basis));
   reservation_writer_->write(&r);
   ++messages_sent_;
+  // The plan goes into the trajectory log as a comment, so a run can be replayed by eye: which
+  // plan a robot waited on, and what it had reserved.
+  trajectory_ << "# plan " << plan.version << " first_tick " << plan.path.first_tick << " cells";
+  for (const Cell c : plan.path.cells)
+    trajectory_ << ' ' << c;
+  trajectory_ << '\n';
 }
 
 void RobotAgent::publishState(int tick) {
@@ -782,6 +832,9 @@ void RobotAgent::writeSummary() {
       {"rejected_samples", rejected_samples_},
       {"rejected_by_reason", rejected},
       {"dead_peers_detected", dead},
+      // Where we believe the dead may be: the runner checks a survivor's claim of being cut off
+      // from its goal against these.
+      {"dead_cells", deadCellsNotOurs()},
       {"revived_peers", revived_peers_},
       {"coordinated_plan", coordinated_version_ != 0},
       {"coordinator_fallback", coordinator_given_up_},

@@ -102,7 +102,8 @@ class RobotAgent {
   void switchIfAcknowledged();
   bool acknowledgedByAll(std::uint32_t version) const;
   void executeTick(std::unique_lock<std::mutex>& lock, int now);
-  bool tryAdvance(int now, std::optional<MoveBlock>& block);
+  /// `late`: the tick is over; a move would be decided on news of the next one, so none is made.
+  bool tryAdvance(int now, std::optional<MoveBlock>& block, bool late);
   void publishReservation(const OwnPlan& plan);
   void publishState(int tick);
   void logTick(int tick);
@@ -186,6 +187,8 @@ class RobotAgent {
   int step_ = 0;
   bool entered_ = true;
   int blocked_ticks_ = 0;
+  /// The robot in the cell we are waiting to enter, and its latest plan version when we noticed.
+  std::optional<std::pair<RobotId, std::uint32_t>> occupied_by_;
   int last_tick_done_ = -1;
   int arrival_tick_ = -1;
   int last_plan_failure_tick_ = -1000000;
