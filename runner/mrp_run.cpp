@@ -718,11 +718,30 @@ int run(const RunOptions& opt) {
   // Where the others believe each dead robot may be (mrp::PeerView::deadCells), and its last
   // logged cell: a survivor cut off from its goal by these is excused.
   std::vector<mrp::Cell> dead_cells;
+  // Survivors heard the dead over lossy links and may believe them in other cells than we do
+  // (one further along its plan, say). A survivor's belief is taken if each cell lies on a
+  // plan the dead robot published or on its executed path.
+  std::set<mrp::Cell> dead_could_be;
   for (const auto& [id, t] : killed) {
     const std::vector<mrp::Cell> cells = final_peers.at(id).deadCells();
     dead_cells.insert(dead_cells.end(), cells.begin(), cells.end());
-    dead_cells.push_back(executed[static_cast<std::size_t>(scenario.indexOf(id))].back());
+    const mrp::Path& walked = executed[static_cast<std::size_t>(scenario.indexOf(id))];
+    dead_cells.push_back(walked.back());
+    dead_could_be.insert(walked.begin(), walked.end());
+    for (const auto& [version, plan] : final_peers.at(id).plans)
+      dead_could_be.insert(plan.cells.begin(), plan.cells.end());
   }
+  const auto believedDead = [&](RobotId id) {
+    std::vector<mrp::Cell> cells;
+    std::ifstream file(log_dir / ("robot-" + std::to_string(id) + ".summary.json"));
+    const auto summary = nlohmann::json::parse(file, nullptr, false);
+    if (summary.is_discarded()) return cells;
+    for (const auto& c : summary.value("dead_cells", nlohmann::json::array())) {
+      if (c.is_number_integer() && dead_could_be.count(c.get<mrp::Cell>()))
+        cells.push_back(c.get<mrp::Cell>());
+    }
+    return cells;
+  };
   int adopted_coordinated = 0;  // robots that started on the coordinator's plan
   std::int64_t coordinator_soc = -1;
   for (std::size_t i = 0; i < n; ++i) {
@@ -735,6 +754,8 @@ int run(const RunOptions& opt) {
     bool excused = false;
     if (!was_killed && !at_goal && !path.empty() && path.back() != mrp::kNoCell) {
       std::vector<mrp::Cell> blocked = dead_cells;
+      const std::vector<mrp::Cell> believed = believedDead(r.id);
+      blocked.insert(blocked.end(), believed.begin(), believed.end());
       std::erase(blocked, path.back());  // where it stands is not in its way
       excused =
           !mrp::DistanceTable(instance.grid.withBlocked(blocked), a.goal).reachable(path.back());
