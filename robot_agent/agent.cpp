@@ -651,20 +651,22 @@ void RobotAgent::switchIfAcknowledged() {
 }
 
 bool RobotAgent::tryAdvance(int now, std::optional<MoveBlock>& block, bool late) {
-  const MoveBlock too_late{0, "late: the tick was over"};
   block.reset();
   if (!executing_ || pending_) return false;
   const TimedPath& path = executing_->path;
   const int n = static_cast<int>(path.cells.size());
-  if (!entered_) {
-    if (now < path.first_tick) return false;
+  // What keeps us from entering path.cells[step] now (precedence, unconfirmed progress).
+  const auto blockedAt = [&](int step) {
     if (late) {
-      block = too_late;
-      return false;
+      block = MoveBlock{0, "late: the tick was over"};
+    } else {
+      block = moveBlockedBy(*executing_, step, peersView());
+      if (!block) block = progressUnconfirmed(*executing_, step, peersView(), fleet_.size());
     }
-    block = moveBlockedBy(*executing_, 0, peersView());
-    if (!block) block = progressUnconfirmed(*executing_, 0, peersView(), fleet_.size());
-    if (block) return false;
+    return block.has_value();
+  };
+  if (!entered_) {
+    if (now < path.first_tick || blockedAt(0)) return false;
     entered_ = true;
     cell_ = path.cells.front();
     step_ = 0;
@@ -677,14 +679,7 @@ bool RobotAgent::tryAdvance(int now, std::optional<MoveBlock>& block, bool late)
   }
   if (step_ + 1 >= n || path.first_tick + step_ + 1 > now) return false;
   const Cell next = path.cells[static_cast<std::size_t>(step_ + 1)];
-  if (next == cell_) return false;
-  if (late) {
-    block = too_late;
-    return false;
-  }
-  block = moveBlockedBy(*executing_, step_ + 1, peersView());
-  if (!block) block = progressUnconfirmed(*executing_, step_ + 1, peersView(), fleet_.size());
-  if (block) return false;
+  if (next == cell_ || blockedAt(step_ + 1)) return false;
   ++step_;
   cell_ = next;
   return true;

@@ -278,6 +278,22 @@ struct RunOptions {
 
 /// Loss probability of each robot's outgoing messages: the scenario's faults.loss entries (the
 /// last one naming a robot wins; one without robots applies to all), or --loss for everyone.
+/// Dead robots (in `dead`) leave no way from `from` to `goal`. The cell a robot stands in is not
+/// in its way, even if a dead robot may be there.
+bool cutOffByDead(const mrp::Grid& grid, std::vector<mrp::Cell> dead, mrp::Cell goal,
+                  mrp::Cell from) {
+  std::erase(dead, from);
+  return !mrp::DistanceTable(grid.withBlocked(dead), goal).reachable(from);
+}
+
+/// The summary each agent writes when it leaves (nothing for a robot killed before that).
+nlohmann::json readSummary(const fs::path& log_dir, RobotId id) {
+  std::ifstream file(log_dir / ("robot-" + std::to_string(id) + ".summary.json"));
+  if (!file) return {};
+  auto summary = nlohmann::json::parse(file, nullptr, false);
+  return summary.is_discarded() ? nlohmann::json{} : summary;
+}
+
 std::map<RobotId, double> lossPlan(const mrp::Scenario& scenario, const RunOptions& opt) {
   std::map<RobotId, double> loss;
   for (const auto& r : scenario.robots)
@@ -515,6 +531,7 @@ int run(const RunOptions& opt) {
   double discovery_s = -1;
   double planned_s = -1;
   std::string failure;
+  bool tick_limit_reached = false;  // the run was stopped, which alone is no failure (below)
   for (int polls = 0;; ++polls) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - launched_at).count();
     if (discovery_s < 0 && monitor.discovered(initial)) discovery_s = elapsed;
@@ -592,6 +609,9 @@ int run(const RunOptions& opt) {
     bool tasks_all_done = false;
     int last_shown = -2;  // the tick of the last progress line
     std::set<mrp::Cell> dead_cells;
+    // Cut off or not, per survivor and the cell it was in, for the dead cells of the time: the
+    // loop polls every 20 ms, and a BFS per waiting robot each time is waste.
+    std::map<RobotId, std::pair<mrp::Cell, bool>> cut_off;
     for (;;) {
       const std::uint64_t now_ms = unixMs();
       const int tick =
@@ -618,11 +638,13 @@ int run(const RunOptions& opt) {
       }
       const auto peers = monitor.peers();
       // Where the agents believe the dead robots may be, by the same rule they use.
-      dead_cells.clear();
+      std::set<mrp::Cell> now_dead;
       for (const auto& [id, t] : killed) {
         for (const mrp::Cell c : peers.at(id).deadCells())
-          dead_cells.insert(c);
+          now_dead.insert(c);
       }
+      if (now_dead != dead_cells) cut_off.clear();
+      dead_cells = std::move(now_dead);
       int arrived = 0;
       int waiting = 0;
       std::uint32_t versions = 0;
@@ -634,9 +656,12 @@ int run(const RunOptions& opt) {
         const mrp::Cell goal = instance.agents[static_cast<std::size_t>(scenario.indexOf(id))].goal;
         bool done = p.status == mrp::PeerStatus::Arrived || dead_cells.count(goal) > 0;
         if (!done && !dead_cells.empty() && p.cell != mrp::kNoCell) {
-          std::vector<mrp::Cell> blocked(dead_cells.begin(), dead_cells.end());
-          std::erase(blocked, p.cell);
-          done = !mrp::DistanceTable(instance.grid.withBlocked(blocked), goal).reachable(p.cell);
+          auto& [at, cut] = cut_off.try_emplace(id, mrp::kNoCell, false).first->second;
+          if (at != p.cell) {
+            at = p.cell;
+            cut = cutOffByDead(instance.grid, {dead_cells.begin(), dead_cells.end()}, goal, p.cell);
+          }
+          done = cut;
         }
         arrived += done;
         waiting += p.status == mrp::PeerStatus::Waiting || p.status == mrp::PeerStatus::Planning;
@@ -676,6 +701,7 @@ int run(const RunOptions& opt) {
       }
       if (tick > max_ticks) {
         failure = "tick limit " + std::to_string(max_ticks) + " reached before every robot arrived";
+        tick_limit_reached = true;
         final_tick = tick;
         break;
       }
@@ -737,11 +763,13 @@ int run(const RunOptions& opt) {
     for (const auto& [version, plan] : final_peers.at(id).plans)
       dead_could_be.insert(plan.cells.begin(), plan.cells.end());
   }
+  std::map<RobotId, nlohmann::json> summaries;
+  for (const auto& r : scenario.robots)
+    summaries[r.id] = readSummary(log_dir, r.id);
   const auto believedDead = [&](RobotId id) {
     std::vector<mrp::Cell> cells;
-    std::ifstream file(log_dir / ("robot-" + std::to_string(id) + ".summary.json"));
-    const auto summary = nlohmann::json::parse(file, nullptr, false);
-    if (summary.is_discarded()) return cells;
+    const nlohmann::json& summary = summaries.at(id);
+    if (!summary.is_object()) return cells;
     for (const auto& c : summary.value("dead_cells", nlohmann::json::array())) {
       if (c.is_number_integer() && dead_could_be.count(c.get<mrp::Cell>()))
         cells.push_back(c.get<mrp::Cell>());
@@ -762,9 +790,7 @@ int run(const RunOptions& opt) {
       std::vector<mrp::Cell> blocked = dead_cells;
       const std::vector<mrp::Cell> believed = believedDead(r.id);
       blocked.insert(blocked.end(), believed.begin(), believed.end());
-      std::erase(blocked, path.back());  // where it stands is not in its way
-      excused =
-          !mrp::DistanceTable(instance.grid.withBlocked(blocked), a.goal).reachable(path.back());
+      excused = cutOffByDead(instance.grid, std::move(blocked), a.goal, path.back());
     }
     const int cost = at_goal && !was_killed ? mrp::pathCost(path) : -1;
     arrived += at_goal && !was_killed;  // a robot killed on its goal counts as killed
@@ -787,37 +813,30 @@ int run(const RunOptions& opt) {
       robot["planned_arrival_tick"] = plan->arrivalTick();
       planned_soc += plan->arrivalTick();
     }
-    std::ifstream summary_file(log_dir / ("robot-" + std::to_string(r.id) + ".summary.json"));
-    if (summary_file) {
-      const auto summary = nlohmann::json::parse(summary_file, nullptr, false);
-      if (!summary.is_discarded()) {
-        for (const char* key :
-             {"rtps_messages_out", "rtps_messages_dropped", "rtps_messages_partitioned", "replans",
-              "waiting_ticks", "messages_sent", "messages_received", "rejected_samples"}) {
-          robot[key] = summary.value(key, 0);
-          totals_agent[key] = totals_agent[key].get<std::int64_t>() + summary.value(key, 0);
-        }
-        robot["planning_time_s"] = summary.value("planning_time_s", 0.0);
-        if (coordinated) {
-          robot["coordinated_plan"] = summary.value("coordinated_plan", false);
-          adopted_coordinated += summary.value("coordinated_plan", false);
-          if (summary.value("coordinator_solution_soc", -1) >= 0)
-            coordinator_soc = summary.value("coordinator_solution_soc", -1);
-        }
-        totals_agent["planning_time_s"] =
-            totals_agent["planning_time_s"].get<double>() + summary.value("planning_time_s", 0.0);
+    if (const nlohmann::json& summary = summaries.at(r.id); summary.is_object()) {
+      for (const char* key :
+           {"rtps_messages_out", "rtps_messages_dropped", "rtps_messages_partitioned", "replans",
+            "waiting_ticks", "messages_sent", "messages_received", "rejected_samples"}) {
+        robot[key] = summary.value(key, 0);
+        totals_agent[key] = totals_agent[key].get<std::int64_t>() + summary.value(key, 0);
       }
+      robot["planning_time_s"] = summary.value("planning_time_s", 0.0);
+      if (coordinated) {
+        robot["coordinated_plan"] = summary.value("coordinated_plan", false);
+        adopted_coordinated += summary.value("coordinated_plan", false);
+        if (summary.value("coordinator_solution_soc", -1) >= 0)
+          coordinator_soc = summary.value("coordinator_solution_soc", -1);
+      }
+      totals_agent["planning_time_s"] =
+          totals_agent["planning_time_s"].get<double>() + summary.value("planning_time_s", 0.0);
     }
     if (was_killed) robot["kill_tick"] = killed.at(r.id);
     robots.push_back(std::move(robot));
   }
   // Detection latency of each kill, as seen by every survivor that noticed it.
   std::vector<int> latencies;
-  for (const auto& r : scenario.robots) {
-    std::ifstream summary_file(log_dir / ("robot-" + std::to_string(r.id) + ".summary.json"));
-    if (!summary_file) continue;
-    const auto summary = nlohmann::json::parse(summary_file, nullptr, false);
-    if (summary.is_discarded()) continue;
+  for (const auto& [id, summary] : summaries) {
+    if (!summary.is_object()) continue;
     for (const auto& d : summary.value("dead_peers_detected", nlohmann::json::array())) {
       const auto it = killed.find(d.value("robot", 0u));
       if (it != killed.end()) latencies.push_back(d.value("tick", 0) - it->second);
@@ -850,8 +869,7 @@ int run(const RunOptions& opt) {
   }
   // The tick limit only stops a run: a survivor that a dead robot cut off from its goal in its
   // own view of the dead (not ours) kept the run going until then, and is excused here.
-  const bool limit_only = failure.rfind("tick limit", 0) == 0;
-  const bool success = (failure.empty() || limit_only) &&
+  const bool success = (failure.empty() || tick_limit_reached) &&
                        arrived + killed_count + excused_count == static_cast<int>(n) &&
                        conflicts.empty() && tasks_lost == 0 && tasks_doubled == 0;
   if (success) failure.clear();
