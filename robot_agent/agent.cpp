@@ -268,6 +268,8 @@ void RobotAgent::onWriterLost(const dds::Handle& writer, dds::WriterLoss why) {
   if (why == dds::WriterLoss::LivelinessLost && currentTick() < 0) return;
   const auto it = writers_.find(writer);
   if (it == writers_.end()) return;
+  // Cut off from the majority, we would take a partition for deaths (detectSilentPeers).
+  if (!hearsMajority(std::chrono::steady_clock::now())) return;
   declareDead(peer(it->second));
   wake_.notify_all();
 }
@@ -294,9 +296,31 @@ void RobotAgent::detectSilentPeers() {
   // below replans, and the extra traffic starves more processes) and a real one little (nobody
   // moves yet): a longer lease then.
   const auto lease = silenceLease();
+  // Deaths are declared only while we hear a majority of the fleet. A robot cut off from it
+  // cannot tell a partition from deaths, and it would place the robots of the other side at
+  // the cells it last heard of, while they go on moving. When the majority is heard again,
+  // every silent peer gets a fresh lease: its reports may still be on their way, and until they
+  // come it is alive for us, so fencing holds us where it may be (it must confirm our moves).
+  const bool majority = hearsMajority(now);
+  if (majority && !heard_majority_) majority_since_ = now;
+  heard_majority_ = majority;
+  if (!majority) return;
   for (auto& [id, p] : peers_) {
-    if (p.alive && p.has_state && now - p.last_heard > lease) declareDead(p);
+    if (p.alive && p.has_state && now - std::max(p.last_heard, majority_since_) > lease)
+      declareDead(p);
   }
+}
+
+bool RobotAgent::hearsMajority(std::chrono::steady_clock::time_point now) const {
+  // "Recently" is half a lease (at least 1.5 ticks): when a partition starts, the peers across
+  // it fall silent within a tick of each other, so when the first of them has been silent for
+  // a lease the others have been silent for longer than that too.
+  const auto recent = silenceLease() / 2;
+  std::size_t heard = 1;  // us
+  for (const auto& [id, p] : peers_) {
+    if (p.alive && p.has_state && now - p.last_heard <= recent) ++heard;
+  }
+  return 2 * heard > fleet_.size();
 }
 
 std::chrono::milliseconds RobotAgent::silenceLease() const {

@@ -73,6 +73,10 @@ class RobotAgent {
   void onWriterLost(const dds::Handle& writer, dds::WriterLoss why);
   void declareDead(PeerView& p);
   void detectSilentPeers();
+  /// True while we have heard from a strict majority of the fleet (us included) recently.
+  bool hearsMajority(std::chrono::steady_clock::time_point now) const;
+  bool heard_majority_ = false;
+  std::chrono::steady_clock::time_point majority_since_{};
   // How long a peer may stay silent before it counts as dead.
   std::chrono::milliseconds silenceLease() const;
   // The shortest time between two state samples sent for news rather than for a tick.

@@ -200,6 +200,13 @@ TEST_F(MultiProcess, PartitionedMinorityHoldsStillAndEveryoneArrives) {
       if (e.tick >= 3 && e.tick <= 15 && e.cell != log.entries[k - 1].cell) ++moves_while_cut_off;
     }
     EXPECT_LE(moves_while_cut_off, mrp::kUnconfirmedSteps + 1) << "robot " << robot;
+    // Without a majority it cannot tell the partition from deaths, so it declares none: a
+    // majority robot it took for dead would be placed where it was last heard of, while it
+    // goes on moving (once one walked into such a robot after the heal).
+    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot) + ".summary.json"));
+    const auto summary = nlohmann::json::parse(in);
+    EXPECT_TRUE(summary["dead_peers_detected"].empty())
+        << "robot " << robot << ": " << summary["dead_peers_detected"].dump();
   }
 }
 
