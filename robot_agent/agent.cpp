@@ -16,6 +16,8 @@ namespace {
 
 constexpr int kReplanLeadTicks = 2;  // a new plan starts this many ticks ahead, time for acks
 constexpr std::size_t kMaxKeptVersions = 8;
+// A robot's possible cells when dead: its cell and a few steps of each plan version we keep.
+constexpr std::size_t kMaxReportedDeadCells = 1 + kMaxKeptVersions * (kUnconfirmedSteps + 2);
 
 std::uint64_t nowMs() {
   return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -88,6 +90,7 @@ RobotAgent::RobotAgent(AgentConfig config)
   participant_ = std::make_unique<dds::Participant>(pc);
   reservation_writer_ = participant_->createWriter(dds::kReservationTopic);
   state_writer_ = participant_->createWriter(dds::kStateTopic);
+  dead_report_writer_ = participant_->createWriter(dds::kDeadReportTopic);
   reservation_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
       *participant_, dds::kReservationTopic,
       [this](const auto& r, const auto& w) { onReservation(r, w); },
@@ -95,6 +98,9 @@ RobotAgent::RobotAgent(AgentConfig config)
   state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
       *participant_, dds::kStateTopic, [this](const auto& s, const auto& w) { onState(s, w); },
       [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); });
+  dead_report_sub_ = std::make_unique<dds::Subscription<mrp::msg::DeadReport>>(
+      *participant_, dds::kDeadReportTopic,
+      [this](const auto& r, const auto& w) { onDeadReport(r, w); });
   if (config_.coordinated) {
     coordinator_deadline_ =
         std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.coordinator_wait_ms);
@@ -158,13 +164,17 @@ void RobotAgent::reject(const std::string& reason) {
   ++rejected_by_reason_[reason];
 }
 
+bool RobotAgent::carriesOurId(RobotId id, const dds::Handle& writer) {
+  // Our own samples come back to us; one with our id from another writer is forged.
+  if (id != self_.id) return false;
+  if (!own_writers_.count(writer)) reject("forged own id");
+  return true;
+}
+
 void RobotAgent::onReservation(const mrp::msg::Reservation& r, const dds::Handle& writer) {
   std::lock_guard lock(mutex_);
   ++messages_received_;
-  if (r.robot_id() == self_.id) {
-    if (!own_writers_.count(writer)) reject("forged own id");
-    return;
-  }
+  if (carriesOurId(r.robot_id(), writer)) return;
   if (auto why = dds::checkReservation(r, limits_, currentTick())) return reject(*why);
   PeerView& p = peer(r.robot_id());
   writers_[writer] = p.id;
@@ -179,10 +189,7 @@ void RobotAgent::onReservation(const mrp::msg::Reservation& r, const dds::Handle
 void RobotAgent::onState(const mrp::msg::RobotState& s, const dds::Handle& writer) {
   std::lock_guard lock(mutex_);
   ++messages_received_;
-  if (s.robot_id() == self_.id) {
-    if (!own_writers_.count(writer)) reject("forged own id");
-    return;
-  }
+  if (carriesOurId(s.robot_id(), writer)) return;
   if (auto why = dds::checkState(s, limits_, currentTick())) return reject(*why);
   PeerView& p = peer(s.robot_id());
   writers_[writer] = p.id;
@@ -269,8 +276,9 @@ void RobotAgent::onWriterLost(const dds::Handle& writer, dds::WriterLoss why) {
   const auto it = writers_.find(writer);
   if (it == writers_.end()) return;
   // Cut off from the majority, we would take a partition for deaths (detectSilentPeers).
-  if (!hearsMajority(std::chrono::steady_clock::now())) return;
-  declareDead(peer(it->second));
+  PeerView& p = peer(it->second);
+  if (!mayDeclareDead(p, std::chrono::steady_clock::now())) return;
+  declareDead(p);
   wake_.notify_all();
 }
 
@@ -304,11 +312,101 @@ void RobotAgent::detectSilentPeers() {
   const bool majority = hearsMajority(now);
   if (majority && !heard_majority_) majority_since_ = now;
   heard_majority_ = majority;
-  if (!majority) return;
-  for (auto& [id, p] : peers_) {
-    if (p.alive && p.has_state && now - std::max(p.last_heard, majority_since_) > lease)
-      declareDead(p);
+  if (majority) {
+    for (auto& [id, p] : peers_) {
+      if (p.alive && p.has_state && now - std::max(p.last_heard, majority_since_) > lease &&
+          mayDeclareDead(p, now)) {
+        declareDead(p);
+      }
+    }
   }
+  reportSilentPeers(now);
+}
+
+bool RobotAgent::mayDeclareDead(const PeerView& dead,
+                                std::chrono::steady_clock::time_point now) const {
+  if (!hearsMajority(now)) return false;
+  // A peer that heard it later, or received a plan of it that we never did, knows better where
+  // it stopped (after a partition, only the robots of its side do): wait for its report. Those
+  // reports cover every place it may be, for every robot it moved with the confirmations of
+  // (any two majorities share a robot, and fencing bounds it by what that robot confirmed).
+  const auto recent = silenceLease() / 2;
+  const SeenOf ours = dead.knowledge();
+  for (const auto& [id, p] : peers_) {
+    if (id == dead.id || !p.alive || !p.has_state || now - p.last_heard > recent) continue;
+    const auto seen = p.seen.find(dead.id);
+    if (seen == p.seen.end() || knowsAsMuch(ours, seen->second)) continue;
+    const auto report = dead.reported_dead.find(id);
+    if (report == dead.reported_dead.end() || report->second.last_tick < dead.state_tick ||
+        !knowsAsMuch(report->second.knowledge, seen->second)) {
+      deaths_awaiting_reports_.insert(dead.id);
+      return false;
+    }
+  }
+  return true;
+}
+
+void RobotAgent::reportSilentPeers(std::chrono::steady_clock::time_point now) {
+  // Silent for half a lease is reported already, before we take it for dead: a peer that
+  // waits for our report before it declares a death must not wait for us while we wait for it.
+  const auto recent = silenceLease() / 2;
+  std::vector<std::pair<RobotId, std::pair<int, SeenOf>>> silent;
+  for (const auto& [id, p] : peers_) {
+    if (p.has_state && (!p.alive || now - p.last_heard > recent))
+      silent.push_back({id, {p.state_tick, p.knowledge()}});
+  }
+  const auto same = [](const auto& a, const auto& b) {
+    return a.first == b.first && a.second.first == b.second.first &&
+           a.second.second.plan_version == b.second.second.plan_version &&
+           a.second.second.executing_version == b.second.second.executing_version &&
+           a.second.second.step_index == b.second.second.step_index;
+  };
+  if (std::equal(silent.begin(), silent.end(), reported_silent_.begin(), reported_silent_.end(),
+                 same)) {
+    return;
+  }
+  reported_silent_ = std::move(silent);
+  mrp::msg::DeadReport report;
+  report.reporter(self_.id);
+  for (const auto& [id, news] : reported_silent_) {
+    const PeerView& p = peers_.at(id);
+    mrp::msg::DeadRobot d;
+    d.robot_id(id);
+    d.last_tick(news.first);
+    d.plan_version(news.second.plan_version);
+    d.executing_version(news.second.executing_version);
+    d.step_index(news.second.step_index);
+    const auto cells = p.deadCellsFromOurNews();
+    d.cells(std::vector<std::int32_t>(cells.begin(), cells.end()));
+    report.dead().push_back(std::move(d));
+  }
+  dead_report_writer_->write(&report);
+  ++messages_sent_;
+}
+
+void RobotAgent::onDeadReport(const mrp::msg::DeadReport& r, const dds::Handle& writer) {
+  std::lock_guard lock(mutex_);
+  ++messages_received_;
+  if (carriesOurId(r.reporter(), writer)) return;
+  if (auto why = dds::checkDeadReport(r, limits_, currentTick(), kMaxReportedDeadCells))
+    return reject(*why);
+  // Each report replaces the reporter's previous one: a robot it no longer lists reported again.
+  std::set<RobotId> listed;
+  for (const auto& d : r.dead()) {
+    if (d.robot_id() == self_.id) continue;  // we know better
+    listed.insert(d.robot_id());
+    PeerView& p = peer(d.robot_id());
+    p.reported_dead[r.reporter()] = {d.last_tick(),
+                                     {d.plan_version(), d.executing_version(), d.step_index()},
+                                     std::vector<Cell>(d.cells().begin(), d.cells().end())};
+    if (!p.alive) dirty_peers_.insert(p.id);  // more places where it may be
+  }
+  for (auto& [id, p] : peers_) {
+    if (!listed.count(id)) p.reported_dead.erase(r.reporter());
+  }
+  higher_dirty_ = true;
+  peers_changed_ = true;
+  wake_.notify_all();
 }
 
 bool RobotAgent::hearsMajority(std::chrono::steady_clock::time_point now) const {
@@ -855,6 +953,7 @@ void RobotAgent::writeSummary() {
       // from its goal against these.
       {"dead_cells", deadCellsNotOurs()},
       {"revived_peers", revived_peers_},
+      {"deaths_awaiting_reports", deaths_awaiting_reports_},
       {"coordinated_plan", coordinated_version_ != 0},
       {"coordinator_fallback", coordinator_given_up_},
       {"coordinator_solution_soc", coordinator_soc_},
@@ -876,6 +975,7 @@ int RobotAgent::run() {
   // Our own writers' handles, to tell our samples (echoed back) from a forger's.
   own_writers_.insert(reservation_writer_->get_instance_handle());
   own_writers_.insert(state_writer_->get_instance_handle());
+  own_writers_.insert(dead_report_writer_->get_instance_handle());
   const auto step = std::chrono::milliseconds(config_.scenario.step_ms);
   while (!stop_requested_ && !stop_commanded_) {
     const int now = currentTick();

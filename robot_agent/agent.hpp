@@ -16,6 +16,7 @@
 
 #include "Control.h"
 #include "Coordination.h"
+#include "DeadReport.h"
 #include "Reservation.h"
 #include "RobotState.h"
 #include "mrp/dds/participant.hpp"
@@ -71,11 +72,24 @@ class RobotAgent {
   void onState(const mrp::msg::RobotState& s, const dds::Handle& writer);
   void onControl(const mrp::msg::Control& c);
   void onWriterLost(const dds::Handle& writer, dds::WriterLoss why);
+  void onDeadReport(const mrp::msg::DeadReport& r, const dds::Handle& writer);
+  /// True for a sample about us (ours, echoed back, or forged: that one is counted as rejected).
+  bool carriesOurId(RobotId id, const dds::Handle& writer);
   void declareDead(PeerView& p);
   void detectSilentPeers();
   /// True while we have heard from a strict majority of the fleet (us included) recently.
   bool hearsMajority(std::chrono::steady_clock::time_point now) const;
+  /// True if we may take `p`, silent, for dead now: we hear a majority, and every peer we hear
+  /// that has more news of `p` than we have has reported where it believes `p` may be.
+  bool mayDeclareDead(const PeerView& p, std::chrono::steady_clock::time_point now) const;
+  /// Publishes where we believe the silent peers (dead, or silent for half a lease) may be,
+  /// when that changed.
+  void reportSilentPeers(std::chrono::steady_clock::time_point now);
+  /// What the last dead report said of each silent peer: its last tick and our news of it.
+  std::vector<std::pair<RobotId, std::pair<int, SeenOf>>> reported_silent_;
   bool heard_majority_ = false;
+  /// Silent peers whose death had to wait for the report of a peer with more news of them.
+  mutable std::set<RobotId> deaths_awaiting_reports_;
   std::chrono::steady_clock::time_point majority_since_{};
   // How long a peer may stay silent before it counts as dead.
   std::chrono::milliseconds silenceLease() const;
@@ -133,6 +147,8 @@ class RobotAgent {
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter* reservation_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* dead_report_writer_ = nullptr;
+  std::unique_ptr<dds::Subscription<mrp::msg::DeadReport>> dead_report_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::Reservation>> reservation_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::RobotState>> state_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::Control>> control_sub_;

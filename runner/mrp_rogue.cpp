@@ -1,11 +1,14 @@
 // mrp-rogue: a misbehaving participant for tests. It joins a run's domain and publishes garbage
 // reservations and states (unknown ids, cells outside the map or blocked, ticks far away,
-// oversized plans, forged ids of live robots with implausible content) for a while.
+// oversized plans, forged ids of live robots with implausible content) and dead reports (a
+// stranger reporting, a robot reporting itself dead, cells off the map, oversized cell lists,
+// a forged reporter placing a live robot) for a while.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
 #include <thread>
 
+#include "DeadReport.h"
 #include "Reservation.h"
 #include "RobotState.h"
 #include "mrp/dds/participant.hpp"
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
     mrp::dds::Participant participant(pc);
     auto* reservations = participant.createWriter(mrp::dds::kReservationTopic);
     auto* states = participant.createWriter(mrp::dds::kStateTopic);
+    auto* dead_reports = participant.createWriter(mrp::dds::kDeadReportTopic);
     mrp::Cell blocked = mrp::kNoCell;
     for (mrp::Cell c = 0; c < scenario.grid.size() && blocked == mrp::kNoCell; ++c) {
       if (!scenario.grid.passable(c)) blocked = c;
@@ -76,6 +80,25 @@ int main(int argc, char** argv) {
       s.tick(0);
       s.cell(0);
       states->write(&s);
+      const auto dead_report = [&](mrp::RobotId reporter, mrp::RobotId dead,
+                                   std::vector<std::int32_t> cells) {
+        mrp::msg::DeadRobot d;
+        d.robot_id(dead);
+        d.last_tick(0);
+        d.cells(std::move(cells));
+        mrp::msg::DeadReport r;
+        r.reporter(reporter);
+        r.dead().push_back(std::move(d));
+        dead_reports->write(&r);
+      };
+      const mrp::RobotId other = scenario.robots.back().id;
+      const std::int32_t start = scenario.grid.cellOf(scenario.robots.back().start);
+      dead_report(9999, other, {start});                                 // unknown reporter
+      dead_report(live, live, {start});                                  // itself dead
+      dead_report(live, other, {-3});                                    // off the map
+      dead_report(live, other, std::vector<std::int32_t>(5000, start));  // oversized
+      // Forged but plausible: only adds cells to avoid if that robot is ever taken for dead.
+      dead_report(live, other, {start});
       ++round;
       if (round % 20 == 0) {
         eprosima::fastdds::dds::PublicationMatchedStatus matched;

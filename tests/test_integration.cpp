@@ -210,6 +210,34 @@ TEST_F(MultiProcess, PartitionedMinorityHoldsStillAndEveryoneArrives) {
   }
 }
 
+TEST_F(MultiProcess, RobotKilledBehindAPartitionIsPlacedWhereItsSideSawIt) {
+  // Robot 5 moves on the majority's side while robots 1-3 cannot hear it, and is killed there at
+  // tick 8. After the heal, only the majority knows where it stopped: the minority must learn it
+  // from their dead reports before it plans around robot 5, and take no one else for dead.
+  const auto r =
+      run("random-30.yaml", 77, "--agents 10 --partition 1,2,3/4,5,6,7,8,9,10:3:15 --kill 5:8");
+  const auto s = scenario("random-30.yaml", 10);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, /*all_arrive=*/false), 0u);  // dead robot included
+  const auto dead_log = mrp::readTrajectoryLog(r.log_dir / "robot-5.log");
+  ASSERT_FALSE(dead_log.entries.empty());
+  const mrp::Cell dead_at = dead_log.entries.back().cell;
+  const auto seen_at_partition = std::find_if(dead_log.entries.begin(), dead_log.entries.end(),
+                                              [](const auto& e) { return e.tick >= 3; });
+  ASSERT_NE(seen_at_partition, dead_log.entries.end());
+  EXPECT_NE(seen_at_partition->cell, dead_at) << "robot 5 must move while cut off";
+  for (const int robot : {1, 2, 3}) {
+    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot) + ".summary.json"));
+    const auto summary = nlohmann::json::parse(in);
+    ASSERT_EQ(summary["dead_peers_detected"].size(), 1u)
+        << "robot " << robot << ": " << summary["dead_peers_detected"].dump();
+    EXPECT_EQ(summary["dead_peers_detected"][0]["robot"], 5) << "robot " << robot;
+    const auto cells = summary["dead_cells"].get<std::vector<mrp::Cell>>();
+    EXPECT_NE(std::find(cells.begin(), cells.end(), dead_at), cells.end())
+        << "robot " << robot << " does not know robot 5 may be at " << dead_at;
+  }
+}
+
 TEST_F(MultiProcess, LossyLinksStillDeliverEveryPlan) {
   // 20 % of every agent's RTPS messages are dropped below DDS reliability.
   const auto r = run("random-30.yaml", 70, "--agents 10 --loss 0.2");

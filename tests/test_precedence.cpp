@@ -77,6 +77,30 @@ TEST(Precedence, DeadRobotBlocksWhereItMayBeWithoutOurConfirmation) {
   EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4, 1, 0}));
 }
 
+TEST(Precedence, DeadRobotBlocksWhereOthersReportItMayBeUnlessTheyHeardItBeforeUs) {
+  // Robot 3 heard robot 1 later than we did (step 2 at tick 6) and reports where it may be.
+  const OwnPlan me{2, {0, 2}, 1, {0, {7, 6, 5, 4, 3}}};
+  PeerView dead = peer(1, {0, {2, 3, 4, 5, 6}}, 0, 2);
+  dead.state_tick = 4;
+  dead.alive = false;
+  dead.reported_dead[3] = {6, {1, 1, 2}, {4, 5, 6}};
+  EXPECT_EQ(dead.deadCellsFromOurNews(), (std::vector<Cell>{2, 3, 4}));
+  EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4, 5, 6}));
+  EXPECT_TRUE(moveBlockedBy(me, 1, {&dead}));  // cell 6: only in robot 3's report
+  // A report made on older news than ours was made before it reported to us again.
+  dead.state_tick = 7;
+  EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4}));
+  EXPECT_FALSE(moveBlockedBy(me, 1, {&dead}));
+}
+
+TEST(Precedence, KnowingAsMuchNeedsTheNewestPlanAndTheFurthestStep) {
+  EXPECT_TRUE(knowsAsMuch({2, 1, 5}, {2, 1, 5}));
+  EXPECT_TRUE(knowsAsMuch({3, 2, 0}, {2, 1, 5}));   // it switched plans since
+  EXPECT_FALSE(knowsAsMuch({2, 1, 4}, {2, 1, 5}));  // not as far
+  EXPECT_FALSE(knowsAsMuch({2, 2, 9}, {3, 2, 0}));  // a plan we never received
+  EXPECT_FALSE(knowsAsMuch({2, 1, 9}, {2, 2, 0}));  // it switched, we did not hear
+}
+
 TEST(Precedence, ParkedRobotBlocksForEver) {
   const OwnPlan me{2, {0, 2}, 1, {0, {0, 0, 0, 1, 2}}};  // passes 1 at tick 3
   const PeerView parked = peer(1, {0, {2, 1}}, 1, 1);    // arrived at 1 at tick 1 and stays

@@ -126,7 +126,8 @@ TEST(RunnerLifecycle, RogueParticipantIsRejectedAndCannotCauseCollisions) {
   }
   for (const char* reason :
        {"unknown robot id", "cell outside the map or blocked", "implausible first tick",
-        "oversized plan", "forged own id", "implausible tick"}) {
+        "oversized plan", "forged own id", "implausible tick", "unknown robot id in dead list",
+        "oversized dead cells"}) {
     EXPECT_NE(reasons.find(reason), std::string::npos) << reason;
   }
   fs::remove_all(dir);

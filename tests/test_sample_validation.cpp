@@ -84,5 +84,37 @@ TEST_F(SampleValidation, RejectsBadStates) {
   EXPECT_EQ(checkState(s, limits_, 10), "unknown robot id");
 }
 
+TEST_F(SampleValidation, RejectsBadDeadReports) {
+  const auto report = [](RobotId reporter, RobotId dead, std::vector<std::int32_t> cells) {
+    mrp::msg::DeadRobot d;
+    d.robot_id(dead);
+    d.last_tick(4);
+    d.step_index(2);
+    d.cells(std::move(cells));
+    mrp::msg::DeadReport r;
+    r.reporter(reporter);
+    r.dead().push_back(std::move(d));
+    return r;
+  };
+  EXPECT_FALSE(checkDeadReport(report(1, 2, {0, 1, 2}), limits_, 10, 4));
+  EXPECT_EQ(checkDeadReport(report(9, 2, {0}), limits_, 10, 4), "unknown robot id");
+  EXPECT_EQ(checkDeadReport(report(1, 9, {0}), limits_, 10, 4), "unknown robot id in dead list");
+  EXPECT_EQ(checkDeadReport(report(1, 1, {0}), limits_, 10, 4), "unknown robot id in dead list");
+  EXPECT_EQ(checkDeadReport(report(1, 2, {0, 5}), limits_, 10, 4),
+            "cell outside the map or blocked");
+  EXPECT_EQ(checkDeadReport(report(1, 2, {0, -1}), limits_, 10, 4),
+            "cell outside the map or blocked");
+  EXPECT_EQ(checkDeadReport(report(1, 2, {0, 1, 2, 3, 4}), limits_, 10, 4), "oversized dead cells");
+  auto far = report(1, 2, {0});
+  far.dead()[0].last_tick(5000);
+  EXPECT_EQ(checkDeadReport(far, limits_, 10, 4), "implausible tick");
+  auto step = report(1, 2, {0});
+  step.dead()[0].step_index(1000);
+  EXPECT_EQ(checkDeadReport(step, limits_, 10, 4), "implausible step");
+  auto many = report(1, 2, {0});
+  many.dead().resize(4);
+  EXPECT_EQ(checkDeadReport(many, limits_, 10, 4), "oversized dead list");
+}
+
 }  // namespace
 }  // namespace mrp::dds

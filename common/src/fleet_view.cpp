@@ -14,6 +14,16 @@ std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans
 }
 
 std::vector<Cell> PeerView::deadCells() const {
+  std::vector<Cell> cells = deadCellsFromOurNews();
+  for (const auto& [reporter, report] : reported_dead) {
+    if (has_state && report.last_tick < state_tick) continue;
+    for (const Cell c : report.cells)
+      if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
+  }
+  return cells;
+}
+
+std::vector<Cell> PeerView::deadCellsFromOurNews() const {
   std::vector<Cell> cells;
   const auto add = [&](Cell c) {
     if (c != kNoCell && std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);

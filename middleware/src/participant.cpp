@@ -13,6 +13,7 @@
 
 #include "ControlPubSubTypes.h"
 #include "CoordinationPubSubTypes.h"
+#include "DeadReportPubSubTypes.h"
 #include "MarketPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
@@ -143,6 +144,7 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   plan_requests_ = make_topic(new mrp::msg::PlanRequestPubSubType(), kPlanRequestTopic);
   coordinated_plans_ = make_topic(new mrp::msg::CoordinatedPlanPubSubType(), kCoordinatedPlanTopic);
   market_ = make_topic(new mrp::msg::MarketMessagePubSubType(), kMarketTopic);
+  dead_reports_ = make_topic(new mrp::msg::DeadReportPubSubType(), kDeadReportTopic);
   publisher_ = check(participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "a publisher");
   subscriber_ =
       check(participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "a subscriber");
@@ -177,6 +179,7 @@ fdds::Topic* Participant::topic(const std::string& name) const {
   if (name == kPlanRequestTopic) return plan_requests_;
   if (name == kCoordinatedPlanTopic) return coordinated_plans_;
   if (name == kMarketTopic) return market_;
+  if (name == kDeadReportTopic) return dead_reports_;
   throw std::invalid_argument("unknown topic " + name);
 }
 

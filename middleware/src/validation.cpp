@@ -44,6 +44,24 @@ std::optional<std::string> checkState(const mrp::msg::RobotState& s, const Sampl
   return std::nullopt;
 }
 
+std::optional<std::string> checkDeadReport(const mrp::msg::DeadReport& r,
+                                           const SampleLimits& limits, int now_tick,
+                                           std::size_t max_cells) {
+  if (!limits.robots->count(r.reporter())) return "unknown robot id";
+  if (r.dead().size() > limits.robots->size()) return "oversized dead list";
+  for (const auto& d : r.dead()) {
+    if (!limits.robots->count(d.robot_id()) || d.robot_id() == r.reporter())
+      return "unknown robot id in dead list";
+    if (d.last_tick() < -1 || d.last_tick() > std::max(now_tick, 0) + limits.tick_window)
+      return "implausible tick";
+    if (d.step_index() < -1 || d.step_index() >= limits.max_plan_length) return "implausible step";
+    if (d.cells().size() > max_cells) return "oversized dead cells";
+    for (const auto c : d.cells())
+      if (!limits.grid->passable(c)) return "cell outside the map or blocked";
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> checkPlanRequest(const mrp::msg::PlanRequest& r,
                                             const SampleLimits& limits) {
   if (!limits.robots->count(r.robot_id())) return "unknown robot id";

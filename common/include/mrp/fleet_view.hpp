@@ -45,6 +45,21 @@ struct SeenOf {
   int step_index = -1;
 };
 
+/// Where another robot believes a robot it declared dead may be (its dead report).
+struct ReportedDeath {
+  int last_tick = -1;  // the tick of the dead robot's last state that the reporter heard
+  SeenOf knowledge;    // what the reporter had received of the dead robot
+  std::vector<Cell> cells;
+};
+
+/// True if `a` holds at least everything of a robot that `b` holds: its plans up to as new a
+/// version, and its progress as far.
+inline bool knowsAsMuch(const SeenOf& a, const SeenOf& b) {
+  return a.plan_version >= b.plan_version &&
+         (a.executing_version > b.executing_version ||
+          (a.executing_version == b.executing_version && a.step_index >= b.step_index));
+}
+
 struct PeerView {
   RobotId id = 0;
   PriorityKey priority;
@@ -66,6 +81,11 @@ struct PeerView {
   PeerStatus status = PeerStatus::Starting;
   /// What this peer has received of the other robots (and of us).
   std::unordered_map<RobotId, SeenOf> seen;
+  /// By reporter: where the others believe this robot may be if it is dead.
+  std::map<RobotId, ReportedDeath> reported_dead;
+
+  /// What we have received of this robot, as a peer reports it in SeenOf.
+  SeenOf knowledge() const { return {latestVersion(), executing_version, step_index}; }
 
   std::uint32_t latestVersion() const { return plans.empty() ? 0 : plans.rbegin()->first; }
   const TimedPath* latestPlan() const { return plans.empty() ? nullptr : &plans.rbegin()->second; }
@@ -79,7 +99,11 @@ struct PeerView {
   /// next kUnconfirmedSteps + 1 steps of its plan, and the first steps of any newer plan it
   /// may have switched to. (A robot cut off by a partition stops there too, see
   /// docs/reliability.md.)
+  /// With the cells of every dead report made on at least as recent news of it as ours (an
+  /// older one was made before it reported to us again, so it was not dead then).
   std::vector<Cell> deadCells() const;
+  /// The same from our own news alone: what we report to the others.
+  std::vector<Cell> deadCellsFromOurNews() const;
   /// The plans this peer may be following now: the one it reports, and every newer one it may
   /// switch to before we hear about it.
   std::vector<std::pair<std::uint32_t, const TimedPath*>> candidatePlans() const;

@@ -25,6 +25,7 @@ inline constexpr const char* kControlTopic = "mrp/control";
 inline constexpr const char* kPlanRequestTopic = "mrp/plan_requests";
 inline constexpr const char* kCoordinatedPlanTopic = "mrp/coordinated_plans";
 inline constexpr const char* kMarketTopic = "mrp/market";
+inline constexpr const char* kDeadReportTopic = "mrp/dead_reports";
 
 struct ParticipantConfig {
   int domain = 0;
@@ -97,6 +98,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* plan_requests_ = nullptr;
   eprosima::fastdds::dds::Topic* coordinated_plans_ = nullptr;
   eprosima::fastdds::dds::Topic* market_ = nullptr;
+  eprosima::fastdds::dds::Topic* dead_reports_ = nullptr;
 };
 
 /// Takes every sample of one topic as it arrives and hands valid ones to `on_sample` (on a

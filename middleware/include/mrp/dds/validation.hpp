@@ -8,6 +8,7 @@
 
 #include "Control.h"
 #include "Coordination.h"
+#include "DeadReport.h"
 #include "Reservation.h"
 #include "RobotState.h"
 #include "mrp/grid.hpp"
@@ -29,6 +30,10 @@ std::optional<std::string> checkState(const mrp::msg::RobotState& s, const Sampl
                                       int now_tick);
 std::optional<std::string> checkPlanRequest(const mrp::msg::PlanRequest& r,
                                             const SampleLimits& limits);
+/// At most `max_cells` cells per dead robot.
+std::optional<std::string> checkDeadReport(const mrp::msg::DeadReport& r,
+                                           const SampleLimits& limits, int now_tick,
+                                           std::size_t max_cells);
 /// A coordinated plan must also lead from `start` to `goal` (the robot's own).
 std::optional<std::string> checkCoordinatedPlan(const mrp::msg::CoordinatedPlan& p,
                                                 const SampleLimits& limits, Cell start, Cell goal);
