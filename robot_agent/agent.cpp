@@ -337,7 +337,9 @@ bool RobotAgent::mayDeclareDead(const PeerView& dead,
     const auto seen = p.seen.find(dead.id);
     if (seen == p.seen.end() || knowsAsMuch(ours, seen->second)) continue;
     const auto report = dead.reported_dead.find(id);
-    if (report == dead.reported_dead.end() || report->second.last_tick < dead.state_tick ||
+    // A report made on an older state than our last one still counts: under loss, a reporter
+    // may have missed the robot's last state but received its last plan, which we missed.
+    if (report == dead.reported_dead.end() ||
         !knowsAsMuch(report->second.knowledge, seen->second)) {
       deaths_awaiting_reports_.insert(dead.id);
       return false;

@@ -77,7 +77,7 @@ TEST(Precedence, DeadRobotBlocksWhereItMayBeWithoutOurConfirmation) {
   EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4, 1, 0}));
 }
 
-TEST(Precedence, DeadRobotBlocksWhereOthersReportItMayBeUnlessTheyHeardItBeforeUs) {
+TEST(Precedence, DeadRobotBlocksWhereOthersReportItMayBe) {
   // Robot 3 heard robot 1 later than we did (step 2 at tick 6) and reports where it may be.
   const OwnPlan me{2, {0, 2}, 1, {0, {7, 6, 5, 4, 3}}};
   PeerView dead = peer(1, {0, {2, 3, 4, 5, 6}}, 0, 2);
@@ -87,9 +87,10 @@ TEST(Precedence, DeadRobotBlocksWhereOthersReportItMayBeUnlessTheyHeardItBeforeU
   EXPECT_EQ(dead.deadCellsFromOurNews(), (std::vector<Cell>{2, 3, 4}));
   EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4, 5, 6}));
   EXPECT_TRUE(moveBlockedBy(me, 1, {&dead}));  // cell 6: only in robot 3's report
-  // A report made on older news than ours was made before it reported to us again.
+  // Also a report made on an older state than ours: it may hold a plan we never received.
   dead.state_tick = 7;
-  EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4}));
+  EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4, 5, 6}));
+  dead.reported_dead.erase(3);
   EXPECT_FALSE(moveBlockedBy(me, 1, {&dead}));
 }
 

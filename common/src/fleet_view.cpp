@@ -16,7 +16,6 @@ std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans
 std::vector<Cell> PeerView::deadCells() const {
   std::vector<Cell> cells = deadCellsFromOurNews();
   for (const auto& [reporter, report] : reported_dead) {
-    if (has_state && report.last_tick < state_tick) continue;
     for (const Cell c : report.cells)
       if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
   }

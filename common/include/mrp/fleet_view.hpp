@@ -99,8 +99,9 @@ struct PeerView {
   /// next kUnconfirmedSteps + 1 steps of its plan, and the first steps of any newer plan it
   /// may have switched to. (A robot cut off by a partition stops there too, see
   /// docs/reliability.md.)
-  /// With the cells of every dead report made on at least as recent news of it as ours (an
-  /// older one was made before it reported to us again, so it was not dead then).
+  /// With the cells of every dead report about it. Also a report made on news older than ours
+  /// counts: it may hold a plan we never received (a reporter that hears the robot again stops
+  /// listing it, and until its next report arrives the extra cells only cost a detour).
   std::vector<Cell> deadCells() const;
   /// The same from our own news alone: what we report to the others.
   std::vector<Cell> deadCellsFromOurNews() const;
