@@ -240,8 +240,11 @@ def main():
         if args.keep:
             shutil.copytree(work, pathlib.Path(args.keep) / "seed-{}".format(seed),
                             dirs_exist_ok=True)
-        shutil.rmtree(work, ignore_errors=True)
-        if not ok:
+        if ok:
+            shutil.rmtree(work, ignore_errors=True)
+        else:
+            # A failure of timing may not come back on a re-run: its logs are the evidence.
+            print("    logs kept in " + str(work), flush=True)
             failed.append(seed)
     print("soak: {} runs, {} failed{}".format(len(args.seed), len(failed),
                                              ": seeds " + " ".join(map(str, failed)) if failed else ""))
