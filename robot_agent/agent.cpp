@@ -277,7 +277,8 @@ void RobotAgent::onWriterLost(const dds::Handle& writer, dds::WriterLoss why) {
   if (it == writers_.end()) return;
   // Cut off from the majority, we would take a partition for deaths (detectSilentPeers).
   PeerView& p = peer(it->second);
-  if (!mayDeclareDead(p, std::chrono::steady_clock::now())) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!hearsMajority(now) || !othersReportedWhatTheyKnow(p, now)) return;
   declareDead(p);
   wake_.notify_all();
 }
@@ -315,7 +316,7 @@ void RobotAgent::detectSilentPeers() {
   if (majority) {
     for (auto& [id, p] : peers_) {
       if (p.alive && p.has_state && now - std::max(p.last_heard, majority_since_) > lease &&
-          mayDeclareDead(p, now)) {
+          othersReportedWhatTheyKnow(p, now)) {
         declareDead(p);
       }
     }
@@ -323,9 +324,8 @@ void RobotAgent::detectSilentPeers() {
   reportSilentPeers(now);
 }
 
-bool RobotAgent::mayDeclareDead(const PeerView& dead,
-                                std::chrono::steady_clock::time_point now) const {
-  if (!hearsMajority(now)) return false;
+bool RobotAgent::othersReportedWhatTheyKnow(const PeerView& dead,
+                                            std::chrono::steady_clock::time_point now) const {
   // A peer that heard it later, or received a plan of it that we never did, knows better where
   // it stopped (after a partition, only the robots of its side do): wait for its report. Those
   // reports cover every place it may be, for every robot it moved with the confirmations of
@@ -357,16 +357,7 @@ void RobotAgent::reportSilentPeers(std::chrono::steady_clock::time_point now) {
     if (p.has_state && (!p.alive || now - p.last_heard > recent))
       silent.push_back({id, {p.state_tick, p.knowledge()}});
   }
-  const auto same = [](const auto& a, const auto& b) {
-    return a.first == b.first && a.second.first == b.second.first &&
-           a.second.second.plan_version == b.second.second.plan_version &&
-           a.second.second.executing_version == b.second.second.executing_version &&
-           a.second.second.step_index == b.second.second.step_index;
-  };
-  if (std::equal(silent.begin(), silent.end(), reported_silent_.begin(), reported_silent_.end(),
-                 same)) {
-    return;
-  }
+  if (silent == reported_silent_) return;
   reported_silent_ = std::move(silent);
   mrp::msg::DeadReport report;
   report.reporter(self_.id);
@@ -398,8 +389,7 @@ void RobotAgent::onDeadReport(const mrp::msg::DeadReport& r, const dds::Handle& 
     if (d.robot_id() == self_.id) continue;  // we know better
     listed.insert(d.robot_id());
     PeerView& p = peer(d.robot_id());
-    p.reported_dead[r.reporter()] = {d.last_tick(),
-                                     {d.plan_version(), d.executing_version(), d.step_index()},
+    p.reported_dead[r.reporter()] = {{d.plan_version(), d.executing_version(), d.step_index()},
                                      std::vector<Cell>(d.cells().begin(), d.cells().end())};
     if (!p.alive) dirty_peers_.insert(p.id);  // more places where it may be
   }

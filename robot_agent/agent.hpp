@@ -79,9 +79,10 @@ class RobotAgent {
   void detectSilentPeers();
   /// True while we have heard from a strict majority of the fleet (us included) recently.
   bool hearsMajority(std::chrono::steady_clock::time_point now) const;
-  /// True if we may take `p`, silent, for dead now: we hear a majority, and every peer we hear
-  /// that has more news of `p` than we have has reported where it believes `p` may be.
-  bool mayDeclareDead(const PeerView& p, std::chrono::steady_clock::time_point now) const;
+  /// True if every peer we hear that has more news of `p` (silent) than we have has reported
+  /// where it believes `p` may be; a death also needs hearsMajority.
+  bool othersReportedWhatTheyKnow(const PeerView& p,
+                                  std::chrono::steady_clock::time_point now) const;
   /// Publishes where we believe the silent peers (dead, or silent for half a lease) may be,
   /// when that changed.
   void reportSilentPeers(std::chrono::steady_clock::time_point now);

@@ -83,7 +83,7 @@ TEST(Precedence, DeadRobotBlocksWhereOthersReportItMayBe) {
   PeerView dead = peer(1, {0, {2, 3, 4, 5, 6}}, 0, 2);
   dead.state_tick = 4;
   dead.alive = false;
-  dead.reported_dead[3] = {6, {1, 1, 2}, {4, 5, 6}};
+  dead.reported_dead[3] = {{1, 1, 2}, {4, 5, 6}};
   EXPECT_EQ(dead.deadCellsFromOurNews(), (std::vector<Cell>{2, 3, 4}));
   EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4, 5, 6}));
   EXPECT_TRUE(moveBlockedBy(me, 1, {&dead}));  // cell 6: only in robot 3's report

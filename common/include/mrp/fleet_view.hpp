@@ -43,12 +43,12 @@ struct SeenOf {
   std::uint32_t plan_version = 0;       // newest plan received
   std::uint32_t executing_version = 0;  // from its latest state
   int step_index = -1;
+  bool operator==(const SeenOf&) const = default;
 };
 
 /// Where another robot believes a robot it declared dead may be (its dead report).
 struct ReportedDeath {
-  int last_tick = -1;  // the tick of the dead robot's last state that the reporter heard
-  SeenOf knowledge;    // what the reporter had received of the dead robot
+  SeenOf knowledge;  // what the reporter had received of the dead robot
   std::vector<Cell> cells;
 };
 
