@@ -600,9 +600,13 @@ bool RobotAgent::cutOffFromGoal(const Grid& without_dead, Cell from) const {
 }
 
 SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
-                                                    int anchor_tick) const {
+                                                    int anchor_tick,
+                                                    const std::vector<Cell>& waypoints) const {
   // When dead robots cut us off from our goal for ever, staying where we are may block the
-  // way of others: go as close to the goal as we still can, where we are out of the way.
+  // way of others: go as close to the goal as we still can, where we are out of the way. A
+  // market robot first does its tasks (the market left out those the dead cut off): one that
+  // kept its old plan waited for ever in front of a dead cell, and in the way of the robots
+  // with tasks behind it (market soak seeds 8 and 15).
   const Grid without_dead = instance_.grid.withBlocked(deadCellsNotOurs());
   if (!cutOffFromGoal(without_dead, anchor)) return {};  // only busy: keep trying as usual
   const DistanceTable from_here(without_dead, anchor);
@@ -615,9 +619,14 @@ SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& tabl
            std::pair(distances_.at(b), from_here.at(b));
   });
   for (std::size_t k = 0; k < std::min<std::size_t>(candidates.size(), 5); ++k) {
-    const DistanceTable to(instance_.grid, candidates[k]);
-    SingleAgentResult r =
-        planSipp(table, to, {anchor, candidates[k], anchor_tick}, Deadline::inSeconds(0.2));
+    const Deadline deadline = Deadline::inSeconds(0.2);
+    SingleAgentResult r;
+    if (market_) {
+      r = market_->planThrough(table, anchor, anchor_tick, waypoints, candidates[k], deadline);
+    } else {
+      const DistanceTable to(instance_.grid, candidates[k]);
+      r = planSipp(table, to, {anchor, candidates[k], anchor_tick}, deadline);
+    }
     if (r.solved()) return r;
   }
   return {};
@@ -729,8 +738,8 @@ bool RobotAgent::plan(int now, bool escape, bool through_parked) {
                                                         self_.goal, Deadline::inSeconds(1.0))
                                  : planSipp(table, distances_, {anchor, self_.goal, anchor_tick},
                                             Deadline::inSeconds(1.0));
-  if (!result.solved() && !market_ && now >= 0)
-    result = planTowardsCutOffGoal(table, anchor, anchor_tick);
+  if (!result.solved() && now >= 0)
+    result = planTowardsCutOffGoal(table, anchor, anchor_tick, waypoints);
   planning_time_s_ += watch.seconds();
   blocked_ticks_ = 0;
   if (!result.solved()) {

@@ -109,8 +109,10 @@ class RobotAgent {
   std::optional<RobotId> peerWaitingForOurCell(int now);
   void keepOutOfTheWayOf(ReservationTable& table, const PeerView& p, int now,
                          int anchor_tick) const;
+  /// Through `waypoints` (a market robot's tasks) to the reachable cell closest to our goal.
   SingleAgentResult planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
-                                          int anchor_tick) const;
+                                          int anchor_tick,
+                                          const std::vector<Cell>& waypoints) const;
   void reserveOverduePath(ReservationTable& table, const PeerView& p, int now,
                           int anchor_tick) const;
   void onCoordinatedPlan(const mrp::msg::CoordinatedPlan& p);
