@@ -31,15 +31,18 @@ class MarketOverDds : public ::testing::Test {
            ("mrp_market_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    scenario_ = mrp::loadScenario(MRP_SOURCE_DIR "/scenarios/tasks-demo.yaml");
+    useScenario("tasks-demo.yaml");
+  }
+  void useScenario(const std::string& name) {
+    scenario_path_ = MRP_SOURCE_DIR "/scenarios/" + name;
+    scenario_ = mrp::loadScenario(scenario_path_);
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);  // keep a failed run's logs
   }
 
   int run(int domain, const std::string& extra) {
-    const std::string cmd = std::string(MRP_RUN_EXE) +
-                            " " MRP_SOURCE_DIR "/scenarios/tasks-demo.yaml --quiet --domain " +
+    const std::string cmd = std::string(MRP_RUN_EXE) + " " + scenario_path_ + " --quiet --domain " +
                             std::to_string(domain) + " --report " +
                             (dir_ / "report.json").string() + " --log-dir " + logs().string() +
                             " " + extra + " > " + (dir_ / "out.txt").string() + " 2>&1";
@@ -93,6 +96,7 @@ class MarketOverDds : public ::testing::Test {
   }
 
   fs::path dir_;
+  std::string scenario_path_;
   mrp::Scenario scenario_;
   nlohmann::json report_;
 };
@@ -183,6 +187,23 @@ TEST_F(MarketOverDds, WithTwentyPercentLossEveryTaskIsDoneExactlyOnce) {
   expectEveryTaskDoneOnce();
   EXPECT_EQ(report_.value("tasks_lost", -1), 0);
   EXPECT_EQ(report_.value("tasks_doubled", -1), 0);
+}
+
+TEST_F(MarketOverDds, RobotWhoseParkingGoalTheDeadCutOffParksOutOfTheWay) {
+  // scenarios/market-cut-off-goal.yaml: robot 1 dies at tick 0 in a dead-end corridor and cuts
+  // robot 2 off from its goal. Robot 2 has to stop short of it without standing for ever on
+  // robot 3's goal, the last cell before the dead ones.
+  useScenario("market-cut-off-goal.yaml");
+  EXPECT_EQ(run(83, "--kill 1:0"), 0);
+  EXPECT_EQ(collisionsInLogs(), 0u);
+  expectEveryTaskDoneOnce();
+  ASSERT_TRUE(report_.contains("robots"));
+  std::map<std::uint32_t, std::string> status;
+  for (const auto& r : report_["robots"])
+    status[r["id"].get<std::uint32_t>()] = r["status"].get<std::string>();
+  EXPECT_EQ(status[1], "killed");
+  EXPECT_EQ(status[2], "goal_unreachable");
+  EXPECT_EQ(status[3], "arrived");
 }
 
 }  // namespace
