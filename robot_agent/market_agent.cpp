@@ -74,7 +74,8 @@ MarketAgent::MarketAgent(const Scenario& scenario, RobotId self, Cell start,
   writer_ = participant.createWriter(dds::kMarketTopic);
   own_writers_.insert(writer_->get_instance_handle());
   sub_ = std::make_unique<dds::Subscription<mrp::msg::MarketMessage>>(
-      participant, dds::kMarketTopic, [this](const auto& m, const auto& w) { onSample(m, w); });
+      participant, dds::kMarketTopic, [this](const auto& m, const auto& w) { onSample(m, w); },
+      dds::Subscription<mrp::msg::MarketMessage>::LostCallback{}, self);
 }
 
 MarketAgent::~MarketAgent() = default;

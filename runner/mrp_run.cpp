@@ -454,11 +454,21 @@ int run(const RunOptions& opt) {
     mrp::msg::Control stop;
     stop.command(1);
     control->write(&stop);
+    // An overloaded fleet may not hear the STOP in time: SIGTERM after half the grace still
+    // lets each agent write its logs and summary before the SIGKILL at the end.
+    const auto term_at = Clock::now() + std::chrono::duration<double>(grace_s / 2);
     const auto until = Clock::now() + std::chrono::duration<double>(grace_s);
+    bool termed = false;
     for (;;) {
       reap();
       if (std::all_of(children.begin(), children.end(), [](const Child& c) { return c.exited; }))
         break;
+      if (!termed && Clock::now() >= term_at) {
+        termed = true;
+        for (auto& c : children) {
+          if (!c.exited) ::kill(c.pid, SIGTERM);
+        }
+      }
       if (Clock::now() >= until) {
         for (auto& c : children) {
           if (!c.exited) ::kill(c.pid, SIGKILL);

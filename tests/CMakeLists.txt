@@ -58,6 +58,11 @@ add_executable(test_sample_validation test_sample_validation.cpp)
 target_link_libraries(test_sample_validation PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
 gtest_discover_tests(test_sample_validation DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The market inbox filter between two participants in one process (DDS domains 95 and 96).
+add_executable(test_market_inbox test_market_inbox.cpp)
+target_link_libraries(test_market_inbox PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
+gtest_discover_tests(test_market_inbox DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 120)
+
 # Soak (issue 4): seeded runs with loss, kills and partitions, each checked from the logs by
 # tests/soak.py. Ten small runs are in the default suite; the full soak (100 runs, 5 to 30
 # robots) runs with `ctest --test-dir build -C soak -L soak` (docs/reliability.md).

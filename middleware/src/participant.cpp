@@ -17,6 +17,7 @@
 #include "MarketPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
+#include "mrp/dds/market_inbox_filter.hpp"
 
 namespace mrp::dds {
 
@@ -145,6 +146,12 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   coordinated_plans_ = make_topic(new mrp::msg::CoordinatedPlanPubSubType(), kCoordinatedPlanTopic);
   market_ = make_topic(new mrp::msg::MarketMessagePubSubType(), kMarketTopic);
   dead_reports_ = make_topic(new mrp::msg::DeadReportPubSubType(), kDeadReportTopic);
+  // Our writers filter for the remote readers that ask for it (writer-side filtering).
+  static MarketInboxFilterFactory market_inbox_factory;
+  if (participant_->register_content_filter_factory(
+          kMarketInboxFilterClass, &market_inbox_factory) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("Fast DDS could not register the market inbox filter");
+  }
   publisher_ = check(participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "a publisher");
   subscriber_ =
       check(participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "a subscriber");
@@ -216,11 +223,18 @@ fdds::DataWriter* Participant::createWriter(const std::string& topic_name) {
   qos.liveliness().announcement_period = topic_name == kStateTopic
                                              ? millis(livelinessLeaseMs() / 4)
                                              : eprosima::fastrtps::c_TimeInfinite;
+  if (topic_name == kMarketTopic) {
+    // Every robot's market reader has a filter (Fast DDS evaluates at most 32 by default).
+    qos.writer_resource_limits().reader_filters_allocation =
+        eprosima::fastrtps::ResourceLimitedContainerConfig(
+            0, static_cast<std::size_t>(config_.max_robots) + 1, 1);
+  }
   return check(publisher_->create_datawriter(topic(topic_name), qos), "a writer on " + topic_name);
 }
 
 fdds::DataReader* Participant::createReader(const std::string& topic_name,
-                                            fdds::DataReaderListener* listener) {
+                                            fdds::DataReaderListener* listener,
+                                            std::optional<std::uint32_t> market_inbox_of) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   applyCommonQos(qos, topic_name);
   // Room for samples that arrive while an earlier one is being repaired: a reliable reader
@@ -229,7 +243,19 @@ fdds::DataReader* Participant::createReader(const std::string& topic_name,
   qos.resource_limits().max_samples = 8 * qos.resource_limits().max_instances;
   fdds::StatusMask mask = fdds::StatusMask::data_available();
   mask << fdds::StatusMask::liveliness_changed() << fdds::StatusMask::subscription_matched();
-  return check(subscriber_->create_datareader(topic(topic_name), qos, listener, mask),
+  fdds::TopicDescription* description = topic(topic_name);
+  if (market_inbox_of) {
+    if (topic_name != kMarketTopic) throw std::invalid_argument("an inbox is for the market only");
+    if (market_inbox_ == nullptr) {
+      market_inbox_ =
+          check(participant_->create_contentfilteredtopic(
+                    std::string(kMarketTopic) + "/inbox", market_, kMarketInboxExpression,
+                    {std::to_string(*market_inbox_of)}, kMarketInboxFilterClass),
+                "the market inbox filter");
+    }
+    description = market_inbox_;
+  }
+  return check(subscriber_->create_datareader(description, qos, listener, mask),
                "a reader on " + topic_name);
 }
 

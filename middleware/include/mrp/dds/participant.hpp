@@ -12,9 +12,11 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace mrp::dds {
@@ -79,8 +81,11 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const std::string& name) const;
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
   eprosima::fastdds::dds::DataWriter* createWriter(const std::string& topic);
-  eprosima::fastdds::dds::DataReader* createReader(const std::string& topic,
-                                                   eprosima::fastdds::dds::DataReaderListener* l);
+  /// `market_inbox_of`: a market reader for this robot, which gets the bids and declines
+  /// addressed to it only (mrp/dds/market_inbox_filter.hpp).
+  eprosima::fastdds::dds::DataReader* createReader(
+      const std::string& topic, eprosima::fastdds::dds::DataReaderListener* l,
+      std::optional<std::uint32_t> market_inbox_of = std::nullopt);
   void deleteReader(eprosima::fastdds::dds::DataReader* reader);
 
  private:
@@ -99,6 +104,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* coordinated_plans_ = nullptr;
   eprosima::fastdds::dds::Topic* market_ = nullptr;
   eprosima::fastdds::dds::Topic* dead_reports_ = nullptr;
+  eprosima::fastdds::dds::ContentFilteredTopic* market_inbox_ = nullptr;
 };
 
 /// Takes every sample of one topic as it arrives and hands valid ones to `on_sample` (on a
@@ -113,9 +119,10 @@ class Subscription : public eprosima::fastdds::dds::DataReaderListener {
   using LostCallback = std::function<void(const Handle& writer, WriterLoss why)>;
 
   Subscription(Participant& participant, const std::string& topic, SampleCallback on_sample,
-               LostCallback on_writer_lost = {})
+               LostCallback on_writer_lost = {},
+               std::optional<std::uint32_t> market_inbox_of = std::nullopt)
       : on_sample_(std::move(on_sample)), on_lost_(std::move(on_writer_lost)) {
-    reader_ = participant.createReader(topic, this);
+    reader_ = participant.createReader(topic, this, market_inbox_of);
     participant_ = &participant;
   }
   // The reader goes first: Fast DDS calls its listener until the reader is deleted (writers

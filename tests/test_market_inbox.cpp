@@ -1,0 +1,112 @@
+// The market inbox filter (mrp/dds/market_inbox_filter.hpp) between two DDS participants in one
+// process, on domains 95 and 96: a robot's market reader gets everyone's offers, awards and
+// ownership records but only the bids and declines addressed to it, and the writer does the
+// filtering (the bids addressed to others never leave its participant as data).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+
+#include "Market.h"
+#include "mrp/dds/market_inbox_filter.hpp"
+#include "mrp/dds/participant.hpp"
+#include "mrp/market_node.hpp"
+
+namespace {
+
+using mrp::MarketMsgKind;
+
+TEST(MarketInboxFilter, LetsThroughWhatConcernsTheReader) {
+  const auto kind = [](MarketMsgKind k) { return static_cast<std::uint32_t>(k); };
+  EXPECT_TRUE(mrp::dds::marketMessageConcerns(kind(MarketMsgKind::Offer), 0, 2));
+  EXPECT_TRUE(mrp::dds::marketMessageConcerns(kind(MarketMsgKind::Ownership), 0, 2));
+  EXPECT_TRUE(mrp::dds::marketMessageConcerns(kind(MarketMsgKind::Award), 3, 2));
+  EXPECT_TRUE(mrp::dds::marketMessageConcerns(kind(MarketMsgKind::Bid), 2, 2));
+  EXPECT_FALSE(mrp::dds::marketMessageConcerns(kind(MarketMsgKind::Bid), 3, 2));
+  EXPECT_TRUE(mrp::dds::marketMessageConcerns(kind(MarketMsgKind::Decline), 2, 2));
+  EXPECT_FALSE(mrp::dds::marketMessageConcerns(kind(MarketMsgKind::Decline), 3, 2));
+}
+
+struct Received {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::map<std::uint32_t, int> by_kind;
+  bool offer_seen = false;
+};
+
+mrp::dds::ParticipantConfig config(int domain, int id) {
+  mrp::dds::ParticipantConfig c;
+  c.domain = domain;
+  c.name = "inbox-test-" + std::to_string(id);
+  c.participant_id = id;
+  c.max_robots = 4;
+  c.max_tasks = 600;
+  c.loss = 1e-12;  // the counting transport, with no loss to speak of
+  return c;
+}
+
+/// Robot 1 writes `bids` bids to robot 3, one bid to robot 2, then an offer; robot 2 reads with
+/// or without its inbox. Returns what robot 2 got and how many RTPS messages robot 1 sent.
+std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool inbox, int bids) {
+  mrp::dds::Participant writer_side(config(domain, 1));
+  mrp::dds::Participant reader_side(config(domain, 2));
+  Received got;
+  mrp::dds::Subscription<mrp::msg::MarketMessage> sub(
+      reader_side, mrp::dds::kMarketTopic,
+      [&](const mrp::msg::MarketMessage& m, const mrp::dds::Handle&) {
+        std::lock_guard lock(got.mutex);
+        ++got.by_kind[m.kind()];
+        if (m.kind() == static_cast<std::uint32_t>(MarketMsgKind::Offer)) got.offer_seen = true;
+        got.changed.notify_all();
+      },
+      {}, inbox ? std::optional<std::uint32_t>(2) : std::nullopt);
+  auto* writer = writer_side.createWriter(mrp::dds::kMarketTopic);
+  // Wait until the writer has matched the reader (and learned its filter).
+  eprosima::fastdds::dds::PublicationMatchedStatus matched;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (writer->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
+         matched.current_count < 1 && std::chrono::steady_clock::now() < until) {
+    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 50000000));
+  }
+  EXPECT_GE(matched.current_count, 1);
+  const std::int64_t sent_before = writer_side.lossCounters().sent;
+  mrp::msg::MarketMessage m;
+  m.sender(1);
+  m.kind(static_cast<std::uint32_t>(MarketMsgKind::Bid));
+  for (int k = 0; k < bids; ++k) {
+    m.task_id(static_cast<std::uint32_t>(k));
+    m.to(3);
+    writer->write(&m);
+  }
+  m.task_id(static_cast<std::uint32_t>(bids));
+  m.to(2);
+  writer->write(&m);
+  m.kind(static_cast<std::uint32_t>(MarketMsgKind::Offer));
+  m.to(0);
+  writer->write(&m);
+  std::unique_lock lock(got.mutex);
+  EXPECT_TRUE(got.changed.wait_for(lock, std::chrono::seconds(20), [&] { return got.offer_seen; }));
+  // Reliable and in order: the offer came last, so every bid that was sent has come too.
+  const std::int64_t sent = writer_side.lossCounters().sent - sent_before;
+  return {got.by_kind, sent};
+}
+
+TEST(MarketInboxFilter, BidsToOthersAreFilteredAtTheWriter) {
+  constexpr int kBids = 500;
+  const auto bid = static_cast<std::uint32_t>(MarketMsgKind::Bid);
+  const auto offer = static_cast<std::uint32_t>(MarketMsgKind::Offer);
+  auto [plain, plain_sent] = exchange(95, false, kBids);
+  auto [filtered, filtered_sent] = exchange(96, true, kBids);
+  EXPECT_EQ(plain[bid], kBids + 1);
+  EXPECT_EQ(plain[offer], 1);
+  EXPECT_EQ(filtered[bid], 1);  // only the one addressed to robot 2
+  EXPECT_EQ(filtered[offer], 1);
+  // Writer-side: the bids to robot 3 cost robot 1 no datagrams (GAPs for them are batched).
+  EXPECT_LT(filtered_sent * 10, plain_sent);
+  std::cout << "RTPS messages robot 1 sent for " << kBids + 2 << " samples: " << plain_sent
+            << " to a plain reader, " << filtered_sent << " to an inbox reader\n";
+}
+
+}  // namespace
