@@ -206,4 +206,18 @@ TEST_F(MarketOverDds, RobotWhoseParkingGoalTheDeadCutOffParksOutOfTheWay) {
   EXPECT_EQ(status[3], "arrived");
 }
 
+TEST_F(MarketOverDds, RobotsWithoutGoalsDoEveryTaskAndParkAtTheirStart) {
+  useScenario("tasks-no-goals.yaml");
+  EXPECT_EQ(run(84, ""), 0);
+  EXPECT_EQ(collisionsInLogs(), 0u);
+  expectEveryTaskDoneOnce();
+  EXPECT_EQ(report_.value("tasks_done", -1), static_cast<int>(scenario_.tasks.size()));
+  for (const auto& r : scenario_.robots) {
+    const mrp::TrajectoryLog log =
+        mrp::readTrajectoryLog(logs() / ("robot-" + std::to_string(r.id) + ".log"));
+    ASSERT_FALSE(log.entries.empty()) << "robot " << r.id;
+    EXPECT_EQ(log.entries.back().cell, scenario_.grid.cellOf(r.start)) << "robot " << r.id;
+  }
+}
+
 }  // namespace

@@ -699,5 +699,21 @@ TEST_F(ScenarioTest, TaskGoalXorPickupDelivery) {
                         {"s.yaml:10:", "tasks[0].release_tick"}));
 }
 
+TEST_F(ScenarioTest, WithTasksARobotMayLeaveOutItsGoalAndParksAtItsStart) {
+  const Scenario s = loadScenario(write("s.yaml", withRobots("  - {id: 1, start: [0, 2]}\n"
+                                                             "  - {id: 2, start: [3, 2]}\n") +
+                                                      "tasks:\n  - {id: 1, goal: [2, 2]}\n"));
+  ASSERT_EQ(s.robots.size(), 2u);
+  EXPECT_EQ(s.robots[0].goal, s.robots[0].start);
+  EXPECT_EQ(s.robots[1].goal, s.robots[1].start);
+  // Without tasks a robot has nothing to do but go to its goal: it must have one.
+  EXPECT_TRUE(yamlFails(withRobots("  - {id: 1, start: [0, 2]}\n"), {"s.yaml:7:", "'goal'"}));
+  // Its start is then its goal for the checks: no other robot may park there.
+  EXPECT_TRUE(yamlFails(withRobots("  - {id: 1, start: [0, 2]}\n"
+                                   "  - {id: 2, start: [3, 2], goal: [0, 2]}\n") +
+                            "tasks:\n  - {id: 1, goal: [2, 2]}\n",
+                        {"same goal", "[0, 2]"}));
+}
+
 }  // namespace
 }  // namespace mrp

@@ -292,7 +292,8 @@ struct RobotOrigin {
   std::string goal;
 };
 
-void readRobots(const Reader& r, const Value& robots_value, const Grid& grid,
+/// `with_tasks`: a robot may leave out its goal; it then parks at its start after its tasks.
+void readRobots(const Reader& r, const Value& robots_value, const Grid& grid, bool with_tasks,
                 std::vector<RobotSpec>& robots, std::vector<RobotOrigin>& origins) {
   const auto items = r.list(robots_value);
   if (items.empty()) r.fail(robots_value, "the scenario needs at least one robot");
@@ -301,7 +302,8 @@ void readRobots(const Reader& r, const Value& robots_value, const Grid& grid,
     const auto entries = r.fields(item, {"id", "start", "goal", "launch_tick"});
     const Value& id_value = r.required(entries, item, "id");
     const Value& start_value = r.required(entries, item, "start");
-    const Value& goal_value = r.required(entries, item, "goal");
+    const Value* goal_value = find(entries, "goal");
+    if (goal_value == nullptr && !with_tasks) r.required(entries, item, "goal");  // fails
     RobotSpec robot;
     robot.id = static_cast<RobotId>(r.integer(id_value, 0, kRobotIdMax));
     if (const auto it = first_line.find(robot.id); it != first_line.end()) {
@@ -310,13 +312,15 @@ void readRobots(const Reader& r, const Value& robots_value, const Grid& grid,
     }
     first_line[robot.id] = id_value.line;
     robot.start = r.freeCell(start_value, grid);
-    robot.goal = r.freeCell(goal_value, grid);
+    robot.goal = goal_value != nullptr ? r.freeCell(*goal_value, grid) : robot.start;
     if (const Value* v = find(entries, "launch_tick")) {
       robot.launch_tick = static_cast<int>(r.integer(*v, 0, kIntMax));
     }
     robots.push_back(robot);
-    origins.push_back(
-        {r.where(start_value.line) + start_value.path, r.where(goal_value.line) + goal_value.path});
+    const std::string start_origin = r.where(start_value.line) + start_value.path;
+    origins.push_back({start_origin, goal_value != nullptr
+                                         ? r.where(goal_value->line) + goal_value->path
+                                         : start_origin + " (no goal: it parks at its start)"});
   }
 }
 
@@ -592,7 +596,7 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   if (robots == nullptr && scen == nullptr) r.fail(0, "missing key 'robots' (or 'scen')");
   std::vector<RobotOrigin> robot_origins;
   if (robots != nullptr) {
-    readRobots(r, *robots, s.grid, s.robots, robot_origins);
+    readRobots(r, *robots, s.grid, find(entries, "tasks") != nullptr, s.robots, robot_origins);
   } else {
     readScen(r, *scen, origin, s.grid, s.robots, robot_origins);
   }
