@@ -683,9 +683,9 @@ int run(const RunOptions& opt) {
       if (!scenario.tasks.empty() && tick != last_shown &&
           arrived + static_cast<int>(killed.size()) == static_cast<int>(n)) {
         const auto done = mrp::runner::taskCompletions(log_dir);
-        std::vector<mrp::Cell> survivors;
+        std::vector<mrp::runner::SurvivorView> survivors;
         for (const auto& [id, p] : peers)
-          if (!killed.count(id) && p.cell != mrp::kNoCell) survivors.push_back(p.cell);
+          if (!killed.count(id) && p.cell != mrp::kNoCell) survivors.push_back({p.cell, {}});
         const auto impossible = mrp::runner::impossibleTasks(
             scenario, done, {dead_cells.begin(), dead_cells.end()}, survivors);
         tasks_all_done = done.size() + impossible.size() == scenario.tasks.size();
@@ -858,13 +858,14 @@ int run(const RunOptions& opt) {
   }
   // Every task done exactly once (the market's invariant, DESIGN.md 5), from the task logs.
   const std::map<std::uint32_t, int> completions = mrp::runner::taskCompletions(log_dir);
-  std::vector<mrp::Cell> survivor_cells;
+  std::vector<mrp::runner::SurvivorView> survivors;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!killed.count(scenario.robots[i].id) && !executed[i].empty())
-      survivor_cells.push_back(executed[i].back());
+    const RobotId id = scenario.robots[i].id;
+    if (!killed.count(id) && !executed[i].empty() && executed[i].back() != mrp::kNoCell)
+      survivors.push_back({executed[i].back(), believedDead(id)});
   }
   const std::set<std::uint32_t> impossible =
-      mrp::runner::impossibleTasks(scenario, completions, dead_cells, survivor_cells);
+      mrp::runner::impossibleTasks(scenario, completions, dead_cells, survivors);
   int tasks_done = 0;
   int tasks_lost = 0;
   int tasks_doubled = 0;
