@@ -31,7 +31,7 @@ class MarketInboxFilter final : public fdds::IContentFilter {
     mrp::msg::MarketMessage m;
     // deserialize() takes a mutable payload but only reads it.
     if (!type_.deserialize(const_cast<SerializedPayload*>(&payload), &m)) {
-      return true;  // malformed: the reader counts and rejects it
+      return true;  // malformed: not ours to judge, the reader's own checks see it
     }
     return marketMessageConcerns(m.kind(), m.to(), reader_);
   }

@@ -246,7 +246,10 @@ fdds::DataReader* Participant::createReader(const std::string& topic_name,
   fdds::TopicDescription* description = topic(topic_name);
   if (market_inbox_of) {
     if (topic_name != kMarketTopic) throw std::invalid_argument("an inbox is for the market only");
+    if (market_inbox_ != nullptr && market_inbox_of_ != *market_inbox_of)
+      throw std::invalid_argument("a participant has one market inbox, of one robot");
     if (market_inbox_ == nullptr) {
+      market_inbox_of_ = *market_inbox_of;
       market_inbox_ =
           check(participant_->create_contentfilteredtopic(
                     std::string(kMarketTopic) + "/inbox", market_, kMarketInboxExpression,

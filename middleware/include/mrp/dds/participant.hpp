@@ -105,6 +105,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* market_ = nullptr;
   eprosima::fastdds::dds::Topic* dead_reports_ = nullptr;
   eprosima::fastdds::dds::ContentFilteredTopic* market_inbox_ = nullptr;
+  std::uint32_t market_inbox_of_ = 0;
 };
 
 /// Takes every sample of one topic as it arrives and hands valid ones to `on_sample` (on a
