@@ -619,17 +619,21 @@ SingleAgentResult RobotAgent::planTowardsCutOffGoal(const ReservationTable& tabl
            std::pair(distances_.at(b), from_here.at(b));
   });
   for (std::size_t k = 0; k < std::min<std::size_t>(candidates.size(), 5); ++k) {
-    const Deadline deadline = Deadline::inSeconds(0.2);
-    SingleAgentResult r;
-    if (market_) {
-      r = market_->planThrough(table, anchor, anchor_tick, waypoints, candidates[k], deadline);
-    } else {
-      const DistanceTable to(instance_.grid, candidates[k]);
-      r = planSipp(table, to, {anchor, candidates[k], anchor_tick}, deadline);
-    }
+    SingleAgentResult r =
+        planRoute(table, anchor, anchor_tick, waypoints, candidates[k], Deadline::inSeconds(0.2));
     if (r.solved()) return r;
   }
   return {};
+}
+
+SingleAgentResult RobotAgent::planRoute(const ReservationTable& table, Cell anchor, int anchor_tick,
+                                        const std::vector<Cell>& waypoints, Cell target,
+                                        const Deadline& deadline) const {
+  if (market_) return market_->planThrough(table, anchor, anchor_tick, waypoints, target, deadline);
+  if (target == self_.goal)
+    return planSipp(table, distances_, {anchor, target, anchor_tick}, deadline);
+  return planSipp(table, DistanceTable(instance_.grid, target), {anchor, target, anchor_tick},
+                  deadline);
 }
 
 std::optional<RobotId> RobotAgent::peerWaitingForOurCell(int now) {
@@ -733,11 +737,8 @@ bool RobotAgent::plan(int now, bool escape, bool through_parked) {
   }
   std::vector<Cell> waypoints;
   if (market_) waypoints = market_->waypoints();
-  SingleAgentResult result = market_
-                                 ? market_->planThrough(table, anchor, anchor_tick, waypoints,
-                                                        self_.goal, Deadline::inSeconds(1.0))
-                                 : planSipp(table, distances_, {anchor, self_.goal, anchor_tick},
-                                            Deadline::inSeconds(1.0));
+  SingleAgentResult result =
+      planRoute(table, anchor, anchor_tick, waypoints, self_.goal, Deadline::inSeconds(1.0));
   if (!result.solved() && now >= 0)
     result = planTowardsCutOffGoal(table, anchor, anchor_tick, waypoints);
   planning_time_s_ += watch.seconds();

@@ -109,6 +109,10 @@ class RobotAgent {
   std::optional<RobotId> peerWaitingForOurCell(int now);
   void keepOutOfTheWayOf(ReservationTable& table, const PeerView& p, int now,
                          int anchor_tick) const;
+  /// Through `waypoints` (a market robot's tasks; none without a market) to `target`.
+  SingleAgentResult planRoute(const ReservationTable& table, Cell anchor, int anchor_tick,
+                              const std::vector<Cell>& waypoints, Cell target,
+                              const Deadline& deadline) const;
   /// Through `waypoints` (a market robot's tasks) to the reachable cell closest to our goal.
   SingleAgentResult planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
                                           int anchor_tick,

@@ -61,10 +61,10 @@ std::set<std::uint32_t> impossibleTasks(const Scenario& scenario,
                                         const std::vector<Cell>& dead_cells,
                                         const std::vector<SurvivorView>& survivors) {
   std::set<std::uint32_t> out;
-  bool any_dead = !dead_cells.empty();
-  for (const SurvivorView& s : survivors)
-    any_dead = any_dead || !s.believed_dead.empty();
-  if (!any_dead) return out;
+  if (dead_cells.empty() &&
+      std::none_of(survivors.begin(), survivors.end(),
+                   [](const SurvivorView& s) { return !s.believed_dead.empty(); }))
+    return out;
   // What each survivor can reach around the cells where it must believe a dead robot may be.
   std::vector<DistanceTable> reach;
   for (const SurvivorView& s : survivors) {

@@ -237,14 +237,15 @@ def main():
         if args.results:
             with open(args.results, "a") as f:
                 f.write(json.dumps(r) + "\n")
+        kept = work
         if args.keep:
-            shutil.copytree(work, pathlib.Path(args.keep) / "seed-{}".format(seed),
-                            dirs_exist_ok=True)
-        if ok:
+            kept = pathlib.Path(args.keep) / "seed-{}".format(seed)
+            shutil.copytree(work, kept, dirs_exist_ok=True)
+        if ok or kept != work:
             shutil.rmtree(work, ignore_errors=True)
-        else:
+        if not ok:
             # A failure of timing may not come back on a re-run: its logs are the evidence.
-            print("    logs kept in " + str(work), flush=True)
+            print("    logs kept in " + str(kept), flush=True)
             failed.append(seed)
     print("soak: {} runs, {} failed{}".format(len(args.seed), len(failed),
                                              ": seeds " + " ".join(map(str, failed)) if failed else ""))

@@ -4,10 +4,13 @@
 // filtering (the bids addressed to others never leave its participant as data).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <map>
 #include <mutex>
+
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 
 #include "Market.h"
 #include "mrp/dds/market_inbox_filter.hpp"
@@ -34,6 +37,18 @@ struct Received {
   std::condition_variable changed;
   std::map<std::uint32_t, int> by_kind;
   bool offer_seen = false;
+};
+
+struct MatchWaiter : eprosima::fastdds::dds::DataWriterListener {
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+    std::lock_guard lock(mutex);
+    matched = s.current_count;
+    changed.notify_all();
+  }
+  std::mutex mutex;
+  std::condition_variable changed;
+  int matched = 0;
 };
 
 mrp::dds::ParticipantConfig config(int domain, int id) {
@@ -63,14 +78,19 @@ std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool 
       },
       {}, inbox ? std::optional<std::uint32_t>(2) : std::nullopt);
   auto* writer = writer_side.createWriter(mrp::dds::kMarketTopic);
-  // Wait until the writer has matched the reader (and learned its filter).
-  eprosima::fastdds::dds::PublicationMatchedStatus matched;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (writer->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK &&
-         matched.current_count < 1 && std::chrono::steady_clock::now() < until) {
-    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 50000000));
+  // Wait until the writer has matched the reader (and learned its filter). A match before the
+  // listener was set shows in the status; Fast DDS is not called under our lock.
+  MatchWaiter matches;
+  writer->set_listener(&matches);
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  writer->get_publication_matched_status(status);
+  {
+    std::unique_lock lock(matches.mutex);
+    matches.matched = std::max(matches.matched, status.current_count);
+    EXPECT_TRUE(matches.changed.wait_for(lock, std::chrono::seconds(20),
+                                         [&] { return matches.matched >= 1; }));
   }
-  EXPECT_GE(matched.current_count, 1);
+  writer->set_listener(nullptr);
   const std::int64_t sent_before = writer_side.lossCounters().sent;
   mrp::msg::MarketMessage m;
   m.sender(1);

@@ -302,8 +302,8 @@ void readRobots(const Reader& r, const Value& robots_value, const Grid& grid, bo
     const auto entries = r.fields(item, {"id", "start", "goal", "launch_tick"});
     const Value& id_value = r.required(entries, item, "id");
     const Value& start_value = r.required(entries, item, "start");
-    const Value* goal_value = find(entries, "goal");
-    if (goal_value == nullptr && !with_tasks) r.required(entries, item, "goal");  // fails
+    const Value* goal_value =
+        with_tasks ? find(entries, "goal") : &r.required(entries, item, "goal");
     RobotSpec robot;
     robot.id = static_cast<RobotId>(r.integer(id_value, 0, kRobotIdMax));
     if (const auto it = first_line.find(robot.id); it != first_line.end()) {
