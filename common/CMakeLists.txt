@@ -29,6 +29,19 @@ add_library(mrp_common
   src/cbs_rectangle.cpp
   src/cbs_corridor.cpp
   src/cbs.cpp
+  src/agent/peer_updates.cpp
+  src/agent/sample_checks.cpp
+  src/agent/leases.cpp
+  src/agent/peer_table.cpp
+  src/agent/failure_detector.cpp
+  src/agent/plan_switch.cpp
+  src/agent/execution_gate.cpp
+  src/agent/reservation_builder.cpp
+  src/agent/coordinator_client.cpp
+  src/agent/go_to_goal.cpp
+  src/agent/market_behaviour.cpp
+  src/agent/agent_core.cpp
+  src/agent/agent_replanning.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -155,7 +155,7 @@ class Monitor {
       const mrp::PeerView& p = peers_.at(r);
       if (!p.has_state) return false;
       for (RobotId o : robots) {
-        if (o != r && !p.seen.count(o)) return false;
+        if (o != r && !p.seenOf(o)) return false;
       }
     }
     return true;
@@ -215,8 +215,8 @@ class Monitor {
     const std::uint32_t latest = peers_.at(r).latestVersion();
     return std::all_of(robots.begin(), robots.end(), [&](RobotId o) {
       if (o == r) return true;
-      const auto seen = peers_.at(o).seen.find(r);
-      return seen != peers_.at(o).seen.end() && seen->second.plan_version >= latest;
+      const mrp::SeenOf* seen = peers_.at(o).seenOf(r);
+      return seen != nullptr && seen->plan_version >= latest;
     });
   }
 

@@ -130,9 +130,9 @@ TEST(Fencing, MoveNeedsEveryLivePeersConfirmationOfOurStep) {
   const OwnPlan me{2, {0, 2}, 3, {0, {0, 1, 2, 3, 4}}};
   PeerView other = peer(1, {0, {9, 9}}, 0, 9);
   EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, 2));  // it has never seen our state
-  other.seen[2] = {3, 2, 0};                             // saw our plan 3, but not us executing it
+  other.setSeen({{2, {3, 2, 0}}});                       // saw our plan 3, but not us executing it
   EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, 2));
-  other.seen[2] = {3, 3, 0};  // saw us at step 0 of plan 3
+  other.setSeen({{2, {3, 3, 0}}});  // saw us at step 0 of plan 3
   EXPECT_FALSE(progressUnconfirmed(me, 1, {&other}, 2));
   EXPECT_FALSE(progressUnconfirmed(me, 2, {&other}, 2));  // one step beyond what it saw
   EXPECT_TRUE(progressUnconfirmed(me, 3, {&other}, 2));   // two: wait for its confirmation
@@ -144,7 +144,7 @@ TEST(Fencing, MoveNeedsEveryLivePeersConfirmationOfOurStep) {
 TEST(Fencing, MinorityDoesNotMove) {
   const OwnPlan me{1, {0, 1}, 1, {0, {0, 1}}};
   PeerView a = peer(2, {0, {9}}, 0, 9);
-  a.seen[1] = {1, 1, 0};
+  a.setSeen({{1, {1, 1, 0}}});
   PeerView b = a;
   b.id = 3;
   EXPECT_FALSE(progressUnconfirmed(me, 1, {&a, &b}, 5));  // 3 of 5 heard

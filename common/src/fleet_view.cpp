@@ -5,6 +5,20 @@
 
 namespace mrp {
 
+const SeenOf* SeenList::find(RobotId id) const {
+  const auto it = std::lower_bound(entries.begin(), entries.end(), id,
+                                   [](const auto& e, RobotId r) { return e.first < r; });
+  return it != entries.end() && it->first == id ? &it->second : nullptr;
+}
+
+void PeerView::setSeen(std::vector<std::pair<RobotId, SeenOf>> entries) {
+  std::sort(entries.begin(), entries.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  auto list = std::make_shared<SeenList>();
+  list->entries = std::move(entries);
+  seen = std::move(list);
+}
+
 std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans() const {
   std::vector<std::pair<std::uint32_t, const TimedPath*>> out;
   for (const auto& [version, plan] : plans) {
@@ -114,9 +128,9 @@ std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
   for (const PeerView* peer : peers) {
     if (!peer->alive || !peer->has_state) continue;
     ++heard;
-    const auto it = peer->seen.find(own.id);
-    if (it == peer->seen.end() || it->second.executing_version != own.version ||
-        it->second.step_index < step - 1 - kUnconfirmedSteps) {
+    const SeenOf* seen = peer->seenOf(own.id);
+    if (seen == nullptr || seen->executing_version != own.version ||
+        seen->step_index < step - 1 - kUnconfirmedSteps) {
       return MoveBlock{peer->id, "progress not confirmed"};
     }
   }

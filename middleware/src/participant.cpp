@@ -5,7 +5,6 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <algorithm>
-#include <cmath>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <mutex>
 #include <random>
@@ -17,6 +16,7 @@
 #include "MarketPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
+#include "mrp/agent/leases.hpp"
 #include "mrp/dds/market_inbox_filter.hpp"
 
 namespace mrp::dds {
@@ -28,14 +28,6 @@ namespace {
 
 Duration_t millis(int ms) {
   return Duration_t(ms / 1000, static_cast<std::uint32_t>(ms % 1000) * 1000000u);
-}
-
-/// Consecutive periodic messages that must all be lost before a lease expires, for the
-/// chance of that to stay below 1e-5 when each is lost with probability `loss`.
-int messagesPerLease(double loss, int at_least) {
-  if (loss <= 0.0) return at_least;
-  if (loss >= 0.95) loss = 0.95;
-  return std::max(at_least, static_cast<int>(std::ceil(std::log(1e-5) / std::log(loss))));
 }
 
 // The kernel's default 208 KiB socket buffer overflows when a fleet of 100 starts: a third of
@@ -61,13 +53,13 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   qos.name(config.name);
   if (config.participant_id >= 0) qos.wire_protocol().participant_id = config.participant_id;
   // Kills are detected on the state topic's liveliness, not on this participant lease, so its
-  // announcements can be rare: each one is a datagram to every peer, and a large fleet drowned
-  // in them. Under injected loss, more announcements must fit in a lease.
-  const int announce_ms = std::max(5 * config.step_ms, 1000 + 100 * config.max_robots) / 4;
-  const int lease_ms = announce_ms * messagesPerLease(config.link_loss, 4);
-  qos.wire_protocol().builtin.discovery_config.leaseDuration = millis(lease_ms);
+  // announcements can be rare (mrp/agent/leases.hpp).
+  const agent::DiscoveryTiming timing =
+      agent::discoveryTiming(config.step_ms, config.max_robots, config.link_loss);
+  qos.wire_protocol().builtin.discovery_config.leaseDuration =
+      millis(static_cast<int>(timing.lease.count()));
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
-      millis(announce_ms);
+      millis(static_cast<int>(timing.announce_period.count()));
   // UDP on loopback only: no traffic leaves the host, no shared-memory files are left behind
   // by killed processes, and injected loss hits a real transport. Discovery is unicast to the
   // well-known ports of every participant id on 127.0.0.1 (loopback has no multicast).
@@ -174,9 +166,8 @@ fdds::LivelinessQosPolicyKind Participant::livelinessKind(const std::string& top
 }
 
 int Participant::livelinessLeaseMs() const {
-  // A state sample goes out every tick: under loss, enough ticks that not all of them are lost.
-  return std::max({3 * config_.step_ms, 500 + 20 * config_.max_robots,
-                   messagesPerLease(config_.link_loss, 3) * config_.step_ms});
+  return static_cast<int>(
+      agent::livelinessLease(config_.step_ms, config_.max_robots, config_.link_loss).count());
 }
 
 fdds::Topic* Participant::topic(const std::string& name) const {

@@ -3,15 +3,16 @@
 // rule (precedence) and the replanning rule (ADPP) are decided from this view alone.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "mrp/instance.hpp"
+#include "mrp/tick_clock.hpp"
 #include "mrp/timed_path.hpp"
 
 namespace mrp {
@@ -46,6 +47,14 @@ struct SeenOf {
   bool operator==(const SeenOf&) const = default;
 };
 
+/// What a robot has received of the others (its state's seen list), sorted by robot id. One list
+/// is shared by every robot that holds the state: it has an entry per robot of the fleet.
+struct SeenList {
+  std::vector<std::pair<RobotId, SeenOf>> entries;
+  /// nullptr if the robot is not listed (binary search: entries must be sorted by id).
+  const SeenOf* find(RobotId id) const;
+};
+
 /// Where another robot believes a robot it declared dead may be (its dead report).
 struct ReportedDeath {
   SeenOf knowledge;  // what the reporter had received of the dead robot
@@ -71,7 +80,7 @@ struct PeerView {
   std::map<RobotId, std::uint32_t> latest_basis;
   // Latest state report (tick -1: sent before the epoch).
   bool has_state = false;
-  std::chrono::steady_clock::time_point last_heard{};
+  Time last_heard{};
   int state_tick = -1;
   Cell cell = kNoCell;
   std::uint32_t executing_version = 0;  // 0: not executing any plan yet
@@ -79,10 +88,15 @@ struct PeerView {
   bool settled = false;
   int step_index = -1;
   PeerStatus status = PeerStatus::Starting;
-  /// What this peer has received of the other robots (and of us).
-  std::unordered_map<RobotId, SeenOf> seen;
+  /// What this peer has received of the other robots (and of us); see seenOf.
+  std::shared_ptr<const SeenList> seen;
   /// By reporter: where the others believe this robot may be if it is dead.
   std::map<RobotId, ReportedDeath> reported_dead;
+
+  /// What this peer reports having received of robot `id` (nullptr: nothing).
+  const SeenOf* seenOf(RobotId id) const { return seen ? seen->find(id) : nullptr; }
+  /// Replaces the seen list (tests and the runner; states bring theirs already shared).
+  void setSeen(std::vector<std::pair<RobotId, SeenOf>> entries);
 
   /// What we have received of this robot, as a peer reports it in SeenOf.
   SeenOf knowledge() const { return {latestVersion(), executing_version, step_index}; }

@@ -1,41 +1,39 @@
-// Checks of every received sample (DESIGN.md section 3): a rogue or buggy participant must not
-// crash or mislead a robot. A rejected sample is counted and dropped, never trusted.
+// Checks of received DDS samples: the wire types converted (mrp/dds/wire.hpp) and checked by the
+// core's rules (mrp/agent/sample_checks.hpp, docs/design.md section 3), for the processes that
+// read the wire types directly (runner, coordinator).
 #pragma once
 
 #include <optional>
-#include <set>
 #include <string>
 
-#include "Control.h"
-#include "Coordination.h"
-#include "DeadReport.h"
-#include "Reservation.h"
-#include "RobotState.h"
-#include "mrp/grid.hpp"
-#include "mrp/instance.hpp"
+#include "mrp/agent/sample_checks.hpp"
+#include "mrp/dds/wire.hpp"
 
 namespace mrp::dds {
 
-struct SampleLimits {
-  const Grid* grid = nullptr;
-  const std::set<RobotId>* robots = nullptr;  // the fleet's ids
-  int max_plan_length = 0;                    // cells in one reservation
-  int tick_window = 0;                        // how far from now a tick may plausibly be
-};
+using SampleLimits = agent::SampleLimits;
 
-/// nullopt if the sample is plausible, else the reason (one short phrase).
-std::optional<std::string> checkReservation(const mrp::msg::Reservation& r,
-                                            const SampleLimits& limits, int now_tick);
-std::optional<std::string> checkState(const mrp::msg::RobotState& s, const SampleLimits& limits,
-                                      int now_tick);
-std::optional<std::string> checkPlanRequest(const mrp::msg::PlanRequest& r,
-                                            const SampleLimits& limits);
-/// At most `max_cells` cells per dead robot.
-std::optional<std::string> checkDeadReport(const mrp::msg::DeadReport& r,
-                                           const SampleLimits& limits, int now_tick,
-                                           std::size_t max_cells);
-/// A coordinated plan must also lead from `start` to `goal` (the robot's own).
-std::optional<std::string> checkCoordinatedPlan(const mrp::msg::CoordinatedPlan& p,
-                                                const SampleLimits& limits, Cell start, Cell goal);
+inline std::optional<std::string> checkReservation(const mrp::msg::Reservation& r,
+                                                   const SampleLimits& limits, int now_tick) {
+  return agent::checkReservation(fromWire(r), limits, now_tick);
+}
+inline std::optional<std::string> checkState(const mrp::msg::RobotState& s,
+                                             const SampleLimits& limits, int now_tick) {
+  return agent::checkState(fromWire(s), limits, now_tick);
+}
+inline std::optional<std::string> checkPlanRequest(const mrp::msg::PlanRequest& r,
+                                                   const SampleLimits& limits) {
+  return agent::checkPlanRequest(fromWire(r), limits);
+}
+inline std::optional<std::string> checkDeadReport(const mrp::msg::DeadReport& r,
+                                                  const SampleLimits& limits, int now_tick,
+                                                  std::size_t max_cells) {
+  return agent::checkDeadReport(fromWire(r), limits, now_tick, max_cells);
+}
+inline std::optional<std::string> checkCoordinatedPlan(const mrp::msg::CoordinatedPlan& p,
+                                                       const SampleLimits& limits, Cell start,
+                                                       Cell goal) {
+  return agent::checkCoordinatedPlan(fromWire(p), limits, start, goal);
+}
 
 }  // namespace mrp::dds

@@ -1,0 +1,199 @@
+// One robot's whole decision logic as a clock-free, transport-free state machine: asynchronous
+// decentralized prioritized planning (ADPP, Cap et al., T-ASE 2015) with SIPP against the
+// reservations of higher-priority robots, plan switches acknowledged by every live peer, moves
+// gated by precedence and fencing, failure detection with quorum and dead reports, the
+// coordinated mode, patience, escapes and yielding, and a behaviour that says what the robot
+// wants (go to its goal, do market tasks). See docs/design.md section 9.
+//
+// It takes received samples and the current time, and returns the samples to publish and what
+// the robot did. robot_agent/ carries it over DDS in one process per robot; the simulator
+// (mrp/sim/fleet_sim.hpp) runs many of them over a simulated network on a virtual clock.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mrp/agent/behaviour.hpp"
+#include "mrp/agent/coordinator_client.hpp"
+#include "mrp/agent/execution_gate.hpp"
+#include "mrp/agent/failure_detector.hpp"
+#include "mrp/agent/messages.hpp"
+#include "mrp/agent/outbox.hpp"
+#include "mrp/agent/peer_table.hpp"
+#include "mrp/agent/plan_switch.hpp"
+#include "mrp/agent/sample_checks.hpp"
+#include "mrp/distance_table.hpp"
+#include "mrp/scenario.hpp"
+#include "mrp/tick_clock.hpp"
+
+namespace mrp::agent {
+
+struct AgentOptions {
+  /// Ticks a robot may be blocked before it replans around the robots in its way.
+  int patience_ticks = 8;
+  /// Started after the others: off the map until it may enter its start cell.
+  bool join_late = false;
+  /// The transport's liveliness lease on state samples (mrp/agent/leases.hpp).
+  std::chrono::milliseconds liveliness_lease{1000};
+  /// Ask the coordinator for a plan and wait this long for it before planning by ourselves.
+  bool coordinated = false;
+  std::chrono::milliseconds coordinator_wait{10000};
+  /// Stop by itself after this tick (0: only on STOP).
+  int max_ticks = 0;
+  /// The start of tick 0 when known beforehand (nullopt: from the runner's GO).
+  std::optional<Time> epoch;
+  /// Wall-clock limit of one planning call in seconds (0: none, for reproducible simulation).
+  double plan_time_limit_s = 1.0;
+};
+
+/// Counters for the robot's summary.
+struct AgentStats {
+  int replans = 0;
+  int revived_peers = 0;
+  int plan_failures = 0;
+  int waiting_ticks = 0;
+  std::map<std::string, int> waiting_by_reason;  // ticks, by why we could not move
+  std::int64_t rejected_samples = 0;
+  std::map<std::string, std::int64_t> rejected_by_reason;
+  std::int64_t messages_sent = 0;
+  std::int64_t messages_received = 0;
+  double planning_time_s = 0.0;
+  /// Deaths we declared: (robot, tick).
+  std::vector<std::pair<RobotId, int>> dead_detected;
+};
+
+class AgentCore {
+ public:
+  /// `scenario` must outlive the core. `now`: when the robot's process starts.
+  AgentCore(const Scenario& scenario, RobotId self, AgentOptions options, Time now);
+  ~AgentCore();
+  AgentCore(const AgentCore&) = delete;
+  AgentCore& operator=(const AgentCore&) = delete;
+
+  /// A sample received at `now` (any topic; those not for us are ignored).
+  void receive(const Message& m, const Sender& from, Time now);
+  /// The transport reports a writer gone (its liveliness expired, or it left).
+  void writerLost(std::uint64_t writer, WriterLoss why, Time now);
+  /// Something arrived since the last step: step again now rather than at the wake time.
+  bool hasNews() const { return news_; }
+
+  /// Makes the robot's decisions at `now`. Returns the time by which it must be called again
+  /// at the latest (earlier when hasNews()).
+  Time step(Time now);
+  /// What to publish and record since the last call, in order.
+  std::vector<Output> takeOutput() { return outbox_.take(); }
+  /// STOP received, or past max_ticks: the robot is done.
+  bool finished() const { return finished_; }
+
+  RobotId id() const { return self_.id; }
+  Cell cell() const { return progress_.heldCell(); }
+  bool arrived() const;
+  int lastTickDone() const { return last_tick_done_; }
+  std::optional<TickClock> clock() const { return clock_; }
+  const PlanSwitch& plans() const { return plans_; }
+  const PeerTable& peers() const { return peers_; }
+  const AgentStats& stats() const { return stats_; }
+  const Behaviour& behaviour() const { return *behaviour_; }
+  /// The summary the runner reads (robot-ID.summary.json), less the transport's counters.
+  nlohmann::json summary() const;
+
+ private:
+  // Receiving (agent_core.cpp).
+  void onReservation(const ReservationMsg& r, const Sender& from, Time now);
+  void onState(const StateMsg& s, const Sender& from, Time now);
+  void onDeadReport(const DeadReportMsg& r, const Sender& from, Time now);
+  void onControl(const ControlMsg& c, Time now);
+  void onCoordinatedPlan(const CoordinatedPlanMsg& p, Time now);
+  /// True for a sample about us (ours, echoed back, or forged: that one is counted as rejected).
+  bool carriesOurId(RobotId id, const Sender& from);
+  void reject(const std::string& reason);
+  void declared(const std::vector<RobotId>& dead, Time now);
+
+  // Time (agent_core.cpp).
+  int tickAt(Time now) const { return clock_ ? clock_->tickAt(now) : -1; }
+  bool started(Time now) const { return tickAt(now) >= 0; }
+  void detectSilentPeers(Time now);
+  /// One pass of the tick in progress: true once the tick is finished.
+  bool executeTick(int tick, Time now);
+  void finishTick(int tick, const std::optional<MoveBlock>& block, Time now);
+  /// Between ticks: publishes news; returns when to look again.
+  Time betweenTicks(Time now);
+  Duration newsGap() const;
+
+  // Planning (agent_replanning.cpp).
+  void replanIfNeeded(int now, Time t);
+  bool replanDue(int now);
+  bool conflictsWithNewsOfOthers(const OwnPlan& ref, int from);
+  /// Coordinated mode before the start: adopt the coordinator's plan, or wait for it. True
+  /// while the robot must not plan by itself.
+  bool followCoordinator(int now, Time t);
+  bool plan(int now, bool escape, bool through_parked = false);
+  SingleAgentResult planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
+                                          int anchor_tick, const std::vector<Cell>& waypoints);
+  /// True if the dead robots' cells (closed in `without_dead`) close every way from `from` to
+  /// our goal.
+  bool cutOffFromGoal(const Grid& without_dead, Cell from) const;
+  /// A peer that has waited `patience` / 2 ticks to enter the cell where we stay for good.
+  std::optional<RobotId> peerWaitingForOurCell(int now);
+  Deadline planDeadline(double seconds) const;
+
+  // Publishing (agent_core.cpp).
+  void publishReservation(const OwnPlan& plan);
+  void publishState(int tick, Time now);
+  bool settled() const;
+  /// Something our last state sample did not say yet (an ack, a new plan, settledness).
+  bool unpublishedNews() const;
+  PlanView planView() const;
+
+  const Scenario& scenario_;
+  const Grid& grid_;
+  Agent self_;
+  AgentOptions options_;
+  DistanceTable distances_;  // to our goal
+  PriorityKey priority_;
+  std::set<RobotId> fleet_;
+  SampleLimits limits_;
+
+  std::optional<TickClock> clock_;
+  PeerTable peers_;
+  FailureDetector detector_;
+  PlanSwitch plans_;
+  Progress progress_;
+  CoordinatorClient coordinator_;
+  std::unique_ptr<Behaviour> behaviour_;
+  std::vector<Cell> planned_waypoints_;  // the behaviour's cells the newest plan was made for
+  Outbox outbox_;
+  AgentStats stats_;
+
+  bool news_ = true;
+  bool finished_ = false;
+  bool detector_started_ = false;
+  bool ack_due_ = true;
+  bool published_settled_ = false;
+  std::uint32_t published_latest_version_ = 0;
+  Time last_state_publish_{};
+  // The tick in progress and the cell the robot was in when it began.
+  int tick_in_progress_ = -1;
+  Cell cell_before_tick_ = kNoCell;
+  int last_tick_done_ = -1;
+  int arrival_tick_ = -1;
+  // Replanning triggers.
+  std::uint32_t checked_version_ = 0;  // own plan version last checked for conflicts
+  bool conflict_unresolved_ = false;
+  bool revived_since_plan_ = false;  // a peer we had declared dead reported again
+  int last_cut_off_check_tick_ = -1;
+  int last_plan_failure_tick_ = -1000000;
+  // Yielding: how long each peer has waited for the cell we stay in, and whom we plan for.
+  std::map<RobotId, int> waiting_for_us_;
+  int last_yield_check_tick_ = -1;
+  std::optional<RobotId> yielding_to_;
+};
+
+}  // namespace mrp::agent

@@ -1,0 +1,62 @@
+// Failure detection with quorum and dead reports (docs/reliability.md, "Deaths"). A peer silent
+// for a lease is declared dead, but only while we hear a strict majority of the fleet (a robot
+// cut off by a partition cannot tell the far side from the dead), and only once every peer that
+// holds more news of it than we do has reported where it believes the silent robot may be.
+// Silent peers are reported after half a lease already, so two robots never wait for each
+// other's report. Clock-free: the caller passes the time.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "mrp/agent/messages.hpp"
+#include "mrp/agent/peer_table.hpp"
+
+namespace mrp::agent {
+
+class FailureDetector {
+ public:
+  /// `liveliness_lease`: the transport's lease on state samples (mrp/agent/leases.hpp).
+  FailureDetector(RobotId self, std::size_t fleet_size, std::chrono::milliseconds liveliness_lease);
+
+  /// How long a peer may stay silent before it counts as dead. Before the start (`started`
+  /// false) a false death costs much and a real one little (nobody moves): longer then.
+  Duration silenceLease(bool started) const;
+  /// True while we have heard from a strict majority of the fleet (us included) recently.
+  bool hearsMajority(const PeerTable& peers, Time now, bool started) const;
+
+  /// Declares dead the peers silent for a lease, when the quorum and report rules allow it.
+  /// Returns those newly declared (their view says alive = false, marked changed).
+  std::vector<RobotId> detect(PeerTable& peers, Time now, bool started);
+  /// The transport reports a writer gone: true if that makes `id` dead now (same rules).
+  bool writerLost(PeerTable& peers, RobotId id, Time now, bool started);
+  /// Where we believe the silent peers may be, when that changed since the last report.
+  std::optional<DeadReportMsg> report(const PeerTable& peers, Time now, bool started);
+
+  /// Silent peers whose death had to wait for the report of a peer with more news of them.
+  const std::set<RobotId>& deathsAwaitingReports() const { return deaths_awaiting_reports_; }
+  /// The earliest time at which a peer's silence may cross a threshold (half a lease or a
+  /// lease): detect() and report() have nothing new to say before it unless news arrive.
+  Time nextDeadline() const { return next_deadline_; }
+
+ private:
+  bool othersReportedWhatTheyKnow(const PeerTable& peers, const PeerView& dead, Time now,
+                                  bool started);
+  void declareDead(PeerTable& peers, PeerView& p);
+
+  RobotId self_;
+  std::size_t fleet_size_;
+  std::chrono::milliseconds liveliness_lease_;
+  bool heard_majority_ = false;
+  Time majority_since_{};
+  std::set<RobotId> deaths_awaiting_reports_;
+  /// What the last dead report said of each silent peer: its last tick and our news of it.
+  std::vector<std::pair<RobotId, std::pair<int, SeenOf>>> reported_silent_;
+  Time next_deadline_{};
+};
+
+}  // namespace mrp::agent

@@ -1,0 +1,33 @@
+// Conversions between the DDS wire types (idl/) and the transport-free messages the agent core
+// speaks (mrp/agent/messages.hpp). Conversions copy fields only; checking a received sample is
+// the core's job (mrp/agent/sample_checks.hpp), so out-of-range values survive the conversion
+// to be rejected there.
+#pragma once
+
+#include "Control.h"
+#include "Coordination.h"
+#include "DeadReport.h"
+#include "Market.h"
+#include "Reservation.h"
+#include "RobotState.h"
+#include "mrp/agent/messages.hpp"
+
+namespace mrp::dds {
+
+agent::ReservationMsg fromWire(const mrp::msg::Reservation& w);
+agent::StateMsg fromWire(const mrp::msg::RobotState& w);
+agent::DeadReportMsg fromWire(const mrp::msg::DeadReport& w);
+agent::ControlMsg fromWire(const mrp::msg::Control& w);
+agent::PlanRequestMsg fromWire(const mrp::msg::PlanRequest& w);
+agent::CoordinatedPlanMsg fromWire(const mrp::msg::CoordinatedPlan& w);
+MarketMessage fromWire(const mrp::msg::MarketMessage& w);
+
+mrp::msg::Reservation toWire(const agent::ReservationMsg& m);
+mrp::msg::RobotState toWire(const agent::StateMsg& m);
+mrp::msg::DeadReport toWire(const agent::DeadReportMsg& m);
+mrp::msg::Control toWire(const agent::ControlMsg& m);
+mrp::msg::PlanRequest toWire(const agent::PlanRequestMsg& m);
+mrp::msg::CoordinatedPlan toWire(const agent::CoordinatedPlanMsg& m);
+mrp::msg::MarketMessage toWire(const MarketMessage& m);
+
+}  // namespace mrp::dds
