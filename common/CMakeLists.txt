@@ -42,6 +42,8 @@ add_library(mrp_common
   src/agent/market_behaviour.cpp
   src/agent/agent_core.cpp
   src/agent/agent_replanning.cpp
+  src/sim/sim_network.cpp
+  src/sim/fleet_sim.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -7,3 +7,6 @@ add_dependencies(mrp-run robot_agent)
 
 add_executable(mrp-rogue mrp_rogue.cpp)
 target_link_libraries(mrp-rogue PRIVATE mrp::common mrp::middleware CLI11::CLI11 mrp_warnings)
+
+add_executable(mrp-sim mrp_sim.cpp)
+target_link_libraries(mrp-sim PRIVATE mrp::common CLI11::CLI11 mrp_warnings)

@@ -39,11 +39,14 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
       options_(options),
       distances_(scenario.grid, self_.goal),
       priority_(priorityOf(scenario, self_, distances_)),
-      peers_(priority_),
+      fleet_(FleetIds::of([&] {
+        std::vector<RobotId> ids;
+        for (const RobotSpec& r : scenario.robots)
+          ids.push_back(r.id);
+        return ids;
+      }())),
+      peers_(self, fleet_, priority_),
       detector_(self, scenario.robots.size(), options.liveliness_lease) {
-  // The robot knows the fleet's ids (to reject strangers) but nothing else of the others.
-  for (const RobotSpec& r : scenario.robots)
-    fleet_.insert(r.id);
   limits_ = {&grid_, &fleet_, std::max(10000, 4 * grid_.size()), 1000};
   if (options_.epoch)
     clock_ = TickClock(*options_.epoch, std::chrono::milliseconds(scenario.step_ms));
@@ -103,7 +106,10 @@ void AgentCore::onReservation(const ReservationMsg& r, const Sender& from, Time 
   if (auto why = checkReservation(r, limits_, tickAt(now))) return reject(*why);
   PeerView& p = peers_.peer(r.robot);
   peers_.noteWriter(from.writer, p.id);
+  peers_.markHigherDirty(p.id);  // as it was: it may leave the robots above us
   if (!recordReservation(p, r)) return;
+  peers_.reindex(p.id);
+  detector_.noteNews(p.id);
   peers_.markChanged(p.id);
   news_ = true;
   ack_due_ = true;
@@ -118,12 +124,15 @@ void AgentCore::onState(const StateMsg& s, const Sender& from, Time now) {
   const std::uint32_t reported_before = p.reported_latest_version;
   const StateUpdate update = recordState(p, s, now);
   if (!update.accepted) return;  // older than what we have
+  peers_.reindex(p.id);
+  detector_.noteNews(p.id);
   if (update.plans_dropped || p.reported_latest_version != reported_before)
-    peers_.markHigherDirty();
+    peers_.markHigherDirty(p.id);
   // A killed process sends nothing new (each sample reaches a reader once), so a report after
   // we declared the peer dead means it was only starved or its messages were lost.
   if (!p.alive) {
     p.alive = true;
+    detector_.noteChange();
     peers_.markChanged(p.id);
     ++stats_.revived_peers;
     revived_since_plan_ = true;
@@ -146,10 +155,11 @@ void AgentCore::onDeadReport(const DeadReportMsg& r, const Sender& from, Time no
     p.reported_dead[r.reporter] = {d.knowledge, d.cells};
     if (!p.alive) peers_.markChanged(p.id);  // more places where it may be
   }
-  for (auto& [id, p] : peers_.all()) {
+  for (PeerView& p : peers_.all()) {
+    const RobotId id = p.id;
     if (!listed.count(id)) p.reported_dead.erase(r.reporter);
   }
-  peers_.markHigherDirty();
+  detector_.noteChange();
   news_ = true;
 }
 
@@ -201,11 +211,10 @@ void AgentCore::declared(const std::vector<RobotId>& dead, Time now) {
 }
 
 void AgentCore::detectSilentPeers(Time now) {
-  // Nothing crosses a lease before the detector's next deadline unless news arrive or the run
-  // starts (the leases change then).
+  // Nothing crosses a lease before the detector's next deadline unless news of silent peers
+  // arrive or the run starts (the leases change then).
   const bool is_started = started(now);
-  if (!news_ && is_started == detector_started_ && now < detector_.nextDeadline()) return;
-  detector_started_ = is_started;
+  if (!detector_.mustLook(now, is_started)) return;
   declared(detector_.detect(peers_, now, is_started), now);
   if (auto report = detector_.report(peers_, now, is_started)) {
     outbox_.publish(std::move(*report));
@@ -316,8 +325,16 @@ bool AgentCore::arrived() const {
 
 bool AgentCore::settled() const {
   if (coordinator_.holdsItsPlan(plans_)) return true;  // a joint solution does not wait
-  return plans_.hasPlan() && plans_.basis() == peers_.higherPriorityVersions() &&
-         peers_.higherPrioritySettled();
+  return plans_.hasPlan() && basisIsCurrent() && peers_.higherPrioritySettled();
+}
+
+bool AgentCore::basisIsCurrent() const {
+  const std::pair stamps{plans_.basisStamp(), peers_.higherVersionsStamp()};
+  if (stamps != basis_checked_) {
+    basis_checked_ = stamps;
+    basis_current_ = plans_.basis() == peers_.higherPriorityVersions();
+  }
+  return basis_current_;
 }
 
 bool AgentCore::unpublishedNews() const {
@@ -373,7 +390,8 @@ void AgentCore::publishState(int tick, Time now) {
                                        : PeerStatus::Moving;
   auto seen = std::make_shared<SeenList>();
   seen->entries.reserve(peers_.all().size());
-  for (const auto& [id, p] : peers_.all()) {
+  for (const PeerView& p : peers_.all()) {
+    const RobotId id = p.id;
     if (p.plans.empty() && !p.has_state) continue;
     seen->entries.push_back({id, {p.latestVersion(), p.executing_version, p.step_index}});
   }
@@ -416,7 +434,7 @@ nlohmann::json AgentCore::summary() const {
       {"coordinator_solution_soc", coordinator_.solutionSoc()},
       {"last_tick", last_tick_done_},
       {"peers_with_plans", std::count_if(peers_.all().begin(), peers_.all().end(),
-                                         [](const auto& kv) { return !kv.second.plans.empty(); })}};
+                                         [](const PeerView& p) { return !p.plans.empty(); })}};
   if (nlohmann::json b = behaviour_->summary(); !b.is_null()) out["market"] = std::move(b);
   return out;
 }

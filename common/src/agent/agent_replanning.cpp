@@ -2,6 +2,7 @@
 // replans (a conflict with news of the robots above it, the dead in its way, a blocked move past
 // its patience, a peer waiting for its cell, its behaviour's reasons), and how.
 #include <algorithm>
+#include <set>
 
 #include "mrp/agent/agent_core.hpp"
 #include "mrp/agent/reservation_builder.hpp"
@@ -63,7 +64,7 @@ bool AgentCore::conflictsWithNewsOfOthers(const OwnPlan& ref, int from) {
   };
   bool need = false;
   if (all) {
-    for (const auto& [id, p] : peers_.all()) {
+    for (const PeerView& p : peers_.all()) {
       if ((need = conflicts(p))) break;
     }
   } else {
@@ -109,8 +110,8 @@ bool AgentCore::replanDue(int now) {
   // keep that from rippling (a robot would replan on every change of every robot above it),
   // wait until everyone above has settled. The coordinator's joint plan is kept unless it
   // conflicts (a robot above fell back).
-  if (now < 0 && !need && !coordinator_.holdsItsPlan(plans_) &&
-      peers_.higherPriorityVersions() != plans_.basis() && peers_.higherPrioritySettled()) {
+  if (now < 0 && !need && !coordinator_.holdsItsPlan(plans_) && !basisIsCurrent() &&
+      peers_.higherPrioritySettled()) {
     need = true;
   }
   return need;
@@ -182,17 +183,25 @@ std::optional<RobotId> AgentCore::peerWaitingForOurCell(int now) {
   if (now < 0 || !executing || plans_.pending() ||
       progress_.step + 1 < static_cast<int>(executing->path.cells.size()))
     return std::nullopt;
-  for (const auto& [id, p] : peers_.all()) {
+  // Only the robots whose next step enters our cell can wait for it; the others' counts are 0
+  // (absent). Visiting the counted ones too, in id order, keeps the counts as a visit of every
+  // peer would.
+  std::set<RobotId> visit = peers_.enteringNext(progress_.cell);
+  for (const auto& [id, ticks] : waiting_for_us_)
+    visit.insert(id);
+  for (const RobotId id : visit) {
+    const PeerView& p = *peers_.find(id);
     const TimedPath* plan = p.executingPlan();
     const bool waits_for_us =
         p.alive && p.status == PeerStatus::Waiting && plan &&
         p.step_index + 1 < static_cast<int>(plan->cells.size()) &&
         plan->cells[static_cast<std::size_t>(p.step_index + 1)] == progress_.cell;
-    int& ticks = waiting_for_us_[id];
     if (!waits_for_us) {
-      ticks = 0;
-    } else if (now != last_yield_check_tick_ &&
-               ++ticks >= std::max(1, options_.patience_ticks / 2)) {
+      waiting_for_us_.erase(id);
+      continue;
+    }
+    int& ticks = waiting_for_us_[id];
+    if (now != last_yield_check_tick_ && ++ticks >= std::max(1, options_.patience_ticks / 2)) {
       last_yield_check_tick_ = now;
       return id;
     }

@@ -22,7 +22,7 @@ bool FailureDetector::hearsMajority(const PeerTable& peers, Time now, bool start
   // a lease the others have been silent for longer than that too.
   const auto recent = silenceLease(started) / 2;
   std::size_t heard = 1;  // us
-  for (const auto& [id, p] : peers.all()) {
+  for (const PeerView& p : peers.all()) {
     if (p.alive && p.has_state && now - p.last_heard <= recent) ++heard;
   }
   return 2 * heard > fleet_size_;
@@ -49,13 +49,20 @@ std::vector<RobotId> FailureDetector::detect(PeerTable& peers, Time now, bool st
   heard_majority_ = majority;
   std::vector<RobotId> dead;
   Time next = Time::max();
-  for (auto& [id, p] : peers.all()) {
+  dirty_ = false;
+  started_ = started;
+  awaiting_ = false;
+  for (PeerView& p : peers.all()) {
+    const RobotId id = p.id;
     if (!p.alive || !p.has_state) continue;
     const Time since = std::max(p.last_heard, majority_since_);
-    if (majority && now - since > lease && othersReportedWhatTheyKnow(peers, p, now, started)) {
-      declareDead(peers, p);
-      dead.push_back(id);
-      continue;
+    if (majority && now - since > lease) {
+      if (othersReportedWhatTheyKnow(peers, p, now, started)) {
+        declareDead(peers, p);
+        dead.push_back(id);
+        continue;
+      }
+      awaiting_ = true;
     }
     // The next moments this peer's silence crosses half a lease (report, majority) or a lease.
     for (const Time at : {p.last_heard + lease / 2, since + lease}) {
@@ -73,6 +80,7 @@ bool FailureDetector::writerLost(PeerTable& peers, RobotId id, Time now, bool st
   if (!hearsMajority(peers, now, started) || !othersReportedWhatTheyKnow(peers, p, now, started))
     return false;
   declareDead(peers, p);
+  dirty_ = true;
   return true;
 }
 
@@ -84,7 +92,8 @@ bool FailureDetector::othersReportedWhatTheyKnow(const PeerTable& peers, const P
   // (any two majorities share a robot, and fencing bounds it by what that robot confirmed).
   const auto recent = silenceLease(started) / 2;
   const SeenOf ours = dead.knowledge();
-  for (const auto& [id, p] : peers.all()) {
+  for (const PeerView& p : peers.all()) {
+    const RobotId id = p.id;
     if (id == dead.id || !p.alive || !p.has_state || now - p.last_heard > recent) continue;
     const SeenOf* seen = p.seenOf(dead.id);
     if (seen == nullptr || knowsAsMuch(ours, *seen)) continue;
@@ -105,10 +114,14 @@ std::optional<DeadReportMsg> FailureDetector::report(const PeerTable& peers, Tim
   // waits for our report before it declares a death must not wait for us while we wait for it.
   const auto recent = silenceLease(started) / 2;
   std::vector<std::pair<RobotId, std::pair<int, SeenOf>>> silent;
-  for (const auto& [id, p] : peers.all()) {
+  for (const PeerView& p : peers.all()) {
+    const RobotId id = p.id;
     if (p.has_state && (!p.alive || now - p.last_heard > recent))
       silent.push_back({id, {p.state_tick, p.knowledge()}});
   }
+  silent_.clear();
+  for (const auto& [id, news] : silent)
+    silent_.insert(id);
   if (silent == reported_silent_) return std::nullopt;
   reported_silent_ = std::move(silent);
   DeadReportMsg out;

@@ -2,23 +2,29 @@
 
 namespace mrp::agent {
 
-PeerView& PeerTable::peer(RobotId id) {
-  auto [it, inserted] = peers_.try_emplace(id);
-  if (inserted) it->second.id = id;
-  return it->second;
+PeerTable::PeerTable(RobotId self, const FleetIds& fleet, PriorityKey self_priority)
+    : fleet_(&fleet), self_index_(fleet.indexOf(self)), self_priority_(self_priority) {
+  for (const RobotId id : fleet.ids()) {
+    if (id == self) continue;
+    PeerView p;
+    p.id = id;
+    p.priority = {0, id};
+    peers_.push_back(std::move(p));
+  }
+  for (const PeerView& p : peers_)
+    view_.push_back(&p);
+  next_cell_.assign(peers_.size(), kNoCell);
+}
+
+PeerView* PeerTable::find(RobotId id) {
+  const int index = fleet_->indexOf(id);
+  if (index < 0 || index == self_index_) return nullptr;
+  return &peers_[static_cast<std::size_t>(index > self_index_ && self_index_ >= 0 ? index - 1
+                                                                                  : index)];
 }
 
 const PeerView* PeerTable::find(RobotId id) const {
-  const auto it = peers_.find(id);
-  return it == peers_.end() ? nullptr : &it->second;
-}
-
-std::vector<const PeerView*> PeerTable::view() const {
-  std::vector<const PeerView*> out;
-  out.reserve(peers_.size());
-  for (const auto& [id, p] : peers_)
-    out.push_back(&p);
-  return out;
+  return const_cast<PeerTable*>(this)->find(id);
 }
 
 std::optional<RobotId> PeerTable::robotOfWriter(std::uint64_t writer) const {
@@ -27,14 +33,52 @@ std::optional<RobotId> PeerTable::robotOfWriter(std::uint64_t writer) const {
   return it->second;
 }
 
+void PeerTable::markChanged(RobotId id) {
+  changed_.insert(id);
+  markHigherDirty(id);
+}
+
+void PeerTable::markHigherDirty(RobotId id) {
+  // Only robots above us count in the view; a robot's first plan may place it above us.
+  if (const PeerView* p = find(id); p != nullptr && p->priority < self_priority_)
+    higher_dirty_ = true;
+}
+
+void PeerTable::reindex(RobotId id) {
+  const std::size_t k = static_cast<std::size_t>(find(id) - peers_.data());
+  const PeerView& p = peers_[k];
+  const TimedPath* plan = p.executingPlan();
+  const Cell next = plan && p.step_index + 1 < static_cast<int>(plan->cells.size())
+                        ? plan->cells[static_cast<std::size_t>(p.step_index + 1)]
+                        : kNoCell;
+  if (next_cell_[k] == next) return;
+  if (next_cell_[k] != kNoCell) {
+    auto old = by_next_cell_.find(next_cell_[k]);
+    old->second.erase(id);
+    if (old->second.empty()) by_next_cell_.erase(old);
+  }
+  next_cell_[k] = next;
+  if (next != kNoCell) by_next_cell_[next].insert(id);
+}
+
+const std::set<RobotId>& PeerTable::enteringNext(Cell cell) const {
+  static const std::set<RobotId> none;
+  const auto it = by_next_cell_.find(cell);
+  return it == by_next_cell_.end() ? none : it->second;
+}
+
 void PeerTable::refreshHigherView() const {
   if (!higher_dirty_) return;
-  higher_versions_.clear();
-  for (const auto& [id, p] : peers_) {
+  std::map<RobotId, std::uint32_t> versions;
+  for (const PeerView& p : peers_) {
     if (p.alive && p.priority < self_priority_ && !p.plans.empty())
-      higher_versions_[id] = p.latestVersion();
+      versions.emplace_hint(versions.end(), p.id, p.latestVersion());
   }
-  higher_final_ = plansAboveAreFinal(view(), self_priority_);
+  if (versions != higher_versions_) {
+    higher_versions_ = std::move(versions);
+    ++higher_stamp_;
+  }
+  higher_final_ = plansAboveAreFinal(view_, self_priority_);
   higher_dirty_ = false;
 }
 
@@ -50,7 +94,7 @@ bool PeerTable::higherPrioritySettled() const {
 
 std::vector<Cell> PeerTable::deadCells(Cell except) const {
   std::vector<Cell> dead;
-  for (const auto& [id, p] : peers_) {
+  for (const PeerView& p : peers_) {
     if (p.alive) continue;
     for (const Cell c : p.deadCells())
       if (c != except) dead.push_back(c);

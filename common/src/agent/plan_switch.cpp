@@ -10,7 +10,7 @@ const OwnPlan& PlanSwitch::propose(OwnPlan plan) {
 
 bool PlanSwitch::acknowledgedByAll(const PeerTable& peers, RobotId self,
                                    std::uint32_t version) const {
-  for (const auto& [id, p] : peers.all()) {
+  for (const PeerView& p : peers.all()) {
     if (!p.alive || !p.has_state) continue;
     const SeenOf* seen = p.seenOf(self);
     if (seen == nullptr || seen->plan_version < version) return false;

@@ -63,7 +63,8 @@ ReservationTable buildReservations(const Grid& grid, const PeerTable& peers,
                                    const ReservationRequest& r) {
   ReservationTable table(grid);
   const int from = std::max(r.now, 0);
-  for (const auto& [id, p] : peers.all()) {
+  for (const PeerView& p : peers.all()) {
+    const RobotId id = p.id;
     if (r.yielding_to == id) keepOutOfTheWayOf(table, p, r.now, r.anchor_tick, r.patience_ticks);
     if (!p.alive) {
       for (const Cell dead : p.deadCells())

@@ -148,6 +148,9 @@ class AgentCore {
   void publishReservation(const OwnPlan& plan);
   void publishState(int tick, Time now);
   bool settled() const;
+  /// The newest plan was made against the plans above us we hold now (cached: the comparison
+  /// is asked several times a step and the maps have an entry per robot above us).
+  bool basisIsCurrent() const;
   /// Something our last state sample did not say yet (an ack, a new plan, settledness).
   bool unpublishedNews() const;
   PlanView planView() const;
@@ -158,7 +161,8 @@ class AgentCore {
   AgentOptions options_;
   DistanceTable distances_;  // to our goal
   PriorityKey priority_;
-  std::set<RobotId> fleet_;
+  // The robot knows the fleet's ids (to reject strangers) but nothing else of the others.
+  FleetIds fleet_;
   SampleLimits limits_;
 
   std::optional<TickClock> clock_;
@@ -174,7 +178,6 @@ class AgentCore {
 
   bool news_ = true;
   bool finished_ = false;
-  bool detector_started_ = false;
   bool ack_due_ = true;
   bool published_settled_ = false;
   std::uint32_t published_latest_version_ = 0;
@@ -194,6 +197,8 @@ class AgentCore {
   std::map<RobotId, int> waiting_for_us_;
   int last_yield_check_tick_ = -1;
   std::optional<RobotId> yielding_to_;
+  mutable std::pair<std::uint64_t, std::uint64_t> basis_checked_{~0ull, ~0ull};
+  mutable bool basis_current_ = false;
 };
 
 }  // namespace mrp::agent

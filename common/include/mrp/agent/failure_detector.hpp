@@ -39,9 +39,18 @@ class FailureDetector {
 
   /// Silent peers whose death had to wait for the report of a peer with more news of them.
   const std::set<RobotId>& deathsAwaitingReports() const { return deaths_awaiting_reports_; }
-  /// The earliest time at which a peer's silence may cross a threshold (half a lease or a
-  /// lease): detect() and report() have nothing new to say before it unless news arrive.
-  Time nextDeadline() const { return next_deadline_; }
+
+  /// What detect() and report() depend on besides the time: news of robot `id` (a plan or a
+  /// state), a dead report, a death undone. Between such news and the next deadline (a peer's
+  /// silence crossing half a lease or a lease) they have nothing new to say, and are skipped.
+  void noteNews(RobotId id) {
+    if (silent_.count(id)) dirty_ = true;
+  }
+  void noteChange() { dirty_ = true; }
+  /// True if detect() and report() may say something new at `now`.
+  bool mustLook(Time now, bool started) const {
+    return dirty_ || !heard_majority_ || awaiting_ || started != started_ || now >= next_deadline_;
+  }
 
  private:
   bool othersReportedWhatTheyKnow(const PeerTable& peers, const PeerView& dead, Time now,
@@ -56,7 +65,12 @@ class FailureDetector {
   std::set<RobotId> deaths_awaiting_reports_;
   /// What the last dead report said of each silent peer: its last tick and our news of it.
   std::vector<std::pair<RobotId, std::pair<int, SeenOf>>> reported_silent_;
+  // When to look again (mustLook).
   Time next_deadline_{};
+  bool dirty_ = true;
+  bool started_ = false;
+  bool awaiting_ = false;  // a peer past its lease waits for a report: any news may free it
+  std::set<RobotId> silent_;
 };
 
 }  // namespace mrp::agent

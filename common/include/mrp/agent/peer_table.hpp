@@ -1,7 +1,8 @@
-// What one robot knows of the others (one mrp::PeerView each), which writer speaks for whom, and
-// what changed since the planner last looked. Derived views (the plans above us and whether they
-// are final) are cached: they are asked several times per decision, and the finality check sorts
-// the robots above us.
+// What one robot knows of the others (one mrp::PeerView each, for every robot of the fleet but
+// itself; a robot never heard of has an empty view, which every rule ignores), which writer
+// speaks for whom, and what changed since the planner last looked. Derived views (the plans
+// above us and whether they are final; who enters a cell next) are kept up to date or cached:
+// they are asked several times per decision.
 #pragma once
 
 #include <cstdint>
@@ -10,33 +11,34 @@
 #include <set>
 #include <vector>
 
+#include "mrp/agent/fleet_ids.hpp"
 #include "mrp/fleet_view.hpp"
 
 namespace mrp::agent {
 
 class PeerTable {
  public:
-  explicit PeerTable(PriorityKey self_priority) : self_priority_(self_priority) {}
+  PeerTable(RobotId self, const FleetIds& fleet, PriorityKey self_priority);
 
-  /// The view of robot `id`, created empty on first use.
-  PeerView& peer(RobotId id);
+  /// The view of peer `id` (a robot of the fleet, not us), or nullptr.
+  PeerView* find(RobotId id);
   const PeerView* find(RobotId id) const;
-  const std::map<RobotId, PeerView>& all() const { return peers_; }
-  std::map<RobotId, PeerView>& all() { return peers_; }
+  /// Same for an id known to be a peer's.
+  PeerView& peer(RobotId id) { return *find(id); }
+  /// Every peer, in id order.
+  const std::vector<PeerView>& all() const { return peers_; }
+  std::vector<PeerView>& all() { return peers_; }
   /// Every peer, for the execution rule (mrp/fleet_view.hpp).
-  std::vector<const PeerView*> view() const;
+  const std::vector<const PeerView*>& view() const { return view_; }
 
   /// The transport told us which robot a writer speaks for (its first valid sample).
   void noteWriter(std::uint64_t writer, RobotId id) { writers_[writer] = id; }
   std::optional<RobotId> robotOfWriter(std::uint64_t writer) const;
 
   /// Robot `id`'s plans or liveness changed: the planner checks it again.
-  void markChanged(RobotId id) {
-    changed_.insert(id);
-    higher_dirty_ = true;
-  }
-  /// Something the view of the robots above us depends on changed.
-  void markHigherDirty() { higher_dirty_ = true; }
+  void markChanged(RobotId id);
+  /// Something the view of the robots above us may depend on changed at robot `id`.
+  void markHigherDirty(RobotId id);
   const std::set<RobotId>& changed() const { return changed_; }
   void clearChanged() { changed_.clear(); }
 
@@ -44,6 +46,16 @@ class PeerTable {
   const std::map<RobotId, std::uint32_t>& higherPriorityVersions() const;
   /// True when those plans are final (mrp::plansAboveAreFinal).
   bool higherPrioritySettled() const;
+  /// Changes whenever higherPriorityVersions() does.
+  std::uint64_t higherVersionsStamp() const {
+    refreshHigherView();
+    return higher_stamp_;
+  }
+
+  /// Robot `id`'s plans or progress changed: index where its executed plan goes next.
+  void reindex(RobotId id);
+  /// The robots whose executed plan's next step enters `cell` (sorted by id).
+  const std::set<RobotId>& enteringNext(Cell cell) const;
 
   /// Every cell a dead robot may hold, less `except` (the cell we stand in: not theirs).
   std::vector<Cell> deadCells(Cell except) const;
@@ -51,13 +63,19 @@ class PeerTable {
  private:
   void refreshHigherView() const;
 
+  const FleetIds* fleet_;
+  int self_index_;
   PriorityKey self_priority_;
-  std::map<RobotId, PeerView> peers_;
+  std::vector<PeerView> peers_;
+  std::vector<const PeerView*> view_;
   std::map<std::uint64_t, RobotId> writers_;
   std::set<RobotId> changed_;
+  std::vector<Cell> next_cell_;  // by position in peers_
+  std::map<Cell, std::set<RobotId>> by_next_cell_;
   mutable std::map<RobotId, std::uint32_t> higher_versions_;
   mutable bool higher_final_ = false;
   mutable bool higher_dirty_ = true;
+  mutable std::uint64_t higher_stamp_ = 0;
 };
 
 }  // namespace mrp::agent

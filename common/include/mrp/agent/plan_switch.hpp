@@ -35,7 +35,12 @@ class PlanSwitch {
   /// a reservation carries; set even when the attempt failed, so that we do not retry on the
   /// same view).
   const std::map<RobotId, std::uint32_t>& basis() const { return basis_; }
-  void setBasis(std::map<RobotId, std::uint32_t> basis) { basis_ = std::move(basis); }
+  void setBasis(std::map<RobotId, std::uint32_t> basis) {
+    basis_ = std::move(basis);
+    ++basis_stamp_;
+  }
+  /// Changes whenever basis() does.
+  std::uint64_t basisStamp() const { return basis_stamp_; }
 
   /// True if every live peer we have heard reports holding `version` of our plans.
   bool acknowledgedByAll(const PeerTable& peers, RobotId self, std::uint32_t version) const;
@@ -47,6 +52,7 @@ class PlanSwitch {
   std::optional<OwnPlan> pending_;
   std::uint32_t next_version_ = 1;
   std::map<RobotId, std::uint32_t> basis_;
+  std::uint64_t basis_stamp_ = 0;
 };
 
 }  // namespace mrp::agent

@@ -3,9 +3,9 @@
 #pragma once
 
 #include <optional>
-#include <set>
 #include <string>
 
+#include "mrp/agent/fleet_ids.hpp"
 #include "mrp/agent/messages.hpp"
 #include "mrp/grid.hpp"
 
@@ -13,9 +13,9 @@ namespace mrp::agent {
 
 struct SampleLimits {
   const Grid* grid = nullptr;
-  const std::set<RobotId>* robots = nullptr;  // the fleet's ids
-  int max_plan_length = 0;                    // cells in one reservation
-  int tick_window = 0;                        // how far from now a tick may plausibly be
+  const FleetIds* robots = nullptr;  // the fleet's ids
+  int max_plan_length = 0;           // cells in one reservation
+  int tick_window = 0;               // how far from now a tick may plausibly be
 };
 
 /// nullopt if the sample is plausible, else the reason (one short phrase).

@@ -1,0 +1,485 @@
+#include "mrp/sim/fleet_sim.hpp"
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "mrp/agent/leases.hpp"
+#include "mrp/agent/peer_updates.hpp"
+#include "mrp/agent/sample_checks.hpp"
+#include "mrp/distance_table.hpp"
+#include "mrp/partition.hpp"
+#include "mrp/trajectory_log.hpp"
+
+namespace mrp::sim {
+
+namespace {
+
+using agent::AgentCore;
+using agent::Message;
+
+/// 2026-01-01 00:00 UTC: the virtual clock starts on the real timeline (epochs are checked
+/// against it).
+const Time kOrigin = Time(std::chrono::seconds(1767225600));
+
+/// Every robot executes its newest plan, made against settled robots above it, every other
+/// robot has seen it, and the plans are pairwise conflict-free: the moment the fleet may start.
+bool readyToStart(const std::map<RobotId, PeerView>& peers, const std::vector<RobotId>& robots) {
+  for (const RobotId r : robots) {
+    const PeerView& p = peers.at(r);
+    if (!p.has_state || p.plans.empty() || p.executing_version != p.latestVersion() ||
+        p.reported_latest_version != p.executing_version || !p.settled)
+      return false;
+    for (const RobotId o : robots) {
+      if (o == r) continue;
+      const SeenOf* seen = peers.at(o).seenOf(r);
+      if (seen == nullptr || seen->plan_version < p.latestVersion()) return false;
+    }
+  }
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    for (std::size_t j = i + 1; j < robots.size(); ++j) {
+      if (firstConflict(*peers.at(robots[i]).latestPlan(), *peers.at(robots[j]).latestPlan(), 0))
+        return false;
+    }
+  }
+  return true;
+}
+
+class FleetSimulation {
+ public:
+  FleetSimulation(const Scenario& scenario, const SimOptions& options);
+  SimResult run();
+
+ private:
+  int n() const { return static_cast<int>(scenario_.robots.size()); }
+  int runnerEndpoint() const { return n(); }
+  void launch(int i, Time now);
+  void deliver(int to, const Message& m, const agent::Sender& from, Time at);
+  void runnerReceive(const Message& m, Time at);
+  void step(int i, Time now);
+  void schedule(int i, Time at);
+  /// The virtual mrp-run: true once the run is over.
+  bool runnerPoll(Time now);
+  bool startIfReady(Time now);
+  bool watchExecution(Time now);
+  bool everyoneDone(int tick) const;
+  void finish(SimResult& result);
+
+  const Scenario& scenario_;
+  SimOptions options_;
+  std::vector<PartitionFault> partitions_;
+  SimNetwork network_;
+  std::mt19937_64 rng_;
+  std::vector<std::unique_ptr<AgentCore>> cores_;
+  std::vector<TrajectoryLog> logs_;
+  std::vector<nlohmann::json> summaries_;
+  std::vector<std::uint32_t> plans_before_start_;
+  std::vector<Time> wake_of_;
+  std::set<std::pair<Time, int>> wakes_;
+  std::vector<int> touched_;
+  std::vector<char> is_touched_;
+  // The virtual runner: what it hears, when it launched, GO, kills, the end.
+  agent::FleetIds fleet_;
+  agent::SampleLimits limits_;
+  std::map<RobotId, PeerView> seen_by_runner_;
+  std::optional<TickClock> clock_;
+  Time launched_at_{};
+  Time next_poll_{};
+  std::map<RobotId, int> killed_;
+  std::vector<bool> launched_;
+  int max_ticks_ = 0;
+  int all_done_since_ = -1;
+  std::string failure_;
+  bool tick_limit_reached_ = false;
+  int final_tick_ = -1;
+  double planned_s_ = -1.0;
+  std::map<TaskId, int> completions_;
+  std::int64_t core_steps_ = 0;
+};
+
+FleetSimulation::FleetSimulation(const Scenario& scenario, const SimOptions& options)
+    : scenario_(scenario),
+      options_(options),
+      partitions_(scenario.faults.partitions),
+      network_(static_cast<int>(scenario.robots.size()) + 1, options.network),
+      rng_(options.network.seed * 7919 + 17) {
+  partitions_.insert(partitions_.end(), options.partitions.begin(), options.partitions.end());
+  cores_.resize(static_cast<std::size_t>(n()));
+  logs_.resize(static_cast<std::size_t>(n()));
+  summaries_.resize(static_cast<std::size_t>(n()));
+  plans_before_start_.resize(static_cast<std::size_t>(n()));
+  wake_of_.assign(static_cast<std::size_t>(n()), Time::max());
+  is_touched_.assign(static_cast<std::size_t>(n()), 0);
+  launched_.assign(static_cast<std::size_t>(n()), false);
+  std::vector<RobotId> ids;
+  for (int i = 0; i < n(); ++i) {
+    const RobotSpec& r = scenario.robots[static_cast<std::size_t>(i)];
+    ids.push_back(r.id);
+    seen_by_runner_[r.id].id = r.id;
+    logs_[static_cast<std::size_t>(i)] = {
+        r.id, scenario.grid.cellOf(r.start), scenario.grid.cellOf(r.goal), {}};
+  }
+  fleet_ = agent::FleetIds(std::move(ids));
+  limits_ = {&scenario.grid, &fleet_, std::max(10000, 4 * scenario.grid.size()), 1000};
+  std::vector<double> loss(static_cast<std::size_t>(n()) + 1, options.network.loss);
+  for (const auto& [id, p] : options.robot_loss)
+    loss[static_cast<std::size_t>(scenario.indexOf(id))] = p;
+  network_.setSenderLoss(std::move(loss));
+  if (!partitions_.empty()) {
+    network_.setLinkDown([this](int from, int to, Time at) {
+      if (!clock_ || from == runnerEndpoint() || to == runnerEndpoint()) return false;
+      const int tick = clock_->tickAt(at);
+      return tick >= 0 &&
+             partitioned(partitions_, scenario_.robots[static_cast<std::size_t>(from)].id,
+                         scenario_.robots[static_cast<std::size_t>(to)].id, tick);
+    });
+  }
+  network_.setAddressee([this](const Message& m) -> std::optional<int> {
+    const auto* k = std::get_if<MarketMessage>(&m);
+    if (k == nullptr || (k->kind != MarketMsgKind::Bid && k->kind != MarketMsgKind::Decline))
+      return std::nullopt;
+    const int index = scenario_.indexOf(k->to);
+    return index < 0 ? runnerEndpoint() : index;  // to nobody that exists: the runner drops it
+  });
+}
+
+void FleetSimulation::launch(int i, Time now) {
+  const RobotSpec& r = scenario_.robots[static_cast<std::size_t>(i)];
+  agent::AgentOptions o;
+  o.patience_ticks = options_.patience_ticks;
+  o.join_late = r.launch_tick > 0;
+  double link_loss = options_.network.loss;
+  for (const auto& [id, p] : options_.robot_loss)
+    link_loss = std::max(link_loss, p);
+  o.liveliness_lease = agent::livelinessLease(scenario_.step_ms, n() + 8, link_loss);
+  o.plan_time_limit_s = 0.0;  // reproducible: no wall-clock limit
+  cores_[static_cast<std::size_t>(i)] = std::make_unique<AgentCore>(scenario_, r.id, o, now);
+  launched_[static_cast<std::size_t>(i)] = true;
+  network_.join(i, now);
+  schedule(i, now);
+}
+
+void FleetSimulation::schedule(int i, Time at) {
+  Time& current = wake_of_[static_cast<std::size_t>(i)];
+  if (current != Time::max()) wakes_.erase({current, i});
+  current = at;
+  if (at != Time::max()) wakes_.insert({at, i});
+}
+
+void FleetSimulation::deliver(int to, const Message& m, const agent::Sender& from, Time at) {
+  if (to == runnerEndpoint()) return runnerReceive(m, at);
+  AgentCore* core = cores_[static_cast<std::size_t>(to)].get();
+  if (core == nullptr) return;
+  core->receive(m, from, at);
+  if (core->hasNews() && !is_touched_[static_cast<std::size_t>(to)]) {
+    is_touched_[static_cast<std::size_t>(to)] = 1;
+    touched_.push_back(to);
+  }
+}
+
+void FleetSimulation::runnerReceive(const Message& m, Time at) {
+  const int tick = -1;  // the runner checks samples as mrp-run's monitor does
+  if (const auto* r = std::get_if<agent::ReservationMsg>(&m)) {
+    if (!agent::checkReservation(*r, limits_, tick))
+      agent::recordReservation(seen_by_runner_.at(r->robot), *r);
+  } else if (const auto* s = std::get_if<agent::StateMsg>(&m)) {
+    if (!agent::checkState(*s, limits_, tick))
+      agent::recordState(seen_by_runner_.at(s->robot), *s, at);
+  }
+}
+
+void FleetSimulation::step(int i, Time now) {
+  AgentCore& core = *cores_[static_cast<std::size_t>(i)];
+  ++core_steps_;
+  const Time wake = core.step(now);
+  for (agent::Output& o : core.takeOutput()) {
+    if (auto* m = std::get_if<Message>(&o)) {
+      if (!clock_) {
+        if (const auto* r = std::get_if<agent::ReservationMsg>(m); r && r->robot == core.id())
+          ++plans_before_start_[static_cast<std::size_t>(i)];
+      }
+      network_.send(i, *m, now);
+    } else if (const auto* t = std::get_if<agent::ExecutedTick>(&o)) {
+      logs_[static_cast<std::size_t>(i)].entries.push_back(
+          {t->tick, t->cell, t->plan_version, t->step});
+    } else if (const auto* e = std::get_if<agent::TaskEvent>(&o)) {
+      if (e->kind == agent::TaskEvent::Kind::Done) ++completions_[e->task];
+    }
+  }
+  schedule(i, core.finished() ? Time::max() : std::max(wake, now + Duration(1)));
+}
+
+bool FleetSimulation::startIfReady(Time now) {
+  std::vector<RobotId> initial;
+  for (const RobotSpec& r : scenario_.robots)
+    if (r.launch_tick == 0) initial.push_back(r.id);
+  if (readyToStart(seen_by_runner_, initial)) {
+    planned_s_ = std::chrono::duration<double>(now - launched_at_).count();
+    int planned_makespan = 0;
+    for (const auto& [id, p] : seen_by_runner_)
+      if (const TimedPath* plan = p.latestPlan())
+        planned_makespan = std::max(planned_makespan, plan->arrivalTick());
+    max_ticks_ = options_.max_ticks > 0 ? options_.max_ticks : scenario_.max_ticks;
+    if (max_ticks_ == 0) {
+      // As mrp-run: every move waits for messages both ways, so loss slows execution.
+      double worst = options_.network.loss;
+      for (const auto& [id, p] : options_.robot_loss)
+        worst = std::max(worst, p);
+      int last_partition_tick = 0;
+      for (const auto& p : partitions_)
+        last_partition_tick = std::max(last_partition_tick, p.to_tick);
+      max_ticks_ =
+          static_cast<int>((2 * planned_makespan + 40 + n()) / ((1 - worst) * (1 - worst))) +
+          last_partition_tick;
+    }
+    // GO, a little ahead so every robot hears it before tick 0.
+    const Duration step = std::chrono::milliseconds(scenario_.step_ms);
+    const Time epoch = now + std::max<Duration>(std::chrono::milliseconds(500), 2 * step);
+    clock_ = TickClock(epoch, std::chrono::milliseconds(scenario_.step_ms));
+    network_.send(runnerEndpoint(),
+                  agent::ControlMsg{agent::ControlCommand::Go, unixMs(epoch), scenario_.step_ms},
+                  now);
+    return false;
+  }
+  if (now - launched_at_ > options_.start_timeout) {
+    failure_ =
+        "no acknowledged conflict-free plan for every robot within " +
+        std::to_string(
+            std::chrono::duration_cast<std::chrono::seconds>(options_.start_timeout).count()) +
+        " s";
+    return true;
+  }
+  return false;
+}
+
+bool FleetSimulation::everyoneDone(int tick) const {
+  // Where the others believe the dead robots may be, by the rule they use.
+  std::vector<Cell> dead;
+  for (const auto& [id, t] : killed_)
+    for (const Cell c : seen_by_runner_.at(id).deadCells())
+      dead.push_back(c);
+  for (int i = 0; i < n(); ++i) {
+    const RobotSpec& r = scenario_.robots[static_cast<std::size_t>(i)];
+    if (killed_.count(r.id)) continue;
+    if (r.launch_tick > std::max(tick, 0)) return false;
+    const PeerView& p = seen_by_runner_.at(r.id);
+    if (!p.has_state) return false;
+    const Cell goal = scenario_.grid.cellOf(r.goal);
+    if (p.status == PeerStatus::Arrived || std::count(dead.begin(), dead.end(), goal)) continue;
+    if (dead.empty() || p.cell == kNoCell) return false;
+    std::vector<Cell> blocked = dead;
+    std::erase(blocked, p.cell);
+    if (DistanceTable(scenario_.grid.withBlocked(blocked), goal).reachable(p.cell)) return false;
+  }
+  return scenario_.tasks.empty() || completions_.size() == scenario_.tasks.size();
+}
+
+bool FleetSimulation::watchExecution(Time now) {
+  const int tick = clock_->tickAt(now);
+  for (int i = 0; i < n(); ++i) {
+    const RobotSpec& r = scenario_.robots[static_cast<std::size_t>(i)];
+    if (!launched_[static_cast<std::size_t>(i)] && r.launch_tick > 0 && tick >= r.launch_tick)
+      launch(i, now);
+  }
+  for (const auto& [id, at] : options_.kills) {
+    const int i = scenario_.indexOf(id);
+    if (tick < at || killed_.count(id) || i < 0 || !cores_[static_cast<std::size_t>(i)]) continue;
+    // No goodbye: the robot stops where it is.
+    summaries_[static_cast<std::size_t>(i)] = cores_[static_cast<std::size_t>(i)]->summary();
+    cores_[static_cast<std::size_t>(i)].reset();
+    schedule(i, Time::max());
+    network_.kill(i, now);
+    killed_[id] = tick;
+  }
+  if (tick >= 0 && everyoneDone(tick)) {
+    if (all_done_since_ < 0) all_done_since_ = tick;
+  } else {
+    all_done_since_ = -1;
+  }
+  if (all_done_since_ >= 0 && tick >= all_done_since_ + 2) {
+    final_tick_ = tick;
+    return true;
+  }
+  if (tick > max_ticks_) {
+    failure_ = "tick limit " + std::to_string(max_ticks_) + " reached before every robot arrived";
+    tick_limit_reached_ = true;
+    final_tick_ = tick;
+    return true;
+  }
+  return false;
+}
+
+bool FleetSimulation::runnerPoll(Time now) {
+  next_poll_ = now + options_.runner_poll;
+  if (!clock_) return startIfReady(now);
+  return watchExecution(now);
+}
+
+SimResult FleetSimulation::run() {
+  const Stopwatch wall;
+  network_.join(runnerEndpoint(), kOrigin);
+  launched_at_ = kOrigin;
+  std::uniform_int_distribution<std::int64_t> spread(0, options_.launch_spread.count());
+  std::vector<std::pair<Time, int>> launches;
+  for (int i = 0; i < n(); ++i) {
+    if (scenario_.robots[static_cast<std::size_t>(i)].launch_tick == 0)
+      launches.push_back({kOrigin + Duration(spread(rng_)), i});
+  }
+  std::sort(launches.begin(), launches.end());
+  std::size_t next_launch = 0;
+  next_poll_ = kOrigin;
+  const auto deliver = [this](int to, const Message& m, const agent::Sender& from, Time at) {
+    this->deliver(to, m, from, at);
+  };
+  const auto lost = [this](int to, std::uint64_t writer, Time at) {
+    if (to == runnerEndpoint() || !cores_[static_cast<std::size_t>(to)]) return;
+    cores_[static_cast<std::size_t>(to)]->writerLost(writer, agent::WriterLoss::LivelinessLost, at);
+    if (!is_touched_[static_cast<std::size_t>(to)]) {
+      is_touched_[static_cast<std::size_t>(to)] = 1;
+      touched_.push_back(to);
+    }
+  };
+  for (;;) {
+    Time now = std::min(
+        {network_.nextEvent(), next_poll_, wakes_.empty() ? Time::max() : wakes_.begin()->first,
+         next_launch < launches.size() ? launches[next_launch].first : Time::max()});
+    while (next_launch < launches.size() && launches[next_launch].first <= now)
+      launch(launches[next_launch++].second, now);
+    network_.deliverDue(now, deliver, lost);
+    if (now >= next_poll_ && runnerPoll(now)) break;
+    while (!wakes_.empty() && wakes_.begin()->first <= now) {
+      const int i = wakes_.begin()->second;
+      schedule(i, Time::max());
+      if (!is_touched_[static_cast<std::size_t>(i)]) {
+        is_touched_[static_cast<std::size_t>(i)] = 1;
+        touched_.push_back(i);
+      }
+    }
+    std::sort(touched_.begin(), touched_.end());
+    for (const int i : std::exchange(touched_, {})) {
+      is_touched_[static_cast<std::size_t>(i)] = 0;
+      if (cores_[static_cast<std::size_t>(i)]) step(i, now);
+    }
+  }
+  SimResult result;
+  finish(result);
+  result.wall_s = wall.seconds();
+  return result;
+}
+
+void FleetSimulation::finish(SimResult& result) {
+  result.failure = failure_;
+  result.planned_s = planned_s_;
+  result.final_tick = final_tick_;
+  int horizon = std::max(final_tick_, 0);
+  for (const TrajectoryLog& log : logs_)
+    if (!log.entries.empty()) horizon = std::max(horizon, log.entries.back().tick);
+  for (const TrajectoryLog& log : logs_)
+    result.executed.push_back(executedPath(log, horizon));
+  result.conflicts = findConflicts(result.executed, scenario_.grid.size());
+  std::vector<Cell> dead;
+  for (const auto& [id, t] : killed_) {
+    for (const Cell c : seen_by_runner_.at(id).deadCells())
+      dead.push_back(c);
+    dead.push_back(result.executed[static_cast<std::size_t>(scenario_.indexOf(id))].back());
+  }
+  for (int i = 0; i < n(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const RobotSpec& r = scenario_.robots[k];
+    SimRobotResult robot;
+    robot.id = r.id;
+    robot.plans_before_start = plans_before_start_[k];
+    if (cores_[k]) summaries_[k] = cores_[k]->summary();
+    robot.summary = summaries_[k];
+    result.planning_time_s += robot.summary.value("planning_time_s", 0.0);
+    const Path& path = result.executed[k];
+    const Cell goal = scenario_.grid.cellOf(r.goal);
+    const bool at_goal = !path.empty() && path.back() == goal;
+    if (killed_.count(r.id)) {
+      robot.status = "killed";
+      robot.kill_tick = killed_.at(r.id);
+      ++result.killed;
+    } else if (at_goal) {
+      robot.status = "arrived";
+      ++result.arrived;
+      const int cost = pathCost(path);
+      result.sum_of_costs += cost;
+      result.makespan = std::max(result.makespan, cost);
+    } else {
+      std::vector<Cell> blocked = dead;
+      if (!path.empty()) std::erase(blocked, path.back());
+      const bool cut =
+          !path.empty() && path.back() != kNoCell &&
+          !DistanceTable(scenario_.grid.withBlocked(blocked), goal).reachable(path.back());
+      robot.status = cut ? "goal_unreachable" : "not_arrived";
+      result.goal_unreachable += cut;
+    }
+    if (const TimedPath* plan = seen_by_runner_.at(r.id).latestPlan())
+      result.planned_sum_of_costs += plan->arrivalTick();
+    result.robots.push_back(std::move(robot));
+  }
+  result.task_completions = completions_;
+  for (const auto& [task, times] : completions_) {
+    result.tasks_done += times >= 1;
+    result.tasks_doubled += times > 1;
+  }
+  result.network = network_.stats();
+  result.core_steps = core_steps_;
+  const bool tasks_ok =
+      result.tasks_doubled == 0 && (scenario_.tasks.empty() || killed_.size() > 0 ||
+                                    result.tasks_done == static_cast<int>(scenario_.tasks.size()));
+  result.success = (failure_.empty() || tick_limit_reached_) && result.conflicts.empty() &&
+                   result.arrived + result.killed + result.goal_unreachable == n() && tasks_ok;
+  if (result.success) result.failure.clear();
+}
+
+}  // namespace
+
+nlohmann::json SimResult::toJson(const Scenario& scenario) const {
+  nlohmann::json robots_json = nlohmann::json::array();
+  for (const SimRobotResult& r : robots) {
+    robots_json.push_back({{"id", r.id},
+                           {"status", r.status},
+                           {"plans_before_start", r.plans_before_start},
+                           {"replans", r.summary.value("replans", 0)},
+                           {"messages_sent", r.summary.value("messages_sent", 0)},
+                           {"planning_time_s", r.summary.value("planning_time_s", 0.0)}});
+  }
+  nlohmann::json sent_by_topic = nlohmann::json::object();
+  const char* topics[] = {"reservations",      "states", "dead_reports", "control", "plan_requests",
+                          "coordinated_plans", "market"};
+  for (std::size_t t = 0; t < kTopics; ++t)
+    sent_by_topic[topics[t]] = network.sent_by_topic[t];
+  return {{"scenario", scenario.name},
+          {"robots_count", scenario.robots.size()},
+          {"success", success},
+          {"failure", failure},
+          {"planned_s", planned_s},
+          {"final_tick", final_tick},
+          {"arrived", arrived},
+          {"killed", killed},
+          {"goal_unreachable", goal_unreachable},
+          {"collisions", conflicts.size()},
+          {"sum_of_costs", sum_of_costs},
+          {"planned_sum_of_costs", planned_sum_of_costs},
+          {"makespan", makespan},
+          {"tasks", scenario.tasks.size()},
+          {"tasks_done", tasks_done},
+          {"tasks_doubled", tasks_doubled},
+          {"messages_sent", network.sent},
+          {"messages_by_topic", sent_by_topic},
+          {"deliveries", network.deliveries},
+          {"transmissions_lost", network.lost},
+          {"transmissions_cut", network.cut},
+          {"samples_superseded", network.superseded},
+          {"planning_time_s", planning_time_s},
+          {"wall_s", wall_s},
+          {"core_steps", core_steps},
+          {"robots", robots_json}};
+}
+
+SimResult simulateFleet(const Scenario& scenario, const SimOptions& options) {
+  return FleetSimulation(scenario, options).run();
+}
+
+}  // namespace mrp::sim
