@@ -16,6 +16,7 @@
 #include "mrp/guarded_main.hpp"
 #include "mrp/hungarian.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/log_level_option.hpp"
 #include "mrp/movingai.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/prioritized_planner.hpp"
@@ -333,6 +334,7 @@ int runMarket(const std::string& map_file, const std::vector<std::size_t>& robot
 
 int run(int argc, char** argv) {
   CLI::App app{"mrp planner benchmarks on MovingAI maps; JSON lines on stdout"};
+  mrp::addLogLevelOption(app, "mrp-bench");
   app.require_subcommand(1);
 
   auto* mapf = app.add_subcommand("mapf", "Prioritized planning on the first K agents of a .scen");

@@ -29,9 +29,13 @@ add_library(mrp_common
   src/cbs_rectangle.cpp
   src/cbs_corridor.cpp
   src/cbs.cpp
+  src/logging.cpp
+  src/run_settings.cpp
+  src/run_verdict.cpp
+  src/start_gate.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mrp_common
-  PUBLIC nlohmann_json::nlohmann_json
+  PUBLIC nlohmann_json::nlohmann_json spdlog::spdlog
   PRIVATE yaml-cpp mrp_warnings)

@@ -5,7 +5,6 @@
 #include <CLI/CLI.hpp>
 #include <condition_variable>
 #include <csignal>
-#include <iostream>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -17,7 +16,10 @@
 #include "mrp/dds/validation.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/log_level_option.hpp"
+#include "mrp/run_source_option.hpp"
 #include "mrp/scenario.hpp"
+#include "mrp/tick_clock.hpp"
 
 namespace {
 
@@ -27,13 +29,9 @@ void onSignal(int) {
 }
 
 struct Options {
-  std::string scenario_file;
-  int domain = 0;
-  std::size_t fleet = 0;
-  int step_ms = 0;
+  mrp::RunSource source;
   int collect_ms = -1;
   int deadline_ms = -1;
-  int stall_ms = 0;
   double w = 1.0;
 };
 
@@ -47,14 +45,14 @@ struct Inbox {
   int rejected = 0;
 };
 
+/// What it is doing, at level info: the runner reads it (it kills a coordinator "solving").
 void say(const std::string& line) {
-  std::cout << line << std::endl;
-}  // the runner reads this
+  spdlog::info(line);
+}
 
 int run(const Options& opt) {
-  mrp::Scenario scenario = mrp::loadScenario(opt.scenario_file);
-  scenario.keepFirstRobots(opt.fleet);
-  if (opt.step_ms > 0) scenario.step_ms = opt.step_ms;
+  const mrp::Run run = opt.source.load();
+  const mrp::Scenario& scenario = run.scenario;
   const int collect_ms = opt.collect_ms >= 0 ? opt.collect_ms : scenario.coordinator.collect_ms;
   const int deadline_ms = opt.deadline_ms >= 0 ? opt.deadline_ms : scenario.coordinator.deadline_ms;
   const mrp::Instance fleet_instance = scenario.instance();
@@ -65,7 +63,7 @@ int run(const Options& opt) {
   const mrp::dds::SampleLimits limits{&fleet_instance.grid, &fleet, 1, 0};
 
   mrp::dds::ParticipantConfig pc;
-  pc.domain = opt.domain;
+  pc.domain = run.settings.domain;
   pc.name = "mrp_coordinator";
   pc.step_ms = scenario.step_ms;
   pc.max_robots = static_cast<int>(n) + 8;
@@ -86,7 +84,7 @@ int run(const Options& opt) {
       });
   mrp::dds::Subscription<mrp::msg::Control> control(participant, mrp::dds::kControlTopic,
                                                     [&](const auto& c, const auto&) {
-                                                      if (c.command() != 1) return;
+                                                      if (c.command() != mrp::msg::STOP) return;
                                                       std::lock_guard lock(inbox.mutex);
                                                       inbox.stop = true;
                                                       inbox.changed.notify_all();
@@ -117,7 +115,7 @@ int run(const Options& opt) {
     instance.agents.push_back({id, r.start(), r.goal()});
   say("solving " + std::to_string(instance.agents.size()) + " robots");
   // Fault injection for tests: a solver that is slow, so the runner can kill it mid-solve.
-  for (int waited = 0; waited < opt.stall_ms && !g_stop; waited += 50)
+  for (int waited = 0; waited < run.settings.coordinator.stall_ms && !g_stop; waited += 50)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   mrp::DistanceCache distances(instance.grid);
   const mrp::CbsOptions options = opt.w > 1.0 ? mrp::CbsOptions::ecbs(opt.w) : mrp::CbsOptions{};
@@ -127,11 +125,7 @@ int run(const Options& opt) {
     say(std::string("no solution (") + mrp::toString(result.plan.status) + ") within " +
         std::to_string(deadline_ms) + " ms: robots plan by themselves");
   } else {
-    const auto solution_id =
-        static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
-                                       std::chrono::system_clock::now().time_since_epoch())
-                                       .count() &
-                                   0x7fffffff);
+    const auto solution_id = static_cast<std::uint32_t>(mrp::unixMs(mrp::wallClock()) & 0x7fffffff);
     for (std::size_t i = 0; i < instance.agents.size(); ++i) {
       mrp::msg::CoordinatedPlan plan;
       plan.robot_id(instance.agents[i].id);
@@ -159,12 +153,12 @@ int run(const Options& opt) {
 int main(int argc, char** argv) {
   CLI::App app{"mrp coordinator: collects plan requests over DDS and publishes CBS-optimal plans"};
   Options opt;
-  app.add_option("--scenario", opt.scenario_file, "Scenario YAML file")->required();
-  app.add_option("--domain", opt.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--fleet", opt.fleet, "Only the first N robots of the scenario take part")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--step-ms", opt.step_ms, "Tick length (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+  mrp::addLogLevelOption(app, "coordinator");
+  auto* run_option = mrp::addRunSourceOptions(app, opt.source);
+  app.add_option("--fleet", opt.source.by_hand.fleet,
+                 "Only the first N robots of the scenario take part (with --scenario)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(run_option);
   app.add_option("--collect-ms", opt.collect_ms,
                  "Solve this long after the first request even if robots are missing "
                  "(default: the scenario's coordinator.collect_ms)")
@@ -174,9 +168,6 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--w", opt.w, "Suboptimality bound: > 1 solves with ECBS")
       ->check(CLI::Range(1.0, 100.0));
-  app.add_option("--stall-ms", opt.stall_ms,
-                 "Fault injection: wait this long before solving (a slow solver)")
-      ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

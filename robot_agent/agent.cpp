@@ -251,7 +251,7 @@ void RobotAgent::onControl(const mrp::msg::Control& c) {
   std::lock_guard lock(mutex_);
   ++messages_received_;
   const std::uint64_t now = nowMs();
-  if (c.command() == 0) {
+  if (c.command() == mrp::msg::GO) {
     // An epoch more than a day away is garbage, not a run.
     if (c.epoch_ms() + 86400000ull < now || c.epoch_ms() > now + 86400000ull)
       return reject("implausible epoch");
@@ -259,7 +259,7 @@ void RobotAgent::onControl(const mrp::msg::Control& c) {
       epoch_ms_ = c.epoch_ms();
       shared_epoch_ms_ = c.epoch_ms();
     }
-  } else if (c.command() == 1) {
+  } else if (c.command() == mrp::msg::STOP) {
     stop_commanded_ = true;
   } else {
     return reject("unknown control command");

@@ -8,6 +8,7 @@
 #include "mrp/cbs.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/log_level_option.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/scenario.hpp"
@@ -25,6 +26,7 @@ void writeFile(const std::string& path, const std::string& text) {
 
 int run(int argc, char** argv) {
   CLI::App app{"Plan a scenario in one process with prioritized planning (SIPP or space-time A*)"};
+  mrp::addLogLevelOption(app, "mrp-plan");
   std::string scenario_file;
   std::string solver = "sipp";
   std::string order;

@@ -5,7 +5,6 @@
 // a forged reporter placing a live robot) for a while.
 #include <CLI/CLI.hpp>
 #include <chrono>
-#include <iostream>
 #include <thread>
 
 #include "DeadReport.h"
@@ -13,27 +12,28 @@
 #include "RobotState.h"
 #include "mrp/dds/participant.hpp"
 #include "mrp/guarded_main.hpp"
+#include "mrp/log_level_option.hpp"
+#include "mrp/run_source_option.hpp"
 #include "mrp/scenario.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Publish garbage on an mrp domain (for robustness tests)"};
-  std::string scenario_file;
-  int domain = 0;
+  mrp::addLogLevelOption(app, "mrp-rogue");
+  mrp::RunSource source;
+  auto* run_option = mrp::addRunSourceOptions(app, source);
   double seconds = 10.0;
-  app.add_option("--scenario", scenario_file, "Scenario YAML file (for the map and ids)")
-      ->required();
-  app.add_option("--domain", domain, "DDS domain id")->required()->check(CLI::Range(0, 232));
   app.add_option("--seconds", seconds, "How long to keep publishing")->capture_default_str();
-  std::size_t fleet = 0;
   // Liveliness leases scale with the fleet size, and a writer offering a longer lease than the
   // readers request does not match: use the run's fleet size.
-  app.add_option("--fleet", fleet, "Only the first N robots of the scenario take part");
+  app.add_option("--fleet", source.by_hand.fleet,
+                 "Only the first N robots of the scenario take part (with --scenario)")
+      ->excludes(run_option);
   CLI11_PARSE(app, argc, argv);
   return mrp::guardedMain([&] {
-    mrp::Scenario scenario = mrp::loadScenario(scenario_file);
-    scenario.keepFirstRobots(fleet);
+    const mrp::Run run = source.load();
+    const mrp::Scenario& scenario = run.scenario;
     mrp::dds::ParticipantConfig pc;
-    pc.domain = domain;
+    pc.domain = run.settings.domain;
     pc.name = "mrp_rogue";
     pc.step_ms = scenario.step_ms;
     pc.max_robots = static_cast<int>(scenario.robots.size()) + 8;
@@ -103,8 +103,7 @@ int main(int argc, char** argv) {
       if (round % 20 == 0) {
         eprosima::fastdds::dds::PublicationMatchedStatus matched;
         reservations->get_publication_matched_status(matched);
-        std::cerr << "rogue: round " << round << ", matched readers " << matched.current_count
-                  << "\n";
+        spdlog::info("round {}, matched readers {}", round, matched.current_count);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }

@@ -56,37 +56,6 @@ std::map<std::uint32_t, int> taskCompletions(const fs::path& log_dir) {
   return done;
 }
 
-std::set<std::uint32_t> impossibleTasks(const Scenario& scenario,
-                                        const std::map<std::uint32_t, int>& done,
-                                        const std::vector<Cell>& dead_cells,
-                                        const std::vector<SurvivorView>& survivors) {
-  std::set<std::uint32_t> out;
-  if (dead_cells.empty() &&
-      std::none_of(survivors.begin(), survivors.end(),
-                   [](const SurvivorView& s) { return !s.believed_dead.empty(); }))
-    return out;
-  // What each survivor can reach around the cells where it must believe a dead robot may be.
-  std::vector<DistanceTable> reach;
-  for (const SurvivorView& s : survivors) {
-    std::vector<Cell> blocked = dead_cells;
-    blocked.insert(blocked.end(), s.believed_dead.begin(), s.believed_dead.end());
-    for (const SurvivorView& other : survivors)
-      std::erase(blocked, other.cell);  // a survivor stands there, so no dead robot does
-    reach.emplace_back(scenario.grid.withBlocked(blocked), s.cell);
-  }
-  for (const TaskSpec& t : scenario.tasks) {
-    if (done.count(t.id)) continue;
-    const Cell delivery = scenario.grid.cellOf(t.goal);
-    const Cell first = t.pickup ? scenario.grid.cellOf(*t.pickup) : delivery;
-    // The map is undirected: reaching both cells from the survivor connects them too.
-    const bool possible = std::any_of(reach.begin(), reach.end(), [&](const DistanceTable& d) {
-      return d.reachable(first) && d.reachable(delivery);
-    });
-    if (!possible) out.insert(t.id);
-  }
-  return out;
-}
-
 nlohmann::json marketFigures(const Scenario& scenario, const fs::path& log_dir) {
   // Robots in id order, as the market's initial allocation counts them (MarketNode).
   std::vector<RobotSpec> robots = scenario.robots;

@@ -7,32 +7,14 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <vector>
 
-#include "mrp/grid.hpp"
 #include "mrp/scenario.hpp"
 
 namespace mrp::runner {
 
 /// How often each task was done.
 std::map<std::uint32_t, int> taskCompletions(const std::filesystem::path& log_dir);
-
-/// A surviving robot at the end: its cell, and where it believes dead robots may be (the
-/// plausible part of its summary's dead cells; they may be more than the runner heard of, from
-/// the dead reports of others).
-struct SurvivorView {
-  Cell cell = kNoCell;
-  std::vector<Cell> believed_dead;
-};
-
-/// Tasks not done that dead robots made impossible: no survivor can reach the task's cells
-/// around the cells where a dead robot may be, `dead_cells` and those it believes itself. Such
-/// a task is excused, like a survivor's goal held by a dead robot; it is not lost.
-std::set<std::uint32_t> impossibleTasks(const Scenario& scenario,
-                                        const std::map<std::uint32_t, int>& done,
-                                        const std::vector<Cell>& dead_cells,
-                                        const std::vector<SurvivorView>& survivors);
 
 /// The allocation the robots reached over DDS against references on the same instance:
 /// `executed_cost`, the route cost (moves, BFS distances) of the tasks each robot did, in the

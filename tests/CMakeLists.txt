@@ -20,6 +20,9 @@ mrp_unit_test(test_plans_above test_plans_above.cpp)
 mrp_unit_test(test_market test_market.cpp random_instances.cpp)
 mrp_unit_test(test_market_node test_market_node.cpp random_instances.cpp)
 mrp_unit_test(test_cbs test_cbs.cpp random_instances.cpp)
+mrp_unit_test(test_run_verdict test_run_verdict.cpp)
+mrp_unit_test(test_run_settings test_run_settings.cpp)
+mrp_unit_test(test_start_gate test_start_gate.cpp)
 
 # The executables as a user runs them: exit codes, one-line errors, reports.
 add_executable(test_cli test_cli.cpp)
@@ -105,9 +108,3 @@ add_test(NAME soak_market_1_20 CONFIGURATIONS soak
                  --results ${CMAKE_BINARY_DIR}/soak-market-results.jsonl)
 set_tests_properties(soak_market_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
 
-
-# The runner's task verdicts (impossible or lost), on its own sources.
-add_executable(test_task_report test_task_report.cpp ${PROJECT_SOURCE_DIR}/runner/task_report.cpp)
-target_include_directories(test_task_report PRIVATE ${PROJECT_SOURCE_DIR}/runner)
-target_link_libraries(test_task_report PRIVATE mrp::common GTest::gtest_main nlohmann_json::nlohmann_json mrp_warnings)
-gtest_discover_tests(test_task_report DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "mrp/scenario.hpp"
-#include "task_report.hpp"
+#include "mrp/run_verdict.hpp"
 
 namespace {
 
-using mrp::runner::impossibleTasks;
-using mrp::runner::SurvivorView;
+using mrp::impossibleTasks;
+using mrp::SurvivorView;
 
 // A dead-end corridor: cells 0 to 6 of row 0; task 1 at (6, 0), task 2 at (1, 0).
 mrp::Scenario corridor() {

@@ -1,0 +1,66 @@
+#include "evidence.hpp"
+
+#include <fstream>
+
+#include "mrp/trajectory_log.hpp"
+#include "task_report.hpp"
+
+namespace mrp::runner {
+
+namespace fs = std::filesystem;
+
+std::vector<Path> readExecutedPaths(const Scenario& scenario, const fs::path& log_dir,
+                                    int final_tick) {
+  int horizon = std::max(final_tick, 0);
+  std::vector<TrajectoryLog> logs;
+  for (const auto& r : scenario.robots) {
+    const fs::path file = log_dir / ("robot-" + std::to_string(r.id) + ".log");
+    if (!fs::exists(file)) {
+      logs.push_back({r.id, scenario.grid.cellOf(r.start), scenario.grid.cellOf(r.goal), {}});
+      continue;
+    }
+    logs.push_back(readTrajectoryLog(file));
+    if (!logs.back().entries.empty()) horizon = std::max(horizon, logs.back().entries.back().tick);
+  }
+  std::vector<Path> executed;
+  for (const auto& log : logs)
+    executed.push_back(executedPath(log, horizon));
+  return executed;
+}
+
+Summaries readSummaries(const Scenario& scenario, const fs::path& log_dir) {
+  Summaries out;
+  for (const auto& r : scenario.robots) {
+    std::ifstream file(log_dir / ("robot-" + std::to_string(r.id) + ".summary.json"));
+    auto summary = file ? nlohmann::json::parse(file, nullptr, false) : nlohmann::json{};
+    out[r.id] = summary.is_discarded() ? nlohmann::json{} : std::move(summary);
+  }
+  return out;
+}
+
+RunEvidence gatherEvidence(const fs::path& log_dir,
+                           std::vector<Path> executed, const FleetPeers& peers,
+                           const Summaries& summaries, const StartOutcome& start,
+                           const ExecutionOutcome& execution) {
+  RunEvidence e;
+  e.executed = std::move(executed);
+  for (const auto& [id, tick] : execution.killed) {
+    KilledRobot& k = e.killed[id];
+    k.tick = tick;
+    k.dead_cells = peers.at(id).deadCells();
+    for (const auto& [version, plan] : peers.at(id).plans)
+      k.planned_cells.insert(k.planned_cells.end(), plan.cells.begin(), plan.cells.end());
+  }
+  for (const auto& [id, summary] : summaries) {
+    if (!summary.is_object()) continue;
+    for (const auto& c : summary.value("dead_cells", nlohmann::json::array())) {
+      if (c.is_number_integer()) e.believed_dead[id].push_back(c.get<Cell>());
+    }
+  }
+  e.task_completions = taskCompletions(log_dir);
+  e.failure = start.failure.empty() ? execution.failure : start.failure;
+  e.tick_limit_reached = execution.tick_limit_reached;
+  return e;
+}
+
+}  // namespace mrp::runner

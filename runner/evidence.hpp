@@ -1,0 +1,30 @@
+// What a run left behind, read from its log folder (trajectory logs, summaries, task logs) and
+// the runner's last view of the fleet: the evidence mrp::judgeRun decides on.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "mrp/run_verdict.hpp"
+#include "mrp/start_gate.hpp"
+#include "watch.hpp"
+
+namespace mrp::runner {
+
+/// The executed paths, per robot of the scenario, from tick 0 to the last tick any log holds
+/// (at least `final_tick`). The logs are the ground truth.
+std::vector<Path> readExecutedPaths(const Scenario& scenario, const std::filesystem::path& log_dir,
+                                    int final_tick);
+
+/// Each agent's summary, written when it leaves (null for a robot killed before that).
+using Summaries = std::map<RobotId, nlohmann::json>;
+Summaries readSummaries(const Scenario& scenario, const std::filesystem::path& log_dir);
+
+RunEvidence gatherEvidence(const std::filesystem::path& log_dir,
+                           std::vector<Path> executed, const FleetPeers& peers,
+                           const Summaries& summaries, const StartOutcome& start,
+                           const ExecutionOutcome& execution);
+
+}  // namespace mrp::runner

@@ -1,0 +1,115 @@
+#include "run_options.hpp"
+
+#include <cstdio>
+#include <random>
+
+#include "mrp/input_error.hpp"
+
+namespace mrp::runner {
+
+void addRunOptions(CLI::App& app, RunOptions& opt) {
+  app.add_option("scenario", opt.scenario_file, "Scenario YAML file")->required();
+  app.add_option("--agents", opt.agents, "Use only the first N robots")->check(CLI::PositiveNumber);
+  app.add_option("--step-ms", opt.step_ms, "Tick length (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--domain", opt.domain, "DDS domain id (default: a free one)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--report", opt.report_file, "Write the JSON report here");
+  app.add_option("--svg", opt.svg_file, "Write an animated SVG of the executed paths here");
+  app.add_option("--log-dir", opt.log_dir, "Where agents write their logs (default: a temp dir)");
+  app.add_option("--agent-exe", opt.agent_exe,
+                 "robot_agent executable (default: next to this build)");
+  app.add_option("--start-timeout", opt.start_timeout_s,
+                 "Seconds allowed for discovery and planning");
+  app.add_option("--max-ticks", opt.max_ticks,
+                 "Tick limit of the run (default: derived from the plans)");
+  app.add_flag("--quiet", opt.quiet, "No progress line");
+  app.add_option("--kill", opt.kills,
+                 "SIGKILL robot ID when tick TICK starts (ID:TICK, repeatable)");
+  app.add_option(
+      "--kill-random", opt.kill_random,
+      "SIGKILL COUNT random robots (scenario seed) at ticks in [FROM, TO] (COUNT:FROM:TO)");
+  app.add_option("--loss", opt.loss,
+                 "Every agent drops each outgoing RTPS message with this probability")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--partition", opt.partitions,
+                 "Robots in different groups cannot hear each other from tick FROM to TO "
+                 "(GROUP/GROUP[/...]:FROM:TO, GROUP = id,id,...; repeatable)");
+  app.add_option("--seed", opt.seed, "Seed of random kills and loss (default: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--coordinator", opt.coordinator,
+               "Launch the CBS coordinator (also: the scenario's coordinator.enabled)");
+  app.add_option("--kill-coordinator", opt.kill_coordinator,
+                 "SIGKILL the coordinator right after its launch, or once it is solving")
+      ->check(CLI::IsMember({"launch", "solving"}));
+  app.add_option("--coordinator-stall-ms", opt.coordinator_stall_ms,
+                 "Fault injection: the coordinator waits this long before solving")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--watch-only", opt.watch_only,
+               "Launch nothing: watch agents started elsewhere (give them the same --log-dir)");
+}
+
+namespace {
+
+/// Kill schedule from the scenario's faults and the command line.
+KillSchedule killSchedule(const Scenario& scenario, const RunOptions& opt) {
+  KillSchedule kills;
+  for (const auto& k : scenario.faults.kills)
+    kills[k.robot] = k.tick;
+  std::vector<RandomKillFault> random = scenario.faults.random_kills;
+  if (!opt.kill_random.empty()) {
+    RandomKillFault f;
+    if (std::sscanf(opt.kill_random.c_str(), "%d:%d:%d", &f.count, &f.from_tick, &f.to_tick) != 3 ||
+        f.count < 0 || f.from_tick < 0 || f.to_tick < f.from_tick) {
+      throw InputError("--kill-random: expected COUNT:FROM_TICK:TO_TICK, got '" + opt.kill_random +
+                       "'");
+    }
+    random.push_back(f);
+  }
+  for (const auto& text : opt.kills) {
+    unsigned id = 0;
+    int tick = 0;
+    if (std::sscanf(text.c_str(), "%u:%d", &id, &tick) != 2 || tick < 0 ||
+        scenario.indexOf(id) < 0) {
+      throw InputError("--kill: expected ROBOT_ID:TICK with a robot of the scenario, got '" +
+                       text + "'");
+    }
+    kills[id] = tick;
+  }
+  // Random victims are drawn with the scenario seed, so a run reproduces.
+  std::mt19937_64 rng(scenario.seed);
+  for (const auto& f : random) {
+    std::vector<RobotId> candidates;
+    for (const auto& r : scenario.robots) {
+      if (!kills.count(r.id)) candidates.push_back(r.id);
+    }
+    std::shuffle(candidates.begin(), candidates.end(), rng);
+    std::uniform_int_distribution<int> tick(f.from_tick, f.to_tick);
+    for (int i = 0; i < f.count && i < static_cast<int>(candidates.size()); ++i)
+      kills[candidates[static_cast<std::size_t>(i)]] = tick(rng);
+  }
+  return kills;
+}
+
+}  // namespace
+
+ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem::path& log_dir) {
+  Scenario scenario = loadScenario(opt.scenario_file);
+  RunOverrides overrides;
+  overrides.fleet = opt.agents;
+  if (opt.step_ms > 0) overrides.step_ms = opt.step_ms;
+  if (opt.seed >= 0) overrides.seed = static_cast<std::uint64_t>(opt.seed);
+  if (opt.loss >= 0.0) overrides.loss = opt.loss;
+  overrides.partitions = opt.partitions;
+  overrides.coordinator = opt.coordinator;
+  overrides.coordinator_stall_ms = opt.coordinator_stall_ms;
+  overrides.domain = domain;
+  overrides.log_dir = log_dir;
+  overrides.max_ticks = opt.max_ticks;
+  RunSettings settings = resolveRunSettings(scenario, overrides);
+  applyRunSettings(settings, scenario);
+  KillSchedule kills = killSchedule(scenario, opt);
+  return {std::move(scenario), std::move(settings), std::move(kills)};
+}
+
+}  // namespace mrp::runner

@@ -1,0 +1,54 @@
+// mrp-run's command line, and the run it resolves to: the settings every process of the run is
+// handed (mrp::RunSettings) and what only the runner does (kills, timeouts, output files).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mrp/run_settings.hpp"
+#include "mrp/scenario.hpp"
+
+namespace mrp::runner {
+
+struct RunOptions {
+  std::string scenario_file;
+  std::size_t agents = 0;
+  int step_ms = 0;
+  int domain = -1;
+  std::string report_file;
+  std::string svg_file;
+  std::string log_dir;
+  std::string agent_exe;
+  double start_timeout_s = 0;
+  int max_ticks = 0;
+  bool quiet = false;
+  bool watch_only = false;
+  std::vector<std::string> kills;       // "ID:TICK"
+  std::string kill_random;              // "COUNT:FROM:TO"
+  double loss = -1.0;                   // < 0: the scenario's faults.loss
+  std::vector<std::string> partitions;  // "GROUP/GROUP:FROM:TO"
+  std::int64_t seed = -1;               // < 0: the scenario's
+  bool coordinator = false;             // also from the scenario's coordinator.enabled
+  std::string kill_coordinator;         // "launch" or "solving"
+  int coordinator_stall_ms = 0;
+};
+
+void addRunOptions(CLI::App& app, RunOptions& options);
+
+/// Robot id -> the tick at whose start it is killed.
+using KillSchedule = std::map<RobotId, int>;
+
+/// A run as resolved once from the scenario and the command line.
+struct ResolvedRun {
+  Scenario scenario;  // as every process sees it (mrp::applyRunSettings)
+  RunSettings settings;
+  KillSchedule kills;
+};
+
+/// The run of `options` on DDS domain `domain` with its logs in `log_dir`. Throws InputError
+/// for a bad scenario or option.
+ResolvedRun resolveRun(const RunOptions& options, int domain, const std::filesystem::path& log_dir);
+
+}  // namespace mrp::runner

@@ -1,0 +1,271 @@
+#include "watch.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "mrp/logging.hpp"
+#include "mrp/run_verdict.hpp"
+#include "task_report.hpp"
+
+namespace mrp::runner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kPoll = std::chrono::milliseconds(20);
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void onSignal(int) {
+  g_interrupted = 1;
+}
+
+/// Every move waits for messages both ways, so loss slows execution; partitions hold robots
+/// up until they end.
+int derivedTickLimit(const RunSettings& s, const FleetPeers& peers) {
+  int planned_makespan = 0;
+  for (const auto& [id, p] : peers) {
+    if (const TimedPath* plan = p.latestPlan())
+      planned_makespan = std::max(planned_makespan, plan->arrivalTick());
+  }
+  int last_partition_tick = 0;
+  for (const auto& p : s.partitions)
+    last_partition_tick = std::max(last_partition_tick, p.to_tick);
+  const double delivered = (1.0 - s.link_loss) * (1.0 - s.link_loss);
+  return static_cast<int>((2 * planned_makespan + 40 + static_cast<int>(s.robots.size())) /
+                          delivered) +
+         last_partition_tick;
+}
+
+/// The execution phase's state from one poll to the next.
+class ExecutionWatch {
+ public:
+  ExecutionWatch(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
+                 const Progress& progress)
+      : run_(run),
+        monitor_(monitor),
+        launcher_(launcher),
+        progress_(progress),
+        instance_(run.scenario.instance()),
+        launched_(run.scenario.robots.size(), false) {}
+
+  ExecutionOutcome run(const TickClock& clock, int max_ticks);
+
+ private:
+  struct Count {
+    int done = 0;  // arrived, or never can
+    int waiting = 0;
+    std::uint32_t versions = 0;
+  };
+  void launchAndKillDue(int tick);
+  Count count(const FleetPeers& peers);
+  bool tasksSettled(const FleetPeers& peers) const;
+  std::size_t fleetSize() const { return run_.scenario.robots.size(); }
+
+  const ResolvedRun& run_;
+  Monitor& monitor_;
+  Launcher& launcher_;
+  const Progress& progress_;
+  const Instance instance_;
+  std::vector<bool> launched_;
+  ExecutionOutcome out_;
+  std::set<Cell> dead_cells_;
+  // Cut off or not, per survivor and the cell it was in, for the dead cells of the time: the
+  // loop polls every 20 ms, and a BFS per waiting robot each time is waste.
+  std::map<RobotId, std::pair<Cell, bool>> cut_off_;
+};
+
+void ExecutionWatch::launchAndKillDue(int tick) {
+  for (std::size_t i = 0; i < fleetSize(); ++i) {
+    const auto& r = run_.scenario.robots[i];
+    if (r.launch_tick > 0 && !launched_[i] && tick >= r.launch_tick) {
+      launched_[i] = true;
+      launcher_.launchAgent(r.id);
+    }
+  }
+  for (const auto& [id, at] : run_.kills) {
+    if (tick < at || out_.killed.count(id)) continue;
+    if (launcher_.kill(id)) {
+      out_.killed[id] = tick;
+      spdlog::info("robot {} killed at tick {}", id, tick);
+    }
+  }
+}
+
+ExecutionWatch::Count ExecutionWatch::count(const FleetPeers& peers) {
+  // Where the agents believe the dead robots may be, by the same rule they use.
+  std::set<Cell> now_dead;
+  for (const auto& [id, t] : out_.killed) {
+    for (const Cell c : peers.at(id).deadCells())
+      now_dead.insert(c);
+  }
+  if (now_dead != dead_cells_) cut_off_.clear();
+  dead_cells_ = std::move(now_dead);
+  Count n;
+  for (const auto& [id, p] : peers) {
+    n.versions += p.latestVersion();
+    if (out_.killed.count(id) || !p.has_state) continue;
+    // A survivor whose goal is held for ever by a dead robot, or that dead robots cut off
+    // from it, can never arrive.
+    const Cell goal = instance_.agents[static_cast<std::size_t>(run_.scenario.indexOf(id))].goal;
+    bool done = p.status == PeerStatus::Arrived || dead_cells_.count(goal) > 0;
+    if (!done && !dead_cells_.empty() && p.cell != kNoCell) {
+      auto& [at, cut] = cut_off_.try_emplace(id, kNoCell, false).first->second;
+      if (at != p.cell) {
+        at = p.cell;
+        cut = cutOffByDead(instance_.grid, {dead_cells_.begin(), dead_cells_.end()}, goal, p.cell);
+      }
+      done = cut;
+    }
+    n.done += done;
+    n.waiting += p.status == PeerStatus::Waiting || p.status == PeerStatus::Planning;
+  }
+  return n;
+}
+
+/// Every task is done or made impossible by dead robots.
+bool ExecutionWatch::tasksSettled(const FleetPeers& peers) const {
+  const auto done = taskCompletions(run_.settings.log_dir);
+  std::vector<SurvivorView> survivors;
+  for (const auto& [id, p] : peers)
+    if (!out_.killed.count(id) && p.cell != kNoCell) survivors.push_back({p.cell, {}});
+  const auto impossible =
+      impossibleTasks(run_.scenario, done, {dead_cells_.begin(), dead_cells_.end()}, survivors);
+  return done.size() + impossible.size() == run_.scenario.tasks.size();
+}
+
+ExecutionOutcome ExecutionWatch::run(const TickClock& clock, int max_ticks) {
+  const int n = static_cast<int>(fleetSize());
+  const auto& robots = run_.scenario.robots;
+  const bool with_tasks = !run_.scenario.tasks.empty();
+  int all_done_since = -1;
+  bool tasks_settled = false;
+  int last_shown = -2;  // the tick of the last progress line
+  for (;; std::this_thread::sleep_for(kPoll)) {
+    const int tick = clock.tickAt(wallClock());
+    launchAndKillDue(tick);
+    const FleetPeers peers = monitor_.peers();
+    const Count c = count(peers);
+    const bool all_done = c.done + static_cast<int>(out_.killed.size()) == n;
+    const bool everyone_launched = std::all_of(
+        robots.begin(), robots.end(), [&](const auto& r) { return r.launch_tick <= std::max(tick, 0); });
+    // With tasks, arriving at the parking goals is not enough: every task must be done.
+    if (with_tasks && tick != last_shown && all_done) tasks_settled = tasksSettled(peers);
+    if (all_done && everyone_launched && (!with_tasks || tasks_settled)) {
+      if (all_done_since < 0) all_done_since = tick;
+    } else {
+      all_done_since = -1;
+    }
+    if (tick != last_shown) {
+      last_shown = tick;
+      const std::uint32_t versions = c.versions;
+      progress_.show("tick " + std::to_string(tick) + " | arrived " + std::to_string(c.done) +
+                     "/" + std::to_string(n) + " | replans " +
+                     std::to_string(versions >= fleetSize() ? versions - fleetSize() : 0) +
+                     " | waiting " + std::to_string(c.waiting));
+    }
+    launcher_.reap();
+    out_.final_tick = tick;
+    if (all_done_since >= 0 && tick >= all_done_since + 2) break;
+    if (tick > max_ticks) {
+      out_.failure =
+          "tick limit " + std::to_string(max_ticks) + " reached before every robot arrived";
+      out_.tick_limit_reached = true;
+      break;
+    }
+    if (interrupted()) {
+      out_.failure = "interrupted";
+      break;
+    }
+  }
+  return out_;
+}
+
+}  // namespace
+
+void catchInterrupts() {
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+}
+
+bool interrupted() {
+  return g_interrupted != 0;
+}
+
+Progress::Progress(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) != 0) {}
+
+void Progress::show(const std::string& line, bool final_line) const {
+  if (quiet_) return;
+  if (tty_)
+    std::cerr << "\r" << line << "\033[K" << (final_line ? "\n" : "") << std::flush;
+  else
+    std::cerr << line << "\n";
+}
+
+StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monitor& monitor,
+                        Launcher& launcher, const Progress& progress) {
+  const auto launched_at = Clock::now();
+  std::vector<RobotId> initial;
+  for (const auto& r : run.scenario.robots) {
+    if (r.launch_tick == 0) {
+      launcher.launchAgent(r.id);
+      initial.push_back(r.id);
+    }
+  }
+  if (run.settings.coordinator.enabled) launcher.launchCoordinator(logLevelName(spdlog::get_level()));
+  launcher.killCoordinatorIfDue(options.kill_coordinator);
+  const std::size_t n = run.scenario.robots.size();
+  const double start_timeout =
+      options.start_timeout_s > 0 ? options.start_timeout_s : 30.0 + 0.5 * static_cast<double>(n);
+  StartOutcome out;
+  for (int polls = 0;; ++polls) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - launched_at).count();
+    if (out.discovery_s < 0 &&
+        monitor.withPeers([&](const FleetPeers& p) { return fleetDiscovered(p, initial); }))
+      out.discovery_s = elapsed;
+    if (monitor.withPeers([&](const FleetPeers& p) { return fleetReadyToStart(p, initial); })) {
+      out.planned_s = elapsed;
+      return out;
+    }
+    launcher.reap();
+    if (interrupted()) out.failure = "interrupted";
+    if (const auto robot = launcher.exitedAgent())
+      out.failure = "robot " + std::to_string(*robot) + " exited before the start";
+    launcher.killCoordinatorIfDue(options.kill_coordinator);
+    if (elapsed > start_timeout)
+      out.failure = "no acknowledged conflict-free plan for every robot within " +
+                    std::to_string(static_cast<int>(start_timeout)) + " s";
+    if (!out.failure.empty()) return out;
+    if (polls % 25 == 0) {
+      const auto ready =
+          monitor.withPeers([&](const FleetPeers& p) { return startReadiness(p, initial); });
+      progress.show("planning: " + std::to_string(ready.planned) + "/" + std::to_string(n) +
+                    " plans, " + std::to_string(ready.settled) + " settled, " +
+                    std::to_string(ready.acknowledged) + " seen by all, " +
+                    std::to_string(static_cast<int>(elapsed)) + " s");
+    }
+    std::this_thread::sleep_for(kPoll);
+  }
+}
+
+ExecutionOutcome execute(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
+                         const Progress& progress) {
+  const int max_ticks =
+      run.settings.max_ticks > 0 ? run.settings.max_ticks
+                                 : monitor.withPeers([&](const FleetPeers& p) {
+                                     return derivedTickLimit(run.settings, p);
+                                   });
+  // GO a little ahead, so every robot hears it before tick 0; on whole milliseconds, as the
+  // wire carries it.
+  const auto lead = std::chrono::milliseconds(std::max(500, 2 * run.settings.step_ms));
+  const TickClock clock(fromUnixMs(unixMs(wallClock() + lead)),
+                        std::chrono::milliseconds(run.settings.step_ms));
+  spdlog::debug("GO: tick 0 at {} ms since the Unix epoch, tick limit {}", unixMs(clock.epoch()),
+                max_ticks);
+  monitor.go(clock.epoch());
+  return ExecutionWatch(run, monitor, launcher, progress).run(clock, max_ticks);
+}
+
+}  // namespace mrp::runner
