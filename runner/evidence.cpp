@@ -38,10 +38,9 @@ Summaries readSummaries(const Scenario& scenario, const fs::path& log_dir) {
   return out;
 }
 
-RunEvidence gatherEvidence(const fs::path& log_dir,
-                           std::vector<Path> executed, const FleetPeers& peers,
-                           const Summaries& summaries, const StartOutcome& start,
-                           const ExecutionOutcome& execution) {
+RunEvidence gatherEvidence(const fs::path& log_dir, std::vector<Path> executed,
+                           const FleetPeers& peers, const Summaries& summaries,
+                           const StartOutcome& start, const ExecutionOutcome& execution) {
   RunEvidence e;
   e.executed = std::move(executed);
   for (const auto& [id, tick] : execution.killed) {

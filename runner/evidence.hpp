@@ -22,9 +22,8 @@ std::vector<Path> readExecutedPaths(const Scenario& scenario, const std::filesys
 using Summaries = std::map<RobotId, nlohmann::json>;
 Summaries readSummaries(const Scenario& scenario, const std::filesystem::path& log_dir);
 
-RunEvidence gatherEvidence(const std::filesystem::path& log_dir,
-                           std::vector<Path> executed, const FleetPeers& peers,
-                           const Summaries& summaries, const StartOutcome& start,
-                           const ExecutionOutcome& execution);
+RunEvidence gatherEvidence(const std::filesystem::path& log_dir, std::vector<Path> executed,
+                           const FleetPeers& peers, const Summaries& summaries,
+                           const StartOutcome& start, const ExecutionOutcome& execution);
 
 }  // namespace mrp::runner

@@ -116,8 +116,9 @@ Launcher::Launcher(const ResolvedRun& run, const std::string& agent_exe, bool wa
 
 void Launcher::launchAgent(RobotId robot) {
   if (watch_only_) return;  // the agents run elsewhere (e.g. one container each)
-  const pid_t pid = spawn({agent_exe_, "--run", run_file_.string(), "--robot", std::to_string(robot)},
-                          run_.settings.log_dir / robotFile(robot, ".out"));
+  const pid_t pid =
+      spawn({agent_exe_, "--run", run_file_.string(), "--robot", std::to_string(robot)},
+            run_.settings.log_dir / robotFile(robot, ".out"));
   spdlog::debug("robot {}: agent started, pid {}", robot, pid);
   children_.push_back({robot, pid, false, 0, false});
 }

@@ -42,9 +42,9 @@ int run(const RunOptions& opt) {
   const ExecutionOutcome execution =
       start.failure.empty() ? execute(run, monitor, launcher, progress) : ExecutionOutcome{};
   const std::string& stopped_by = start.failure.empty() ? execution.failure : start.failure;
-  progress.show(stopped_by.empty() ? "all robots arrived at tick " +
-                                         std::to_string(execution.final_tick)
-                                   : "stopping: " + stopped_by,
+  progress.show(stopped_by.empty()
+                    ? "all robots arrived at tick " + std::to_string(execution.final_tick)
+                    : "stopping: " + stopped_by,
                 true);
   monitor.stop();
   launcher.stopAll(interrupted() ? 1.0 : 5.0);
@@ -60,9 +60,9 @@ int run(const RunOptions& opt) {
                    monitor.rejected(),
                    launcher.coordinatorKilled(),
                    launcher.coordinatorOutput()};
-  record.verdict = mrp::judgeRun(
-      run.scenario, gatherEvidence(run.settings.log_dir, record.executed,
-                                   record.peers, record.summaries, start, execution));
+  record.verdict =
+      mrp::judgeRun(run.scenario, gatherEvidence(run.settings.log_dir, record.executed,
+                                                 record.peers, record.summaries, start, execution));
   const nlohmann::json report = reportJson(record);
   if (!opt.report_file.empty()) {
     std::ofstream out(opt.report_file);

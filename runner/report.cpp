@@ -22,9 +22,8 @@ void writeFile(const fs::path& path, const std::string& text) {
 }
 
 constexpr const char* kAgentCounters[] = {
-    "rtps_messages_out", "rtps_messages_dropped", "rtps_messages_partitioned",
-    "replans",           "waiting_ticks",         "messages_sent",
-    "messages_received", "rejected_samples"};
+    "rtps_messages_out", "rtps_messages_dropped", "rtps_messages_partitioned", "replans",
+    "waiting_ticks",     "messages_sent",         "messages_received",         "rejected_samples"};
 
 /// The agents' counters summed over their summaries, and their planning time.
 json agentTotals(const RunRecord& rec) {
@@ -203,13 +202,14 @@ void printSummary(std::ostream& out, const RunRecord& rec, const json& report,
     const json& d = report["dead_detection_latency"];
     out << "faults   killed " << v.killed << ", survivors whose goal became unreachable "
         << v.goal_unreachable << ", dead-peer detections " << d["detections"];
-    if (d.contains("mean_ticks")) out << " (mean latency " << d["mean_ticks"].get<double>() << " ticks)";
+    if (d.contains("mean_ticks"))
+      out << " (mean latency " << d["mean_ticks"].get<double>() << " ticks)";
     out << "\n";
   }
   if (!rec.run.scenario.tasks.empty()) {
     out << "tasks    " << v.tasks_done << "/" << rec.run.scenario.tasks.size() << " done, lost "
-        << v.tasks_lost << ", done twice " << v.tasks_doubled
-        << ", made impossible by dead robots " << v.tasks_impossible.size() << "\n";
+        << v.tasks_lost << ", done twice " << v.tasks_doubled << ", made impossible by dead robots "
+        << v.tasks_impossible.size() << "\n";
     const auto& m = report["market"];
     out << "market   allocation cost " << m["executed_cost"] << " (initial " << m["initial_cost"]
         << ", in-process market " << m["in_process_cost"];

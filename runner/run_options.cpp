@@ -71,8 +71,8 @@ KillSchedule killSchedule(const Scenario& scenario, const RunOptions& opt) {
     int tick = 0;
     if (std::sscanf(text.c_str(), "%u:%d", &id, &tick) != 2 || tick < 0 ||
         scenario.indexOf(id) < 0) {
-      throw InputError("--kill: expected ROBOT_ID:TICK with a robot of the scenario, got '" +
-                       text + "'");
+      throw InputError("--kill: expected ROBOT_ID:TICK with a robot of the scenario, got '" + text +
+                       "'");
     }
     kills[id] = tick;
   }

@@ -149,8 +149,9 @@ ExecutionOutcome ExecutionWatch::run(const TickClock& clock, int max_ticks) {
     const FleetPeers peers = monitor_.peers();
     const Count c = count(peers);
     const bool all_done = c.done + static_cast<int>(out_.killed.size()) == n;
-    const bool everyone_launched = std::all_of(
-        robots.begin(), robots.end(), [&](const auto& r) { return r.launch_tick <= std::max(tick, 0); });
+    const bool everyone_launched = std::all_of(robots.begin(), robots.end(), [&](const auto& r) {
+      return r.launch_tick <= std::max(tick, 0);
+    });
     // With tasks, arriving at the parking goals is not enough: every task must be done.
     if (with_tasks && tick != last_shown && all_done) tasks_settled = tasksSettled(peers);
     if (all_done && everyone_launched && (!with_tasks || tasks_settled)) {
@@ -161,8 +162,8 @@ ExecutionOutcome ExecutionWatch::run(const TickClock& clock, int max_ticks) {
     if (tick != last_shown) {
       last_shown = tick;
       const std::uint32_t versions = c.versions;
-      progress_.show("tick " + std::to_string(tick) + " | arrived " + std::to_string(c.done) +
-                     "/" + std::to_string(n) + " | replans " +
+      progress_.show("tick " + std::to_string(tick) + " | arrived " + std::to_string(c.done) + "/" +
+                     std::to_string(n) + " | replans " +
                      std::to_string(versions >= fleetSize() ? versions - fleetSize() : 0) +
                      " | waiting " + std::to_string(c.waiting));
     }
@@ -214,7 +215,8 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
       initial.push_back(r.id);
     }
   }
-  if (run.settings.coordinator.enabled) launcher.launchCoordinator(logLevelName(spdlog::get_level()));
+  if (run.settings.coordinator.enabled)
+    launcher.launchCoordinator(logLevelName(spdlog::get_level()));
   launcher.killCoordinatorIfDue(options.kill_coordinator);
   const std::size_t n = run.scenario.robots.size();
   const double start_timeout =
@@ -252,11 +254,10 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
 
 ExecutionOutcome execute(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
                          const Progress& progress) {
-  const int max_ticks =
-      run.settings.max_ticks > 0 ? run.settings.max_ticks
-                                 : monitor.withPeers([&](const FleetPeers& p) {
-                                     return derivedTickLimit(run.settings, p);
-                                   });
+  const int max_ticks = run.settings.max_ticks > 0 ? run.settings.max_ticks
+                                                   : monitor.withPeers([&](const FleetPeers& p) {
+                                                       return derivedTickLimit(run.settings, p);
+                                                     });
   // GO a little ahead, so every robot hears it before tick 0; on whole milliseconds, as the
   // wire carries it.
   const auto lead = std::chrono::milliseconds(std::max(500, 2 * run.settings.step_ms));

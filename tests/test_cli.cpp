@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "mrp/run_settings.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -158,6 +160,52 @@ TEST_F(Cli, BenchRejectsKLargerThanScen) {
                      " --scen " + (dir_ / "m.scen").string() + " --agents 5");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(lines(r.err), 1u) << r.err;
+}
+
+TEST_F(Cli, AgentAndCoordinatorRejectABadRunFileInOneLine) {
+  const fs::path bad = write("run.json", "{\"step_ms\": 200}");
+  for (const std::string exe : {MRP_AGENT_EXE " --robot 1 --run ", MRP_COORDINATOR_EXE " --run "}) {
+    const auto r = run(exe + bad.string());
+    EXPECT_EQ(r.exit_code, 2) << exe << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("run.json: has no 'scenario'"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(Cli, AgentRejectsARobotOutsideTheRunsFleet) {
+  mrp::RunOverrides first_robot;
+  first_robot.fleet = 1;
+  first_robot.log_dir = dir_;
+  const auto settings = mrp::resolveRunSettings(
+      mrp::loadScenario(MRP_SOURCE_DIR "/scenarios/lecture-example.yaml"), first_robot);
+  mrp::saveRunSettings(settings, dir_ / "run.json");
+  const auto r =
+      run(std::string(MRP_AGENT_EXE) + " --robot 2 --run " + (dir_ / "run.json").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("no robot with id 2"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, TheRunsSettingsComeFromOneSource) {
+  const std::string scenario = MRP_SOURCE_DIR "/scenarios/lecture-example.yaml";
+  const fs::path settings = write("run.json", "{}");
+  for (const std::string& args : std::vector<std::string>{
+           " --robot 1", " --robot 1 --run " + settings.string() + " --scenario " + scenario,
+           " --robot 1 --run " + settings.string() + " --domain 3"}) {
+    const auto r = run(MRP_AGENT_EXE + args);
+    EXPECT_NE(r.exit_code, 0) << args;
+    EXPECT_NE(r.err.find("--run"), std::string::npos) << args << r.err;
+  }
+}
+
+TEST_F(Cli, LogLevelIsOneOfTheNamedLevels) {
+  const std::string plan =
+      std::string(MRP_PLAN_EXE) + " " MRP_SOURCE_DIR "/scenarios/lecture-example.yaml";
+  const auto bad = run(plan + " --log-level loud");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--log-level"), std::string::npos) << bad.err;
+  const auto quiet = run(plan + " --log-level off");
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_NE(quiet.out.find("sum of costs 15"), std::string::npos) << quiet.out;
 }
 
 }  // namespace

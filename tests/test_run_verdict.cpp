@@ -1,13 +1,16 @@
-// The runner's judgement of tasks not done (runner/task_report.hpp): impossible, because dead
-// robots may be in the way for every survivor, or lost.
+// The judgement of a run (mrp::judgeRun): who arrived, was killed or excused, the costs, the
+// tasks, and success; and its parts, the tasks dead robots made impossible.
 #include <gtest/gtest.h>
 
-#include "mrp/scenario.hpp"
 #include "mrp/run_verdict.hpp"
+#include "mrp/scenario.hpp"
 
 namespace {
 
 using mrp::impossibleTasks;
+using mrp::judgeRun;
+using mrp::RobotOutcome;
+using mrp::RunEvidence;
 using mrp::SurvivorView;
 
 // A dead-end corridor: cells 0 to 6 of row 0; task 1 at (6, 0), task 2 at (1, 0).
@@ -43,6 +46,150 @@ TEST(ImpossibleTasks, NoDeadRobotWhereASurvivorStandsAndDoneTasksAreNeverImpossi
   EXPECT_TRUE(impossibleTasks(s, {{1, 1}}, {}, {{0, {4}}}).empty());
   // Task 2's own cell believed dead: impossible.
   EXPECT_EQ(impossibleTasks(s, {{1, 1}}, {}, {{0, {1}}}), (std::set<std::uint32_t>{2}));
+}
+
+// Cells 0 to 6 on row 0, and a pocket at (1, 1) = cell 8 below cell 1.
+mrp::Scenario corridorWithPocket(const std::string& robots) {
+  return mrp::parseScenario(
+      "map:\n  rows:\n    - \".......\"\n    - \"#.#####\"\nrobots:\n" + robots, "pocket.yaml");
+}
+
+TEST(JudgeRun, EveryoneArrivedIsASuccessWithTheirCosts) {
+  const auto s = corridorWithPocket(
+      "  - {id: 1, start: [0, 0], goal: [3, 0]}\n  - {id: 2, start: [6, 0], goal: [5, 0]}\n");
+  RunEvidence e;
+  e.executed = {{0, 1, 1, 2, 3, 3}, {6, 5, 5, 5, 5, 5}};
+  const auto v = judgeRun(s, e);
+  EXPECT_TRUE(v.success);
+  EXPECT_EQ(v.failure, "");
+  EXPECT_EQ(v.arrived, 2);
+  ASSERT_EQ(v.robots.size(), 2u);
+  EXPECT_EQ(v.robots[0].outcome, RobotOutcome::Arrived);
+  EXPECT_EQ(v.robots[0].arrival_tick, 4);
+  EXPECT_EQ(v.robots[1].arrival_tick, 1);
+  EXPECT_EQ(v.sum_of_costs, 5);
+  EXPECT_EQ(v.makespan, 4);
+}
+
+TEST(JudgeRun, ARobotShortOfItsGoalFailsTheRunWithTheWatchersReason) {
+  const auto s = corridorWithPocket(
+      "  - {id: 1, start: [0, 0], goal: [3, 0]}\n  - {id: 2, start: [6, 0], goal: [5, 0]}\n");
+  RunEvidence e;
+  e.executed = {{0, 1, 2, 2}, {6, 5, 5, 5}};
+  e.failure = "tick limit 3 reached before every robot arrived";
+  e.tick_limit_reached = true;
+  const auto v = judgeRun(s, e);
+  EXPECT_FALSE(v.success);
+  EXPECT_EQ(v.failure, e.failure);
+  EXPECT_EQ(v.robots[0].outcome, RobotOutcome::NotArrived);
+  EXPECT_EQ(v.robots[0].arrival_tick, -1);
+  EXPECT_EQ(v.arrived, 1);
+  EXPECT_EQ(v.sum_of_costs, 1);  // of the robot that arrived only
+}
+
+TEST(JudgeRun, AnInterruptedRunFailsEvenIfEveryoneArrived) {
+  const auto s = corridorWithPocket("  - {id: 1, start: [0, 0], goal: [1, 0]}\n");
+  RunEvidence e;
+  e.executed = {{0, 1}};
+  e.failure = "interrupted";
+  const auto v = judgeRun(s, e);
+  EXPECT_FALSE(v.success);
+  EXPECT_EQ(v.failure, "interrupted");
+}
+
+TEST(JudgeRun, CollidingPathsFailTheRun) {
+  const auto s = corridorWithPocket(
+      "  - {id: 1, start: [0, 0], goal: [1, 0]}\n  - {id: 2, start: [1, 0], goal: [0, 0]}\n");
+  RunEvidence e;
+  e.executed = {{0, 1}, {1, 0}};  // a swap
+  const auto v = judgeRun(s, e);
+  EXPECT_EQ(v.arrived, 2);
+  ASSERT_EQ(v.conflicts.size(), 1u);
+  EXPECT_EQ(v.conflicts[0].type, mrp::ConflictType::Swap);
+  EXPECT_FALSE(v.success);
+}
+
+TEST(JudgeRun, ARobotKilledOnItsGoalCountsAsKilledNotArrived) {
+  const auto s = corridorWithPocket(
+      "  - {id: 1, start: [0, 0], goal: [2, 0]}\n  - {id: 2, start: [6, 0], goal: [5, 0]}\n");
+  RunEvidence e;
+  e.executed = {{0, 1, 2, 2}, {6, 5, 5, 5}};
+  e.killed[1].tick = 3;
+  const auto v = judgeRun(s, e);
+  EXPECT_TRUE(v.success);
+  EXPECT_EQ(v.robots[0].outcome, RobotOutcome::Killed);
+  EXPECT_EQ(v.killed, 1);
+  EXPECT_EQ(v.arrived, 1);
+  EXPECT_EQ(v.sum_of_costs, 1);
+}
+
+TEST(JudgeRun, ASurvivorCutOffByADeadRobotIsExcusedAtTheTickLimit) {
+  // Robot 2 dies at (3, 0), between robot 1 and its goal.
+  const auto s = corridorWithPocket(
+      "  - {id: 1, start: [0, 0], goal: [6, 0]}\n  - {id: 2, start: [3, 0], goal: [4, 0]}\n");
+  RunEvidence e;
+  e.executed = {{0, 1, 2, 2}, {3, 3, 3, 3}};
+  e.killed[2].tick = 1;
+  e.failure = "tick limit 3 reached before every robot arrived";
+  e.tick_limit_reached = true;
+  const auto v = judgeRun(s, e);
+  EXPECT_EQ(v.robots[0].outcome, RobotOutcome::GoalUnreachable);
+  EXPECT_EQ(v.goal_unreachable, 1);
+  EXPECT_TRUE(v.success);
+  EXPECT_EQ(v.failure, "");
+  // The same robot short of its goal with robot 2 alive (it moved on to its goal) is not.
+  e.killed.clear();
+  e.executed[1] = {3, 4, 4, 4};
+  const auto open = judgeRun(s, e);
+  EXPECT_EQ(open.robots[0].outcome, RobotOutcome::NotArrived);
+  EXPECT_FALSE(open.success);
+}
+
+TEST(JudgeRun, ASurvivorsOwnBeliefExcusesItOnlyWhereTheDeadRobotCouldBe) {
+  // Robot 2 dies in the pocket; it had published a plan through (4, 0). Robot 1 waits at
+  // (3, 0) for ever, believing robot 2 may be at (4, 0).
+  const auto s = corridorWithPocket(
+      "  - {id: 1, start: [0, 0], goal: [6, 0]}\n  - {id: 2, start: [1, 1], goal: [5, 0]}\n");
+  RunEvidence e;
+  e.executed = {{0, 1, 2, 3, 3}, {8, 8, 8, 8, 8}};
+  e.killed[2] = {0, {8}, {8, 1, 2, 3, 4, 5}};
+  e.tick_limit_reached = true;
+  e.failure = "tick limit 4 reached before every robot arrived";
+  e.believed_dead[1] = {4};
+  EXPECT_EQ(judgeRun(s, e).robots[0].outcome, RobotOutcome::GoalUnreachable);
+  EXPECT_TRUE(judgeRun(s, e).success);
+  // (6, 0) lies on no plan of robot 2 nor on its path: not a plausible belief.
+  e.believed_dead[1] = {6};
+  EXPECT_EQ(judgeRun(s, e).robots[0].outcome, RobotOutcome::NotArrived);
+  EXPECT_FALSE(judgeRun(s, e).success);
+}
+
+TEST(JudgeRun, TasksDoneTwiceOrLostFailTheRunAndImpossibleOnesAreExcused) {
+  const auto s = corridor();  // robots at 0, 1, 2 parked at their starts; tasks at 6 and 1
+  RunEvidence e;
+  e.executed = {{0}, {1}, {2}};
+  e.task_completions = {{1, 2}};
+  auto v = judgeRun(s, e);
+  EXPECT_EQ(v.arrived, 3);
+  EXPECT_EQ(v.tasks_done, 1);
+  EXPECT_EQ(v.tasks_doubled, 1);
+  EXPECT_EQ(v.tasks_lost, 1);  // task 2
+  EXPECT_FALSE(v.success);
+  // Robot 3 dies at 2: task 1 at 6 is out of reach for everyone, task 2 was done.
+  e.killed[3].tick = 0;
+  e.task_completions = {{2, 1}};
+  v = judgeRun(s, e);
+  EXPECT_EQ(v.tasks_impossible, (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(v.tasks_lost, 0);
+  EXPECT_EQ(v.tasks_done, 1);
+  EXPECT_TRUE(v.success);
+}
+
+TEST(JudgeRun, OutcomeNamesAreTheReportsStatuses) {
+  EXPECT_STREQ(mrp::toString(RobotOutcome::Arrived), "arrived");
+  EXPECT_STREQ(mrp::toString(RobotOutcome::Killed), "killed");
+  EXPECT_STREQ(mrp::toString(RobotOutcome::GoalUnreachable), "goal_unreachable");
+  EXPECT_STREQ(mrp::toString(RobotOutcome::NotArrived), "not_arrived");
 }
 
 }  // namespace

@@ -23,10 +23,11 @@ std::set<std::string> shmFiles() {
   return names;
 }
 
-/// Processes whose command line names this DDS domain (our agents and runner).
-int processesOnDomain(int domain) {
+/// Processes whose command line names this run's log folder (the runner's --log-dir, and the
+/// run.json in it that every agent is started with).
+int processesOfRun(const fs::path& logs) {
   int count = 0;
-  const std::string needle = std::string("--domain") + '\0' + std::to_string(domain) + '\0';
+  const std::string needle = logs.string();
   for (const auto& e : fs::directory_iterator("/proc")) {
     std::ifstream in(e.path() / "cmdline");
     std::string cmd((std::istreambuf_iterator<char>(in)), {});
@@ -71,13 +72,13 @@ TEST(RunnerLifecycle, InterruptStopsAllAgentsAndLeavesNoSharedMemory) {
       },
       std::chrono::seconds(120));
   EXPECT_TRUE(started);
-  EXPECT_GT(processesOnDomain(kDomain), 20);  // the runner and its 20 agents
+  EXPECT_GT(processesOfRun(logs), 20);  // the runner and its 20 agents
   ::kill(runner, SIGINT);
   int status = 0;
   ASSERT_EQ(::waitpid(runner, &status, 0), runner);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_TRUE(waitFor([&] { return processesOnDomain(kDomain) == 0; }, std::chrono::seconds(10)))
+  EXPECT_TRUE(waitFor([&] { return processesOfRun(logs) == 0; }, std::chrono::seconds(10)))
       << "agents left running after the runner exited";
   for (const auto& name : shmFiles()) {
     EXPECT_TRUE(shm_before.count(name)) << "left in /dev/shm: " << name;
@@ -106,8 +107,10 @@ TEST(RunnerLifecycle, RogueParticipantIsRejectedAndCannotCauseCollisions) {
   const pid_t rogue = ::fork();
   ASSERT_GE(rogue, 0);
   if (rogue == 0) {
-    ::execl(MRP_ROGUE_EXE, MRP_ROGUE_EXE, "--scenario", scenario.c_str(), "--fleet", "8",
-            "--domain", domain.c_str(), "--seconds", "8", static_cast<char*>(nullptr));
+    // The run's own settings: the rogue joins with the run's domain and fleet size.
+    const std::string run_file = (logs / "run.json").string();
+    ::execl(MRP_ROGUE_EXE, MRP_ROGUE_EXE, "--run", run_file.c_str(), "--seconds", "8",
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   int status = 0;

@@ -27,7 +27,8 @@ spdlog::level::level_enum parseLogLevel(const std::string& name) {
   const auto& names = logLevelNames();
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end())
-    throw InputError("log level '" + name + "': expected trace, debug, info, warn, error, "
+    throw InputError("log level '" + name +
+                     "': expected trace, debug, info, warn, error, "
                      "critical or off");
   return kLevels[it - names.begin()];
 }
@@ -39,8 +40,8 @@ std::string logLevelName(spdlog::level::level_enum level) {
 
 void initLogging(const std::string& program, spdlog::level::level_enum level) {
   // Not colored: stderr is often a log file, and the runner reads the coordinator's.
-  auto logger = std::make_shared<spdlog::logger>(
-      program, std::make_shared<spdlog::sinks::stderr_sink_mt>());
+  auto logger =
+      std::make_shared<spdlog::logger>(program, std::make_shared<spdlog::sinks::stderr_sink_mt>());
   logger->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
   logger->set_level(level);
   logger->flush_on(spdlog::level::trace);

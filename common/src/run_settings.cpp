@@ -130,8 +130,8 @@ CoordinatorSettings coordinatorFromJson(const json& j, const std::string& origin
 }  // namespace
 
 const RobotSettings& RunSettings::robot(RobotId id) const {
-  const auto it =
-      std::find_if(robots.begin(), robots.end(), [&](const RobotSettings& r) { return r.id == id; });
+  const auto it = std::find_if(robots.begin(), robots.end(),
+                               [&](const RobotSettings& r) { return r.id == id; });
   if (it == robots.end())
     throw InputError(scenario_file.string() + ": no robot with id " + std::to_string(id) +
                      " in the run's fleet of " + std::to_string(robots.size()));
@@ -206,7 +206,8 @@ json toJson(const RunSettings& s) {
         {{"id", r.id}, {"loss", r.loss}, {"loss_seed", r.loss_seed}, {"join_late", r.join_late}});
   json partitions = json::array();
   for (const PartitionFault& p : s.partitions)
-    partitions.push_back({{"groups", p.groups}, {"from_tick", p.from_tick}, {"to_tick", p.to_tick}});
+    partitions.push_back(
+        {{"groups", p.groups}, {"from_tick", p.from_tick}, {"to_tick", p.to_tick}});
   return {{"scenario", s.scenario_file.string()},
           {"step_ms", s.step_ms},
           {"seed", s.seed},
@@ -253,7 +254,8 @@ RunSettings runSettingsFromJson(const json& j, const std::string& origin) {
   for (const PartitionFault& p : s.partitions) {
     for (const auto& group : p.groups) {
       for (const RobotId id : group)
-        if (!ids.count(id)) r.fail("a partition names robot " + std::to_string(id) + ", not in 'robots'");
+        if (!ids.count(id))
+          r.fail("a partition names robot " + std::to_string(id) + ", not in 'robots'");
     }
   }
   return s;

@@ -94,7 +94,8 @@ RobotVerdict judgeRobot(const Grid& grid, const RobotSpec& r, const Path& path, 
   if (killed) return {r.id, RobotOutcome::Killed, -1};
   if (at_goal) return {r.id, RobotOutcome::Arrived, pathCost(path)};
   // Excused: a survivor whose goal a dead robot holds for ever, or cut off by dead robots.
-  if (!path.empty() && path.back() != kNoCell && cutOffByDead(grid, std::move(blocked), goal, path.back()))
+  if (!path.empty() && path.back() != kNoCell &&
+      cutOffByDead(grid, std::move(blocked), goal, path.back()))
     return {r.id, RobotOutcome::GoalUnreachable, -1};
   return {r.id, RobotOutcome::NotArrived, -1};
 }
@@ -146,9 +147,10 @@ RunVerdict judgeRun(const Scenario& scenario, const RunEvidence& e) {
     v.robots.push_back(robot);
   }
   judgeTasks(scenario, e, dead, beliefs, v);
-  v.success = (e.failure.empty() || e.tick_limit_reached) &&
-              v.arrived + v.killed + v.goal_unreachable == static_cast<int>(scenario.robots.size()) &&
-              v.conflicts.empty() && v.tasks_lost == 0 && v.tasks_doubled == 0;
+  v.success =
+      (e.failure.empty() || e.tick_limit_reached) &&
+      v.arrived + v.killed + v.goal_unreachable == static_cast<int>(scenario.robots.size()) &&
+      v.conflicts.empty() && v.tasks_lost == 0 && v.tasks_doubled == 0;
   v.failure = v.success ? "" : e.failure;
   return v;
 }
