@@ -215,8 +215,10 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
       initial.push_back(r.id);
     }
   }
+  // The coordinator's info lines say what it is doing, and --kill-coordinator solving waits
+  // for one.
   if (run.settings.coordinator.enabled)
-    launcher.launchCoordinator(logLevelName(spdlog::get_level()));
+    launcher.launchCoordinator(logLevelName(std::min(spdlog::get_level(), spdlog::level::info)));
   launcher.killCoordinatorIfDue(options.kill_coordinator);
   const std::size_t n = run.scenario.robots.size();
   const double start_timeout =
