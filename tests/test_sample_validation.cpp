@@ -10,7 +10,7 @@ class SampleValidation : public ::testing::Test {
  protected:
   // 4 x 2 map, cell 5 blocked.
   Grid grid_{4, 2, {1, 1, 1, 1, 1, 0, 1, 1}};
-  std::set<RobotId> fleet_{1, 2, 3};
+  agent::FleetIds fleet_{{1, 2, 3}};
   SampleLimits limits_{&grid_, &fleet_, 16, 100};
 
   static mrp::msg::Reservation reservation(RobotId id, std::vector<std::int32_t> cells,

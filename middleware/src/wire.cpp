@@ -137,7 +137,6 @@ agent::ControlMsg fromWire(const mrp::msg::Control& w) {
   agent::ControlMsg m;
   m.command = static_cast<agent::ControlCommand>(static_cast<std::uint32_t>(w.command()));
   m.epoch_ms = w.epoch_ms();
-  m.step_ms = w.step_ms();
   return m;
 }
 
@@ -146,7 +145,6 @@ mrp::msg::Control toWire(const agent::ControlMsg& m) {
   using Command = std::remove_cvref_t<decltype(w.command())>;
   w.command(static_cast<Command>(m.command));
   w.epoch_ms(m.epoch_ms);
-  w.step_ms(m.step_ms);
   return w;
 }
 

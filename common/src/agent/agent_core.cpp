@@ -170,7 +170,6 @@ void AgentCore::onControl(const ControlMsg& c, Time now) {
     const std::uint64_t now_ms = unixMs(now);
     if (c.epoch_ms + 86400000ull < now_ms || c.epoch_ms > now_ms + 86400000ull)
       return reject("implausible epoch");
-    if (c.step_ms != 0 && c.step_ms != scenario_.step_ms) return reject("control step mismatch");
     if (!clock_)
       clock_ = TickClock(fromUnixMs(c.epoch_ms), std::chrono::milliseconds(scenario_.step_ms));
   } else if (c.command == ControlCommand::Stop) {

@@ -9,6 +9,7 @@
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/partition.hpp"
+#include "mrp/start_gate.hpp"
 #include "mrp/trajectory_log.hpp"
 
 namespace mrp::sim {
@@ -21,29 +22,6 @@ using agent::Message;
 /// 2026-01-01 00:00 UTC: the virtual clock starts on the real timeline (epochs are checked
 /// against it).
 const Time kOrigin = Time(std::chrono::seconds(1767225600));
-
-/// Every robot executes its newest plan, made against settled robots above it, every other
-/// robot has seen it, and the plans are pairwise conflict-free: the moment the fleet may start.
-bool readyToStart(const std::map<RobotId, PeerView>& peers, const std::vector<RobotId>& robots) {
-  for (const RobotId r : robots) {
-    const PeerView& p = peers.at(r);
-    if (!p.has_state || p.plans.empty() || p.executing_version != p.latestVersion() ||
-        p.reported_latest_version != p.executing_version || !p.settled)
-      return false;
-    for (const RobotId o : robots) {
-      if (o == r) continue;
-      const SeenOf* seen = peers.at(o).seenOf(r);
-      if (seen == nullptr || seen->plan_version < p.latestVersion()) return false;
-    }
-  }
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    for (std::size_t j = i + 1; j < robots.size(); ++j) {
-      if (firstConflict(*peers.at(robots[i]).latestPlan(), *peers.at(robots[j]).latestPlan(), 0))
-        return false;
-    }
-  }
-  return true;
-}
 
 class FleetSimulation {
  public:
@@ -213,7 +191,7 @@ bool FleetSimulation::startIfReady(Time now) {
   std::vector<RobotId> initial;
   for (const RobotSpec& r : scenario_.robots)
     if (r.launch_tick == 0) initial.push_back(r.id);
-  if (readyToStart(seen_by_runner_, initial)) {
+  if (fleetReadyToStart(seen_by_runner_, initial)) {
     planned_s_ = std::chrono::duration<double>(now - launched_at_).count();
     int planned_makespan = 0;
     for (const auto& [id, p] : seen_by_runner_)
@@ -236,8 +214,7 @@ bool FleetSimulation::startIfReady(Time now) {
     const Duration step = std::chrono::milliseconds(scenario_.step_ms);
     const Time epoch = now + std::max<Duration>(std::chrono::milliseconds(500), 2 * step);
     clock_ = TickClock(epoch, std::chrono::milliseconds(scenario_.step_ms));
-    network_.send(runnerEndpoint(),
-                  agent::ControlMsg{agent::ControlCommand::Go, unixMs(epoch), scenario_.step_ms},
+    network_.send(runnerEndpoint(), agent::ControlMsg{agent::ControlCommand::Go, unixMs(epoch)},
                   now);
     return false;
   }

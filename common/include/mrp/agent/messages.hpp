@@ -60,7 +60,6 @@ enum class ControlCommand : std::uint32_t { Go = 0, Stop = 1 };
 struct ControlMsg {
   ControlCommand command = ControlCommand::Go;
   std::uint64_t epoch_ms = 0;  // since the Unix epoch (GO)
-  int step_ms = 0;             // the tick length the runner uses (GO)
 };
 
 /// A robot asks the coordinator to plan it (topic mrp/plan_requests).
