@@ -107,7 +107,7 @@ int run(const Options& opt) {
   if (!opt.svg_file.empty()) {
     mrp::SvgOptions svg;
     svg.title = scenario.name + " (simulated): " + std::to_string(scenario.robots.size()) +
-                " robots, collisions " + std::to_string(r.conflicts.size());
+                " robots, collisions " + std::to_string(r.verdict.conflicts.size());
     const mrp::Instance instance = scenario.instance();
     std::vector<mrp::Path> drawn = r.executed;
     for (std::size_t i = 0; i < drawn.size(); ++i)
@@ -120,19 +120,22 @@ int run(const Options& opt) {
   std::cout << "scenario " << scenario.name << ": " << scenario.robots.size()
             << " simulated robots, seed " << opt.seed << "\n"
             << "start    acknowledged plans after " << r.planned_s << " s (virtual)\n"
-            << "result   " << r.arrived << "/" << scenario.robots.size() << " arrived, killed "
-            << r.killed << ", collisions " << r.conflicts.size() << ", sum of costs "
-            << r.sum_of_costs << " (planned " << r.planned_sum_of_costs << "), makespan "
-            << r.makespan << "\n"
+            << "result   " << r.verdict.arrived << "/" << scenario.robots.size()
+            << " arrived, killed " << r.verdict.killed << ", goal unreachable "
+            << r.verdict.goal_unreachable << ", collisions " << r.verdict.conflicts.size()
+            << ", sum of costs " << r.verdict.sum_of_costs << " (planned " << r.planned_sum_of_costs
+            << "), makespan " << r.verdict.makespan << "\n"
             << "network  " << r.network.sent << " samples, " << r.network.deliveries
             << " deliveries, " << r.network.lost << " transmissions lost, " << r.network.cut
             << " cut\n"
             << "cost     planning " << r.planning_time_s << " s, wall " << r.wall_s << " s\n";
   if (!scenario.tasks.empty())
-    std::cout << "tasks    " << r.tasks_done << "/" << scenario.tasks.size() << " done, done twice "
-              << r.tasks_doubled << "\n";
-  if (!r.failure.empty()) std::cout << "failure  " << r.failure << "\n";
-  return r.success ? 0 : 1;
+    std::cout << "tasks    " << r.verdict.tasks_done << "/" << scenario.tasks.size()
+              << " done, lost " << r.verdict.tasks_lost << ", done twice "
+              << r.verdict.tasks_doubled << ", made impossible by dead robots "
+              << r.verdict.tasks_impossible.size() << "\n";
+  if (!r.verdict.failure.empty()) std::cout << "failure  " << r.verdict.failure << "\n";
+  return r.success() ? 0 : 1;
 }
 
 }  // namespace

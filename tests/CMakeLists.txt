@@ -20,6 +20,11 @@ mrp_unit_test(test_plans_above test_plans_above.cpp)
 mrp_unit_test(test_market test_market.cpp random_instances.cpp)
 mrp_unit_test(test_market_node test_market_node.cpp random_instances.cpp)
 mrp_unit_test(test_cbs test_cbs.cpp random_instances.cpp)
+
+# The fleet's protocol in one process: agent cores over a simulated network (label sim).
+add_executable(test_fleet_sim test_fleet_sim.cpp random_instances.cpp)
+target_link_libraries(test_fleet_sim PRIVATE mrp::common GTest::gtest_main mrp_warnings)
+gtest_discover_tests(test_fleet_sim DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim TIMEOUT 600)
 mrp_unit_test(test_run_verdict test_run_verdict.cpp)
 mrp_unit_test(test_run_settings test_run_settings.cpp)
 mrp_unit_test(test_start_gate test_start_gate.cpp)

@@ -127,12 +127,16 @@ void AgentCore::replanIfNeeded(int now, Time t) {
   const bool escape = progress_.blocked_ticks >= options_.patience_ticks;
   const std::optional<RobotId> yield_to = peerWaitingForOurCell(now);
   conflict_unresolved_ = false;
-  if (yield_to && !plans_.pending() && now != last_plan_failure_tick_) {
+  // After a failure, try again in the next tick; before the start (the tick stays -1) once the
+  // plans above us changed: a robot that failed once never planned again and held the start.
+  const bool may_retry = now != last_plan_failure_tick_ ||
+                         (now < 0 && peers_.higherVersionsStamp() != failure_view_stamp_);
+  if (yield_to && !plans_.pending() && may_retry) {
     yielding_to_ = *yield_to;
     plan(now, false);
     yielding_to_.reset();
     waiting_for_us_.clear();
-  } else if ((need || escape) && now != last_plan_failure_tick_) {
+  } else if ((need || escape) && may_retry) {
     // No way past the robots parked for good above us: plan through their cells anyway. We
     // then wait at such a cell and its robot steps aside (peerWaitingForOurCell).
     const bool planned = plan(now, escape) || (now >= 0 && plan(now, escape, true));
@@ -237,6 +241,7 @@ bool AgentCore::plan(int now, bool escape, bool through_parked) {
   if (!result.solved()) {
     ++stats_.plan_failures;
     last_plan_failure_tick_ = now;
+    failure_view_stamp_ = peers_.higherVersionsStamp();
     return false;
   }
   planned_waypoints_ = std::move(waypoints);

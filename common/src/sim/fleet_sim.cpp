@@ -9,6 +9,7 @@
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/partition.hpp"
+#include "mrp/run_verdict.hpp"
 #include "mrp/start_gate.hpp"
 #include "mrp/trajectory_log.hpp"
 
@@ -345,69 +346,49 @@ SimResult FleetSimulation::run() {
 }
 
 void FleetSimulation::finish(SimResult& result) {
-  result.failure = failure_;
-  result.planned_s = planned_s_;
-  result.final_tick = final_tick_;
+  // The same judgement as mrp-run's, from the same kind of evidence.
+  RunEvidence evidence;
   int horizon = std::max(final_tick_, 0);
   for (const TrajectoryLog& log : logs_)
     if (!log.entries.empty()) horizon = std::max(horizon, log.entries.back().tick);
   for (const TrajectoryLog& log : logs_)
-    result.executed.push_back(executedPath(log, horizon));
-  result.conflicts = findConflicts(result.executed, scenario_.grid.size());
-  std::vector<Cell> dead;
-  for (const auto& [id, t] : killed_) {
-    for (const Cell c : seen_by_runner_.at(id).deadCells())
-      dead.push_back(c);
-    dead.push_back(result.executed[static_cast<std::size_t>(scenario_.indexOf(id))].back());
+    evidence.executed.push_back(executedPath(log, horizon));
+  for (const auto& [id, tick] : killed_) {
+    KilledRobot& k = evidence.killed[id];
+    k.tick = tick;
+    k.dead_cells = seen_by_runner_.at(id).deadCells();
+    for (const auto& [version, plan] : seen_by_runner_.at(id).plans)
+      k.planned_cells.insert(k.planned_cells.end(), plan.cells.begin(), plan.cells.end());
   }
   for (int i = 0; i < n(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const RobotSpec& r = scenario_.robots[k];
-    SimRobotResult robot;
-    robot.id = r.id;
-    robot.plans_before_start = plans_before_start_[k];
     if (cores_[k]) summaries_[k] = cores_[k]->summary();
+    if (!summaries_[k].is_object()) summaries_[k] = nlohmann::json::object();  // never launched
+    for (const auto& c : summaries_[k].value("dead_cells", nlohmann::json::array()))
+      evidence.believed_dead[scenario_.robots[k].id].push_back(c.get<Cell>());
+  }
+  evidence.task_completions = completions_;
+  evidence.failure = failure_;
+  evidence.tick_limit_reached = tick_limit_reached_;
+  result.verdict = judgeRun(scenario_, evidence);
+  result.executed = std::move(evidence.executed);
+  result.planned_s = planned_s_;
+  result.final_tick = final_tick_;
+  for (int i = 0; i < n(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    SimRobotResult robot;
+    robot.id = scenario_.robots[k].id;
+    robot.status = toString(result.verdict.robots[k].outcome);
+    if (killed_.count(robot.id)) robot.kill_tick = killed_.at(robot.id);
+    robot.plans_before_start = plans_before_start_[k];
     robot.summary = summaries_[k];
     result.planning_time_s += robot.summary.value("planning_time_s", 0.0);
-    const Path& path = result.executed[k];
-    const Cell goal = scenario_.grid.cellOf(r.goal);
-    const bool at_goal = !path.empty() && path.back() == goal;
-    if (killed_.count(r.id)) {
-      robot.status = "killed";
-      robot.kill_tick = killed_.at(r.id);
-      ++result.killed;
-    } else if (at_goal) {
-      robot.status = "arrived";
-      ++result.arrived;
-      const int cost = pathCost(path);
-      result.sum_of_costs += cost;
-      result.makespan = std::max(result.makespan, cost);
-    } else {
-      std::vector<Cell> blocked = dead;
-      if (!path.empty()) std::erase(blocked, path.back());
-      const bool cut =
-          !path.empty() && path.back() != kNoCell &&
-          !DistanceTable(scenario_.grid.withBlocked(blocked), goal).reachable(path.back());
-      robot.status = cut ? "goal_unreachable" : "not_arrived";
-      result.goal_unreachable += cut;
-    }
-    if (const TimedPath* plan = seen_by_runner_.at(r.id).latestPlan())
+    if (const TimedPath* plan = seen_by_runner_.at(robot.id).latestPlan())
       result.planned_sum_of_costs += plan->arrivalTick();
     result.robots.push_back(std::move(robot));
   }
-  result.task_completions = completions_;
-  for (const auto& [task, times] : completions_) {
-    result.tasks_done += times >= 1;
-    result.tasks_doubled += times > 1;
-  }
   result.network = network_.stats();
   result.core_steps = core_steps_;
-  const bool tasks_ok =
-      result.tasks_doubled == 0 && (scenario_.tasks.empty() || killed_.size() > 0 ||
-                                    result.tasks_done == static_cast<int>(scenario_.tasks.size()));
-  result.success = (failure_.empty() || tick_limit_reached_) && result.conflicts.empty() &&
-                   result.arrived + result.killed + result.goal_unreachable == n() && tasks_ok;
-  if (result.success) result.failure.clear();
 }
 
 }  // namespace
@@ -415,34 +396,41 @@ void FleetSimulation::finish(SimResult& result) {
 nlohmann::json SimResult::toJson(const Scenario& scenario) const {
   nlohmann::json robots_json = nlohmann::json::array();
   for (const SimRobotResult& r : robots) {
-    robots_json.push_back({{"id", r.id},
-                           {"status", r.status},
-                           {"plans_before_start", r.plans_before_start},
-                           {"replans", r.summary.value("replans", 0)},
-                           {"messages_sent", r.summary.value("messages_sent", 0)},
-                           {"planning_time_s", r.summary.value("planning_time_s", 0.0)}});
+    robots_json.push_back(
+        {{"id", r.id},
+         {"status", r.status},
+         {"plans_before_start", r.plans_before_start},
+         {"replans", r.summary.value("replans", 0)},
+         {"messages_sent", r.summary.value("messages_sent", 0)},
+         {"planning_time_s", r.summary.value("planning_time_s", 0.0)},
+         {"plan_failures", r.summary.value("plan_failures", 0)},
+         {"waiting_ticks", r.summary.value("waiting_ticks", 0)},
+         {"waiting_by_reason", r.summary.value("waiting_by_reason", nlohmann::json::object())}});
   }
   nlohmann::json sent_by_topic = nlohmann::json::object();
   const char* topics[] = {"reservations",      "states", "dead_reports", "control", "plan_requests",
                           "coordinated_plans", "market"};
   for (std::size_t t = 0; t < kTopics; ++t)
     sent_by_topic[topics[t]] = network.sent_by_topic[t];
+  const RunVerdict& v = verdict;
   return {{"scenario", scenario.name},
           {"robots_count", scenario.robots.size()},
-          {"success", success},
-          {"failure", failure},
+          {"success", v.success},
+          {"failure", v.failure},
           {"planned_s", planned_s},
           {"final_tick", final_tick},
-          {"arrived", arrived},
-          {"killed", killed},
-          {"goal_unreachable", goal_unreachable},
-          {"collisions", conflicts.size()},
-          {"sum_of_costs", sum_of_costs},
+          {"arrived", v.arrived},
+          {"killed", v.killed},
+          {"goal_unreachable", v.goal_unreachable},
+          {"collisions", v.conflicts.size()},
+          {"sum_of_costs", v.sum_of_costs},
           {"planned_sum_of_costs", planned_sum_of_costs},
-          {"makespan", makespan},
+          {"makespan", v.makespan},
           {"tasks", scenario.tasks.size()},
-          {"tasks_done", tasks_done},
-          {"tasks_doubled", tasks_doubled},
+          {"tasks_done", v.tasks_done},
+          {"tasks_lost", v.tasks_lost},
+          {"tasks_doubled", v.tasks_doubled},
+          {"tasks_impossible", v.tasks_impossible},
           {"messages_sent", network.sent},
           {"messages_by_topic", sent_by_topic},
           {"deliveries", network.deliveries},

@@ -103,16 +103,22 @@ void SimNetwork::transmit(const std::shared_ptr<Sample>& sample, Endpoint to, Ti
     } else {
       break;
     }
-    at += options_.repair;
+    // The reader asks again after the writer's next heartbeat (its phase is random), and the
+    // writer answers: a round trip later.
+    at += Duration(std::uniform_int_distribution<std::int64_t>(1, options_.repair.count())(rng_)) +
+          2 * delay();
   }
-  const auto spread = (options_.max_delay - options_.min_delay).count();
-  const Duration delay =
-      options_.min_delay +
-      Duration(spread > 0 ? std::uniform_int_distribution<std::int64_t>(0, spread)(rng_) : 0);
+  const Duration one_way = delay();
   Time& channel = channelClock(sample->from, sample->topic, to);
-  const Time arrival = std::max(rounded(at + delay), channel);
+  const Time arrival = std::max(rounded(at + one_way), channel);
   channel = arrival;
   queue_[arrival].push_back({sample, to, at});
+}
+
+Duration SimNetwork::delay() {
+  const auto spread = (options_.max_delay - options_.min_delay).count();
+  return options_.min_delay +
+         Duration(spread > 0 ? std::uniform_int_distribution<std::int64_t>(0, spread)(rng_) : 0);
 }
 
 Time SimNetwork::nextEvent() const {

@@ -193,6 +193,7 @@ class AgentCore {
   bool revived_since_plan_ = false;  // a peer we had declared dead reported again
   int last_cut_off_check_tick_ = -1;
   int last_plan_failure_tick_ = -1000000;
+  std::uint64_t failure_view_stamp_ = 0;  // the plans above us at that failure
   // Yielding: how long each peer has waited for the cell we stay in, and whom we plan for.
   std::map<RobotId, int> waiting_for_us_;
   int last_yield_check_tick_ = -1;

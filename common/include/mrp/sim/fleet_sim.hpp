@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "mrp/agent/agent_core.hpp"
+#include "mrp/run_verdict.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/sim/sim_network.hpp"
-#include "mrp/validator.hpp"
 
 namespace mrp::sim {
 
@@ -50,22 +50,13 @@ struct SimRobotResult {
 };
 
 struct SimResult {
-  bool success = false;
-  std::string failure;
+  /// Who arrived, costs, collisions, tasks and success: mrp-run's judgement (mrp::judgeRun).
+  RunVerdict verdict;
   /// Virtual seconds from launch until every robot had an acknowledged plan (GO).
   double planned_s = -1.0;
   int final_tick = -1;
   std::vector<Path> executed;  // per robot of the scenario, ticks 0..final
-  std::vector<Conflict> conflicts;
-  int arrived = 0;
-  int killed = 0;
-  int goal_unreachable = 0;
-  std::int64_t sum_of_costs = 0;
   std::int64_t planned_sum_of_costs = 0;
-  int makespan = 0;
-  std::map<TaskId, int> task_completions;  // done events by task
-  int tasks_done = 0;
-  int tasks_doubled = 0;
   NetworkStats network;
   std::vector<SimRobotResult> robots;
   /// Wall-clock seconds: the agents' planning, and the whole simulation.
@@ -73,6 +64,7 @@ struct SimResult {
   double wall_s = 0.0;
   std::int64_t core_steps = 0;
 
+  bool success() const { return verdict.success; }
   nlohmann::json toJson(const Scenario& scenario) const;
 };
 

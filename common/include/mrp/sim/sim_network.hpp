@@ -3,8 +3,9 @@
 // - every sample is delivered to every other endpoint after a seeded random delay, in order per
 //   writer and reader (a reliable reader holds later samples until a gap is repaired);
 // - a sample lost on a link (probability `loss`, or the link is down: a partition) is sent again
-//   after the repair period, until it arrives, unless the writer has written a newer sample of
-//   the same key by then (its history keeps one per key): the reader then never gets it;
+//   after the writer's next heartbeat and the reader's request, until it arrives, unless the
+//   writer has written a newer sample of the same key by then (its history keeps one per key):
+//   the reader then never gets it;
 // - market bids and declines reach only the robot they are addressed to (the inbox filter);
 // - an endpoint that joins late receives every live writer's latest sample of each key;
 // - a dead endpoint sends and receives nothing more; what it already sent still arrives, and
@@ -34,7 +35,8 @@ struct NetworkOptions {
   Duration grain = std::chrono::milliseconds(1);
   /// Probability that one transmission of a sample on one link is lost.
   double loss = 0.0;
-  /// A lost sample is sent again this much later (the reliable writer's heartbeat period).
+  /// The reliable writer's heartbeat period: a lost sample is asked for again after the next
+  /// heartbeat (a random phase of it) and sent again a round trip later.
   Duration repair = std::chrono::milliseconds(200);
   /// How long a dead writer's liveliness takes to be reported lost.
   Duration liveliness_lease = std::chrono::seconds(1);
@@ -109,6 +111,8 @@ class SimNetwork {
   };
 
   Time rounded(Time t) const;
+  /// One link's one-way delay, drawn.
+  Duration delay();
   /// Schedules the delivery of `sample` to `to`, written at `now`.
   void transmit(const std::shared_ptr<Sample>& sample, Endpoint to, Time now);
   std::uint64_t keyOf(const agent::Message& m) const;

@@ -1,0 +1,237 @@
+// The fleet's protocol in one process (mrp/sim/fleet_sim.hpp): the agent cores that the
+// robot_agent processes run, over a simulated network with seeded delay, loss, reordering,
+// partitions and kills. Properties over many seeds, each judged as mrp-run judges a run (the
+// validator for collisions, every survivor at its goal or cut off by the dead, every task done
+// exactly once). A failing seed is named in the message and replays exactly.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <random>
+
+#include "mrp/prioritized_planner.hpp"
+#include "mrp/sim/fleet_sim.hpp"
+#include "random_instances.hpp"
+
+namespace mrp {
+namespace {
+
+using sim::SimOptions;
+using sim::SimResult;
+
+/// A seeded random scenario: one of three kinds of map, `k` robots with ids 1..k.
+Scenario anyScenario(std::uint64_t seed, std::size_t k) {
+  std::mt19937_64 rng(seed);
+  Scenario s;
+  switch (seed % 3) {
+    case 0:
+      s.grid = test::randomGrid(12, 12, 0.15, rng);
+      break;
+    case 1:
+      s.grid = test::warehouseGrid(3, 2, 4);
+      break;
+    default:
+      s.grid = test::roomsGrid(3, 3, 4, rng);
+      break;
+  }
+  const Instance instance = test::randomInstance(s.grid, k, rng);
+  s.name = "random-" + std::to_string(seed);
+  for (std::size_t i = 0; i < k; ++i) {
+    const Agent& a = instance.agents[i];
+    s.robots.push_back(
+        {static_cast<RobotId>(i + 1), s.grid.pointOf(a.start), s.grid.pointOf(a.goal)});
+  }
+  s.step_ms = 200;
+  s.seed = seed;
+  return s;
+}
+
+SimOptions networkOptions(std::uint64_t seed, double loss = 0.0) {
+  SimOptions o;
+  o.network.seed = seed;
+  o.network.loss = loss;
+  std::mt19937_64 rng(seed * 31 + 7);
+  // From a LAN to a slow wireless link: the fleet must not care.
+  o.network.max_delay =
+      std::chrono::microseconds(std::uniform_int_distribution<std::int64_t>(500, 30000)(rng));
+  o.network.repair = std::chrono::milliseconds(200);
+  return o;
+}
+
+/// Robots killed at random ticks, as mrp-run --kill-random draws them.
+void addKills(SimOptions& o, const Scenario& s, std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<RobotId> ids;
+  for (const RobotSpec& r : s.robots)
+    ids.push_back(r.id);
+  std::shuffle(ids.begin(), ids.end(), rng);
+  for (std::size_t i = 0; i < count && i < ids.size(); ++i)
+    o.kills[ids[i]] = std::uniform_int_distribution<int>(1, 12)(rng);
+}
+
+/// True if prioritized planning in one process (by id) solves it: the fleet's own protocol is
+/// that, decentralized, and it is incomplete.
+bool prioritizedPlanningSolves(const Scenario& s) {
+  const Instance instance = s.instance();
+  DistanceCache distances(instance.grid);
+  return planPrioritized(instance, distances, PrioritizedOptions{}).solved();
+}
+
+/// The first scenario from `seed` on (seeds advance by 100000) that prioritized planning
+/// solves, so that a property of faults is not judged on the incompleteness of the planner.
+Scenario randomScenario(std::uint64_t seed, std::size_t k) {
+  for (;; seed += 100000) {
+    Scenario s = anyScenario(seed, k);
+    if (prioritizedPlanningSolves(s)) return s;
+  }
+}
+
+std::string describe(const SimResult& r, const Scenario& s) {
+  return r.toJson(s).dump();
+}
+
+/// Safety, whatever else happens: no two executed paths conflict, no task is done twice.
+void expectSafe(const SimResult& r, const Scenario& s, std::uint64_t seed) {
+  EXPECT_EQ(r.verdict.conflicts.size(), 0u) << "seed " << seed << ": " << describe(r, s);
+  EXPECT_EQ(r.verdict.tasks_doubled, 0) << "seed " << seed << ": " << describe(r, s);
+}
+
+/// Liveness is not yet guaranteed under kills, for late robots and for the market (prioritized
+/// planning can leave robots waiting for each other for good): those tests count the runs that
+/// did not finish and report them, and assert safety.
+void reportUnfinished(const std::vector<std::uint64_t>& seeds, int runs) {
+  if (seeds.empty()) return;
+  std::string list;
+  for (const std::uint64_t s : seeds)
+    list += " " + std::to_string(s);
+  std::cout << "unfinished: " << seeds.size() << " of " << runs << " runs (seeds" << list << ")\n";
+}
+
+void expectSuccess(const SimResult& r, const Scenario& s, std::uint64_t seed) {
+  EXPECT_EQ(r.verdict.conflicts.size(), 0u) << "seed " << seed << ": " << describe(r, s);
+  EXPECT_TRUE(r.success()) << "seed " << seed << ": " << r.verdict.failure << " " << describe(r, s);
+}
+
+TEST(FleetSim, FaultFreeFleetConvergesToTheInProcessPrioritizedPlan) {
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Scenario s = anyScenario(seed, 4 + seed % 9);
+    const Instance instance = s.instance();
+    DistanceCache distances(instance.grid);
+    const auto reference = planPrioritized(instance, distances, PrioritizedOptions{});
+    const SimResult r = sim::simulateFleet(s, networkOptions(seed));
+    EXPECT_EQ(r.verdict.conflicts.size(), 0u) << "seed " << seed;
+    if (!reference.solved()) continue;  // prioritized planning is incomplete
+    ++compared;
+    expectSuccess(r, s, seed);
+    EXPECT_EQ(r.planned_sum_of_costs, reference.sum_of_costs) << "seed " << seed;
+    EXPECT_EQ(r.verdict.sum_of_costs, reference.sum_of_costs) << "seed " << seed;
+  }
+  EXPECT_GE(compared, 50);
+}
+
+TEST(FleetSim, LossDelayAndReorderingOnlySlowTheFleetDown) {
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Scenario s = randomScenario(1000 + seed, 4 + seed % 9);
+    const SimResult r = sim::simulateFleet(s, networkOptions(seed, 0.1 * (seed % 5)));
+    expectSuccess(r, s, seed);
+  }
+}
+
+TEST(FleetSim, KilledRobotsNeverCauseACollision) {
+  std::vector<std::uint64_t> unfinished;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Scenario s = randomScenario(2000 + seed, 5 + seed % 8);
+    SimOptions o = networkOptions(seed, 0.1 * (seed % 3));
+    addKills(o, s, 1 + seed % 2, seed);
+    const SimResult r = sim::simulateFleet(s, o);
+    expectSafe(r, s, seed);
+    if (!r.success()) unfinished.push_back(seed);
+    // Every kill happened and is counted as such, not as a robot that failed to arrive.
+    if (r.final_tick >= 12) {
+      EXPECT_EQ(r.verdict.killed, static_cast<int>(o.kills.size())) << "seed " << seed;
+    }
+  }
+  reportUnfinished(unfinished, 60);
+}
+
+TEST(FleetSim, PartitionedMinorityHoldsStillAndTheFleetFinishesAfterTheHeal) {
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Scenario s = randomScenario(3000 + seed, 5 + seed % 8);
+    SimOptions o = networkOptions(seed, 0.1 * (seed % 3));
+    std::mt19937_64 rng(seed);
+    std::vector<RobotId> ids;
+    for (const RobotSpec& r : s.robots)
+      ids.push_back(r.id);
+    std::shuffle(ids.begin(), ids.end(), rng);
+    const auto cut = static_cast<long>(1 + seed % (ids.size() - 1));
+    const int from = static_cast<int>(1 + seed % 6);
+    o.partitions.push_back({{{ids.begin(), ids.begin() + cut}, {ids.begin() + cut, ids.end()}},
+                            from,
+                            from + 2 + static_cast<int>(seed % 9)});
+    const SimResult r = sim::simulateFleet(s, o);
+    expectSuccess(r, s, seed);
+  }
+}
+
+TEST(FleetSim, LateRobotsEnterTheirStartOnlyWhenItIsSafe) {
+  std::vector<std::uint64_t> unfinished;
+  int entered = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    Scenario s = randomScenario(4000 + seed, 5 + seed % 6);
+    s.robots[1].launch_tick = 2 + static_cast<int>(seed % 5);
+    s.robots[3].launch_tick = 4 + static_cast<int>(seed % 7);
+    const SimResult r = sim::simulateFleet(s, networkOptions(seed, 0.1 * (seed % 3)));
+    expectSafe(r, s, seed);
+    if (!r.success()) unfinished.push_back(seed);
+    for (const std::size_t late : {1u, 3u}) {
+      const Path& path = r.executed[late];
+      // Off the map until its launch; on the map from when it entered.
+      for (int t = 0; t < std::min<int>(s.robots[late].launch_tick, static_cast<int>(path.size()));
+           ++t)
+        EXPECT_EQ(path[static_cast<std::size_t>(t)], kNoCell) << "seed " << seed;
+      entered += !path.empty() && path.back() != kNoCell;
+    }
+  }
+  EXPECT_GT(entered, 60);
+  reportUnfinished(unfinished, 40);
+}
+
+TEST(FleetSim, MarketNeverDoesATaskTwiceUnderLossAndKills) {
+  std::vector<std::uint64_t> unfinished;
+  int done = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    Scenario s = randomScenario(5000 + seed, 4 + seed % 4);
+    std::mt19937_64 rng(seed);
+    const Instance cells = test::randomInstance(s.grid, 2 * s.robots.size(), rng);
+    for (std::size_t t = 0; t < cells.agents.size(); ++t) {
+      TaskSpec task;
+      task.id = static_cast<std::uint32_t>(t);
+      if (t % 2 == 0) task.pickup = s.grid.pointOf(cells.agents[t].start);
+      task.goal = s.grid.pointOf(cells.agents[t].goal);
+      task.release_tick = t % 3 == 0 ? static_cast<int>(t) : 0;
+      s.tasks.push_back(task);
+    }
+    SimOptions o = networkOptions(seed, 0.1 * (seed % 4));
+    if (seed % 2 == 0) addKills(o, s, 1, seed);
+    const SimResult r = sim::simulateFleet(s, o);
+    expectSafe(r, s, seed);
+    if (!r.success()) unfinished.push_back(seed);
+    done += r.verdict.tasks_done;
+  }
+  EXPECT_GT(done, 100);
+  reportUnfinished(unfinished, 40);
+}
+
+TEST(FleetSim, ASeedReplaysExactly) {
+  const Scenario s = randomScenario(77, 10);
+  SimOptions o = networkOptions(77, 0.2);
+  addKills(o, s, 2, 77);
+  const SimResult a = sim::simulateFleet(s, o);
+  const SimResult b = sim::simulateFleet(s, o);
+  EXPECT_EQ(a.executed, b.executed);
+  EXPECT_EQ(a.network.deliveries, b.network.deliveries);
+  EXPECT_EQ(a.core_steps, b.core_steps);
+}
+
+}  // namespace
+}  // namespace mrp
