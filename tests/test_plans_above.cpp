@@ -2,6 +2,8 @@
 // are a fixed point of prioritized planning, read from the reservations' bases.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "mrp/fleet_view.hpp"
 
 namespace mrp {
@@ -16,6 +18,7 @@ PeerView peer(RobotId id, std::uint32_t version, Basis basis) {
   p.priority = {id, id};
   p.plans[version] = TimedPath{0, {0}};
   p.latest_basis = std::move(basis);
+  p.latest_basis_fingerprint = basisFingerprint(p.latest_basis);
   p.reported_latest_version = version;
   return p;
 }
@@ -24,7 +27,10 @@ bool finalAbove(const std::vector<PeerView>& peers, RobotId below) {
   std::vector<const PeerView*> view;
   for (const PeerView& p : peers)
     view.push_back(&p);
-  return plansAboveAreFinal(view, {below, below});
+  const bool exact = plansAboveAreFinal(view, {below, below});
+  // The agents decide by fingerprints: always the same answer.
+  EXPECT_EQ(plansAboveAreFinalByFingerprint(view, {below, below}), exact);
+  return exact;
 }
 
 TEST(PlansAbove, FinalWhenEachWasMadeAgainstTheCurrentPlansAboveIt) {
@@ -57,6 +63,39 @@ TEST(PlansAbove, OnlyLiveRobotsAboveCount) {
   // Robots at or below us may hold anything.
   EXPECT_TRUE(finalAbove({peer(1, 3, {}), peer(5, 1, {})}, 4));
   EXPECT_FALSE(finalAbove({peer(1, 3, {}), peer(5, 1, {})}, 6));
+}
+
+TEST(PlansAbove, FingerprintsDecideAsTheBasesThemselves) {
+  // Random fleets where each basis is right, or off by one entry: both rules agree every time.
+  std::mt19937_64 rng(5);
+  int finals = 0;
+  for (int run = 0; run < 2000; ++run) {
+    const int n = std::uniform_int_distribution<int>(1, 8)(rng);
+    std::vector<PeerView> peers;
+    Basis above;
+    for (RobotId id = 1; id <= static_cast<RobotId>(n); ++id) {
+      const std::uint32_t version = std::uniform_int_distribution<std::uint32_t>(1, 3)(rng);
+      Basis basis = above;
+      switch (std::uniform_int_distribution<int>(0, 9)(rng)) {
+        case 0:
+          if (!basis.empty()) basis.erase(basis.begin());
+          break;
+        case 1:
+          if (!basis.empty()) ++basis.begin()->second;
+          break;
+        case 2:
+          basis[id + 20] = 1;
+          break;
+        default:
+          break;
+      }
+      peers.push_back(peer(id, version, basis));
+      above[id] = version;
+    }
+    finals += finalAbove(peers, static_cast<RobotId>(n + 1));
+  }
+  EXPECT_GT(finals, 100);
+  EXPECT_LT(finals, 1900);
 }
 
 }  // namespace

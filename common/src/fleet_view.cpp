@@ -68,6 +68,34 @@ bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const Priorit
   return true;
 }
 
+std::uint64_t basisEntryFingerprint(RobotId robot, std::uint32_t version) {
+  // splitmix64 of the pair.
+  std::uint64_t z = (static_cast<std::uint64_t>(robot) << 32 | version) + 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+bool plansAboveAreFinalByFingerprint(const std::vector<const PeerView*>& peers,
+                                     const PriorityKey& below) {
+  std::vector<const PeerView*> above;
+  for (const PeerView* p : peers) {
+    if (!p->alive || !(p->priority < below) || p->plans.empty()) continue;
+    if (p->reported_latest_version > p->latestVersion()) return false;  // a newer one is coming
+    above.push_back(p);
+  }
+  std::sort(above.begin(), above.end(),
+            [](const PeerView* a, const PeerView* b) { return a->priority < b->priority; });
+  std::uint64_t fingerprint = 0;
+  std::size_t count = 0;
+  for (const PeerView* p : above) {
+    if (p->latest_basis.size() != count || p->latest_basis_fingerprint != fingerprint) return false;
+    fingerprint += basisEntryFingerprint(p->id, p->latestVersion());
+    ++count;
+  }
+  return true;
+}
+
 namespace {
 
 /// Visits of a plan to one cell: maximal runs of consecutive steps in it.

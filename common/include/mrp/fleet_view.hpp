@@ -78,6 +78,8 @@ struct PeerView {
   /// The higher-priority plan versions that latestPlan() was made against (its reservation's
   /// basis). Only the latest plan's is kept: plans are pruned from the oldest, never the latest.
   std::map<RobotId, std::uint32_t> latest_basis;
+  /// A fingerprint of latest_basis (mrp::basisFingerprint), kept with it.
+  std::uint64_t latest_basis_fingerprint = 0;
   // Latest state report (tick -1: sent before the epoch).
   bool has_state = false;
   Time last_heard{};
@@ -124,12 +126,27 @@ struct PeerView {
   std::vector<std::pair<std::uint32_t, const TimedPath*>> candidatePlans() const;
 };
 
+/// An order-independent 64-bit fingerprint of a set of (robot, plan version) pairs: the sum of a
+/// strong mix of each pair. Two different sets share one with probability about 2^-64.
+std::uint64_t basisEntryFingerprint(RobotId robot, std::uint32_t version);
+template <class Map>
+std::uint64_t basisFingerprint(const Map& basis) {
+  std::uint64_t f = 0;
+  for (const auto& [robot, version] : basis)
+    f += basisEntryFingerprint(robot, version);
+  return f;
+}
+
 /// True when the plans of the live robots above `below` are final: each was made against
 /// exactly the latest plans that `peers` holds of the live robots above it, and none reports a
 /// plan newer than the one held. None of them then has a reason to change, so a robot below may
 /// replan once against them; decided from their reservations alone, without news rippling
 /// down the priority order robot by robot.
 bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below);
+/// The same decision in time linear in the robots above (after sorting them), comparing each
+/// basis by its fingerprint instead of entry by entry (which made it quadratic).
+bool plansAboveAreFinalByFingerprint(const std::vector<const PeerView*>& peers,
+                                     const PriorityKey& below);
 
 /// This robot's own plan as the execution rule needs it.
 struct OwnPlan {

@@ -1,5 +1,7 @@
 #include "mrp/agent/peer_table.hpp"
 
+#include <algorithm>
+
 namespace mrp::agent {
 
 PeerTable::PeerTable(RobotId self, const FleetIds& fleet, PriorityKey self_priority)
@@ -27,9 +29,29 @@ const PeerView* PeerTable::find(RobotId id) const {
   return const_cast<PeerTable*>(this)->find(id);
 }
 
+namespace {
+
+constexpr std::uint64_t kDenseWriters = 1 << 16;
+
+}  // namespace
+
+void PeerTable::noteWriter(std::uint64_t writer, RobotId id) {
+  if (writer >= kDenseWriters) {
+    other_writers_[writer] = id;
+    return;
+  }
+  if (writer >= writer_robot_.size()) {
+    writer_robot_.resize(writer + 1);
+    writer_known_.resize(writer + 1);
+  }
+  writer_robot_[writer] = id;
+  writer_known_[writer] = true;
+}
+
 std::optional<RobotId> PeerTable::robotOfWriter(std::uint64_t writer) const {
-  const auto it = writers_.find(writer);
-  if (it == writers_.end()) return std::nullopt;
+  if (writer < writer_robot_.size() && writer_known_[writer]) return writer_robot_[writer];
+  const auto it = other_writers_.find(writer);
+  if (it == other_writers_.end()) return std::nullopt;
   return it->second;
 }
 
@@ -54,15 +76,18 @@ void PeerTable::reindex(RobotId id) {
   if (next_cell_[k] == next) return;
   if (next_cell_[k] != kNoCell) {
     auto old = by_next_cell_.find(next_cell_[k]);
-    old->second.erase(id);
+    std::erase(old->second, id);
     if (old->second.empty()) by_next_cell_.erase(old);
   }
   next_cell_[k] = next;
-  if (next != kNoCell) by_next_cell_[next].insert(id);
+  if (next != kNoCell) {
+    std::vector<RobotId>& ids = by_next_cell_[next];
+    ids.insert(std::lower_bound(ids.begin(), ids.end(), id), id);
+  }
 }
 
-const std::set<RobotId>& PeerTable::enteringNext(Cell cell) const {
-  static const std::set<RobotId> none;
+const std::vector<RobotId>& PeerTable::enteringNext(Cell cell) const {
+  static const std::vector<RobotId> none;
   const auto it = by_next_cell_.find(cell);
   return it == by_next_cell_.end() ? none : it->second;
 }
@@ -78,7 +103,7 @@ void PeerTable::refreshHigherView() const {
     higher_versions_ = std::move(versions);
     ++higher_stamp_;
   }
-  higher_final_ = plansAboveAreFinal(view_, self_priority_);
+  higher_final_ = plansAboveAreFinalByFingerprint(view_, self_priority_);
   higher_dirty_ = false;
 }
 

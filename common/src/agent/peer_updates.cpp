@@ -10,6 +10,7 @@ bool recordReservation(PeerView& peer, const ReservationMsg& r, std::size_t max_
     peer.latest_basis.clear();
     for (const auto& [robot, version] : r.basis)
       peer.latest_basis[robot] = version;
+    peer.latest_basis_fingerprint = basisFingerprint(peer.latest_basis);
   }
   while (peer.plans.size() > max_versions)
     peer.plans.erase(peer.plans.begin());

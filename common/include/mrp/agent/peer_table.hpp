@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_map>
 #include <vector>
 
 #include "mrp/agent/fleet_ids.hpp"
@@ -31,8 +32,8 @@ class PeerTable {
   /// Every peer, for the execution rule (mrp/fleet_view.hpp).
   const std::vector<const PeerView*>& view() const { return view_; }
 
-  /// The transport told us which robot a writer speaks for (its first valid sample).
-  void noteWriter(std::uint64_t writer, RobotId id) { writers_[writer] = id; }
+  /// The transport told us which robot a writer speaks for (a valid sample of it).
+  void noteWriter(std::uint64_t writer, RobotId id);
   std::optional<RobotId> robotOfWriter(std::uint64_t writer) const;
 
   /// Robot `id`'s plans or liveness changed: the planner checks it again.
@@ -55,7 +56,7 @@ class PeerTable {
   /// Robot `id`'s plans or progress changed: index where its executed plan goes next.
   void reindex(RobotId id);
   /// The robots whose executed plan's next step enters `cell` (sorted by id).
-  const std::set<RobotId>& enteringNext(Cell cell) const;
+  const std::vector<RobotId>& enteringNext(Cell cell) const;
 
   /// Every cell a dead robot may hold, less `except` (the cell we stand in: not theirs).
   std::vector<Cell> deadCells(Cell except) const;
@@ -68,10 +69,14 @@ class PeerTable {
   PriorityKey self_priority_;
   std::vector<PeerView> peers_;
   std::vector<const PeerView*> view_;
-  std::map<std::uint64_t, RobotId> writers_;
+  // Writer identities are small numbers (the transports number them): robot by writer, and
+  // the rare large one in a map.
+  std::vector<RobotId> writer_robot_;
+  std::vector<bool> writer_known_;
+  std::map<std::uint64_t, RobotId> other_writers_;
   std::set<RobotId> changed_;
   std::vector<Cell> next_cell_;  // by position in peers_
-  std::map<Cell, std::set<RobotId>> by_next_cell_;
+  std::unordered_map<Cell, std::vector<RobotId>> by_next_cell_;
   mutable std::map<RobotId, std::uint32_t> higher_versions_;
   mutable bool higher_final_ = false;
   mutable bool higher_dirty_ = true;

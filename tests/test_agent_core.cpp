@@ -1,0 +1,286 @@
+// The agent core's parts without DDS and without a clock (mrp/agent/): failure detection with
+// quorum and dead reports, acknowledged plan switches, the execution gate, the reservation
+// table a robot plans against, and the whole core driven by hand.
+#include <gtest/gtest.h>
+
+#include "mrp/agent/agent_core.hpp"
+#include "mrp/agent/execution_gate.hpp"
+#include "mrp/agent/failure_detector.hpp"
+#include "mrp/agent/peer_updates.hpp"
+#include "mrp/agent/plan_switch.hpp"
+#include "mrp/agent/reservation_builder.hpp"
+
+namespace mrp::agent {
+namespace {
+
+using std::chrono::milliseconds;
+
+const Time t0 = Time(std::chrono::seconds(1767225600));
+
+/// A state sample of robot `id` at `tick` in `cell`, having seen `seen`.
+StateMsg state(RobotId id, int tick, Cell cell, std::vector<std::pair<RobotId, SeenOf>> seen = {},
+               std::uint32_t executing = 0, int step = -1) {
+  StateMsg s;
+  s.robot = id;
+  s.tick = tick;
+  s.cell = cell;
+  s.plan_version = executing;
+  s.latest_plan_version = executing;
+  s.step_index = step;
+  auto list = std::make_shared<SeenList>();
+  list->entries = std::move(seen);
+  s.seen = std::move(list);
+  return s;
+}
+
+class Detector : public ::testing::Test {
+ protected:
+  // Robot 1 of a fleet of 5; the lease on states is 1 s (three before the start).
+  FleetIds fleet_{{1, 2, 3, 4, 5}};
+  PeerTable peers_{1, fleet_, {0, 1}};
+  FailureDetector detector_{1, 5, milliseconds(1000)};
+
+  void hear(RobotId id, Time at, std::vector<std::pair<RobotId, SeenOf>> seen = {}) {
+    recordState(peers_.peer(id), state(id, 3, static_cast<Cell>(id), std::move(seen)), at);
+  }
+};
+
+TEST_F(Detector, APeerSilentForALeaseIsDeadWhileTheMajorityIsHeard) {
+  for (RobotId id = 2; id <= 5; ++id)
+    hear(id, t0);
+  EXPECT_TRUE(detector_.detect(peers_, t0, true).empty());
+  for (RobotId id = 2; id <= 4; ++id)
+    hear(id, t0 + milliseconds(900));
+  EXPECT_TRUE(detector_.detect(peers_, t0 + milliseconds(999), true).empty());
+  EXPECT_EQ(detector_.detect(peers_, t0 + milliseconds(1001), true), std::vector<RobotId>{5});
+  EXPECT_FALSE(peers_.find(5)->alive);
+  EXPECT_TRUE(peers_.changed().count(5));
+}
+
+TEST_F(Detector, TheMinorityOfAPartitionDeclaresNobodyDead) {
+  // We hear robot 2 only: 2 of 5 is no majority, so robots 3-5 may be alive on the other side.
+  for (RobotId id = 2; id <= 5; ++id)
+    hear(id, t0);
+  hear(2, t0 + milliseconds(1500));
+  EXPECT_FALSE(detector_.hearsMajority(peers_, t0 + milliseconds(1600), true));
+  EXPECT_TRUE(detector_.detect(peers_, t0 + milliseconds(5000), true).empty());
+  for (RobotId id = 3; id <= 5; ++id)
+    EXPECT_TRUE(peers_.find(id)->alive);
+}
+
+TEST_F(Detector, BeforeTheStartTheLeaseIsLonger) {
+  // Three leases (and at least 2 s + 100 ms a robot).
+  for (RobotId id = 2; id <= 5; ++id)
+    hear(id, t0);
+  EXPECT_TRUE(detector_.detect(peers_, t0, false).empty());
+  for (RobotId id = 2; id <= 4; ++id)
+    hear(id, t0 + milliseconds(2500));
+  EXPECT_TRUE(detector_.detect(peers_, t0 + milliseconds(2900), false).empty());
+  EXPECT_EQ(detector_.detect(peers_, t0 + milliseconds(3100), false), std::vector<RobotId>{5});
+}
+
+TEST_F(Detector, ADeathWaitsForTheReportOfAPeerWithMoreNewsOfIt) {
+  // Robot 2 saw robot 5 executing plan 1 at step 4; we last heard it before it started.
+  for (RobotId id = 2; id <= 5; ++id)
+    hear(id, t0);
+  EXPECT_TRUE(detector_.detect(peers_, t0, true).empty());
+  const Time later = t0 + milliseconds(1500);
+  for (RobotId id = 3; id <= 4; ++id)
+    hear(id, later);
+  hear(2, later, {{5, SeenOf{1, 1, 4}}});
+  EXPECT_TRUE(detector_.detect(peers_, later, true).empty());
+  EXPECT_TRUE(detector_.deathsAwaitingReports().count(5));
+  // Its report comes: robot 5 may be in cells 7 or 8.
+  peers_.peer(5).reported_dead[2] = {SeenOf{1, 1, 4}, {7, 8}};
+  EXPECT_EQ(detector_.detect(peers_, later, true), std::vector<RobotId>{5});
+  const std::vector<Cell> dead = peers_.find(5)->deadCells();
+  EXPECT_NE(std::find(dead.begin(), dead.end(), 8), dead.end());
+}
+
+TEST_F(Detector, SilentPeersAreReportedAfterHalfALeaseAndOnlyWhenThatChanges) {
+  for (RobotId id = 2; id <= 5; ++id)
+    hear(id, t0);
+  for (RobotId id = 2; id <= 4; ++id)
+    hear(id, t0 + milliseconds(400));
+  EXPECT_FALSE(detector_.report(peers_, t0 + milliseconds(450), true));
+  const auto report = detector_.report(peers_, t0 + milliseconds(600), true);
+  ASSERT_TRUE(report);
+  ASSERT_EQ(report->dead.size(), 1u);
+  EXPECT_EQ(report->dead[0].robot, 5u);
+  EXPECT_FALSE(detector_.report(peers_, t0 + milliseconds(700), true));  // nothing new
+}
+
+TEST(PlanSwitchTest, ANewPlanIsExecutedOnlyOnceEveryLivePeerHoldsIt) {
+  const FleetIds fleet({1, 2, 3});
+  PeerTable peers(1, fleet, {0, 1});
+  PlanSwitch plans;
+  const OwnPlan& p = plans.propose(OwnPlan{1, {0, 1}, 0, TimedPath{0, {0, 1, 2}}});
+  EXPECT_EQ(p.version, 1u);
+  // Peers never heard of do not count; a heard peer must acknowledge.
+  EXPECT_TRUE(plans.acknowledgedByAll(peers, 1, 1));
+  recordState(peers.peer(2), state(2, -1, 5), t0);
+  EXPECT_FALSE(plans.switchIfAcknowledged(peers, 1));
+  recordState(peers.peer(2), state(2, -1, 5, {{1, SeenOf{1, 0, -1}}}), t0);
+  recordState(peers.peer(3), state(3, -1, 6), t0);
+  EXPECT_FALSE(plans.switchIfAcknowledged(peers, 1));
+  peers.peer(3).alive = false;  // a dead peer is not waited for
+  EXPECT_TRUE(plans.switchIfAcknowledged(peers, 1));
+  ASSERT_TRUE(plans.executing());
+  EXPECT_EQ(plans.executing()->version, 1u);
+  EXPECT_FALSE(plans.pending());
+}
+
+TEST(ExecutionGateTest, AMoveWaitsForPrecedenceAndPlannedWaitsCostNoTime) {
+  // Corridor 0-1-2-3; a peer in cell 2 leaves it at tick 1; we plan to wait, then enter 2.
+  const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1, 1, 2, 3}}};
+  PeerView leader;
+  leader.id = 2;
+  leader.priority = {0, 2};
+  leader.has_state = true;
+  leader.plans[1] = TimedPath{0, {2, 2, 3}};
+  leader.executing_version = 1;
+  leader.step_index = 0;
+  leader.cell = 2;
+  leader.setSeen({{1, SeenOf{1, 1, 0}}});
+  Progress progress;
+  progress.cell = 0;
+  std::optional<MoveBlock> block;
+  EXPECT_TRUE(tryAdvance(progress, own, 1, {&leader}, 2, false, block));  // to cell 1
+  EXPECT_EQ(progress.cell, 1);
+  // At tick 3 the planned wait at 1 (step 2) is due already: the move to 2 is considered, and
+  // blocked while the leader is reported in 2.
+  EXPECT_FALSE(tryAdvance(progress, own, 3, {&leader}, 2, false, block));
+  ASSERT_TRUE(block);
+  EXPECT_EQ(block->reason, "occupied");
+  EXPECT_EQ(progress.step, 2);
+  leader.step_index = 2;
+  leader.cell = 3;
+  leader.setSeen({{1, SeenOf{1, 1, 2}}});
+  EXPECT_FALSE(tryAdvance(progress, own, 3, {&leader}, 2, true, block));  // the tick is over
+  EXPECT_EQ(block->reason, "late: the tick was over");
+  EXPECT_TRUE(tryAdvance(progress, own, 3, {&leader}, 2, false, block));
+  EXPECT_EQ(progress.cell, 2);
+}
+
+TEST(ExecutionGateTest, ALateRobotEntersItsStartOnlyWhenNobodyIsThere) {
+  const OwnPlan own{1, {0, 1}, 1, TimedPath{4, {5, 6}}};
+  PeerView other;
+  other.id = 2;
+  other.has_state = true;
+  other.cell = 5;
+  other.setSeen({{1, SeenOf{1, 1, -1}}});
+  Progress progress;
+  progress.entered = false;
+  progress.cell = kNoCell;
+  std::optional<MoveBlock> block;
+  EXPECT_FALSE(tryAdvance(progress, own, 3, {&other}, 2, false, block));  // before its tick
+  EXPECT_FALSE(tryAdvance(progress, own, 4, {&other}, 2, false, block));
+  EXPECT_EQ(block->reason, "occupied");
+  other.cell = 7;
+  EXPECT_TRUE(tryAdvance(progress, own, 4, {&other}, 2, false, block));
+  EXPECT_TRUE(progress.entered);
+  EXPECT_EQ(progress.cell, 5);
+}
+
+TEST(ReservationBuilderTest, PlansAboveTheDeadAndLowerStartsAreReserved) {
+  const Grid grid(5, 1, std::vector<std::uint8_t>(5, 1));
+  const FleetIds fleet({1, 2, 3, 4});
+  PeerTable peers(2, fleet, {0, 2});
+  PeerView& above = peers.peer(1);
+  above.priority = {0, 1};
+  above.plans[1] = TimedPath{0, {0, 1, 2}};
+  PeerView& below = peers.peer(3);
+  below.priority = {0, 3};
+  below.plans[1] = TimedPath{0, {4, 3}};
+  PeerView& dead = peers.peer(4);
+  dead.alive = false;
+  dead.cell = 3;
+  ReservationRequest request;
+  request.self = {0, 2};
+  request.avoid_lower_priority_starts = true;
+  const ReservationTable table = buildReservations(grid, peers, request);
+  EXPECT_FALSE(table.vertexFree(1, 1));  // robot 1's plan
+  EXPECT_TRUE(table.blockedForever(2));  // robot 1 stays at its goal
+  EXPECT_TRUE(table.blockedForever(3));  // where the dead robot may be
+  EXPECT_TRUE(table.blockedForever(4));  // robot 3's start (RPP)
+  request.avoid_lower_priority_starts = false;
+  EXPECT_FALSE(buildReservations(grid, peers, request).blockedForever(4));
+}
+
+/// Two cores wired by hand: every output of one is given to the other at once.
+class TwoRobots : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // A corridor of 9 cells with a passing bay below cell 5: the robots swap ends.
+    scenario_.grid = Grid(9, 2, {1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0});
+    scenario_.robots = {{1, {0, 0}, {8, 0}}, {2, {8, 0}, {0, 0}}};
+    scenario_.step_ms = 100;
+    AgentOptions o;
+    o.plan_time_limit_s = 0.0;
+    a_ = std::make_unique<AgentCore>(scenario_, 1, o, t0);
+    b_ = std::make_unique<AgentCore>(scenario_, 2, o, t0);
+  }
+
+  /// Steps both until `until`, every millisecond, passing messages; returns robot 1's outputs.
+  void runUntil(Time until) {
+    for (; now_ < until; now_ += milliseconds(1)) {
+      for (auto [self, other] : {std::pair{a_.get(), b_.get()}, std::pair{b_.get(), a_.get()}}) {
+        self->step(now_);
+        for (const Output& o : self->takeOutput()) {
+          if (const auto* m = std::get_if<Message>(&o))
+            other->receive(*m, {self->id(), false}, now_);
+          if (const auto* t = std::get_if<ExecutedTick>(&o); t && self == a_.get())
+            executed_a_.push_back(*t);
+        }
+      }
+    }
+  }
+
+  void go(Time epoch) {
+    const ControlMsg go{ControlCommand::Go, unixMs(epoch)};
+    a_->receive(go, {100, false}, now_);
+    b_->receive(go, {100, false}, now_);
+  }
+
+  Scenario scenario_;
+  std::unique_ptr<AgentCore> a_, b_;
+  Time now_ = t0;
+  std::vector<ExecutedTick> executed_a_;
+};
+
+TEST_F(TwoRobots, TheyAgreeOnPlansBeforeTheStartAndSwapThroughTheBay) {
+  runUntil(t0 + milliseconds(3000));
+  ASSERT_TRUE(a_->plans().executing());
+  ASSERT_TRUE(b_->plans().executing());
+  EXPECT_TRUE(a_->peers().find(2)->settled);
+  EXPECT_FALSE(firstConflict(a_->plans().executing()->path, b_->plans().executing()->path, 0));
+  go(now_ + milliseconds(500));
+  runUntil(now_ + milliseconds(500 + 30 * 100));
+  EXPECT_TRUE(a_->arrived());
+  EXPECT_TRUE(b_->arrived());
+  ASSERT_FALSE(executed_a_.empty());
+  EXPECT_EQ(executed_a_.back().cell, 8);
+  EXPECT_EQ(a_->stats().rejected_samples, 0);
+}
+
+TEST_F(TwoRobots, ForgedAndImplausibleSamplesAreRejectedAndCounted) {
+  a_->receive(state(1, -1, 0), {7, false}, t0);                     // our id from a writer not ours
+  a_->receive(state(2, -1, 99), {8, false}, t0);                    // a cell outside the map
+  a_->receive(state(9, -1, 0), {9, false}, t0);                     // a stranger
+  a_->receive(ControlMsg{ControlCommand::Go, 5}, {10, false}, t0);  // an epoch in 1970
+  const auto& why = a_->stats().rejected_by_reason;
+  EXPECT_EQ(why.at("forged own id"), 1);
+  EXPECT_EQ(why.at("cell outside the map or blocked"), 1);
+  EXPECT_EQ(why.at("unknown robot id"), 1);
+  EXPECT_EQ(why.at("implausible epoch"), 1);
+  EXPECT_FALSE(a_->clock());
+}
+
+TEST_F(TwoRobots, StopEndsTheRobot) {
+  EXPECT_FALSE(a_->finished());
+  a_->receive(ControlMsg{ControlCommand::Stop, 0}, {10, false}, t0);
+  EXPECT_TRUE(a_->finished());
+}
+
+}  // namespace
+}  // namespace mrp::agent
