@@ -70,10 +70,10 @@ int run(const Options& opt) {
   pc.max_robots = static_cast<int>(n) + 8;
   if (n + 1 <= 110) pc.participant_id = static_cast<int>(n) + 1;  // after the robots' ids
   mrp::dds::Participant participant(pc);
-  auto* plans_writer = participant.createWriter(mrp::dds::kCoordinatedPlanTopic);
+  const auto plans_writer = participant.createWriter<mrp::msg::CoordinatedPlan>();
   Inbox inbox;
   mrp::dds::Subscription<mrp::msg::PlanRequest> requests(
-      participant, mrp::dds::kPlanRequestTopic, [&](const auto& r, const auto&) {
+      participant, [&](const auto& r, const auto&) {
         std::lock_guard lock(inbox.mutex);
         if (mrp::dds::checkPlanRequest(r, limits)) {
           ++inbox.rejected;
@@ -83,13 +83,12 @@ int run(const Options& opt) {
         inbox.requests[r.robot_id()] = r;
         inbox.changed.notify_all();
       });
-  mrp::dds::Subscription<mrp::msg::Control> control(participant, mrp::dds::kControlTopic,
-                                                    [&](const auto& c, const auto&) {
-                                                      if (c.command() != mrp::msg::STOP) return;
-                                                      std::lock_guard lock(inbox.mutex);
-                                                      inbox.stop = true;
-                                                      inbox.changed.notify_all();
-                                                    });
+  mrp::dds::Subscription<mrp::msg::Control> control(participant, [&](const auto& c, const auto&) {
+    if (c.command() != mrp::msg::STOP) return;
+    std::lock_guard lock(inbox.mutex);
+    inbox.stop = true;
+    inbox.changed.notify_all();
+  });
   const auto stopped = [&] { return inbox.stop || g_stop.load(); };
   const auto poll = std::chrono::milliseconds(100);  // signals cannot notify a condition
 
@@ -135,7 +134,7 @@ int run(const Options& opt) {
       plan.sum_of_costs(result.plan.sum_of_costs);
       const mrp::Path& path = result.plan.paths[i];
       plan.cells(std::vector<std::int32_t>(path.begin(), path.end()));
-      plans_writer->write(&plan);
+      plans_writer.write(plan);
     }
     say("published " + std::to_string(instance.agents.size()) + " plans, sum of costs " +
         std::to_string(result.plan.sum_of_costs) + ", makespan " +

@@ -61,41 +61,38 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
     };
   }
   participant_ = std::make_unique<dds::Participant>(pc);
-  reservation_writer_ = participant_->createWriter(dds::kReservationTopic);
-  state_writer_ = participant_->createWriter(dds::kStateTopic);
-  dead_report_writer_ = participant_->createWriter(dds::kDeadReportTopic);
+  reservation_writer_ = participant_->createWriter<mrp::msg::Reservation>();
+  state_writer_ = participant_->createWriter<mrp::msg::RobotState>();
+  dead_report_writer_ = participant_->createWriter<mrp::msg::DeadReport>();
   // Every writer before the first reader: a sample may arrive (and the core answer it) as soon
   // as a reader exists.
   if (config_.coordinated)
-    plan_request_writer_ = participant_->createWriter(dds::kPlanRequestTopic);
-  if (!scenario.tasks.empty()) market_writer_ = participant_->createWriter(dds::kMarketTopic);
-  for (auto* w : {reservation_writer_, state_writer_, dead_report_writer_, plan_request_writer_,
-                  market_writer_}) {
-    if (w != nullptr) own_writers_.insert(w->get_instance_handle());
-  }
+    plan_request_writer_ = participant_->createWriter<mrp::msg::PlanRequest>();
+  if (!scenario.tasks.empty())
+    market_writer_ = participant_->createWriter<mrp::msg::MarketMessage>();
+  own_writers_ = {reservation_writer_.handle(), state_writer_.handle(),
+                  dead_report_writer_.handle()};
+  if (plan_request_writer_) own_writers_.insert(plan_request_writer_.handle());
+  if (market_writer_) own_writers_.insert(market_writer_.handle());
   const auto lost = [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); };
   reservation_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
-      *participant_, dds::kReservationTopic,
-      [this](const auto& r, const auto& w) { onSample(r, w); }, lost);
+      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); }, lost);
   state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
-      *participant_, dds::kStateTopic, [this](const auto& s, const auto& w) { onSample(s, w); },
-      lost);
+      *participant_, [this](const auto& s, const auto& w) { onSample(s, w); }, lost);
   dead_report_sub_ = std::make_unique<dds::Subscription<mrp::msg::DeadReport>>(
-      *participant_, dds::kDeadReportTopic,
-      [this](const auto& r, const auto& w) { onSample(r, w); });
+      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
   if (config_.coordinated) {
     coordinated_sub_ = std::make_unique<dds::Subscription<mrp::msg::CoordinatedPlan>>(
-        *participant_, dds::kCoordinatedPlanTopic,
-        [this](const auto& p, const auto& w) { onSample(p, w); });
+        *participant_, [this](const auto& p, const auto& w) { onSample(p, w); });
   }
   if (!scenario.tasks.empty()) {
     // Bids and declines reach us only when addressed to us (mrp/dds/market_inbox_filter.hpp).
     market_sub_ = std::make_unique<dds::Subscription<mrp::msg::MarketMessage>>(
-        *participant_, dds::kMarketTopic, [this](const auto& m, const auto& w) { onSample(m, w); },
+        *participant_, [this](const auto& m, const auto& w) { onSample(m, w); },
         dds::Subscription<mrp::msg::MarketMessage>::LostCallback{}, config_.robot);
   }
   control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
-      *participant_, dds::kControlTopic, [this](const auto& c, const auto& w) { onSample(c, w); });
+      *participant_, [this](const auto& c, const auto& w) { onSample(c, w); });
 }
 
 RobotAgent::~RobotAgent() {
@@ -155,16 +152,16 @@ void RobotAgent::publish(const Message& m) {
   std::visit(
       [&](const auto& msg) {
         using T = std::decay_t<decltype(msg)>;
-        auto wire = dds::toWire(msg);
-        eprosima::fastdds::dds::DataWriter* writer = nullptr;
-        if constexpr (std::is_same_v<T, ReservationMsg>) writer = reservation_writer_;
-        if constexpr (std::is_same_v<T, StateMsg>) writer = state_writer_;
-        if constexpr (std::is_same_v<T, DeadReportMsg>) writer = dead_report_writer_;
-        if constexpr (std::is_same_v<T, PlanRequestMsg>) writer = plan_request_writer_;
-        if constexpr (std::is_same_v<T, MarketMessage>) writer = market_writer_;
         // The core sends only what this robot's mode has a writer for.
-        if (writer == nullptr) throw std::logic_error("no writer for a message the core sent");
-        writer->write(&wire);
+        const auto send = [&](const auto& writer) {
+          if (!writer) throw std::logic_error("no writer for a message the core sent");
+          writer.write(dds::toWire(msg));
+        };
+        if constexpr (std::is_same_v<T, ReservationMsg>) send(reservation_writer_);
+        if constexpr (std::is_same_v<T, StateMsg>) send(state_writer_);
+        if constexpr (std::is_same_v<T, DeadReportMsg>) send(dead_report_writer_);
+        if constexpr (std::is_same_v<T, PlanRequestMsg>) send(plan_request_writer_);
+        if constexpr (std::is_same_v<T, MarketMessage>) send(market_writer_);
       },
       m);
 }

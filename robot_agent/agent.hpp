@@ -72,11 +72,11 @@ class RobotAgent {
 
   AgentConfig config_;
   std::unique_ptr<dds::Participant> participant_;
-  eprosima::fastdds::dds::DataWriter* reservation_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* state_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* dead_report_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* plan_request_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* market_writer_ = nullptr;
+  dds::Writer<mrp::msg::Reservation> reservation_writer_;
+  dds::Writer<mrp::msg::RobotState> state_writer_;
+  dds::Writer<mrp::msg::DeadReport> dead_report_writer_;
+  dds::Writer<mrp::msg::PlanRequest> plan_request_writer_;
+  dds::Writer<mrp::msg::MarketMessage> market_writer_;
   std::unique_ptr<dds::Subscription<mrp::msg::Reservation>> reservation_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::RobotState>> state_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::DeadReport>> dead_report_sub_;

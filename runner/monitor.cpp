@@ -31,15 +31,15 @@ Monitor::Monitor(const ResolvedRun& run)
     peers_[r.id].id = r.id;
   }
   fleet_ = agent::FleetIds(std::move(ids));
-  control_ = participant_.createWriter(dds::kControlTopic);
+  control_ = participant_.createWriter<msg::Control>();
   reservations_ = std::make_unique<dds::Subscription<msg::Reservation>>(
-      participant_, dds::kReservationTopic, [this](const auto& r, const auto&) {
+      participant_, [this](const auto& r, const auto&) {
         std::lock_guard lock(mutex_);
         if (dds::checkReservation(r, limits_, -1)) return void(++rejected_);
         dds::recordReservation(peers_.at(r.robot_id()), r);
       });
   states_ = std::make_unique<dds::Subscription<msg::RobotState>>(
-      participant_, dds::kStateTopic, [this](const auto& s, const auto&) {
+      participant_, [this](const auto& s, const auto&) {
         std::lock_guard lock(mutex_);
         if (dds::checkState(s, limits_, -1)) return void(++rejected_);
         dds::recordState(peers_.at(s.robot_id()), s);
@@ -60,13 +60,13 @@ void Monitor::go(Time epoch) {
   msg::Control go;
   go.command(msg::GO);
   go.epoch_ms(unixMs(epoch));
-  control_->write(&go);
+  control_.write(go);
 }
 
 void Monitor::stop() {
   msg::Control stop;
   stop.command(msg::STOP);
-  control_->write(&stop);
+  control_.write(stop);
 }
 
 }  // namespace mrp::runner

@@ -44,7 +44,7 @@ class Monitor {
   FleetPeers peers_;
   std::int64_t rejected_ = 0;
   dds::Participant participant_;
-  eprosima::fastdds::dds::DataWriter* control_ = nullptr;
+  dds::Writer<msg::Control> control_;
   std::unique_ptr<dds::Subscription<msg::Reservation>> reservations_;
   std::unique_ptr<dds::Subscription<msg::RobotState>> states_;
 };

@@ -39,9 +39,9 @@ int main(int argc, char** argv) {
     pc.max_robots = static_cast<int>(scenario.robots.size()) + 8;
     // Fast DDS picks a free participant id, within the range the robots probe.
     mrp::dds::Participant participant(pc);
-    auto* reservations = participant.createWriter(mrp::dds::kReservationTopic);
-    auto* states = participant.createWriter(mrp::dds::kStateTopic);
-    auto* dead_reports = participant.createWriter(mrp::dds::kDeadReportTopic);
+    const auto reservations = participant.createWriter<mrp::msg::Reservation>();
+    const auto states = participant.createWriter<mrp::msg::RobotState>();
+    const auto dead_reports = participant.createWriter<mrp::msg::DeadReport>();
     mrp::Cell blocked = mrp::kNoCell;
     for (mrp::Cell c = 0; c < scenario.grid.size() && blocked == mrp::kNoCell; ++c) {
       if (!scenario.grid.passable(c)) blocked = c;
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
         r.first_tick(first_tick);
         r.cells(std::move(cells));
         r.basis(std::move(basis));
-        reservations->write(&r);
+        reservations.write(r);
       };
       mrp::msg::BasisEntry stranger;
       stranger.robot_id(9999);
@@ -75,11 +75,11 @@ int main(int argc, char** argv) {
       s.robot_id(live);  // forged id of a live robot
       s.tick(100000000);
       s.cell(-7);
-      states->write(&s);
+      states.write(s);
       s.robot_id(4242);
       s.tick(0);
       s.cell(0);
-      states->write(&s);
+      states.write(s);
       const auto dead_report = [&](mrp::RobotId reporter, mrp::RobotId dead,
                                    std::vector<std::int32_t> cells) {
         mrp::msg::DeadRobot d;
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
         mrp::msg::DeadReport r;
         r.reporter(reporter);
         r.dead().push_back(std::move(d));
-        dead_reports->write(&r);
+        dead_reports.write(r);
       };
       const mrp::RobotId other = scenario.robots.back().id;
       const std::int32_t start = scenario.grid.cellOf(scenario.robots.back().start);
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       ++round;
       if (round % 20 == 0) {
         eprosima::fastdds::dds::PublicationMatchedStatus matched;
-        reservations->get_publication_matched_status(matched);
+        reservations.entity()->get_publication_matched_status(matched);
         spdlog::info("round {}, matched readers {}", round, matched.current_count);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));

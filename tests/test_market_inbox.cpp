@@ -69,7 +69,7 @@ std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool 
   mrp::dds::Participant reader_side(config(domain, 2));
   Received got;
   mrp::dds::Subscription<mrp::msg::MarketMessage> sub(
-      reader_side, mrp::dds::kMarketTopic,
+      reader_side,
       [&](const mrp::msg::MarketMessage& m, const mrp::dds::Handle&) {
         std::lock_guard lock(got.mutex);
         ++got.by_kind[m.kind()];
@@ -77,7 +77,8 @@ std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool 
         got.changed.notify_all();
       },
       {}, inbox ? std::optional<std::uint32_t>(2) : std::nullopt);
-  auto* writer = writer_side.createWriter(mrp::dds::kMarketTopic);
+  const auto typed = writer_side.createWriter<mrp::msg::MarketMessage>();
+  eprosima::fastdds::dds::DataWriter* writer = typed.entity();
   // Wait until the writer has matched the reader (and learned its filter). A match before the
   // listener was set shows in the status; Fast DDS is not called under our lock.
   MatchWaiter matches;
@@ -98,14 +99,14 @@ std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool 
   for (int k = 0; k < bids; ++k) {
     m.task_id(static_cast<std::uint32_t>(k));
     m.to(3);
-    writer->write(&m);
+    typed.write(m);
   }
   m.task_id(static_cast<std::uint32_t>(bids));
   m.to(2);
-  writer->write(&m);
+  typed.write(m);
   m.kind(static_cast<std::uint32_t>(MarketMsgKind::Offer));
   m.to(0);
-  writer->write(&m);
+  typed.write(m);
   std::unique_lock lock(got.mutex);
   EXPECT_TRUE(got.changed.wait_for(lock, std::chrono::seconds(20), [&] { return got.offer_seen; }));
   // Reliable and in order: the offer came last, so every bid that was sent has come too.

@@ -1,5 +1,6 @@
 // mrp::plansAboveAreFinal: the pre-start rule that lets a robot replan once the plans above it
-// are a fixed point of prioritized planning, read from the reservations' bases.
+// are a fixed point of prioritized planning, read from the reservations' bases (compared by
+// fingerprint; the test's oracle compares them entry by entry).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -11,26 +12,48 @@ namespace {
 
 using Basis = std::map<RobotId, std::uint32_t>;
 
+struct Peer {
+  PeerView view;
+  Basis basis;  // what the view holds only the fingerprint of
+};
+
 /// A peer of priority `id` (smaller is higher) holding plan `version`, made against `basis`.
-PeerView peer(RobotId id, std::uint32_t version, Basis basis) {
+Peer peer(RobotId id, std::uint32_t version, Basis basis) {
   PeerView p;
   p.id = id;
   p.priority = {id, id};
   p.plans[version] = TimedPath{0, {0}};
-  p.latest_basis = std::move(basis);
-  p.latest_basis_fingerprint = basisFingerprint(p.latest_basis);
+  p.latest_basis_size = basis.size();
+  p.latest_basis_fingerprint = basisFingerprint(basis);
   p.reported_latest_version = version;
-  return p;
+  return {p, std::move(basis)};
 }
 
-bool finalAbove(const std::vector<PeerView>& peers, RobotId below) {
+/// The rule, entry by entry.
+bool finalByTheBases(const std::vector<Peer>& peers, const PriorityKey& below) {
+  std::vector<const Peer*> above;
+  for (const Peer& p : peers) {
+    if (!p.view.alive || !(p.view.priority < below) || p.view.plans.empty()) continue;
+    if (p.view.reported_latest_version > p.view.latestVersion()) return false;
+    above.push_back(&p);
+  }
+  std::sort(above.begin(), above.end(),
+            [](const Peer* a, const Peer* b) { return a->view.priority < b->view.priority; });
+  Basis versions_above;
+  for (const Peer* p : above) {
+    if (p->basis != versions_above) return false;
+    versions_above[p->view.id] = p->view.latestVersion();
+  }
+  return true;
+}
+
+bool finalAbove(const std::vector<Peer>& peers, RobotId below) {
   std::vector<const PeerView*> view;
-  for (const PeerView& p : peers)
-    view.push_back(&p);
-  const bool exact = plansAboveAreFinal(view, {below, below});
-  // The agents decide by fingerprints: always the same answer.
-  EXPECT_EQ(plansAboveAreFinalByFingerprint(view, {below, below}), exact);
-  return exact;
+  for (const Peer& p : peers)
+    view.push_back(&p.view);
+  const bool decided = plansAboveAreFinal(view, {below, below});
+  EXPECT_EQ(decided, finalByTheBases(peers, {below, below}));
+  return decided;
 }
 
 TEST(PlansAbove, FinalWhenEachWasMadeAgainstTheCurrentPlansAboveIt) {
@@ -49,16 +72,16 @@ TEST(PlansAbove, NotFinalWhileOneWasMadeAgainstAnOlderOrMissingPlan) {
 }
 
 TEST(PlansAbove, NotFinalWhileARobotAboveReportsAPlanWeDoNotHold) {
-  PeerView top = peer(1, 3, {});
-  top.reported_latest_version = 4;
+  Peer top = peer(1, 3, {});
+  top.view.reported_latest_version = 4;
   EXPECT_FALSE(finalAbove({top}, 2));
-  top.reported_latest_version = 2;  // a stale state: the plan we hold is newer
+  top.view.reported_latest_version = 2;  // a stale state: the plan we hold is newer
   EXPECT_TRUE(finalAbove({top}, 2));
 }
 
 TEST(PlansAbove, OnlyLiveRobotsAboveCount) {
-  PeerView dead = peer(2, 5, {});
-  dead.alive = false;
+  Peer dead = peer(2, 5, {});
+  dead.view.alive = false;
   EXPECT_TRUE(finalAbove({peer(1, 3, {}), dead, peer(3, 1, {{1, 3}})}, 4));
   // Robots at or below us may hold anything.
   EXPECT_TRUE(finalAbove({peer(1, 3, {}), peer(5, 1, {})}, 4));
@@ -71,7 +94,7 @@ TEST(PlansAbove, FingerprintsDecideAsTheBasesThemselves) {
   int finals = 0;
   for (int run = 0; run < 2000; ++run) {
     const int n = std::uniform_int_distribution<int>(1, 8)(rng);
-    std::vector<PeerView> peers;
+    std::vector<Peer> peers;
     Basis above;
     for (RobotId id = 1; id <= static_cast<RobotId>(n); ++id) {
       const std::uint32_t version = std::uniform_int_distribution<std::uint32_t>(1, 3)(rng);

@@ -51,23 +51,6 @@ std::vector<Cell> PeerView::deadCellsFromOurNews() const {
   return cells;
 }
 
-bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below) {
-  std::vector<const PeerView*> above;
-  for (const PeerView* p : peers) {
-    if (!p->alive || !(p->priority < below) || p->plans.empty()) continue;
-    if (p->reported_latest_version > p->latestVersion()) return false;  // a newer one is coming
-    above.push_back(p);
-  }
-  std::sort(above.begin(), above.end(),
-            [](const PeerView* a, const PeerView* b) { return a->priority < b->priority; });
-  std::map<RobotId, std::uint32_t> versions_above;
-  for (const PeerView* p : above) {
-    if (p->latest_basis != versions_above) return false;
-    versions_above[p->id] = p->latestVersion();
-  }
-  return true;
-}
-
 std::uint64_t basisEntryFingerprint(RobotId robot, std::uint32_t version) {
   // splitmix64 of the pair.
   std::uint64_t z = (static_cast<std::uint64_t>(robot) << 32 | version) + 0x9e3779b97f4a7c15ull;
@@ -76,8 +59,7 @@ std::uint64_t basisEntryFingerprint(RobotId robot, std::uint32_t version) {
   return z ^ (z >> 31);
 }
 
-bool plansAboveAreFinalByFingerprint(const std::vector<const PeerView*>& peers,
-                                     const PriorityKey& below) {
+bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below) {
   std::vector<const PeerView*> above;
   for (const PeerView* p : peers) {
     if (!p->alive || !(p->priority < below) || p->plans.empty()) continue;
@@ -89,7 +71,7 @@ bool plansAboveAreFinalByFingerprint(const std::vector<const PeerView*>& peers,
   std::uint64_t fingerprint = 0;
   std::size_t count = 0;
   for (const PeerView* p : above) {
-    if (p->latest_basis.size() != count || p->latest_basis_fingerprint != fingerprint) return false;
+    if (p->latest_basis_size != count || p->latest_basis_fingerprint != fingerprint) return false;
     fingerprint += basisEntryFingerprint(p->id, p->latestVersion());
     ++count;
   }

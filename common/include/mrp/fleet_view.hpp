@@ -77,8 +77,9 @@ struct PeerView {
   std::map<std::uint32_t, TimedPath> plans;
   /// The higher-priority plan versions that latestPlan() was made against (its reservation's
   /// basis). Only the latest plan's is kept: plans are pruned from the oldest, never the latest.
-  std::map<RobotId, std::uint32_t> latest_basis;
-  /// A fingerprint of latest_basis (mrp::basisFingerprint), kept with it.
+  /// Its size and order-independent fingerprint (mrp::basisFingerprint): the basis itself has
+  /// an entry per robot above the peer, and every robot keeps one of every peer.
+  std::size_t latest_basis_size = 0;
   std::uint64_t latest_basis_fingerprint = 0;
   // Latest state report (tick -1: sent before the epoch).
   bool has_state = false;
@@ -141,12 +142,9 @@ std::uint64_t basisFingerprint(const Map& basis) {
 /// exactly the latest plans that `peers` holds of the live robots above it, and none reports a
 /// plan newer than the one held. None of them then has a reason to change, so a robot below may
 /// replan once against them; decided from their reservations alone, without news rippling
-/// down the priority order robot by robot.
+/// down the priority order robot by robot. Each basis is compared by its fingerprint (linear in
+/// the robots above; entry by entry it was quadratic, with a basis per peer in memory).
 bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below);
-/// The same decision in time linear in the robots above (after sorting them), comparing each
-/// basis by its fingerprint instead of entry by entry (which made it quadratic).
-bool plansAboveAreFinalByFingerprint(const std::vector<const PeerView*>& peers,
-                                     const PriorityKey& below);
 
 /// This robot's own plan as the execution rule needs it.
 struct OwnPlan {

@@ -124,7 +124,7 @@ void AgentCore::onState(const StateMsg& s, const Sender& from, Time now) {
   const std::uint32_t reported_before = p.reported_latest_version;
   const StateUpdate update = recordState(p, s, now);
   if (!update.accepted) return;  // older than what we have
-  peers_.reindex(p.id);
+  if (update.progress_changed || update.plans_dropped) peers_.reindex(p.id);
   detector_.noteNews(p.id);
   if (update.plans_dropped || p.reported_latest_version != reported_before)
     peers_.markHigherDirty(p.id);

@@ -103,7 +103,7 @@ void PeerTable::refreshHigherView() const {
     higher_versions_ = std::move(versions);
     ++higher_stamp_;
   }
-  higher_final_ = plansAboveAreFinalByFingerprint(view_, self_priority_);
+  higher_final_ = plansAboveAreFinal(view_, self_priority_);
   higher_dirty_ = false;
 }
 

@@ -1,5 +1,7 @@
 #include "mrp/agent/peer_updates.hpp"
 
+#include <algorithm>
+
 namespace mrp::agent {
 
 bool recordReservation(PeerView& peer, const ReservationMsg& r, std::size_t max_versions) {
@@ -7,10 +9,15 @@ bool recordReservation(PeerView& peer, const ReservationMsg& r, std::size_t max_
   if (r.plan_version < peer.executing_version || peer.plans.count(r.plan_version)) return false;
   peer.plans[r.plan_version] = TimedPath{r.first_tick, r.cells};
   if (r.plan_version == peer.latestVersion()) {
-    peer.latest_basis.clear();
+    // A basis names each robot once (a repeated one would not match the robots above).
+    std::vector<RobotId> robots;
+    robots.reserve(r.basis.size());
     for (const auto& [robot, version] : r.basis)
-      peer.latest_basis[robot] = version;
-    peer.latest_basis_fingerprint = basisFingerprint(peer.latest_basis);
+      robots.push_back(robot);
+    std::sort(robots.begin(), robots.end());
+    const bool distinct = std::adjacent_find(robots.begin(), robots.end()) == robots.end();
+    peer.latest_basis_size = distinct ? r.basis.size() : ~std::size_t{0};
+    peer.latest_basis_fingerprint = basisFingerprint(r.basis);
   }
   while (peer.plans.size() > max_versions)
     peer.plans.erase(peer.plans.begin());
@@ -19,6 +26,8 @@ bool recordReservation(PeerView& peer, const ReservationMsg& r, std::size_t max_
 
 StateUpdate recordState(PeerView& peer, const StateMsg& s, Time now) {
   if (peer.has_state && s.tick < peer.state_tick) return {};
+  const bool progress_changed = !peer.has_state || s.plan_version != peer.executing_version ||
+                                s.step_index != peer.step_index;
   peer.has_state = true;
   peer.last_heard = now;
   peer.state_tick = s.tick;
@@ -29,9 +38,12 @@ StateUpdate recordState(PeerView& peer, const StateMsg& s, Time now) {
   peer.step_index = s.step_index;
   peer.status = s.status;
   peer.seen = s.seen;
-  const auto dropped =
-      std::erase_if(peer.plans, [&](const auto& kv) { return kv.first < peer.executing_version; });
-  return {true, dropped > 0};
+  std::size_t dropped = 0;
+  if (!peer.plans.empty() && peer.plans.begin()->first < peer.executing_version) {
+    dropped = std::erase_if(peer.plans,
+                            [&](const auto& kv) { return kv.first < peer.executing_version; });
+  }
+  return {true, dropped > 0, progress_changed};
 }
 
 }  // namespace mrp::agent

@@ -132,7 +132,20 @@ void SimNetwork::deliverDue(Time now, const Deliver& deliver, const WriterLost& 
   while (!queue_.empty() && queue_.begin()->first <= now) {
     auto node = queue_.extract(queue_.begin());
     const Time at = node.key();
-    for (const Transmission& t : node.mapped()) {
+    // Reader by reader (a stable counting sort keeps each channel in order): a reader's view of
+    // the fleet stays in the cache while it takes the samples of a whole fleet.
+    const std::vector<Transmission>& due = node.mapped();
+    std::vector<std::size_t>& start = sort_start_;
+    start.assign(static_cast<std::size_t>(endpoints_) + 1, 0);
+    for (const Transmission& t : due)
+      ++start[static_cast<std::size_t>(t.to) + 1];
+    for (std::size_t k = 1; k < start.size(); ++k)
+      start[k] += start[k - 1];
+    sorted_.resize(due.size());
+    for (const Transmission& t : due)
+      sorted_[start[static_cast<std::size_t>(t.to)]++] = &t;
+    for (const Transmission* transmission : sorted_) {
+      const Transmission& t = *transmission;
       const Sample& s = *t.sample;
       if (!alive(t.to)) continue;
       // The writer's history no longer held it when the repair went out, or the writer was

@@ -21,6 +21,7 @@ bool recordReservation(PeerView& peer, const ReservationMsg& r,
 struct StateUpdate {
   bool accepted = false;       // false: older than the state already held
   bool plans_dropped = false;  // plans older than the one now executed were forgotten
+  bool progress_changed = false;  // another executed plan or step than before
 };
 
 /// Stores a state report received at `now`, and forgets the plans the robot has left behind.

@@ -133,6 +133,9 @@ class SimNetwork {
   std::vector<std::map<std::uint64_t, std::shared_ptr<Sample>>> history_;
   // Per (writer, topic, reader): the time of the last delivery, for in-order delivery.
   std::vector<Time> channel_;
+  // Scratch space of deliverDue.
+  std::vector<std::size_t> sort_start_;
+  std::vector<const Transmission*> sorted_;
   NetworkStats stats_;
 };
 

@@ -1,9 +1,8 @@
-// The one place where DDS entities and their QoS are made (DESIGN.md section 3): a participant
-// with mrp's topics, and typed subscriptions that hand samples to a callback. Agent,
+// The one place where DDS entities and their QoS are made (docs/design.md section 3): a
+// participant, and typed writers and subscriptions for mrp's topics (mrp/dds/topics.hpp). Agent,
 // coordinator and runner all use it.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -15,19 +14,16 @@
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
-namespace mrp::dds {
+#include "mrp/dds/fault_transport.hpp"
+#include "mrp/dds/topics.hpp"
 
-inline constexpr const char* kReservationTopic = "mrp/reservations";
-inline constexpr const char* kStateTopic = "mrp/robot_state";
-inline constexpr const char* kControlTopic = "mrp/control";
-inline constexpr const char* kPlanRequestTopic = "mrp/plan_requests";
-inline constexpr const char* kCoordinatedPlanTopic = "mrp/coordinated_plans";
-inline constexpr const char* kMarketTopic = "mrp/market";
-inline constexpr const char* kDeadReportTopic = "mrp/dead_reports";
+namespace mrp::dds {
 
 struct ParticipantConfig {
   int domain = 0;
@@ -39,12 +35,12 @@ struct ParticipantConfig {
   int max_robots = 64;
   /// Tasks of the market: its topic keeps one instance per sender, task and message kind.
   int max_tasks = 64;
-  /// Drop each outgoing RTPS message with this probability (fault injection below DDS
-  /// reliability: lost samples are repaired by heartbeats and acknacks, as on a lossy network).
   /// Participant id, which fixes the UDP ports (7400 + 250 * domain + 10 + 2 * id): processes
   /// started at the same instant could otherwise pick the same id and share ports, and then some
   /// pairs never hear each other. -1: let Fast DDS pick. At most 110 (ports of the next domain).
   int participant_id = -1;
+  /// Drop each outgoing RTPS message with this probability (fault injection below DDS
+  /// reliability: lost samples are repaired by heartbeats and acknacks, as on a lossy network).
   double loss = 0.0;
   std::uint64_t loss_seed = 1;
   /// The worst loss probability of any robot's messages in the run: leases are lengthened so
@@ -55,14 +51,24 @@ struct ParticipantConfig {
   std::function<bool(int participant_id)> link_down;
 };
 
-/// Counts of RTPS messages that went through the lossy transport.
-struct LossCounters {
-  std::atomic<std::int64_t> sent{0};
-  std::atomic<std::int64_t> dropped{0};
-  std::atomic<std::int64_t> partitioned{0};  // dropped because the link was down
-};
-
 using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
+
+/// A writer of one topic, for its wire type only.
+template <class Msg>
+class Writer {
+ public:
+  Writer() = default;
+  explicit Writer(eprosima::fastdds::dds::DataWriter* writer) : writer_(writer) {}
+  explicit operator bool() const { return writer_ != nullptr; }
+  /// False if Fast DDS refused the sample (its resource limits).
+  bool write(const Msg& m) const { return writer_->write(const_cast<Msg*>(&m)); }
+  Handle handle() const { return writer_->get_instance_handle(); }
+  /// The DDS entity, for its status (matched readers) in tests and tools.
+  eprosima::fastdds::dds::DataWriter* entity() const { return writer_; }
+
+ private:
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+};
 
 class Participant {
  public:
@@ -76,34 +82,47 @@ class Participant {
   /// How long a writer may stay silent before it counts as lost: a few ticks, more for a
   /// large fleet.
   int livelinessLeaseMs() const;
-  static eprosima::fastdds::dds::LivelinessQosPolicyKind livelinessKind(const std::string& topic);
   const LossCounters& lossCounters() const { return *loss_counters_; }
-  eprosima::fastdds::dds::Topic* topic(const std::string& name) const;
+
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
-  eprosima::fastdds::dds::DataWriter* createWriter(const std::string& topic);
+  template <class Msg>
+  Writer<Msg> createWriter() {
+    return Writer<Msg>(createWriter(topic<Msg>(), Topic<Msg>::info));
+  }
   /// `market_inbox_of`: a market reader for this robot, which gets the bids and declines
   /// addressed to it only (mrp/dds/market_inbox_filter.hpp).
+  template <class Msg>
   eprosima::fastdds::dds::DataReader* createReader(
-      const std::string& topic, eprosima::fastdds::dds::DataReaderListener* l,
-      std::optional<std::uint32_t> market_inbox_of = std::nullopt);
+      eprosima::fastdds::dds::DataReaderListener* listener,
+      std::optional<std::uint32_t> market_inbox_of = std::nullopt) {
+    return createReader(topic<Msg>(), Topic<Msg>::info, listener, market_inbox_of);
+  }
   void deleteReader(eprosima::fastdds::dds::DataReader* reader);
 
  private:
+  /// The topic of a wire type, registered on first use.
+  template <class Msg>
+  eprosima::fastdds::dds::Topic* topic() {
+    return topic(Topic<Msg>::info.name, [] { return new typename Topic<Msg>::Type(); });
+  }
+  eprosima::fastdds::dds::Topic* topic(
+      const char* name, const std::function<eprosima::fastdds::dds::TopicDataType*()>& type);
+  eprosima::fastdds::dds::DataWriter* createWriter(eprosima::fastdds::dds::Topic* topic,
+                                                   const TopicInfo& info);
+  eprosima::fastdds::dds::DataReader* createReader(
+      eprosima::fastdds::dds::Topic* topic, const TopicInfo& info,
+      eprosima::fastdds::dds::DataReaderListener* listener,
+      std::optional<std::uint32_t> market_inbox_of);
   template <class Qos>
-  void applyCommonQos(Qos& qos, const std::string& topic_name) const;
+  void applyCommonQos(Qos& qos, const TopicInfo& info) const;
 
   ParticipantConfig config_;
   std::shared_ptr<LossCounters> loss_counters_ = std::make_shared<LossCounters>();
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  eprosima::fastdds::dds::Topic* reservations_ = nullptr;
-  eprosima::fastdds::dds::Topic* states_ = nullptr;
-  eprosima::fastdds::dds::Topic* control_ = nullptr;
-  eprosima::fastdds::dds::Topic* plan_requests_ = nullptr;
-  eprosima::fastdds::dds::Topic* coordinated_plans_ = nullptr;
-  eprosima::fastdds::dds::Topic* market_ = nullptr;
-  eprosima::fastdds::dds::Topic* dead_reports_ = nullptr;
+  std::mutex topics_mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   eprosima::fastdds::dds::ContentFilteredTopic* market_inbox_ = nullptr;
   std::uint32_t market_inbox_of_ = 0;
 };
@@ -119,11 +138,10 @@ class Subscription : public eprosima::fastdds::dds::DataReaderListener {
   using SampleCallback = std::function<void(const Msg&, const Handle& writer)>;
   using LostCallback = std::function<void(const Handle& writer, WriterLoss why)>;
 
-  Subscription(Participant& participant, const std::string& topic, SampleCallback on_sample,
-               LostCallback on_writer_lost = {},
+  Subscription(Participant& participant, SampleCallback on_sample, LostCallback on_writer_lost = {},
                std::optional<std::uint32_t> market_inbox_of = std::nullopt)
       : on_sample_(std::move(on_sample)), on_lost_(std::move(on_writer_lost)) {
-    reader_ = participant.createReader(topic, this, market_inbox_of);
+    reader_ = participant.createReader<Msg>(this, market_inbox_of);
     participant_ = &participant;
   }
   // The reader goes first: Fast DDS calls its listener until the reader is deleted (writers
