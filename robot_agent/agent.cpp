@@ -1,5 +1,6 @@
 #include "agent.hpp"
 
+#include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -178,6 +179,10 @@ void RobotAgent::carryOut(std::vector<Output> outputs) {
              << e->tick << '\n'
              << std::flush;
     } else if (const auto* n = std::get_if<LogNote>(&o)) {
+      if (n->log == LogNote::Log::Event) {
+        spdlog::log(n->detail ? spdlog::level::debug : spdlog::level::info, n->text);
+        continue;
+      }
       std::ofstream& log = n->log == LogNote::Log::Tasks ? tasks_ : trajectory_;
       log << "# " << n->text << '\n' << std::flush;
     }

@@ -8,6 +8,7 @@
 #include "agent.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/log_level_option.hpp"
 #include "mrp/run_source_option.hpp"
 
 namespace {
@@ -46,6 +47,7 @@ int run(int argc, char** argv) {
   int max_ticks = 0;
   auto* run_option = mrp::addRunSourceOptions(app, source);
   app.add_option("--robot", robot, "This robot's id in the scenario")->required();
+  mrp::addLogLevelOption(app, "robot");
   app.add_option("--log-dir", source.by_hand.log_dir,
                  "Where the trajectory log and summary go (with --scenario)")
       ->capture_default_str()
@@ -59,6 +61,7 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  mrp::initLogging("robot-" + std::to_string(robot), spdlog::get_level());
   mrp::agent::AgentConfig config = configFor(source.load(), robot);
   if (epoch_ms > 0) config.epoch_ms = epoch_ms;
   config.max_ticks = max_ticks;

@@ -132,6 +132,7 @@ void AgentCore::onState(const StateMsg& s, const Sender& from, Time now) {
   // we declared the peer dead means it was only starved or its messages were lost.
   if (!p.alive) {
     p.alive = true;
+    outbox_.event("robot " + std::to_string(p.id) + ", taken for dead, reports again");
     detector_.noteChange();
     peers_.markChanged(p.id);
     ++stats_.revived_peers;
@@ -170,9 +171,12 @@ void AgentCore::onControl(const ControlMsg& c, Time now) {
     const std::uint64_t now_ms = unixMs(now);
     if (c.epoch_ms + 86400000ull < now_ms || c.epoch_ms > now_ms + 86400000ull)
       return reject("implausible epoch");
-    if (!clock_)
+    if (!clock_) {
       clock_ = TickClock(fromUnixMs(c.epoch_ms), std::chrono::milliseconds(scenario_.step_ms));
+      outbox_.event("GO: tick 0 starts at " + std::to_string(c.epoch_ms) + " ms");
+    }
   } else if (c.command == ControlCommand::Stop) {
+    if (!finished_) outbox_.event("STOP");
     finished_ = true;
   } else {
     return reject("unknown control command");
@@ -203,6 +207,8 @@ void AgentCore::declared(const std::vector<RobotId>& dead, Time now) {
   if (dead.empty()) return;
   for (const RobotId id : dead) {
     stats_.dead_detected.push_back({id, tickAt(now)});
+    outbox_.event("robot " + std::to_string(id) + " declared dead at tick " +
+                  std::to_string(tickAt(now)));
     // Where the dead may be is closed for ever, to the behaviour's costs too.
     behaviour_->peerDead(id, peers_.deadCells(progress_.heldCell()), now, outbox_);
   }
@@ -367,6 +373,10 @@ void AgentCore::publishReservation(const OwnPlan& plan) {
   for (const Cell c : plan.path.cells)
     line << ' ' << c;
   outbox_.note(LogNote::Log::Trajectory, line.str());
+  outbox_.event("published plan " + std::to_string(plan.version) + " from tick " +
+                    std::to_string(plan.path.first_tick) + ", arriving at tick " +
+                    std::to_string(plan.path.arrivalTick()),
+                true);
 }
 
 void AgentCore::publishState(int tick, Time now) {

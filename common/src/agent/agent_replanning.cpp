@@ -240,6 +240,7 @@ bool AgentCore::plan(int now, bool escape, bool through_parked) {
   stats_.planning_time_s += watch.seconds();
   progress_.blocked_ticks = 0;
   if (!result.solved()) {
+    outbox_.event("no plan at tick " + std::to_string(now) + (escape ? " (escape)" : ""), true);
     ++stats_.plan_failures;
     last_plan_failure_tick_ = now;
     failure_view_stamp_ = peers_.higherVersionsStamp();

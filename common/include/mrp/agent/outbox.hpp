@@ -27,10 +27,12 @@ struct TaskEvent {
   int tick = 0;
 };
 
-/// A line for a human reading the logs afterwards (a "# ..." comment line): which log, what.
+/// A line for a human: a "# ..." comment line in the trajectory or task log, or an event of the
+/// robot's life for the process log (its diagnostics; `detail`: only at the debug level).
 struct LogNote {
-  enum class Log { Trajectory, Tasks } log = Log::Trajectory;
+  enum class Log { Trajectory, Tasks, Event } log = Log::Trajectory;
   std::string text;
+  bool detail = false;
 };
 
 using Output = std::variant<Message, ExecutedTick, TaskEvent, LogNote>;
@@ -42,6 +44,9 @@ class Outbox {
   void task(const TaskEvent& e) { items_.emplace_back(e); }
   void note(LogNote::Log log, std::string text) {
     items_.emplace_back(LogNote{log, std::move(text)});
+  }
+  void event(std::string text, bool detail = false) {
+    items_.emplace_back(LogNote{LogNote::Log::Event, std::move(text), detail});
   }
   bool empty() const { return items_.empty(); }
   /// Everything since the last take, in order.
