@@ -10,5 +10,5 @@ add_dependencies(mrp-run robot_agent coordinator)
 add_executable(mrp-rogue mrp_rogue.cpp)
 target_link_libraries(mrp-rogue PRIVATE mrp::common mrp::middleware CLI11::CLI11 mrp_warnings)
 
-add_executable(mrp-sim mrp_sim.cpp)
+add_executable(mrp-sim mrp_sim.cpp run_options.cpp)
 target_link_libraries(mrp-sim PRIVATE mrp::common CLI11::CLI11 mrp_warnings)
