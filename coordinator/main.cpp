@@ -1,4 +1,4 @@
-// coordinator: the optional central planner (DESIGN.md section 6). Collects plan requests over
+// coordinator: the optional central planner (docs/design.md section 6). Collects plan requests over
 // DDS, solves them jointly with Conflict-Based Search under a deadline, publishes each robot's
 // plan, and stays (so late readers still get the plans) until the runner's STOP or a signal.
 // Robots that hear nothing in time plan by themselves, so the coordinator may fail at any point.

@@ -1,5 +1,5 @@
-// The task market of DESIGN.md section 5: route costs and the insertion heuristic, the Hungarian
-// reference against brute force, and the auction simulator against the Hungarian optimum.
+// The task market of docs/design.md section 5: route costs and the insertion heuristic, the
+// Hungarian reference against brute force, and the auction simulator against the Hungarian optimum.
 #include <gtest/gtest.h>
 
 #include <algorithm>

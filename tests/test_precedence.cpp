@@ -1,4 +1,4 @@
-// The execution rule (DESIGN.md section 4): who may enter a cell, from what a robot knows.
+// The execution rule (docs/design.md section 4): who may enter a cell, from what a robot knows.
 #include <gtest/gtest.h>
 
 #include "mrp/fleet_view.hpp"

@@ -1,4 +1,4 @@
-// In-process simulation of the market of DESIGN.md section 5 (Likhachev, CMU 16-782, the
+// In-process simulation of the market of docs/design.md section 5 (Likhachev, CMU 16-782, the
 // market-based approach; Dias & Stentz's TraderBots is the classic system): start from any
 // allocation; in rounds, each owner offers each of its tasks at its removal saving minus
 // epsilon, every other robot bids its marginal insertion cost plus epsilon, the lowest bid

@@ -134,7 +134,7 @@ struct MoveBlock {
   std::string reason;
 };
 
-/// The precedence rule of DESIGN.md section 4 (after Honig et al., RA-L 2019) for entering
+/// The precedence rule of docs/design.md section 4 (after Honig et al., RA-L 2019) for entering
 /// own.path.cells[step]: no peer may be reported in that cell (dead peers also block the next
 /// cell of their plan), and every visit of a peer to it that is planned before ours (by start
 /// tick, then priority) must be reported finished, in every plan the peer may be following.

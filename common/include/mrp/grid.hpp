@@ -1,4 +1,4 @@
-// 4-connected occupancy grid: the map model of DESIGN.md section 1.
+// 4-connected occupancy grid: the map model of docs/design.md section 1.
 #pragma once
 
 #include <array>

@@ -1,6 +1,7 @@
 // Optimal one-task-per-robot assignment: the Hungarian algorithm (Kuhn 1955, Munkres 1957) in
 // its O(n^2 m) shortest-augmenting-path form with row and column potentials (Jonker-Volgenant
-// style). The optimal reference for the task market's tests and benchmarks (DESIGN.md 2).
+// style). The optimal reference for the task market's tests and benchmarks (docs/design.md
+// section 2).
 //
 // Debian offers no C++ Hungarian library (python3-munkres and a Perl module only; liblemon-dev
 // solves it as min-cost flow but would add a dependency to every build for 80 lines).

@@ -10,7 +10,7 @@
 
 namespace mrp {
 
-/// Optimal sum of costs (DESIGN.md section 1 convention) by A* over joint configurations. A
+/// Optimal sum of costs (docs/design.md section 1) by A* over joint configurations. A
 /// state also carries, per robot, the ticks it has waited at its goal since arriving: they cost
 /// nothing unless the robot leaves again, and then they are charged. NoPath is exact: before the
 /// A* a breadth-first search over joint configurations decides whether the goals are reachable.

@@ -1,7 +1,7 @@
-// One robot's side of the task market of DESIGN.md section 5, as a pure state machine: messages
-// in, messages to send out, no DDS and no clock of its own (the caller passes the time). The
-// agent (robot_agent/market_agent.cpp) carries the messages over DDS; the unit tests carry them
-// over a simulated network that loses, duplicates and reorders them.
+// One robot's side of the task market of docs/design.md section 5, as a pure state machine:
+// messages in, messages to send out, no DDS and no clock of its own (the caller passes the time).
+// The agent (robot_agent/market_agent.cpp) carries the messages over DDS; the unit tests carry
+// them over a simulated network that loses, duplicates and reorders them.
 //
 // Protocol (docs/market.md): every task has an ownership record (epoch, kind, owner). All robots
 // start from the same allocation, derived from the scenario (tasks[k] to fleet[k mod N], epoch

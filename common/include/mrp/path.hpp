@@ -10,7 +10,7 @@ namespace mrp {
 /// After its last entry a robot stays in that cell for ever (arrived at its goal, or dead).
 using Path = std::vector<Cell>;
 
-/// Cost convention of DESIGN.md section 1 (the one public MAPF solvers use): the tick at which
+/// Cost convention of docs/design.md section 1 (the one public MAPF solvers use): the tick at which
 /// the robot reaches its final cell for the last time. Trailing waits there do not count.
 int pathCost(const Path& path);
 

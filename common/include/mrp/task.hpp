@@ -1,4 +1,4 @@
-// A task of the market (DESIGN.md section 5): reach a goal cell, or pick up at one cell and
+// A task of the market (docs/design.md section 5): reach a goal cell, or pick up at one cell and
 // deliver at another, not before a release tick.
 #pragma once
 

@@ -25,7 +25,7 @@ enum class TaskObjective {
   /// ticks are ignored. The lecture's cost, and the default.
   PathLength,
   /// Tick at which the robot finishes its last task, waiting at a task's first cell until the
-  /// task's release tick (the DESIGN.md sum-of-costs convention when summed over robots).
+  /// task's release tick (summed over robots: the sum of costs of docs/design.md section 1).
   FinishTime,
 };
 

@@ -1,5 +1,5 @@
-// The executed-trajectory log each agent writes, one line per tick, flushed (DESIGN.md 4): the
-// ground truth from which the runner checks collisions and costs.
+// The executed-trajectory log each agent writes, one line per tick, flushed (docs/design.md
+// section 4): the ground truth from which the runner checks collisions and costs.
 #pragma once
 
 #include <filesystem>

@@ -30,7 +30,7 @@ std::vector<Conflict> findConflicts(const std::vector<Path>& paths, int grid_siz
 struct ValidationReport {
   std::vector<std::string> errors;  // one line each: what is wrong, which robot, which tick
   std::vector<Conflict> conflicts;
-  std::vector<int> costs;  // per robot, DESIGN.md section 1 convention
+  std::vector<int> costs;  // per robot, as in docs/design.md section 1
   std::int64_t sum_of_costs = 0;
   int makespan = 0;
   bool valid() const { return errors.empty() && conflicts.empty(); }

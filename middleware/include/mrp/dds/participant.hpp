@@ -1,4 +1,4 @@
-// The one place where DDS entities and their QoS are made (DESIGN.md section 3): a participant
+// The one place where DDS entities and their QoS are made (docs/design.md section 3): a participant
 // with mrp's topics, and typed subscriptions that hand samples to a callback. Agent,
 // coordinator and runner all use it.
 #pragma once

@@ -1,4 +1,4 @@
-// Checks of every received sample (DESIGN.md section 3): a rogue or buggy participant must not
+// Checks of every received sample (docs/design.md section 3): a rogue or buggy participant must not
 // crash or mislead a robot. A rejected sample is counted and dropped, never trusted.
 #pragma once
 
