@@ -63,10 +63,19 @@ add_executable(test_market_inbox test_market_inbox.cpp)
 target_link_libraries(test_market_inbox PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
 gtest_discover_tests(test_market_inbox DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 120)
 
-# Soak (issue 4): seeded runs with loss, kills and partitions, each checked from the logs by
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Every docs/NAME.md reference (with its section or heading) and every link and repository path
+# in the docs resolves; the self-test proves the checker finds bad ones.
+add_test(NAME doc_refs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_refs.py
+                               ${PROJECT_SOURCE_DIR})
+add_test(NAME doc_refs_self_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_refs.py --self-test)
+set_tests_properties(doc_refs doc_refs_self_test PROPERTIES LABELS docs)
+
+# Soak: seeded runs with loss, kills and partitions, each checked from the logs by
 # tests/soak.py. Ten small runs are in the default suite; the full soak (100 runs, 5 to 30
 # robots) runs with `ctest --test-dir build -C soak -L soak` (docs/reliability.md).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(seed RANGE 1 10)
   add_test(NAME soak_ci_${seed}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
