@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Task market over DDS (issue 6, docs/benchmarks.md "Market over DDS"): for each N and M, writes
+"""Task market over DDS (docs/benchmarks.md "Market over DDS"): for each N and M, writes
 a scenario with N robots and M goal tasks at random distinct cells of one connected region of a
 MovingAI map, runs it with mrp-run (one robot_agent process per robot, no faults) and prints one
 JSON line per run: the runner's report "market" section (allocation cost against the in-process

@@ -1,4 +1,4 @@
-# Task market demo (issue 6, docs/market.md): 8 robots and 16 tasks on the 16 x 16 random map.
+# Task market demo (docs/market.md): 8 robots and 16 tasks on the 16 x 16 random map.
 # Robots start with tasks[k] -> robots[k mod 8] and trade them (offer, bid, award, accept); each
 # does its tasks' cells in order, then parks at its goal. Tasks 13 to 15 are released at tick 10.
 name: tasks-demo

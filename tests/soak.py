@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Soak test of the fault-tolerant fleet (issue 4): seeded random runs with message loss,
+"""Soak test of the fault-tolerant fleet: seeded random runs with message loss,
 killed robots and partitions, each checked from the executed trajectory logs.
 
 One seed is one run: the seed fixes the scenario, the fleet size, the loss, the kills and the
@@ -29,7 +29,7 @@ def run_parameters(seed, quick, market=False):
     """Everything a run does, drawn from its seed."""
     rng = random.Random(seed)
     if market:
-        # The task market (issue 6): all 8 robots of the demo, loss and at most one kill.
+        # The task market: all 8 robots of the demo, loss and at most one kill.
         return {"seed": seed, "scenario": "scenarios/tasks-demo.yaml", "agents": 8,
                 "loss": rng.choice([0.0, 0.1, 0.2, 0.3]),
                 "kills": 1 if rng.random() < 0.5 else 0, "kill_window": [4, 20],
