@@ -2,7 +2,7 @@
 # Multi-process benchmark of docs/benchmarks.md: N agent processes on a MovingAI map, default
 # discovery and the Fast DDS Discovery Server. One JSON line per run (the runner's report plus
 # the in-process reference cost).
-#   bench/run_agents_suite.sh ../shared/benchmarks/mapf > agents.jsonl
+#   bench/run_agents_suite.sh bench/data > agents.jsonl
 set -euo pipefail
 bench_root=$(realpath "${1:?usage: run_agents_suite.sh MAPF_BENCHMARK_DIR}")
 here=$(cd "$(dirname "$0")" && pwd)

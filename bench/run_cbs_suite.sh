@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CBS suite of docs/benchmarks.md: JSON lines on stdout, progress on stderr.
-#   bench/run_cbs_suite.sh ../shared/benchmarks/mapf > cbs.jsonl
+#   bench/run_cbs_suite.sh bench/data > cbs.jsonl
 # For each map, scen and solver, K grows until the first unsolved run (larger K would fail too
 # and each failure costs the full time limit).
 set -euo pipefail

@@ -6,7 +6,7 @@ JSON line per run: the runner's report "market" section (allocation cost against
 market and, for M = N, the Hungarian optimum; trades, rounds, messages, time to go quiet) plus
 the run's outcome.
 
-    bench/run_market_dds.py --map ../shared/benchmarks/mapf/maps/random-32-32-10.map \\
+    bench/run_market_dds.py --map bench/data/maps/random-32-32-10.map \\
         --mrp-run build/runner/mrp-run > market-dds.jsonl
 """
 

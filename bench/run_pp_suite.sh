@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Prioritized-planning suite of docs/benchmarks.md: JSON lines on stdout, progress on stderr.
-#   bench/run_pp_suite.sh ../shared/benchmarks/mapf > pp.jsonl
+#   bench/run_pp_suite.sh bench/data > pp.jsonl
 set -euo pipefail
 bench_root=${1:?usage: run_pp_suite.sh MAPF_BENCHMARK_DIR}
 exe=${MRP_BENCH:-$(dirname "$0")/../build/bench/mrp-bench}
