@@ -65,8 +65,8 @@ gtest_discover_tests(test_market_inbox DISCOVERY_TIMEOUT 60 PROPERTIES LABELS in
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-# Every docs/NAME.md reference (with its section or heading) and every link and repository path
-# in the docs resolves; the self-test proves the checker finds bad ones.
+# Every reference to a document in docs/ (with its section or heading), and every link and
+# repository path in the docs, resolves; the self-test proves the checker finds bad ones.
 add_test(NAME doc_refs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_refs.py
                                ${PROJECT_SOURCE_DIR})
 add_test(NAME doc_refs_self_test
@@ -120,3 +120,8 @@ add_executable(test_task_report test_task_report.cpp ${PROJECT_SOURCE_DIR}/runne
 target_include_directories(test_task_report PRIVATE ${PROJECT_SOURCE_DIR}/runner)
 target_link_libraries(test_task_report PRIVATE mrp::common GTest::gtest_main nlohmann_json::nlohmann_json mrp_warnings)
 gtest_discover_tests(test_task_report DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# scripts/fetch-benchmarks.sh --from DIR: copies and checks the benchmark files docs use.
+add_test(NAME fetch_benchmarks_from_dir
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fetch_benchmarks.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(fetch_benchmarks_from_dir PROPERTIES LABELS cli)
