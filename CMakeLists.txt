@@ -11,9 +11,22 @@ endif()
 
 option(MRP_WERROR "Treat warnings as errors" OFF)
 
-# Warnings are attached to our own targets only, never to generated DDS code.
+# Sanitizers for mrp's own code, e.g. -DMRP_SANITIZE=address,undefined (scripts/test.sh builds
+# the unit tests so in build-asan/). Libraries from the system stay uninstrumented.
+set(MRP_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for mrp's targets (empty: none)")
+
+# Warnings (and sanitizers) are attached to our own targets only, never to generated DDS code.
 add_library(mrp_warnings INTERFACE)
 target_compile_options(mrp_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MRP_WERROR}>:-Werror>)
+if(MRP_SANITIZE)
+  # Undefined behaviour aborts instead of printing and going on, so a test sees it as a failure.
+  set(mrp_sanitize_flags -fsanitize=${MRP_SANITIZE} -fno-omit-frame-pointer)
+  if(MRP_SANITIZE MATCHES "undefined")
+    list(APPEND mrp_sanitize_flags -fno-sanitize-recover=undefined)
+  endif()
+  target_compile_options(mrp_warnings INTERFACE ${mrp_sanitize_flags})
+  target_link_options(mrp_warnings INTERFACE -fsanitize=${MRP_SANITIZE})
+endif()
 
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

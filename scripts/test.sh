@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# One command for the whole test suite: install the dependencies, build, run every test.
-# Extra arguments go to ctest (e.g. -L unit, -R Sipp).
+# One command for the whole test suite: install the dependencies, build, run every test, then
+# run the DDS-free tests again under AddressSanitizer and UndefinedBehaviorSanitizer
+# (scripts/test-sanitizers.sh; MRP_SKIP_SANITIZERS=1 skips that part).
+# Extra arguments go to the first ctest (e.g. -L unit, -R Sipp).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 build_dir=${MRP_BUILD_DIR:-build}
 ctest --test-dir "$build_dir" --output-on-failure -j "${MRP_JOBS:-$(nproc)}" "$@"
+if [ "${MRP_SKIP_SANITIZERS:-0}" != 1 ]; then
+  scripts/test-sanitizers.sh
+fi

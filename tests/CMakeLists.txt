@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# Every DDS-free test executable, so that a build can make them alone: scripts/test.sh builds
+# this target with sanitizers (-DMRP_SANITIZE=address,undefined) and runs `ctest -L 'unit|sim'`
+# there. A test that links no DDS joins it with add_dependencies(mrp_unit_tests NAME).
+add_custom_target(mrp_unit_tests)
+
 # Unit tests of the planning core link mrp::common and GoogleTest only: that they link at all
 # proves the core carries no DDS dependency.
 function(mrp_unit_test name)
@@ -7,6 +12,7 @@ function(mrp_unit_test name)
   target_link_libraries(${name} PRIVATE mrp::common GTest::gtest_main mrp_warnings)
   target_compile_definitions(${name} PRIVATE MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  add_dependencies(mrp_unit_tests ${name})
 endfunction()
 
 mrp_unit_test(test_reservation_table test_reservation_table.cpp)
@@ -120,6 +126,7 @@ add_executable(test_task_report test_task_report.cpp ${PROJECT_SOURCE_DIR}/runne
 target_include_directories(test_task_report PRIVATE ${PROJECT_SOURCE_DIR}/runner)
 target_link_libraries(test_task_report PRIVATE mrp::common GTest::gtest_main nlohmann_json::nlohmann_json mrp_warnings)
 gtest_discover_tests(test_task_report DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+add_dependencies(mrp_unit_tests test_task_report)
 
 # scripts/fetch-benchmarks.sh --from DIR: copies and checks the benchmark files docs use.
 add_test(NAME fetch_benchmarks_from_dir
