@@ -20,7 +20,7 @@ if [ "${1:-}" = "--from" ]; then
   [ -d "$from" ] || { echo "fetch-benchmarks: $from: no such directory" >&2; exit 2; }
   shift 2
 fi
-dest=${1:-$here/../bench/data}
+dest=${1:-$(dirname "$here")/bench/data}
 base_url=${MRP_BENCH_URL:-https://movingai.com/benchmarks/mapf}
 zips=(mapf-map.zip mapf-scen-random.zip mapf-scen-even.zip)
 mkdir -p "$dest"
