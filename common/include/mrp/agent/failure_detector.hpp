@@ -1,4 +1,4 @@
-// Failure detection with quorum and dead reports (docs/reliability.md, "Deaths"). A peer silent
+// Failure detection with quorum and dead reports (docs/architecture.md, "Fencing"). A peer silent
 // for a lease is declared dead, but only while we hear a strict majority of the fleet (a robot
 // cut off by a partition cannot tell the far side from the dead), and only once every peer that
 // holds more news of it than we do has reported where it believes the silent robot may be.
