@@ -11,18 +11,25 @@ endif()
 
 option(MRP_WERROR "Treat warnings as errors" OFF)
 
-# Sanitizers for mrp's own code, e.g. -DMRP_SANITIZE=address,undefined (scripts/test.sh builds
-# the unit tests so in build-asan/). Libraries from the system stay uninstrumented.
+# Sanitizers for mrp's own code, e.g. -DMRP_SANITIZE=address,undefined (scripts/test-sanitizers.sh,
+# run by scripts/test.sh, builds the DDS-free tests so in build-asan/). Libraries from the system
+# stay uninstrumented.
 set(MRP_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for mrp's targets (empty: none)")
 
 # Warnings (and sanitizers) are attached to our own targets only, never to generated DDS code.
 add_library(mrp_warnings INTERFACE)
 target_compile_options(mrp_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MRP_WERROR}>:-Werror>)
 if(MRP_SANITIZE)
-  # Undefined behaviour aborts instead of printing and going on, so a test sees it as a failure.
   set(mrp_sanitize_flags -fsanitize=${MRP_SANITIZE} -fno-omit-frame-pointer)
+  # Undefined behaviour aborts instead of printing and going on, so a test sees it as a failure.
   if(MRP_SANITIZE MATCHES "undefined")
     list(APPEND mrp_sanitize_flags -fno-sanitize-recover=undefined)
+  endif()
+  # GCC's instrumentation makes -Wmaybe-uninitialized report variables that are initialized
+  # (std::variant temporaries in sim_network.cpp with GCC 12); the build without sanitizers
+  # keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND mrp_sanitize_flags -Wno-maybe-uninitialized)
   endif()
   target_compile_options(mrp_warnings INTERFACE ${mrp_sanitize_flags})
   target_link_options(mrp_warnings INTERFACE -fsanitize=${MRP_SANITIZE})
