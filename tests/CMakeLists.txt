@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# Every DDS-free test executable, so that a build can make them alone: scripts/test.sh builds
+# this target with sanitizers (-DMRP_SANITIZE=address,undefined) and runs `ctest -L 'unit|sim'`
+# there. A test that links no DDS joins it with add_dependencies(mrp_unit_tests NAME).
+add_custom_target(mrp_unit_tests)
+
 # Unit tests of the planning core link mrp::common and GoogleTest only: that they link at all
 # proves the core carries no DDS dependency.
 function(mrp_unit_test name)
@@ -7,6 +12,7 @@ function(mrp_unit_test name)
   target_link_libraries(${name} PRIVATE mrp::common GTest::gtest_main mrp_warnings)
   target_compile_definitions(${name} PRIVATE MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  add_dependencies(mrp_unit_tests ${name})
 endfunction()
 
 mrp_unit_test(test_reservation_table test_reservation_table.cpp)
@@ -72,10 +78,19 @@ add_executable(test_market_inbox test_market_inbox.cpp)
 target_link_libraries(test_market_inbox PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
 gtest_discover_tests(test_market_inbox DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 120)
 
-# Soak (issue 4): seeded runs with loss, kills and partitions, each checked from the logs by
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Every reference to a document in docs/ (with its section or heading), and every link and
+# repository path in the docs, resolves; the self-test proves the checker finds bad ones.
+add_test(NAME doc_refs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_refs.py
+                               ${PROJECT_SOURCE_DIR})
+add_test(NAME doc_refs_self_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_refs.py --self-test)
+set_tests_properties(doc_refs doc_refs_self_test PROPERTIES LABELS docs)
+
+# Soak: seeded runs with loss, kills and partitions, each checked from the logs by
 # tests/soak.py. Ten small runs are in the default suite; the full soak (100 runs, 5 to 30
 # robots) runs with `ctest --test-dir build -C soak -L soak` (docs/reliability.md).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(seed RANGE 1 10)
   add_test(NAME soak_ci_${seed}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
@@ -114,3 +129,7 @@ add_test(NAME soak_market_1_20 CONFIGURATIONS soak
                  --results ${CMAKE_BINARY_DIR}/soak-market-results.jsonl)
 set_tests_properties(soak_market_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
 
+# scripts/fetch-benchmarks.sh --from DIR: copies and checks the benchmark files docs use.
+add_test(NAME fetch_benchmarks_from_dir
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fetch_benchmarks.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(fetch_benchmarks_from_dir PROPERTIES LABELS cli)
