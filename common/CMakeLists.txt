@@ -42,6 +42,10 @@ add_library(mrp_common
   src/agent/market_behaviour.cpp
   src/agent/agent_core.cpp
   src/agent/agent_replanning.cpp
+  src/agent/agent_repair.cpp
+  src/agent/wait_for.cpp
+  src/agent/joint_repair.cpp
+  src/agent/joint_repair_solve.cpp
   src/sim/sim_network.cpp
   src/sim/fleet_sim.cpp
   src/logging.cpp

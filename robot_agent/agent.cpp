@@ -65,6 +65,7 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
   reservation_writer_ = participant_->createWriter<mrp::msg::Reservation>();
   state_writer_ = participant_->createWriter<mrp::msg::RobotState>();
   dead_report_writer_ = participant_->createWriter<mrp::msg::DeadReport>();
+  repair_writer_ = participant_->createWriter<mrp::msg::Repair>();
   // Every writer before the first reader: a sample may arrive (and the core answer it) as soon
   // as a reader exists.
   if (config_.coordinated)
@@ -72,7 +73,7 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
   if (!scenario.tasks.empty())
     market_writer_ = participant_->createWriter<mrp::msg::MarketMessage>();
   own_writers_ = {reservation_writer_.handle(), state_writer_.handle(),
-                  dead_report_writer_.handle()};
+                  dead_report_writer_.handle(), repair_writer_.handle()};
   if (plan_request_writer_) own_writers_.insert(plan_request_writer_.handle());
   if (market_writer_) own_writers_.insert(market_writer_.handle());
   const auto lost = [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); };
@@ -81,6 +82,8 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
   state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
       *participant_, [this](const auto& s, const auto& w) { onSample(s, w); }, lost);
   dead_report_sub_ = std::make_unique<dds::Subscription<mrp::msg::DeadReport>>(
+      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
+  repair_sub_ = std::make_unique<dds::Subscription<mrp::msg::Repair>>(
       *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
   if (config_.coordinated) {
     coordinated_sub_ = std::make_unique<dds::Subscription<mrp::msg::CoordinatedPlan>>(
@@ -99,6 +102,7 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
 RobotAgent::~RobotAgent() {
   // Readers (and their listeners) before the participant that owns them.
   market_sub_.reset();
+  repair_sub_.reset();
   coordinated_sub_.reset();
   control_sub_.reset();
   dead_report_sub_.reset();
@@ -163,6 +167,7 @@ void RobotAgent::publish(const Message& m) {
         if constexpr (std::is_same_v<T, DeadReportMsg>) send(dead_report_writer_);
         if constexpr (std::is_same_v<T, PlanRequestMsg>) send(plan_request_writer_);
         if constexpr (std::is_same_v<T, MarketMessage>) send(market_writer_);
+        if constexpr (std::is_same_v<T, RepairMsg>) send(repair_writer_);
       },
       m);
 }

@@ -101,15 +101,42 @@ void forEachVisit(const TimedPath& path, Cell cell, F&& f) {
 
 }  // namespace
 
+const char* toString(WaitReason reason) {
+  switch (reason) {
+    case WaitReason::None:
+      return "none";
+    case WaitReason::Occupied:
+      return "occupied";
+    case WaitReason::Precedence:
+      return "planned there before us";
+    case WaitReason::DeadCell:
+      return "where a dead robot may be";
+    case WaitReason::Unconfirmed:
+      return "progress not confirmed";
+    case WaitReason::NoQuorum:
+      return "no quorum";
+    case WaitReason::Late:
+      return "late";
+    case WaitReason::Acknowledging:
+      return "new plan not yet acknowledged";
+    case WaitReason::NoPlan:
+      return "no plan";
+    case WaitReason::Frozen:
+      return "held still for a joint repair";
+  }
+  return "unknown";
+}
+
 std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
                                        const std::vector<const PeerView*>& peers) {
   const Cell target = own.path.cells[static_cast<std::size_t>(step)];
   const int my_start = own.path.first_tick + step;
   for (const PeerView* peer : peers) {
-    if (peer->cell == target) return MoveBlock{peer->id, "occupied"};
+    if (peer->cell == target) return MoveBlock{peer->id, "occupied", WaitReason::Occupied};
     if (!peer->alive) {
       for (const Cell c : peer->deadCells()) {
-        if (c == target) return MoveBlock{peer->id, "where a dead robot may be"};
+        if (c == target)
+          return MoveBlock{peer->id, "where a dead robot may be", WaitReason::DeadCell};
       }
       continue;  // its remaining plan will never be executed
     }
@@ -123,7 +150,8 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
             their_start < my_start || (their_start == my_start && peer->priority < own.priority);
         if (!theirs_first) return;
         const bool finished = executing && peer->step_index > v.last_step;
-        if (!finished) block = MoveBlock{peer->id, "planned there before us"};
+        if (!finished)
+          block = MoveBlock{peer->id, "planned there before us", WaitReason::Precedence};
       });
       if (block) return block;
     }
@@ -141,10 +169,10 @@ std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
     const SeenOf* seen = peer->seenOf(own.id);
     if (seen == nullptr || seen->executing_version != own.version ||
         seen->step_index < step - 1 - kUnconfirmedSteps) {
-      return MoveBlock{peer->id, "progress not confirmed"};
+      return MoveBlock{peer->id, "progress not confirmed", WaitReason::Unconfirmed};
     }
   }
-  if (2 * heard <= fleet_size) return MoveBlock{0, "no quorum"};
+  if (2 * heard <= fleet_size) return MoveBlock{0, "no quorum", WaitReason::NoQuorum};
   return std::nullopt;
 }
 

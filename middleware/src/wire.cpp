@@ -65,6 +65,10 @@ agent::StateMsg fromWire(const mrp::msg::RobotState& w) {
   m.settled = w.settled();
   m.step_index = w.step_index();
   m.status = enumOf(w.status(), PeerStatus::Stopped);
+  m.waiting = {w.waiting().robot_id(), w.waiting().cell(),
+               enumOf(w.waiting().reason(), WaitReason::Frozen), w.waiting().ticks()};
+  m.target = w.target();
+  m.frozen_for = {w.repair_resolver(), w.repair_seq()};
   auto seen = std::make_shared<SeenList>();
   seen->entries.reserve(w.seen_versions().size());
   for (const auto& v : w.seen_versions())
@@ -88,6 +92,13 @@ mrp::msg::RobotState toWire(const agent::StateMsg& m) {
   w.settled(m.settled);
   w.step_index(m.step_index);
   w.status(static_cast<mrp::msg::RobotStatus>(m.status));
+  w.waiting().robot_id(m.waiting.robot);
+  w.waiting().cell(m.waiting.cell);
+  w.waiting().reason(static_cast<mrp::msg::WaitReason>(m.waiting.reason));
+  w.waiting().ticks(m.waiting.ticks);
+  w.target(m.target);
+  w.repair_resolver(m.frozen_for.resolver);
+  w.repair_seq(m.frozen_for.seq);
   std::vector<mrp::msg::SeenVersion> seen;
   if (m.seen) {
     seen.reserve(m.seen->entries.size());
@@ -199,6 +210,37 @@ mrp::msg::MarketMessage toWire(const MarketMessage& m) {
   w.to(m.to);
   w.auction(m.auction);
   w.amount(m.amount);
+  return w;
+}
+
+agent::RepairMsg fromWire(const mrp::msg::Repair& w) {
+  agent::RepairMsg m;
+  m.kind = enumOf(w.kind(), agent::RepairKind::Release);
+  m.id = {w.resolver_id(), w.seq()};
+  m.members = {w.members().begin(), w.members().end()};
+  m.first_tick = w.first_tick();
+  m.paths.reserve(w.paths().size());
+  for (const auto& p : w.paths())
+    m.paths.push_back({p.robot_id(), cellsOf(p.cells())});
+  return m;
+}
+
+mrp::msg::Repair toWire(const agent::RepairMsg& m) {
+  mrp::msg::Repair w;
+  w.resolver_id(m.id.resolver);
+  w.seq(m.id.seq);
+  w.kind(static_cast<mrp::msg::RepairKind>(m.kind));
+  w.members({m.members.begin(), m.members.end()});
+  w.first_tick(m.first_tick);
+  std::vector<mrp::msg::RepairPath> paths;
+  paths.reserve(m.paths.size());
+  for (const auto& p : m.paths) {
+    mrp::msg::RepairPath wp;
+    wp.robot_id(p.robot);
+    wp.cells(wireCells(p.cells));
+    paths.push_back(std::move(wp));
+  }
+  w.paths(std::move(paths));
   return w;
 }
 

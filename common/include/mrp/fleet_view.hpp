@@ -69,6 +69,41 @@ inline bool knowsAsMuch(const SeenOf& a, const SeenOf& b) {
           (a.executing_version == b.executing_version && a.step_index >= b.step_index));
 }
 
+/// What keeps a robot from moving, as robots report it to each other (deadlock detection).
+enum class WaitReason : std::uint8_t {
+  None,
+  Occupied,       // a robot stands in the next cell
+  Precedence,     // a robot planned to visit the next cell before us
+  DeadCell,       // a dead robot may be in the next cell
+  Unconfirmed,    // a peer has not confirmed our progress (fencing)
+  NoQuorum,       // we hear too few robots to move (fencing)
+  Late,           // the tick was over before we could decide
+  Acknowledging,  // a new plan waits for every live peer's acknowledgement
+  NoPlan,         // planning failed and we hold no plan
+  Frozen          // held still for a joint repair (mrp/agent/joint_repair.hpp)
+};
+
+const char* toString(WaitReason reason);
+
+/// Whom and what a robot waits for, and for how long (deadlock detection, docs/design.md
+/// section 10).
+struct WaitInfo {
+  /// The robot in the way (0 with a reason that names none, e.g. NoQuorum or NoPlan).
+  RobotId robot = 0;
+  Cell cell = kNoCell;  // the cell we wait to enter
+  WaitReason reason = WaitReason::None;
+  int ticks = 0;  // consecutive ticks blocked
+  bool operator==(const WaitInfo&) const = default;
+};
+
+/// A joint repair: the robot that leads it and its own sequence number (0: none).
+struct RepairId {
+  RobotId resolver = 0;
+  std::uint32_t seq = 0;
+  bool valid() const { return seq != 0; }
+  auto operator<=>(const RepairId&) const = default;
+};
+
 struct PeerView {
   RobotId id = 0;
   PriorityKey priority;
@@ -91,6 +126,9 @@ struct PeerView {
   bool settled = false;
   int step_index = -1;
   PeerStatus status = PeerStatus::Starting;
+  WaitInfo waiting;
+  Cell target = kNoCell;
+  RepairId frozen_for;
   /// What this peer has received of the other robots (and of us); see seenOf.
   std::shared_ptr<const SeenList> seen;
   /// By reporter: where the others believe this robot may be if it is dead.
@@ -161,6 +199,7 @@ struct OwnPlan {
 struct MoveBlock {
   RobotId peer = 0;
   std::string reason;
+  WaitReason kind = WaitReason::None;
 };
 
 /// The precedence rule of docs/design.md section 4 (after Honig et al., RA-L 2019) for entering

@@ -46,8 +46,11 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
         return ids;
       }())),
       peers_(self, fleet_, priority_),
-      detector_(self, scenario.robots.size(), options.liveliness_lease) {
+      detector_(self, scenario.robots.size(), options.liveliness_lease),
+      repair_(self, JointRepair::Timeouts{}) {
   limits_ = {&grid_, &fleet_, std::max(10000, 4 * grid_.size()), 1000};
+  repair_ = JointRepair(self, repairTimeouts());
+  created_at_ = now;
   if (options_.epoch)
     clock_ = TickClock(*options_.epoch, std::chrono::milliseconds(scenario.step_ms));
   progress_.cell = options_.join_late ? kNoCell : self_.start;
@@ -94,6 +97,8 @@ void AgentCore::receive(const Message& m, const Sender& from, Time now) {
           onCoordinatedPlan(msg, now);
         } else if constexpr (std::is_same_v<T, MarketMessage>) {
           if (behaviour_->receive(m, from, now, outbox_)) news_ = true;
+        } else if constexpr (std::is_same_v<T, RepairMsg>) {
+          onRepair(msg, from, now);
         }
         // Plan requests are for the coordinator.
       },
@@ -256,6 +261,13 @@ bool AgentCore::executeTick(int tick, Time now) {
   const bool late = now >= clock_->startOf(tick + 1);
   std::optional<MoveBlock> block;
   bool moved = false;
+  if (repair_.frozen()) {
+    // Held still for a joint repair: its resolver plans from where we stand.
+    block = MoveBlock{repair_.frozenFor().resolver, "held still for a joint repair",
+                      WaitReason::Frozen};
+    finishTick(tick, block, now);
+    return true;
+  }
   if (plans_.executing() && !plans_.pending()) {
     moved =
         tryAdvance(progress_, *plans_.executing(), tick, peers_.view(), fleet_.size(), late, block);
@@ -284,6 +296,7 @@ void AgentCore::finishTick(int tick, const std::optional<MoveBlock>& block, Time
   }
   if (progress_.entered) behaviour_->onCell(progress_.cell, tick, outbox_);
   const Cell cell = progress_.cell;
+  noteWait(tick, block, cell != cell_before_tick_);
   if (cell != cell_before_tick_ && cell == self_.goal) arrival_tick_ = tick;
   if (cell != self_.goal) arrival_tick_ = -1;
   if (tick == 0 && cell == self_.goal) arrival_tick_ = 0;
@@ -329,7 +342,8 @@ bool AgentCore::arrived() const {
 }
 
 bool AgentCore::settled() const {
-  if (coordinator_.holdsItsPlan(plans_)) return true;  // a joint solution does not wait
+  // A joint solution (the coordinator's, or a repair's) does not wait.
+  if (coordinator_.holdsItsPlan(plans_) || jointHeld()) return true;
   return plans_.hasPlan() && basisIsCurrent() && peers_.higherPrioritySettled();
 }
 
@@ -344,7 +358,8 @@ bool AgentCore::basisIsCurrent() const {
 
 bool AgentCore::unpublishedNews() const {
   return ack_due_ || settled() != published_settled_ ||
-         plans_.latestVersion() != published_latest_version_;
+         plans_.latestVersion() != published_latest_version_ ||
+         repair_.frozenFor() != published_frozen_for_;
 }
 
 PlanView AgentCore::planView() const {
@@ -391,6 +406,10 @@ void AgentCore::publishState(int tick, Time now) {
   published_settled_ = s.settled;
   published_latest_version_ = s.latest_plan_version;
   s.step_index = executing ? progress_.step : -1;
+  s.waiting = waiting_;
+  s.target = legTarget();
+  s.frozen_for = repair_.frozenFor();
+  published_frozen_for_ = s.frozen_for;
   s.status = arrived() ? PeerStatus::Arrived
              : !plans_.hasPlan()
                  ? (stats_.plan_failures > 0 ? PeerStatus::Failed : PeerStatus::Starting)
@@ -438,6 +457,14 @@ nlohmann::json AgentCore::summary() const {
       {"dead_cells", peers_.deadCells(progress_.heldCell())},
       {"revived_peers", stats_.revived_peers},
       {"deaths_awaiting_reports", detector_.deathsAwaitingReports()},
+      {"repairs_led", stats_.repairs_led},
+      {"repairs_adopted", stats_.repairs_adopted},
+      {"waiting_for", waiting_.reason == WaitReason::None
+                          ? nlohmann::json(nullptr)
+                          : nlohmann::json{{"robot", waiting_.robot},
+                                           {"cell", waiting_.cell},
+                                           {"reason", toString(waiting_.reason)},
+                                           {"ticks", waiting_.ticks}}},
       {"coordinated_plan", coordinator_.adoptedAny()},
       {"coordinator_fallback", coordinator_.gaveUp()},
       {"coordinator_solution_soc", coordinator_.solutionSoc()},

@@ -45,6 +45,7 @@ bool AgentCore::conflictsWithNewsOfOthers(const OwnPlan& ref, int from) {
   const bool all = ref.version != checked_version_ || conflict_unresolved_;
   const bool executing = plans_.executing() && &ref == &*plans_.executing();
   const auto conflicts = [&](const PeerView& p) {
+    if (p.alive && repairStale(p)) return false;  // replaced by the repair's joint plan
     if (p.alive && p.priority < priority_) {
       // A plan made through parked robots conflicts with them on purpose: they will yield.
       if (ref.through_parked && parkedForGood(p)) return false;
@@ -79,8 +80,12 @@ bool AgentCore::conflictsWithNewsOfOthers(const OwnPlan& ref, int from) {
 }
 
 bool AgentCore::replanDue(int now) {
-  bool need = !plans_.hasPlan() || behaviour_->replanDue(planView());
+  bool need = !plans_.hasPlan() || behaviour_->replanDue(planView()) || replan_after_repair_;
+  replan_after_repair_ = false;
   const OwnPlan* ref = plans_.newest();
+  // A repair's joint path is kept until it is walked, unless a robot outside it (or one that
+  // left it since) now crosses it.
+  if (jointHeld()) return need || (ref && conflictsWithNewsOfOthers(*ref, std::max(now, 0)));
   // A plan that stops short of our goal was made while dead robots cut us off from it; a robot
   // we took for dead (only cut off from us, or starved) that reports again may reopen the way.
   // The plan may also have been made with a view of the dead that changed since: look again
@@ -118,14 +123,17 @@ bool AgentCore::replanDue(int now) {
 }
 
 void AgentCore::replanIfNeeded(int now, Time t) {
+  if (repairStep(now, t)) return;  // held still for a joint repair
   // A late robot plans only once it knows the clock: its plan must start in the present.
   if (options_.join_late && !clock_) return;
   if (followCoordinator(now, t)) return;
   behaviour_->poll(now, t, outbox_);
   if (!plans_.hasPlan() && !behaviour_->readyToPlan(t)) return;  // e.g. the market first
   const bool need = replanDue(now);
-  const bool escape = progress_.blocked_ticks >= options_.patience_ticks;
-  const std::optional<RobotId> yield_to = peerWaitingForOurCell(now);
+  // A repair's joint path is not left on a wait: its order of visits is the plan's.
+  const bool joint = jointHeld();
+  const bool escape = !joint && progress_.blocked_ticks >= options_.patience_ticks;
+  const std::optional<RobotId> yield_to = joint ? std::nullopt : peerWaitingForOurCell(now);
   conflict_unresolved_ = false;
   // After a failure, try again in the next tick; before the start (the tick stays -1) once the
   // plans above us changed: a robot that failed once never planned again and held the start.
@@ -244,9 +252,12 @@ bool AgentCore::plan(int now, bool escape, bool through_parked) {
     ++stats_.plan_failures;
     last_plan_failure_tick_ = now;
     failure_view_stamp_ = peers_.higherVersionsStamp();
+    last_plan_failed_ = true;
     return false;
   }
+  last_plan_failed_ = false;
   planned_waypoints_ = std::move(waypoints);
+  repair_stale_.clear();  // planned against what we hold now
   OwnPlan p{self_.id, priority_, 0, TimedPath{anchor_tick, result.path}};
   p.through_parked = through_parked;
   const OwnPlan& proposed = plans_.propose(std::move(p));

@@ -37,6 +37,9 @@ StateUpdate recordState(PeerView& peer, const StateMsg& s, Time now) {
   peer.settled = s.settled;
   peer.step_index = s.step_index;
   peer.status = s.status;
+  peer.waiting = s.waiting;
+  peer.target = s.target;
+  peer.frozen_for = s.frozen_for;
   peer.seen = s.seen;
   std::size_t dropped = 0;
   if (!peer.plans.empty() && peer.plans.begin()->first < peer.executing_version) {

@@ -82,4 +82,32 @@ std::optional<std::string> checkCoordinatedPlan(const CoordinatedPlanMsg& p,
   return std::nullopt;
 }
 
+std::optional<std::string> checkRepair(const RepairMsg& m, const SampleLimits& limits,
+                                       int now_tick) {
+  if (!limits.robots->count(m.id.resolver)) return "unknown robot id";
+  if (!m.id.valid()) return "repair sequence 0";
+  if (static_cast<int>(m.kind) > static_cast<int>(RepairKind::Release)) return "unknown kind";
+  if (m.members.size() > limits.robots->size() || m.paths.size() > limits.robots->size())
+    return "oversized repair";
+  for (std::size_t k = 0; k < m.members.size(); ++k) {
+    if (!limits.robots->count(m.members[k])) return "unknown robot id in members";
+    if (k > 0 && m.members[k] <= m.members[k - 1]) return "members not sorted";
+  }
+  if (m.kind != RepairKind::Plan) return std::nullopt;
+  if (m.first_tick < 0 || m.first_tick > std::max(now_tick, 0) + limits.tick_window)
+    return "implausible first tick";
+  std::vector<RobotId> robots;
+  for (const RepairPath& p : m.paths) {
+    if (!limits.robots->count(p.robot)) return "unknown robot id in paths";
+    if (p.cells.empty()) return "empty plan";
+    if (static_cast<int>(p.cells.size()) > limits.max_plan_length) return "oversized plan";
+    if (auto why = checkWalk(p.cells, *limits.grid)) return why;
+    robots.push_back(p.robot);
+  }
+  std::sort(robots.begin(), robots.end());
+  if (std::adjacent_find(robots.begin(), robots.end()) != robots.end())
+    return "two paths for one robot";
+  return std::nullopt;
+}
+
 }  // namespace mrp::agent

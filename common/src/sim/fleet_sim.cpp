@@ -1,7 +1,10 @@
 #include "mrp/sim/fleet_sim.hpp"
 
 #include <algorithm>
+#include <array>
 #include <random>
+
+#include <spdlog/spdlog.h>
 #include <set>
 
 #include "mrp/agent/leases.hpp"
@@ -183,6 +186,11 @@ void FleetSimulation::step(int i, Time now) {
           {t->tick, t->cell, t->plan_version, t->step});
     } else if (const auto* e = std::get_if<agent::TaskEvent>(&o)) {
       if (e->kind == agent::TaskEvent::Kind::Done) ++completions_[e->task];
+    } else if (const auto* n = std::get_if<agent::LogNote>(&o);
+               n && n->log == agent::LogNote::Log::Event) {
+      // The robots' own log lines, one level below the processes' (a fleet says a lot).
+      spdlog::log(n->detail ? spdlog::level::trace : spdlog::level::debug, "robot {} tick {}: {}",
+                  core.id(), clock_ ? clock_->tickAt(now) : -1, n->text);
     }
   }
   schedule(i, core.finished() ? Time::max() : std::max(wake, now + Duration(1)));
@@ -405,11 +413,15 @@ nlohmann::json SimResult::toJson(const Scenario& scenario) const {
          {"planning_time_s", r.summary.value("planning_time_s", 0.0)},
          {"plan_failures", r.summary.value("plan_failures", 0)},
          {"waiting_ticks", r.summary.value("waiting_ticks", 0)},
-         {"waiting_by_reason", r.summary.value("waiting_by_reason", nlohmann::json::object())}});
+         {"waiting_by_reason", r.summary.value("waiting_by_reason", nlohmann::json::object())},
+         {"waiting_for", r.summary.value("waiting_for", nlohmann::json(nullptr))},
+         {"repairs_led", r.summary.value("repairs_led", 0)},
+         {"repairs_adopted", r.summary.value("repairs_adopted", 0)}});
   }
   nlohmann::json sent_by_topic = nlohmann::json::object();
-  const char* topics[] = {"reservations",      "states", "dead_reports", "control", "plan_requests",
-                          "coordinated_plans", "market"};
+  const std::array<const char*, kTopics> topics = {
+      "reservations",      "states", "dead_reports", "control", "plan_requests",
+      "coordinated_plans", "market", "repairs"};
   for (std::size_t t = 0; t < kTopics; ++t)
     sent_by_topic[topics[t]] = network.sent_by_topic[t];
   const RunVerdict& v = verdict;

@@ -24,11 +24,13 @@
 #include "mrp/agent/coordinator_client.hpp"
 #include "mrp/agent/execution_gate.hpp"
 #include "mrp/agent/failure_detector.hpp"
+#include "mrp/agent/joint_repair.hpp"
 #include "mrp/agent/messages.hpp"
 #include "mrp/agent/outbox.hpp"
 #include "mrp/agent/peer_table.hpp"
 #include "mrp/agent/plan_switch.hpp"
 #include "mrp/agent/sample_checks.hpp"
+#include "mrp/agent/wait_for.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/tick_clock.hpp"
@@ -65,6 +67,9 @@ struct AgentStats {
   std::int64_t messages_sent = 0;
   std::int64_t messages_received = 0;
   double planning_time_s = 0.0;
+  /// Joint repairs of deadlocks we led, and repaired paths we adopted.
+  int repairs_led = 0;
+  int repairs_adopted = 0;
   /// Deaths we declared: (robot, tick).
   std::vector<std::pair<RobotId, int>> dead_detected;
 };
@@ -111,6 +116,7 @@ class AgentCore {
   void onDeadReport(const DeadReportMsg& r, const Sender& from, Time now);
   void onControl(const ControlMsg& c, Time now);
   void onCoordinatedPlan(const CoordinatedPlanMsg& p, Time now);
+  void onRepair(const RepairMsg& m, const Sender& from, Time now);
   /// True for a sample about us (ours, echoed back, or forged: that one is counted as rejected).
   bool carriesOurId(RobotId id, const Sender& from);
   void reject(const std::string& reason);
@@ -144,6 +150,26 @@ class AgentCore {
   std::optional<RobotId> peerWaitingForOurCell(int now);
   Deadline planDeadline(double seconds) const;
 
+  // Deadlocks (agent_repair.cpp).
+  /// What we wait for at the end of a tick (published in our state).
+  void noteWait(int tick, const std::optional<MoveBlock>& block, bool moved);
+  /// Leads, joins or ends a joint repair. True while we hold still for one.
+  bool repairStep(int now, Time t);
+  void startRepairIfDeadlocked(int now, Time t);
+  void leadRepair(int now, Time t);
+  void endRepairWithoutPlan(Time t);
+  void adoptRepair(const JointRepair::Order& order, int now);
+  std::vector<RepairAgent> repairAgents() const;
+  bool preStartStuck(Time t) const;
+  JointRepair::Timeouts repairTimeouts() const;
+  WaitBounds waitBounds() const;
+  /// Where our current leg ends: the next waypoint, else the goal.
+  Cell legTarget() const;
+  /// Our newest plan is a repair's joint path, not yet walked to its end.
+  bool jointHeld() const;
+  /// A peer's plan we hold is one that a joint repair we adopted replaces.
+  bool repairStale(const PeerView& p) const;
+
   // Publishing (agent_core.cpp).
   void publishReservation(const OwnPlan& plan);
   void publishState(int tick, Time now);
@@ -176,6 +202,7 @@ class AgentCore {
   Outbox outbox_;
   AgentStats stats_;
 
+  Time created_at_;
   bool news_ = true;
   bool finished_ = false;
   bool ack_due_ = true;
@@ -194,10 +221,22 @@ class AgentCore {
   int last_cut_off_check_tick_ = -1;
   int last_plan_failure_tick_ = -1000000;
   std::uint64_t failure_view_stamp_ = 0;  // the plans above us at that failure
+  bool last_plan_failed_ = false;
   // Yielding: how long each peer has waited for the cell we stay in, and whom we plan for.
   std::map<RobotId, int> waiting_for_us_;
   int last_yield_check_tick_ = -1;
   std::optional<RobotId> yielding_to_;
+  // Deadlocks: what we wait for, the repair we lead or hold still for, what it replaced.
+  WaitInfo waiting_;
+  int stuck_ticks_ = 0;
+  JointRepair repair_;
+  std::optional<JointRepair::Order> repair_order_;
+  std::map<RobotId, std::uint32_t> repair_stale_;
+  std::uint32_t joint_version_ = 0;
+  Time repair_backoff_until_{};
+  std::int64_t repair_budget_ = 200;  // high-level nodes; doubles after a failed solve
+  bool replan_after_repair_ = false;
+  RepairId published_frozen_for_;
   mutable std::pair<std::uint64_t, std::uint64_t> basis_checked_{~0ull, ~0ull};
   mutable bool basis_current_ = false;
 };

@@ -38,6 +38,11 @@ struct StateMsg {
   bool settled = false;
   int step_index = -1;
   PeerStatus status = PeerStatus::Starting;
+  WaitInfo waiting;
+  /// The cell its current leg ends at: its next waypoint, else its goal.
+  Cell target = kNoCell;
+  /// The joint repair it holds still for (none: not frozen).
+  RepairId frozen_for;
   /// What it has received of the others, sorted by robot id. Shared: a state reaches every
   /// peer, and the list has one entry per robot.
   std::shared_ptr<const SeenList> seen;
@@ -78,9 +83,27 @@ struct CoordinatedPlanMsg {
   std::vector<Cell> cells;
 };
 
+/// The joint repair of a deadlock (topic mrp/repair, one instance per resolver; see
+/// mrp/agent/joint_repair.hpp): the resolver asks its members to hold still (Freeze), then
+/// sends their joint paths (Plan), or lets them go (Release).
+enum class RepairKind : std::uint8_t { Freeze = 0, Plan = 1, Release = 2 };
+struct RepairPath {
+  RobotId robot = 0;
+  std::vector<Cell> cells;  // cells[k] at tick first_tick + k, the last one for ever after
+};
+struct RepairMsg {
+  RepairKind kind = RepairKind::Freeze;
+  RepairId id;
+  /// Freeze: the robots that must hold still, sorted.
+  std::vector<RobotId> members;
+  /// Plan: the tick the paths start at, and one path per member on the map.
+  int first_tick = 0;
+  std::vector<RepairPath> paths;
+};
+
 /// Everything a robot may receive or send.
 using Message = std::variant<ReservationMsg, StateMsg, DeadReportMsg, ControlMsg, PlanRequestMsg,
-                             CoordinatedPlanMsg, MarketMessage>;
+                             CoordinatedPlanMsg, MarketMessage, RepairMsg>;
 
 /// Who sent a sample, as far as the transport can tell: an opaque writer identity (a DDS writer
 /// handle, or the simulator's sender and topic) and whether it is one of our own writers. A

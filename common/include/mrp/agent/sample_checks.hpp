@@ -26,6 +26,10 @@ std::optional<std::string> checkPlanRequest(const PlanRequestMsg& r, const Sampl
 /// At most `max_cells` cells per dead robot.
 std::optional<std::string> checkDeadReport(const DeadReportMsg& r, const SampleLimits& limits,
                                            int now_tick, std::size_t max_cells);
+/// A joint repair: members of the fleet, sorted; paths that are walks on the map, one per
+/// member at most, starting at a plausible tick.
+std::optional<std::string> checkRepair(const RepairMsg& m, const SampleLimits& limits,
+                                       int now_tick);
 /// A coordinated plan must also lead from `start` to `goal` (the robot's own).
 std::optional<std::string> checkCoordinatedPlan(const CoordinatedPlanMsg& p,
                                                 const SampleLimits& limits, Cell start, Cell goal);

@@ -6,6 +6,7 @@
 #include "CoordinationPubSubTypes.h"
 #include "DeadReportPubSubTypes.h"
 #include "MarketPubSubTypes.h"
+#include "RepairPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
 
@@ -58,6 +59,11 @@ template <>
 struct Topic<mrp::msg::MarketMessage> {
   using Type = mrp::msg::MarketMessagePubSubType;
   static constexpr TopicInfo info{"mrp/market", false, true};
+};
+template <>
+struct Topic<mrp::msg::Repair> {
+  using Type = mrp::msg::RepairPubSubType;
+  static constexpr TopicInfo info{"mrp/repair"};
 };
 
 }  // namespace mrp::dds

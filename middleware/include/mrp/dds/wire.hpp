@@ -8,6 +8,7 @@
 #include "Coordination.h"
 #include "DeadReport.h"
 #include "Market.h"
+#include "Repair.h"
 #include "Reservation.h"
 #include "RobotState.h"
 #include "mrp/agent/messages.hpp"
@@ -21,6 +22,7 @@ agent::ControlMsg fromWire(const mrp::msg::Control& w);
 agent::PlanRequestMsg fromWire(const mrp::msg::PlanRequest& w);
 agent::CoordinatedPlanMsg fromWire(const mrp::msg::CoordinatedPlan& w);
 MarketMessage fromWire(const mrp::msg::MarketMessage& w);
+agent::RepairMsg fromWire(const mrp::msg::Repair& w);
 
 mrp::msg::Reservation toWire(const agent::ReservationMsg& m);
 mrp::msg::RobotState toWire(const agent::StateMsg& m);
@@ -29,5 +31,6 @@ mrp::msg::Control toWire(const agent::ControlMsg& m);
 mrp::msg::PlanRequest toWire(const agent::PlanRequestMsg& m);
 mrp::msg::CoordinatedPlan toWire(const agent::CoordinatedPlanMsg& m);
 mrp::msg::MarketMessage toWire(const MarketMessage& m);
+mrp::msg::Repair toWire(const agent::RepairMsg& m);
 
 }  // namespace mrp::dds

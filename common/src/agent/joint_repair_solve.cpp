@@ -1,0 +1,88 @@
+// solveRepair (mrp/agent/joint_repair.hpp): the targets made distinct and reachable, then the
+// joint plan by prioritized planning with restarts, else CBS, else ECBS, within the budget.
+#include <algorithm>
+#include <deque>
+#include <set>
+
+#include "mrp/agent/joint_repair.hpp"
+#include "mrp/cbs.hpp"
+#include "mrp/prioritized_planner.hpp"
+#include "mrp/validator.hpp"
+
+namespace mrp::agent {
+
+namespace {
+
+/// The nearest cell to `from` (by steps on the map) that `ok` accepts, or kNoCell.
+template <class Ok>
+Cell nearest(const Grid& grid, Cell from, Ok ok) {
+  std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
+  std::deque<Cell> queue{from};
+  seen[static_cast<std::size_t>(from)] = true;
+  while (!queue.empty()) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    if (ok(c)) return c;
+    for (const Cell n : grid.neighbours(c)) {
+      if (!seen[static_cast<std::size_t>(n)]) {
+        seen[static_cast<std::size_t>(n)] = true;
+        queue.push_back(n);
+      }
+    }
+  }
+  return kNoCell;
+}
+
+/// The instance to solve: the robots on the map, each with a distinct reachable target that is
+/// not where a robot off the map enters. Empty if two robots stand in one cell.
+std::vector<Agent> repairInstance(const Grid& grid, const std::vector<RepairAgent>& agents,
+                                  DistanceCache& distances) {
+  std::set<Cell> keep_free;
+  for (const RepairAgent& a : agents)
+    if (a.from == kNoCell && grid.passable(a.target)) keep_free.insert(a.target);
+  std::set<Cell> starts;
+  std::set<Cell> used;
+  std::vector<Agent> out;
+  for (const RepairAgent& a : agents) {
+    if (a.from == kNoCell) continue;
+    if (!grid.passable(a.from) || !starts.insert(a.from).second) return {};
+    Cell t = a.target;
+    if (!grid.passable(t) || !distances.get(t).reachable(a.from)) t = a.from;
+    const auto free = [&](Cell c) { return !used.count(c) && !keep_free.count(c); };
+    if (!free(t)) t = nearest(grid, t, free);
+    if (t == kNoCell) return {};
+    used.insert(t);
+    out.push_back({a.id, a.from, t});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<RepairPath>> solveRepair(const Grid& grid,
+                                                   const std::vector<RepairAgent>& agents,
+                                                   std::int64_t hl_nodes,
+                                                   const Deadline& deadline) {
+  DistanceCache distances(grid);
+  Instance instance{grid, repairInstance(grid, agents, distances)};
+  if (instance.agents.empty()) return std::nullopt;
+  // Prioritized planning with restarts is fast and usually enough; CBS, then ECBS, make the
+  // repair complete within the budget where it is not (a ring of corridors with goals inside
+  // took prioritized planning 3 restarts and 0.1 s, CBS 5354 high-level nodes and 7 s).
+  PrioritizedOptions pp;
+  pp.max_restarts = 2 * static_cast<int>(instance.agents.size());
+  MultiAgentResult result = planPrioritized(instance, distances, pp, deadline);
+  CbsOptions optimal;
+  optimal.max_hl_nodes = hl_nodes;
+  if (!result.solved()) result = solveCbs(instance, distances, optimal, deadline).plan;
+  CbsOptions bounded = CbsOptions::ecbs(2.0);
+  bounded.max_hl_nodes = hl_nodes;
+  if (!result.solved()) result = solveCbs(instance, distances, bounded, deadline).plan;
+  if (!result.solved() || !validateSolution(instance, result.paths).valid()) return std::nullopt;
+  std::vector<RepairPath> paths;
+  for (std::size_t i = 0; i < instance.agents.size(); ++i)
+    paths.push_back({instance.agents[i].id, result.paths[i]});
+  return paths;
+}
+
+}  // namespace mrp::agent
