@@ -161,21 +161,24 @@ class Search {
   double w_;
   bool ecbs_;
   bool timed_out_ = false;
+  int depth_ = 0;  // 0: the search; 1: a WDG sub-search
   std::int64_t next_id_ = 0;
   std::map<std::pair<std::pair<int, int>, std::vector<Constraint>>, int> wdg_memo_;
 };
 
 Replan Search::replan(HlNode& n, int agent, const ConstraintTable& t) {
   const auto i = static_cast<std::size_t>(agent);
-  // One table per thread, holding the paths of the last search that used it: brought up to
-  // date with this node's paths (all but the agent's own) by taking out and adding only the
-  // paths that differ, which after the sibling or parent is a few of them.
+  // One table per thread and nesting depth (the search, its WDG sub-searches), holding the
+  // paths of the last search that used it: brought up to date with this node's paths (all but
+  // the agent's own) by taking out and adding only the paths that differ, which after the
+  // sibling or parent is a few of them.
   struct CatCache {
     std::uint64_t owner = 0;
     std::vector<std::shared_ptr<const Path>> paths;  // held, so pointers stay unique
     ConflictAvoidanceTable cat;
   };
-  thread_local CatCache cache;
+  thread_local std::array<CatCache, 2> caches;
+  CatCache& cache = caches[static_cast<std::size_t>(std::min(depth_, 1))];
   if (options_.conflict_avoidance) {
     if (cache.owner != serial_ || cache.paths.size() != n.paths.size()) {
       cache.owner = serial_;
@@ -416,6 +419,7 @@ int Search::pairWeight(HlNode& n, int a, int b) {
   Search search(grid_, distances_,
                 {agents_[static_cast<std::size_t>(a)], agents_[static_cast<std::size_t>(b)]},
                 std::move(sub), sub_options, deadline_, sub_stats);
+  search.depth_ = depth_ + 1;
   const std::vector<std::shared_ptr<const Path>> paths{n.paths[static_cast<std::size_t>(a)],
                                                        n.paths[static_cast<std::size_t>(b)]};
   const Outcome o = search.run(&paths);

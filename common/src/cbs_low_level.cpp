@@ -12,28 +12,23 @@
 namespace mrp::cbs {
 
 void ConflictAvoidanceTable::reset(int cells) {
-  if (cells != cells_) {
-    cells_ = cells;
-    slots_.clear();
+  if (static_cast<std::size_t>(cells) != visits_.size()) {
+    visits_.assign(static_cast<std::size_t>(cells), {});
     parked_.assign(static_cast<std::size_t>(cells), {});
-    generation_ = 0;
   } else {
-    for (auto& p : parked_)
-      p.clear();
+    for (const Cell c : touched_) {
+      visits_[static_cast<std::size_t>(c)].clear();
+      parked_[static_cast<std::size_t>(c)].clear();
+    }
   }
-  ++generation_;
+  touched_.clear();
   paths_ = 0;
 }
 
-ConflictAvoidanceTable::Slot& ConflictAvoidanceTable::slotForWrite(Cell c, int t) {
-  const std::size_t i =
-      static_cast<std::size_t>(t) * static_cast<std::size_t>(cells_) + static_cast<std::size_t>(c);
-  if (i >= slots_.size()) {
-    slots_.resize((static_cast<std::size_t>(t) + 8) * static_cast<std::size_t>(cells_));
-  }
-  Slot& s = slots_[i];
-  if (s.stamp != generation_) s = Slot{generation_, 0, {}};
-  return s;
+std::vector<ConflictAvoidanceTable::Visit>& ConflictAvoidanceTable::visitsForWrite(Cell c) {
+  auto& v = visits_[static_cast<std::size_t>(c)];
+  if (v.empty() && parked_[static_cast<std::size_t>(c)].empty()) touched_.push_back(c);
+  return v;
 }
 
 void ConflictAvoidanceTable::addPath(const Path& path) {
@@ -42,39 +37,34 @@ void ConflictAvoidanceTable::addPath(const Path& path) {
   const int last = static_cast<int>(path.size()) - 1;
   for (int t = 0; t < last; ++t) {
     const Cell a = path[static_cast<std::size_t>(t)];
-    const Cell b = path[static_cast<std::size_t>(t + 1)];
-    Slot& s = slotForWrite(a, t);
-    ++s.agents;
-    if (a != b) ++s.moves[static_cast<std::size_t>(direction(b - a))];
+    visitsForWrite(a).push_back({t, path[static_cast<std::size_t>(t + 1)]});
   }
+  visitsForWrite(path.back());  // marks the cell touched
   parked_[static_cast<std::size_t>(path.back())].push_back(last);
 }
 
 void ConflictAvoidanceTable::removePath(const Path& path) {
   if (path.empty()) return;
   --paths_;
+  const auto take = [](auto& list, const auto& value) {
+    const auto it = std::find(list.begin(), list.end(), value);
+    if (it == list.end()) return;
+    *it = list.back();
+    list.pop_back();
+  };
   const int last = static_cast<int>(path.size()) - 1;
   for (int t = 0; t < last; ++t) {
     const Cell a = path[static_cast<std::size_t>(t)];
-    const Cell b = path[static_cast<std::size_t>(t + 1)];
-    Slot& s = slotForWrite(a, t);
-    --s.agents;
-    if (a != b) --s.moves[static_cast<std::size_t>(direction(b - a))];
+    take(visits_[static_cast<std::size_t>(a)], Visit{t, path[static_cast<std::size_t>(t + 1)]});
   }
-  auto& p = parked_[static_cast<std::size_t>(path.back())];
-  const auto it = std::find(p.begin(), p.end(), last);
-  if (it != p.end()) {
-    *it = p.back();
-    p.pop_back();
-  }
+  take(parked_[static_cast<std::size_t>(path.back())], last);
 }
 
 int ConflictAvoidanceTable::conflicts(Cell from, Cell to, int t) const {
   int n = 0;
-  if (const Slot* s = slot(to, t + 1)) n += s->agents;
-  if (from != to) {
-    // Someone moving from `to` to `from` between t and t+1.
-    if (const Slot* s = slot(to, t)) n += s->moves[static_cast<std::size_t>(direction(from - to))];
+  for (const Visit& v : visits_[static_cast<std::size_t>(to)]) {
+    // Someone in `to` at t+1, or moving from `to` to `from` between t and t+1.
+    if (v.t == t + 1 || (v.t == t && v.next == from && from != to)) ++n;
   }
   for (const int from_tick : parked_[static_cast<std::size_t>(to)]) {
     if (from_tick <= t + 1) ++n;

@@ -2,7 +2,6 @@
 // ConstraintTable, breaking ties towards fewer conflicts with the other agents' paths.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -14,9 +13,10 @@
 namespace mrp::cbs {
 
 /// Where the other agents are: counts the conflicts a move would cause (vertex, swap, and
-/// entering a cell where an agent sits at its goal for ever). Dense tables indexed by (tick,
-/// cell) with a generation stamp, so that rebuilding one for every low-level search costs only
-/// the cells of the paths added (no allocation once it has grown).
+/// entering a cell where an agent sits at its goal for ever). Sparse: per cell, the ticks at
+/// which paths are there, so a table costs only the cells of the paths it holds (a dense
+/// (tick, cell) table cost a fixed ~150 ms on large maps, mostly zeroing memory) and is
+/// cleared in time proportional to them.
 class ConflictAvoidanceTable {
  public:
   /// Forgets every path; `cells` is the grid's size.
@@ -29,26 +29,18 @@ class ConflictAvoidanceTable {
   bool empty() const { return paths_ == 0; }
 
  private:
-  struct Slot {
-    std::uint32_t stamp = 0;
-    std::uint16_t agents = 0;             // agents in the cell at the tick (before parking)
-    std::array<std::uint8_t, 4> moves{};  // of those, how many leave by each direction
+  struct Visit {
+    int t;      // an agent is in the cell at tick t (before it parks there)
+    Cell next;  // and in this cell at tick t+1
+    auto operator<=>(const Visit&) const = default;
   };
-  static int direction(int delta) { return delta == 1 ? 0 : delta == -1 ? 1 : delta > 0 ? 2 : 3; }
-  const Slot* slot(Cell c, int t) const {
-    const std::size_t i = static_cast<std::size_t>(t) * static_cast<std::size_t>(cells_) +
-                          static_cast<std::size_t>(c);
-    if (i >= slots_.size() || slots_[i].stamp != generation_) return nullptr;
-    return &slots_[i];
-  }
-  Slot& slotForWrite(Cell c, int t);
+  std::vector<Visit>& visitsForWrite(Cell c);
 
-  int cells_ = 0;
   int paths_ = 0;
-  std::uint32_t generation_ = 0;
-  std::vector<Slot> slots_;
+  std::vector<std::vector<Visit>> visits_;
   /// Per cell, the ticks from which agents sit there at their goal for good.
   std::vector<std::vector<int>> parked_;
+  std::vector<Cell> touched_;  // cells whose lists may be non-empty
 };
 
 struct LowLevelResult {
