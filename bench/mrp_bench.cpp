@@ -53,8 +53,10 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
     const mrp::Instance instance = scenInstance(grid, scen_file, k);
     // A fresh cache per run: BFS tables are part of the planning time we report.
     mrp::DistanceCache distances(grid);
-    const mrp::MultiAgentResult result =
-        mrp::planPrioritized(instance, distances, options, mrp::Deadline::inSeconds(time_limit_s));
+    const mrp::CpuStopwatch cpu;
+    const mrp::MultiAgentResult result = mrp::planPrioritized(
+        instance, distances, options, mrp::Deadline::inCpuSeconds(time_limit_s));
+    const double cpu_s = cpu.seconds();
     mrp::ValidationReport validation;
     if (result.solved()) validation = mrp::validateSolution(instance, result.paths);
     nlohmann::json line{{"map", std::filesystem::path(map_file).filename().string()},
@@ -65,6 +67,7 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
                         {"rpp", rpp},
                         {"max_restarts", restarts}};
     line.update(mrp::resultJson(result, validation));
+    line["cpu_s"] = cpu_s;
     line.erase("errors");
     std::cout << line.dump() << std::endl;
     if (paths_stream) {
@@ -100,8 +103,10 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
   for (const std::size_t k : agent_counts) {
     const mrp::Instance instance = scenInstance(grid, scen_file, k);
     mrp::DistanceCache distances(grid);
+    const mrp::CpuStopwatch cpu;
     const mrp::CbsResult result =
-        mrp::solveCbs(instance, distances, options, mrp::Deadline::inSeconds(time_limit_s));
+        mrp::solveCbs(instance, distances, options, mrp::Deadline::inCpuSeconds(time_limit_s));
+    const double cpu_s = cpu.seconds();
     mrp::ValidationReport validation;
     if (result.plan.solved()) validation = mrp::validateSolution(instance, result.plan.paths);
     const mrp::CbsStats& s = result.stats;
@@ -120,6 +125,7 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
                         {"solved", result.plan.solved()},
                         {"valid", result.plan.solved() && validation.valid()},
                         {"runtime_s", s.runtime_s},
+                        {"cpu_s", cpu_s},
                         {"sum_of_costs", result.plan.solved() ? result.plan.sum_of_costs : -1},
                         {"hl_expanded", s.hl_expanded},
                         {"hl_generated", s.hl_generated},
@@ -131,6 +137,7 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
                         {"wdg_subproblems", s.wdg_subproblems},
                         {"cardinal_splits", s.cardinal_splits},
                         {"inner_rectangle_splits", s.inner_rectangle_splits},
+                        {"pseudo_corridor_splits", s.pseudo_corridor_splits},
                         {"conflicts_split", conflicts}};
     std::cout << line.dump() << std::endl;
     if (result.plan.solved() && !validation.valid()) return 1;  // a solver bug
@@ -358,7 +365,7 @@ int run(int argc, char** argv) {
   mapf->add_option("--restarts", restarts,
                    "On failure, promote the failed robot and replan, this many times")
       ->check(CLI::NonNegativeNumber);
-  mapf->add_option("--time-limit", time_limit_s, "Seconds per run")->capture_default_str();
+  mapf->add_option("--time-limit", time_limit_s, "CPU seconds per run")->capture_default_str();
   mapf->add_option("--paths-out", paths_out, "Write the paths, one JSON line per run");
 
   auto* sipp =
@@ -409,7 +416,7 @@ int run(int argc, char** argv) {
   cbs->add_option("--w", cbs_w, "ECBS suboptimality bound")
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
-  cbs->add_option("--time-limit", cbs_limit_s, "Seconds per run")->capture_default_str();
+  cbs->add_option("--time-limit", cbs_limit_s, "CPU seconds per run")->capture_default_str();
   std::vector<std::string> cbs_off;
   cbs->add_option("--off", cbs_off, "Switch improvements off (ablation), comma separated")
       ->delimiter(',')

@@ -201,6 +201,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   int variant_timeouts = 0;
   std::array<std::int64_t, cbs::kConflictKinds> splits{};  // of the full solver
   std::int64_t inner_rectangle_splits = 0;                 // of the full solver
+  std::int64_t pseudo_corridor_splits = 0;                 // of the full solver
   constexpr std::int64_t kNodeBudget = 20000;
   for (int iter = 0; compared < 320 && iter < 2000; ++iter) {
     std::uniform_int_distribution<int> side(3, 6);
@@ -246,6 +247,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
       }
       if (v.name == "all") {
         inner_rectangle_splits += cbs.stats.inner_rectangle_splits;
+        pseudo_corridor_splits += cbs.stats.pseudo_corridor_splits;
         for (int i = 0; i < cbs::kConflictKinds; ++i)
           splits[static_cast<std::size_t>(i)] +=
               cbs.stats.conflicts_split[static_cast<std::size_t>(i)];
@@ -284,6 +286,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 0);
   EXPECT_GT(inner_rectangle_splits, 0);  // the generalised rule, with its dominator check
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 0);
+  EXPECT_GT(pseudo_corridor_splits, 0);
   // Out of 320 * 11 runs of the weaker variants and ECBS, only a handful may hit the budget.
   EXPECT_LE(variant_timeouts, 10);
   RecordProperty("compared", compared);
@@ -294,7 +297,8 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
             << ", variant runs over budget " << variant_timeouts << "; full solver split "
             << splits[0] << " vertex, " << splits[1] << " edge, " << splits[2] << " target, "
             << splits[3] << " rectangle (" << inner_rectangle_splits
-            << " entered after the start), " << splits[4] << " corridor conflicts\n";
+            << " entered after the start), " << splits[4] << " corridor conflicts ("
+            << pseudo_corridor_splits << " pseudo-corridors)\n";
 }
 
 TEST(Cbs, CorridorReasoningMatchesJointAStarOnDenseGrids) {

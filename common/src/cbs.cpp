@@ -135,8 +135,19 @@ class Search {
   /// Replaces vertex conflict c by a rectangle conflict whose split raises at least one
   /// agent's cost (its cardinality set from the MDDs); false if there is none.
   bool toRectangle(HlNode& n, AgentConflict& c);
+  /// Replaces vertex or edge conflict c by a corridor conflict if there is one.
+  bool toCorridor(HlNode& n, AgentConflict& c);
+  bool pseudoCorridorWorthIt(HlNode& n, const AgentConflict& c);
   AgentConflict& choose(HlNode& n);
   void split(AgentConflict& c) const;
+  /// The conflict to split n on, with its children's constraints (corridor and rectangle
+  /// reasoning applied).
+  AgentConflict chooseAndSplit(HlNode& n);
+  /// Bypass: adopts a child's paths into n if one costs the same with fewer conflicts.
+  bool bypass(HlNode& n, const AgentConflict& conflict,
+              const std::unique_ptr<HlNode> (&children)[2]);
+  enum class Expansion { Children, Solution, Timeout };
+  Expansion expand(HlNode& n, std::unique_ptr<HlNode> (&children)[2]);
   /// nullptr if a replanned agent has no path; sets timed_out_ on a deadline.
   std::unique_ptr<HlNode> child(const HlNode& parent, const std::vector<Constraint>& cs);
   /// The WDG heuristic; false if a pair is proven to have no solution (prune the node).
@@ -207,6 +218,11 @@ Replan Search::replan(HlNode& n, int agent, const ConstraintTable& t) {
 
 void Search::classify(HlNode& n, AgentConflict& c) {
   if (c.cardinality != Cardinality::Unknown) return;
+  if (c.kind == ConflictKind::Corridor) {  // an agent's constraints changed: look again
+    c.kind = c.cell2 == kNoCell ? ConflictKind::Vertex : ConflictKind::Edge;
+    c.first.clear();
+    c.second.clear();
+  }
   bool card_a = false;
   bool card_b = false;
   switch (c.kind) {
@@ -236,12 +252,12 @@ void Search::classify(HlNode& n, AgentConflict& c) {
       }
       break;
     case ConflictKind::Corridor:
-      card_a = card_b = true;
       break;
   }
   c.cardinality = card_a && card_b   ? Cardinality::Cardinal
                   : card_a || card_b ? Cardinality::SemiCardinal
                                      : Cardinality::NonCardinal;
+  if (options_.corridor_reasoning && toCorridor(n, c)) return;
   if (c.kind == ConflictKind::Vertex && c.cardinality != Cardinality::Cardinal &&
       options_.rectangle_reasoning) {
     // One rectangle split resolves all the symmetric vertex conflicts inside it.
@@ -251,12 +267,51 @@ void Search::classify(HlNode& n, AgentConflict& c) {
   }
 }
 
+bool Search::toCorridor(HlNode& n, AgentConflict& c) {
+  if (c.kind != ConflictKind::Vertex && c.kind != ConflictKind::Edge) return false;
+  const auto ia = static_cast<std::size_t>(c.a);
+  const auto ib = static_cast<std::size_t>(c.b);
+  const bool chain = mayBeCorridorConflict(grid_, c);
+  const bool pseudo = pseudoCorridorWorthIt(n, c);
+  if (!chain && !pseudo) return false;
+  const ConstraintTable ta = table(n, c.a);
+  const ConstraintTable tb = table(n, c.b);
+  const CorridorAgent a{c.a, agents_[ia].start, n.paths[ia].get(), &ta};
+  const CorridorAgent b{c.b, agents_[ib].start, n.paths[ib].get(), &tb};
+  AgentConflict found;
+  if (!(chain && findCorridorConflict(grid_, c, distances_, a, b, found)) &&
+      !(pseudo && findPseudoCorridorConflict(grid_, c, distances_, a, b, found))) {
+    return false;
+  }
+  found.cardinality = c.cardinality;  // as CBSH2-RTC: the conflict's own
+  c = std::move(found);
+  return true;
+}
+
+bool Search::pseudoCorridorWorthIt(HlNode& n, const AgentConflict& c) {
+  Cell exit_a = kNoCell;
+  Cell exit_b = kNoCell;
+  const auto ia = static_cast<std::size_t>(c.a);
+  const auto ib = static_cast<std::size_t>(c.b);
+  if (!pseudoCorridorPassage(*n.paths[ia], *n.paths[ib], c, exit_a, exit_b)) return false;
+  // Only where both agents' every optimal path makes this very pass (CBSH2-RTC's filter).
+  const int first = c.kind == ConflictKind::Vertex ? c.t - 1 : c.t;
+  for (const int agent : {c.a, c.b}) {
+    const Mdd& m = mdd(n, agent);
+    const Path& p = *n.paths[static_cast<std::size_t>(agent)];
+    for (int t = first; t <= c.t + 1; ++t) {
+      if (!m.singleton(t, cellAt(p, t))) return false;
+    }
+  }
+  return true;
+}
+
 bool Search::toRectangle(HlNode& n, AgentConflict& c) {
   const auto ia = static_cast<std::size_t>(c.a);
   const auto ib = static_cast<std::size_t>(c.b);
   AgentConflict rectangle;
-  if (!findRectangleConflict(grid_, c, {c.a, n.paths[ia].get(), &fromStart(c.a)},
-                             {c.b, n.paths[ib].get(), &fromStart(c.b)}, rectangle)) {
+  if (!findRectangleConflict(grid_, c, {c.a, n.paths[ia].get(), &fromStart(c.a), &mdd(n, c.a)},
+                             {c.b, n.paths[ib].get(), &fromStart(c.b), &mdd(n, c.b)}, rectangle)) {
     return false;
   }
   // A barrier that some optimal path slips past (a hole, or a route around the rectangle) does
@@ -269,9 +324,78 @@ bool Search::toRectangle(HlNode& n, AgentConflict& c) {
   return true;
 }
 
+AgentConflict Search::chooseAndSplit(HlNode& n) {
+  AgentConflict conflict = choose(n);
+  split(conflict);
+  if (!options_.prioritize_conflicts) {  // with ICBS, classify() has tried these already
+    const bool corridor = options_.corridor_reasoning && toCorridor(n, conflict);
+    if (!corridor && options_.rectangle_reasoning && conflict.kind == ConflictKind::Vertex)
+      toRectangle(n, conflict);
+  }
+  ++stats_.conflicts_split[static_cast<std::size_t>(conflict.kind)];
+  if (conflict.cardinality == Cardinality::Cardinal) ++stats_.cardinal_splits;
+  if (conflict.inner_entry) ++stats_.inner_rectangle_splits;
+  if (conflict.pseudo_corridor) ++stats_.pseudo_corridor_splits;
+  return conflict;
+}
+
+bool Search::bypass(HlNode& n, const AgentConflict& conflict,
+                    const std::unique_ptr<HlNode> (&children)[2]) {
+  if (!options_.bypass || conflict.cardinality == Cardinality::Cardinal) return false;
+  HlNode* best = nullptr;
+  for (const auto& c : children) {
+    if (c && c->g == n.g && c->conflicts.size() < n.conflicts.size() &&
+        (!best || c->conflicts.size() < best->conflicts.size())) {
+      best = c.get();
+    }
+  }
+  if (best == nullptr) return false;
+  // The child's paths satisfy n's constraints too and cost the same (each replanned agent's
+  // cost can only have risen, and their sum did not): adopt them; n's bound stays valid.
+  ++stats_.bypasses;
+  for (std::size_t i = 0; i < n.paths.size(); ++i) {
+    if (n.paths[i] != best->paths[i]) {
+      n.paths[i] = best->paths[i];
+      n.lbs[i] = best->lbs[i];
+      n.mdds[i].reset();
+    }
+  }
+  n.conflicts = std::move(best->conflicts);
+  for (auto& c : n.conflicts)
+    c.cardinality = Cardinality::Unknown;
+  return true;
+}
+
+Search::Expansion Search::expand(HlNode& n, std::unique_ptr<HlNode> (&children)[2]) {
+  // Bypasses are adopted in place and the node is split again, as one expansion (CBSH2-RTC
+  // counts them so too).
+  for (;;) {
+    if (n.conflicts.empty()) return Expansion::Solution;
+    const AgentConflict conflict = chooseAndSplit(n);
+    children[0] = child(n, conflict.first);
+    children[1] = child(n, conflict.second);
+    if (timed_out_) return Expansion::Timeout;
+    if (!bypass(n, conflict, children)) return Expansion::Children;
+  }
+}
+
 AgentConflict& Search::choose(HlNode& n) {
-  auto rank = [](const AgentConflict& c) {
-    return std::make_tuple(static_cast<int>(c.cardinality), c.t, c.a, c.b);
+  // Cardinal first; among equals the symmetry-breaking kinds, whose one split replaces many
+  // (target, corridor, rectangle, then the rest: CBSH2-RTC's order), then the earliest.
+  auto kindRank = [](ConflictKind k) {
+    switch (k) {
+      case ConflictKind::Target:
+        return 0;
+      case ConflictKind::Corridor:
+        return 1;
+      case ConflictKind::Rectangle:
+        return 2;
+      default:
+        return 3;
+    }
+  };
+  auto rank = [&](const AgentConflict& c) {
+    return std::make_tuple(static_cast<int>(c.cardinality), kindRank(c.kind), c.t, c.a, c.b);
   };
   AgentConflict* best = &n.conflicts.front();
   for (AgentConflict& c : n.conflicts) {
@@ -561,55 +685,16 @@ Outcome Search::run(const std::vector<std::shared_ptr<const Path>>* initial_path
       return out;
     }
     ++stats_.hl_expanded;
-    AgentConflict conflict = choose(*n);
-    split(conflict);
-    bool corridor = false;
-    if (options_.corridor_reasoning && mayBeCorridorConflict(grid_, conflict)) {
-      const auto ia = static_cast<std::size_t>(conflict.a);
-      const auto ib = static_cast<std::size_t>(conflict.b);
-      const ConstraintTable ta = table(*n, conflict.a);
-      const ConstraintTable tb = table(*n, conflict.b);
-      AgentConflict found;
-      if (findCorridorConflict(grid_, conflict, distances_,
-                               {conflict.a, agents_[ia].start, n->paths[ia].get(), &ta},
-                               {conflict.b, agents_[ib].start, n->paths[ib].get(), &tb}, found)) {
-        conflict = std::move(found);
-        corridor = true;
-      }
-    }
-    if (!corridor && !options_.prioritize_conflicts && options_.rectangle_reasoning &&
-        conflict.kind == ConflictKind::Vertex) {
-      toRectangle(*n, conflict);  // with ICBS, classify() has tried it already
-    }
-    ++stats_.conflicts_split[static_cast<std::size_t>(conflict.kind)];
-    if (conflict.cardinality == Cardinality::Cardinal) ++stats_.cardinal_splits;
-    if (conflict.inner_entry) ++stats_.inner_rectangle_splits;
-    std::unique_ptr<HlNode> children[2] = {child(*n, conflict.first), child(*n, conflict.second)};
-    if (timed_out_) continue;
-    if (options_.bypass && conflict.cardinality != Cardinality::Cardinal) {
-      HlNode* bypass = nullptr;
-      for (auto& c : children) {
-        if (c && c->g == n->g && c->conflicts.size() < n->conflicts.size() &&
-            (!bypass || c->conflicts.size() < bypass->conflicts.size())) {
-          bypass = c.get();
-        }
-      }
-      if (bypass != nullptr) {
-        // The child's paths satisfy n's constraints too and cost the same: adopt them.
-        ++stats_.bypasses;
-        for (std::size_t i = 0; i < n->paths.size(); ++i) {
-          if (n->paths[i] != bypass->paths[i]) {
-            n->paths[i] = bypass->paths[i];
-            n->lbs[i] = bypass->lbs[i];
-            n->mdds[i].reset();
-          }
-        }
-        n->conflicts = std::move(bypass->conflicts);
-        for (auto& c : n->conflicts)
-          c.cardinality = Cardinality::Unknown;
-        push(n);
-        continue;
-      }
+    std::unique_ptr<HlNode> children[2];
+    const Expansion e = expand(*n, children);
+    if (e == Expansion::Timeout) continue;
+    if (e == Expansion::Solution) {
+      out.status = PlanStatus::Solved;
+      out.cost = n->g;
+      out.lower_bound = n->g;
+      for (const auto& p : n->paths)
+        out.paths.push_back(*p);
+      return out;
     }
     for (auto& c : children) {
       if (!c) continue;

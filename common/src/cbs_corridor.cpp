@@ -97,6 +97,36 @@ bool mayBeCorridorConflict(const Grid& grid, const AgentConflict& conflict) {
   return false;
 }
 
+namespace {
+
+/// The ranges of a corridor conflict whose agent a leaves through exit_a, entered from
+/// inner_a, and b through exit_b from inner_b, with k cells between inner_a and inner_b
+/// (see findCorridorConflict); false if they would not both block the current paths.
+bool corridorRanges(const Grid& grid, DistanceCache& distances, const CorridorAgent& a,
+                    const CorridorAgent& b, Cell exit_a, Cell inner_a, Cell exit_b, Cell inner_b,
+                    int k, AgentConflict& out) {
+  const int now_a = firstVisit(*a.path, exit_a);
+  const int now_b = firstVisit(*b.path, exit_b);
+  if (now_a < 0 || now_b < 0) return false;
+  const DistanceTable& ha = distances.get(exit_a);
+  const DistanceTable& hb = distances.get(exit_b);
+  // The current paths reach the exits, so these are found within their bounds.
+  const int ta = earliestVisit(grid, ha, a.start, *a.constraints, kNoCell, now_a);
+  const int tb = earliestVisit(grid, hb, b.start, *b.constraints, kNoCell, now_b);
+  // Later than now + 1 makes no difference to whether the current paths break the ranges.
+  const int ta_around = earliestVisit(grid, ha, a.start, *a.constraints, inner_a, now_a + 1);
+  const int tb_around = earliestVisit(grid, hb, b.start, *b.constraints, inner_b, now_b + 1);
+  const int t1 = std::min(ta_around - 1, tb + k + 1);
+  const int t2 = std::min(tb_around - 1, ta + k + 1);
+  if (now_a > t1 || now_b > t2) return false;
+  out.kind = ConflictKind::Corridor;
+  out.first = {Constraint::range(a.agent, exit_a, 0, t1)};
+  out.second = {Constraint::range(b.agent, exit_b, 0, t2)};
+  return true;
+}
+
+}  // namespace
+
 bool findCorridorConflict(const Grid& grid, const AgentConflict& conflict, DistanceCache& distances,
                           const CorridorAgent& a, const CorridorAgent& b, AgentConflict& out) {
   Cell where = kNoCell;
@@ -115,33 +145,45 @@ bool findCorridorConflict(const Grid& grid, const AgentConflict& conflict, Dista
   };
   if (inside(a.start) || inside(b.start)) return false;
   const int k = static_cast<int>(corridor.interior.size());
+  out = conflict;
   for (int side = 0; side < 2; ++side) {
     // a leaves through end[side], b through the other end.
-    const Cell exit_a = corridor.end[side];
-    const Cell exit_b = corridor.end[1 - side];
-    const int now_a = firstVisit(*a.path, exit_a);
-    const int now_b = firstVisit(*b.path, exit_b);
-    if (now_a < 0 || now_b < 0) continue;
-    const DistanceTable& ha = distances.get(exit_a);
-    const DistanceTable& hb = distances.get(exit_b);
-    // The current paths reach the exits, so these are found within their bounds.
-    const int ta = earliestVisit(grid, ha, a.start, *a.constraints, kNoCell, now_a);
-    const int tb = earliestVisit(grid, hb, b.start, *b.constraints, kNoCell, now_b);
-    // Later than now + 1 makes no difference to whether the current paths break the ranges.
-    const int ta_around =
-        earliestVisit(grid, ha, a.start, *a.constraints, corridor.inner(side), now_a + 1);
-    const int tb_around =
-        earliestVisit(grid, hb, b.start, *b.constraints, corridor.inner(1 - side), now_b + 1);
-    const int t1 = std::min(ta_around - 1, tb + k + 1);
-    const int t2 = std::min(tb_around - 1, ta + k + 1);
-    if (now_a > t1 || now_b > t2) continue;
-    out = conflict;
-    out.kind = ConflictKind::Corridor;
-    out.first = {Constraint::range(a.agent, exit_a, 0, t1)};
-    out.second = {Constraint::range(b.agent, exit_b, 0, t2)};
-    return true;
+    if (corridorRanges(grid, distances, a, b, corridor.end[side], corridor.inner(side),
+                       corridor.end[1 - side], corridor.inner(1 - side), k, out)) {
+      return true;
+    }
   }
   return false;
+}
+
+bool pseudoCorridorPassage(const Path& pa, const Path& pb, const AgentConflict& conflict,
+                           Cell& exit_a, Cell& exit_b) {
+  if (conflict.kind == ConflictKind::Edge) {
+    exit_a = conflict.cell2;
+    exit_b = conflict.cell;
+    return true;
+  }
+  if (conflict.kind != ConflictKind::Vertex || conflict.t < 1) return false;
+  const int t = conflict.t;
+  const Cell u = cellAt(pa, t - 1);
+  const Cell w = cellAt(pa, t + 1);
+  if (u == conflict.cell || w == conflict.cell || u == w) return false;
+  if (cellAt(pb, t - 1) != w || cellAt(pb, t + 1) != u) return false;
+  exit_a = w;
+  exit_b = conflict.cell;
+  return true;
+}
+
+bool findPseudoCorridorConflict(const Grid& grid, const AgentConflict& conflict,
+                                DistanceCache& distances, const CorridorAgent& a,
+                                const CorridorAgent& b, AgentConflict& out) {
+  Cell exit_a = kNoCell;
+  Cell exit_b = kNoCell;
+  if (!pseudoCorridorPassage(*a.path, *b.path, conflict, exit_a, exit_b)) return false;
+  out = conflict;
+  out.pseudo_corridor = true;
+  // The passage is the edge itself: no cells between its two ends.
+  return corridorRanges(grid, distances, a, b, exit_a, exit_b, exit_b, exit_a, 0, out);
 }
 
 }  // namespace mrp::cbs

@@ -81,6 +81,7 @@ struct Node {
   int conflicts;
   int parent;
   std::uint64_t key;
+  bool closed = false;
 };
 
 /// Node index per state key, reused across searches of a thread: a generation stamp replaces
@@ -237,6 +238,7 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
       focal_set.erase(focal_set.begin());
       open.erase({nodes[static_cast<std::size_t>(index)].f, index});
     }
+    nodes[static_cast<std::size_t>(index)].closed = true;
     const Node node = nodes[static_cast<std::size_t>(index)];
     ++result.expansions;
     // An arrival by waiting at the goal is not an arrival: the path's cost would be earlier.
@@ -262,11 +264,15 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
       if (f > latest || !h.reachable(next)) return;
       const std::uint64_t k = key(next, t, next == goal && node.cell == goal);
       int& slot = seen.slot(k);
-      if (slot >= 0) {
-        if (nodes[static_cast<std::size_t>(slot)].t <= t) return;
-        if (focal) drop(slot);
-      }
       const int c = node.conflicts + (cat ? cat->conflicts(node.cell, next, node.t) : 0);
+      if (slot >= 0) {
+        // Reached before: keep the earlier arrival, or at the same tick the one with fewer
+        // conflicts (a later path with fewer conflicts must replace it, or the search would
+        // not minimise conflicts among the shortest paths).
+        const Node& old = nodes[static_cast<std::size_t>(slot)];
+        if (old.t < t || (old.t == t && (old.conflicts <= c || old.closed))) return;
+        if (focal && !old.closed) drop(slot);
+      }
       slot = static_cast<int>(nodes.size());
       nodes.push_back({next, t, f, c, index, k});
       push(slot);

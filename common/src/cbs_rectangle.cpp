@@ -50,7 +50,8 @@ std::optional<Run> monotoneRun(const Grid& grid, const Oriented& o, const Rectan
          agent.from_start->at(path[static_cast<std::size_t>(shortest_until + 1)]) ==
              shortest_until + 1)
     ++shortest_until;
-  run.last_entry = std::min(t, shortest_until);
+  // With the MDD, any tick of the run may be the entry (barrier() checks each cell).
+  run.last_entry = agent.mdd != nullptr ? t : std::min(t, shortest_until);
   if (run.first_entry > run.last_entry) return std::nullopt;
   for (int k = 0; k <= last; ++k)
     run.points.push_back(point(k));
@@ -85,22 +86,32 @@ std::vector<Constraint> barrier(const Grid& grid, const Oriented& o, const Run& 
   const DistanceTable& d = *run.agent->from_start;
   const Point e = run.points[static_cast<std::size_t>(entry_tick)];
   const Cell entry_cell = grid.cellOf(o.from(e));
+  int max_t = 0;
+  for (const Point c : cells)
+    max_t = std::max(max_t, entry_tick + (c.x - e.x) + (c.y - e.y));
   std::vector<std::uint8_t> avoiding;
-  if (entry_tick > 0) {
-    int max_t = 0;
-    for (const Point c : cells)
-      max_t = std::max(max_t, entry_tick + (c.x - e.x) + (c.y - e.y));
-    avoiding = reachableAvoiding(grid, d, entry_cell, max_t);
-  }
+  if (entry_tick > 0) avoiding = reachableAvoiding(grid, d, entry_cell, max_t);
+  const Mdd* mdd = run.agent->mdd;
+  std::vector<std::vector<Cell>> mdd_avoiding;
+  if (mdd != nullptr && entry_tick > 0)
+    mdd_avoiding =
+        mdd->reachableAvoiding(grid, entry_cell, entry_tick, std::min(max_t, mdd->cost()));
   std::vector<Constraint> out;
   for (const Point c : cells) {
     const Point map_point = o.from(c);
     if (!grid.passable(map_point)) continue;
     const Cell cell = grid.cellOf(map_point);
     const int t = entry_tick + (c.x - e.x) + (c.y - e.y);
-    if (d.at(cell) != t) continue;  // unreachable by t (vacuous) or reachable by a detour
-    if (entry_tick > 0 && avoiding[static_cast<std::size_t>(cell)]) continue;
-    out.push_back(Constraint::vertex(run.agent->agent, cell, t));
+    // Static: a shortest path to the cell (not a detour), through the entry.
+    const bool by_distance =
+        d.at(cell) == t && (entry_tick == 0 || !avoiding[static_cast<std::size_t>(cell)]);
+    // MDD: a node of it that every MDD path reaches through the entry.
+    const bool by_mdd =
+        mdd != nullptr && t <= mdd->cost() && mdd->contains(t, cell) &&
+        (entry_tick == 0 ||
+         !std::binary_search(mdd_avoiding[static_cast<std::size_t>(t)].begin(),
+                             mdd_avoiding[static_cast<std::size_t>(t)].end(), cell));
+    if (by_distance || by_mdd) out.push_back(Constraint::vertex(run.agent->agent, cell, t));
   }
   return out;
 }

@@ -95,4 +95,27 @@ bool Mdd::everyPathMeets(const Grid& grid, const std::vector<Constraint>& cells)
   return current.empty();
 }
 
+std::vector<std::vector<Cell>> Mdd::reachableAvoiding(const Grid& grid, Cell avoid, int avoid_t,
+                                                      int last) const {
+  std::vector<std::vector<Cell>> out(static_cast<std::size_t>(std::max(last, 0)) + 1);
+  if (levels_.front().empty()) return out;
+  for (const Cell c : level(0)) {
+    if (!(avoid_t == 0 && c == avoid)) out[0].push_back(c);
+  }
+  for (int t = 1; t <= last; ++t) {
+    const auto& previous = out[static_cast<std::size_t>(t - 1)];
+    const auto reached = [&](Cell m) {
+      return std::binary_search(previous.begin(), previous.end(), m);
+    };
+    for (const Cell c : level(t)) {
+      if (t == avoid_t && c == avoid) continue;
+      bool ok = reached(c);
+      for (const Cell m : grid.neighbours(c))
+        ok = ok || reached(m);
+      if (ok) out[static_cast<std::size_t>(t)].push_back(c);
+    }
+  }
+  return out;
+}
+
 }  // namespace mrp::cbs

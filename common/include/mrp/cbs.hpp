@@ -29,11 +29,12 @@ struct CbsOptions {
   /// Rectangle reasoning (Li et al., AAAI 2019 and AIJ 2021): a vertex conflict of two agents
   /// whose paths cross a rectangle monotonically is split with barrier constraints at its far
   /// borders, when a barrier raises an agent's cost. Entries may lie after the start if every
-  /// shortest path to a barrier cell passes them (see mrp/cbs_rectangle.hpp); the MDD singletons
-  /// of CBSH2-RTC's generalised rule are not used, as they need not hold in a node's subtree.
+  /// path that violates a barrier cell must pass them: checked on the static shortest-path DAG
+  /// or on the agent's MDD at the node (see mrp/cbs_rectangle.hpp).
   bool rectangle_reasoning = true;
   /// Corridor reasoning (Li et al., AIJ 2021): vertex and swap conflicts inside a chain of
-  /// degree-2 cells are split with range constraints on the corridor's exits (see
+  /// degree-2 cells, and pseudo-corridors (two agents passing each other over one edge on cells
+  /// every optimal path of theirs uses), are split with range constraints on the exits (see
   /// mrp/cbs_corridor.hpp).
   bool corridor_reasoning = true;
   /// Disjoint splitting (Li et al., ICAPS 2019): a vertex conflict of a and b at (v, t) is split
@@ -75,6 +76,8 @@ struct CbsStats {
   std::int64_t cardinal_splits = 0;
   /// Rectangle splits with an entry that is not an agent's start.
   std::int64_t inner_rectangle_splits = 0;
+  /// Corridor splits on a pseudo-corridor (one edge between two open areas).
+  std::int64_t pseudo_corridor_splits = 0;
 };
 
 struct CbsResult {

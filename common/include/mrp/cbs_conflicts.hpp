@@ -25,6 +25,8 @@ struct AgentConflict {
   Cardinality cardinality = Cardinality::Unknown;
   /// Rectangle: some agent enters the rectangle after leaving its start (the generalised rule).
   bool inner_entry = false;
+  /// Corridor: a pseudo-corridor (one edge), not a chain of degree-2 cells.
+  bool pseudo_corridor = false;
   /// The constraints of the two children (filled when the conflict is chosen).
   std::vector<Constraint> first;
   std::vector<Constraint> second;

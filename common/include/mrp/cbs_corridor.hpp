@@ -60,4 +60,28 @@ struct CorridorAgent {
 bool findCorridorConflict(const Grid& grid, const AgentConflict& conflict, DistanceCache& distances,
                           const CorridorAgent& a, const CorridorAgent& b, AgentConflict& out);
 
+/// Pseudo-corridor reasoning (CBSH2-RTC's generalisation of the corridor): two agents that pass
+/// each other over one edge {v, w}, a from v to w and b from w to v (a swap conflict, or a vertex
+/// conflict at v with a coming from b's next cell and going to b's previous one), are split
+/// like a corridor whose two ends are v and w with nothing between them: a is kept off w during
+/// [0, t1] or b off v during [0, t2], t1 = min(t_a' - 1, t_b + 1), t2 = min(t_b' - 1, t_a + 1)
+/// (t_a: a's earliest visit of w; t_a': of w not entering it from v; likewise b and v).
+///
+/// Soundness: let T_a, T_b be the first visits of w by a and of v by b in a solution, and
+/// suppose T_a <= t1 and T_b <= t2. As T_a < t_a', a enters w from v at T_a (before T_a it was
+/// never at w, so it never left w for v either); likewise b is at w at T_b - 1. T_a == T_b is
+/// a swap. If T_a < T_b, T_b <= t_a + 1 <= T_a + 1 puts b at w at T_a, with a: a vertex
+/// conflict; T_b < T_a likewise. So every solution is in one branch.
+///
+/// Fills `out` and returns true if both current paths break their branch; the caller checks
+/// that the passage is worth it (CBSH2-RTC: the agents' MDDs are single cells there).
+bool findPseudoCorridorConflict(const Grid& grid, const AgentConflict& conflict,
+                                DistanceCache& distances, const CorridorAgent& a,
+                                const CorridorAgent& b, AgentConflict& out);
+
+/// The ends of the edge over which a and b pass each other in a swap conflict, or in a vertex
+/// conflict at v where a goes from u to w and b from w to u: exit_a = w, exit_b = v.
+bool pseudoCorridorPassage(const Path& pa, const Path& pb, const AgentConflict& conflict,
+                           Cell& exit_a, Cell& exit_b);
+
 }  // namespace mrp::cbs

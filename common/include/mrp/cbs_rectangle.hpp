@@ -6,6 +6,7 @@
 #include "mrp/cbs_conflicts.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/grid.hpp"
+#include "mrp/mdd.hpp"
 
 namespace mrp::cbs {
 
@@ -14,6 +15,7 @@ struct RectangleAgent {
   int agent;
   const Path* path;                 // from tick 0 at its start
   const DistanceTable* from_start;  // static distances from its start cell
+  const Mdd* mdd = nullptr;         // its MDD at the node (optional: more barrier cells kept)
 };
 
 /// For a vertex conflict between agents a and b: if it is a rectangle conflict whose barriers
@@ -30,7 +32,12 @@ struct RectangleAgent {
 /// is kept only if every path of p that is at c at t(c) passes e_p at te_p: t(c) equals the
 /// static distance from p's start to c (so such a path is a shortest path, without waits) and
 /// every shortest path from the start to c passes e_p (checked on the shortest-path DAG; always
-/// true when e_p is the start). Dropping a cell only weakens a child, so it keeps soundness.
+/// true when e_p is the start). Or, given p's MDD at the node: (c, t(c)) is a node of it, t(c)
+/// is at most its cost and every MDD path to (c, t(c)) passes (e_p, te_p). Then any path of
+/// the node's subtree at c at t(c) passes e_p at te_p too: its prefix up to t(c), followed by
+/// an MDD path from (c, t(c)) to the goal, is a path of the MDD's cost under the node's
+/// constraints (the subtree's include them), so every cell of the prefix is an MDD node.
+/// Dropping a cell only weakens a child, so it keeps soundness.
 /// Any path violating p's barrier then runs monotonically from e_p at te_p to the bottom row
 /// inside columns [x0, x1], and any path violating q's runs from e_q to the right column inside
 /// rows [y0, y1]. The two runs share a cell, which both reach at the same tick (the offsets

@@ -1,9 +1,18 @@
-// A wall-clock deadline that planners poll; "no deadline" is the default.
+// A deadline that planners poll; "no deadline" is the default. Wall-clock by default; benchmarks
+// use the process's CPU time instead, as the published MAPF solvers do.
 #pragma once
 
 #include <chrono>
+#include <ctime>
 
 namespace mrp {
+
+/// Seconds of CPU time this process has used (all its threads).
+inline double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
 
 class Deadline {
  public:
@@ -16,11 +25,22 @@ class Deadline {
     return Deadline(Clock::now() + std::chrono::duration_cast<Clock::duration>(d));
   }
   static Deadline inSeconds(double s) { return in(std::chrono::duration<double>(s)); }
+  /// Expires once the process has used `s` more seconds of CPU time: a limit that does not
+  /// depend on what else the machine runs.
+  static Deadline inCpuSeconds(double s) {
+    Deadline d;
+    d.cpu_at_ = processCpuSeconds() + s;
+    return d;
+  }
 
-  bool expired() const { return at_ != Clock::time_point::max() && Clock::now() >= at_; }
+  bool expired() const {
+    if (cpu_at_ >= 0.0) return processCpuSeconds() >= cpu_at_;
+    return at_ != Clock::time_point::max() && Clock::now() >= at_;
+  }
 
  private:
   Clock::time_point at_ = Clock::time_point::max();
+  double cpu_at_ = -1.0;  // >= 0: a CPU-time deadline
 };
 
 /// Seconds elapsed since construction, for statistics.
@@ -32,6 +52,15 @@ class Stopwatch {
 
  private:
   Deadline::Clock::time_point start_ = Deadline::Clock::now();
+};
+
+/// CPU seconds this process has used since construction.
+class CpuStopwatch {
+ public:
+  double seconds() const { return processCpuSeconds() - start_; }
+
+ private:
+  double start_ = processCpuSeconds();
 };
 
 }  // namespace mrp

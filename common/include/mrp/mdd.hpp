@@ -35,6 +35,13 @@ class Mdd {
   /// Every path of this cost is in one of the (cell, tick) pairs of the vertex constraints
   /// `cells` (edge constraints are ignored, so a false answer may be pessimistic).
   bool everyPathMeets(const Grid& grid, const std::vector<Constraint>& cells) const;
+  /// Levels 0..last of the nodes reachable from the start over the MDD's levels (a step joins
+  /// equal or adjacent cells of consecutive levels; edge constraints are ignored, so the sets
+  /// may be too large, never too small) without passing `avoid` at tick `avoid_t`. A node of
+  /// the MDD missing from them is dominated by (avoid, avoid_t): every path of the MDD to it
+  /// passes there. Sorted cells per level.
+  std::vector<std::vector<Cell>> reachableAvoiding(const Grid& grid, Cell avoid, int avoid_t,
+                                                   int last) const;
 
  private:
   std::vector<std::vector<Cell>> levels_;
