@@ -1,8 +1,10 @@
 // mrp-bench: planners on MovingAI benchmarks, one JSON line per run on stdout, progress on stderr.
 //   mrp-bench mapf --map M.map --scen S.scen --agents 10,50,100 [--solver pp-sipp] [--paths-out F]
 //   mrp-bench sipp-query --map M.map --reserved 100 --queries 1000
+//   mrp-bench lacam --map M.map --scen S.scen --agents 100,1000 [--first] [--pibt-runs N]
 //   mrp-bench market [--map M.map] --robots 10,25,50 --tasks-per-robot 1,3 --seeds 5
-//   mrp-bench cbs --map M.map --scen S.scen --agents 10,20 [--solver cbs-all|cbs-none|ecbs --w 1.2]
+//   mrp-bench cbs --map M.map --scen S.scen --agents 10,20 [--solver cbs-all|cbs-none|eecbs|ecbs
+//     --w 1.2]
 //     [--off corridor,rectangle,disjoint,...]
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include "mrp/guarded_main.hpp"
 #include "mrp/hungarian.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/lacam.hpp"
 #include "mrp/movingai.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/prioritized_planner.hpp"
@@ -31,6 +34,29 @@ mrp::Instance scenInstance(const mrp::Grid& grid, const std::string& scen, std::
                                grid.cellOf(entries[i].goal)});
   }
   return instance;
+}
+
+/// A solver's result on one instance with its CPU seconds and the validator's report (empty
+/// unless solved).
+template <typename Result>
+struct Timed {
+  Result result;
+  double cpu_s = 0.0;
+  mrp::ValidationReport validation;
+};
+
+/// Runs `solve(instance, distances, deadline)` with a fresh distance cache (the BFS tables are
+/// part of the time) and a CPU-time deadline, then validates the plan `plan(result)`.
+template <typename Solve, typename Plan>
+auto timedRun(const mrp::Instance& instance, double time_limit_s, Solve&& solve, Plan&& plan) {
+  mrp::DistanceCache distances(instance.grid);
+  const mrp::CpuStopwatch cpu;
+  Timed<decltype(solve(instance, distances, mrp::Deadline::never()))> run{
+      solve(instance, distances, mrp::Deadline::inCpuSeconds(time_limit_s)), 0.0, {}};
+  run.cpu_s = cpu.seconds();
+  const mrp::MultiAgentResult& p = plan(run.result);
+  if (p.solved()) run.validation = mrp::validateSolution(instance, p.paths);
+  return run;
 }
 
 int runMapf(const std::string& map_file, const std::string& scen_file,
@@ -90,6 +116,7 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
   mrp::CbsOptions options;
   if (solver == "cbs-none") options = mrp::CbsOptions::none();
   if (solver == "ecbs") options = mrp::CbsOptions::ecbs(w);
+  if (solver == "eecbs") options = mrp::CbsOptions::eecbs(w);
   for (const std::string& name : off) {
     if (name == "icbs") options.prioritize_conflicts = false;
     if (name == "bypass") options.bypass = false;
@@ -102,45 +129,99 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
   }
   for (const std::size_t k : agent_counts) {
     const mrp::Instance instance = scenInstance(grid, scen_file, k);
-    mrp::DistanceCache distances(grid);
-    const mrp::CpuStopwatch cpu;
-    const mrp::CbsResult result =
-        mrp::solveCbs(instance, distances, options, mrp::Deadline::inCpuSeconds(time_limit_s));
-    const double cpu_s = cpu.seconds();
-    mrp::ValidationReport validation;
-    if (result.plan.solved()) validation = mrp::validateSolution(instance, result.plan.paths);
+    const auto run = timedRun(
+        instance, time_limit_s,
+        [&](const mrp::Instance& i, mrp::DistanceCache& d, const mrp::Deadline& deadline) {
+          return mrp::solveCbs(i, d, options, deadline);
+        },
+        [](const mrp::CbsResult& r) -> const mrp::MultiAgentResult& { return r.plan; });
+    const mrp::CbsResult& result = run.result;
+    const double cpu_s = run.cpu_s;
+    const mrp::ValidationReport& validation = run.validation;
     const mrp::CbsStats& s = result.stats;
     nlohmann::json conflicts;
     for (int i = 0; i < mrp::cbs::kConflictKinds; ++i) {
       conflicts[mrp::cbs::toString(static_cast<mrp::cbs::ConflictKind>(i))] =
           s.conflicts_split[static_cast<std::size_t>(i)];
     }
+    nlohmann::json line{
+        {"map", std::filesystem::path(map_file).filename().string()},
+        {"scen", std::filesystem::path(scen_file).filename().string()},
+        {"K", k},
+        {"solver", solver},
+        {"off", off},
+        {"w", options.suboptimality},
+        {"status", mrp::toString(result.plan.status)},
+        {"solved", result.plan.solved()},
+        {"valid", result.plan.solved() && validation.valid()},
+        {"runtime_s", s.runtime_s},
+        {"cpu_s", cpu_s},
+        {"sum_of_costs", result.plan.solved() ? result.plan.sum_of_costs : -1},
+        {"hl_expanded", s.hl_expanded},
+        {"hl_generated", s.hl_generated},
+        {"ll_expanded", s.ll_expanded},
+        {"ll_searches", s.ll_searches},
+        {"root_lower_bound", s.root_lower_bound},
+        {"lower_bound", s.lower_bound},
+        {"bypasses", s.bypasses},
+        {"wdg_subproblems", s.wdg_subproblems},
+        {"cardinal_splits", s.cardinal_splits},
+        {"inner_rectangle_splits", s.inner_rectangle_splits},
+        {"pseudo_corridor_splits", s.pseudo_corridor_splits},
+        {"expanded_from",
+         {{"cleanup", s.expanded_cleanup}, {"open", s.expanded_open}, {"focal", s.expanded_focal}}},
+        {"conflicts_split", conflicts}};
+    std::cout << line.dump() << std::endl;
+    if (result.plan.solved() && !validation.valid()) return 1;  // a solver bug
+  }
+  return 0;
+}
+
+int runLacam(const std::string& map_file, const std::string& scen_file,
+             const std::vector<std::size_t>& agent_counts, const mrp::LacamOptions& options,
+             double time_limit_s) {
+  const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
+  for (const std::size_t k : agent_counts) {
+    const mrp::Instance instance = scenInstance(grid, scen_file, k);
+    mrp::DistanceCache distances(grid);
+    const mrp::CpuStopwatch cpu;
+    const mrp::LacamResult result =
+        mrp::solveLacam(instance, distances, options, mrp::Deadline::inCpuSeconds(time_limit_s));
+    const double cpu_s = cpu.seconds();
+    mrp::ValidationReport validation;
+    if (result.plan.solved()) validation = mrp::validateSolution(instance, result.plan.paths);
+    const mrp::LacamStats& s = result.stats;
+    const bool solved = result.plan.solved();
     nlohmann::json line{{"map", std::filesystem::path(map_file).filename().string()},
                         {"scen", std::filesystem::path(scen_file).filename().string()},
                         {"K", k},
-                        {"solver", solver},
-                        {"off", off},
-                        {"w", solver == "ecbs" ? w : 1.0},
+                        {"solver", options.anytime ? "lacam-star" : "lacam"},
                         {"status", mrp::toString(result.plan.status)},
-                        {"solved", result.plan.solved()},
-                        {"valid", result.plan.solved() && validation.valid()},
-                        {"runtime_s", s.runtime_s},
+                        {"solved", solved},
+                        {"valid", solved && validation.valid()},
                         {"cpu_s", cpu_s},
-                        {"sum_of_costs", result.plan.solved() ? result.plan.sum_of_costs : -1},
-                        {"hl_expanded", s.hl_expanded},
-                        {"hl_generated", s.hl_generated},
-                        {"ll_expanded", s.ll_expanded},
-                        {"ll_searches", s.ll_searches},
-                        {"root_lower_bound", s.root_lower_bound},
-                        {"lower_bound", s.lower_bound},
-                        {"bypasses", s.bypasses},
-                        {"wdg_subproblems", s.wdg_subproblems},
-                        {"cardinal_splits", s.cardinal_splits},
-                        {"inner_rectangle_splits", s.inner_rectangle_splits},
-                        {"pseudo_corridor_splits", s.pseudo_corridor_splits},
-                        {"conflicts_split", conflicts}};
+                        {"sum_of_costs", solved ? result.plan.sum_of_costs : -1},
+                        {"sum_of_loss", s.sum_of_loss},
+                        {"makespan", solved ? result.plan.makespan : -1},
+                        {"first_solution_s", s.first_solution_s},
+                        {"first_sum_of_costs", s.first_sum_of_costs},
+                        {"first_sum_of_loss", s.first_sum_of_loss},
+                        {"improvements", s.improvements},
+                        {"proved_optimal_loss", solved && s.exhausted},
+                        {"iterations", s.iterations},
+                        {"hl_nodes", s.hl_nodes},
+                        {"ll_nodes", s.ll_nodes},
+                        {"pibt_runs", options.pibt_runs},
+                        {"space_utilization", options.space_utilization},
+                        {"space_utilization_s", s.space_utilization_s},
+                        {"space_utilization_collisions", s.space_utilization_collisions},
+                        {"seed", options.seed}};
+    if (solved && !validation.valid()) {
+      line["errors"] = validation.errors;
+      std::cout << line.dump() << std::endl;
+      return 1;  // a solver bug
+    }
     std::cout << line.dump() << std::endl;
-    if (result.plan.solved() && !validation.valid()) return 1;  // a solver bug
   }
   return 0;
 }
@@ -400,7 +481,7 @@ int run(int argc, char** argv) {
   market->add_option("--epsilon", epsilon)->check(CLI::NonNegativeNumber)->capture_default_str();
   market->add_option("--max-resales", max_resales, "Resale chain length of capacity-chains")
       ->capture_default_str();
-  auto* cbs = app.add_subcommand("cbs", "CBS / ECBS on the first K agents of a .scen");
+  auto* cbs = app.add_subcommand("cbs", "CBS / EECBS / ECBS on the first K agents of a .scen");
   std::string cbs_map;
   std::string cbs_scen;
   std::vector<std::size_t> cbs_agents{10};
@@ -411,12 +492,33 @@ int run(int argc, char** argv) {
   cbs->add_option("--scen", cbs_scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
   cbs->add_option("--agents", cbs_agents, "Team sizes K, comma separated")->delimiter(',');
   cbs->add_option("--solver", cbs_solver)
-      ->check(CLI::IsMember({"cbs-all", "cbs-none", "ecbs"}))
+      ->check(CLI::IsMember({"cbs-all", "cbs-none", "ecbs", "eecbs"}))
       ->capture_default_str();
-  cbs->add_option("--w", cbs_w, "ECBS suboptimality bound")
+  cbs->add_option("--w", cbs_w, "EECBS / ECBS suboptimality bound")
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
   cbs->add_option("--time-limit", cbs_limit_s, "CPU seconds per run")->capture_default_str();
+  auto* lacam =
+      app.add_subcommand("lacam", "LaCAM* (PIBT inside) on the first K agents of a .scen");
+  std::string lacam_map;
+  std::string lacam_scen;
+  std::vector<std::size_t> lacam_agents{100};
+  double lacam_limit_s = 30.0;
+  bool lacam_first_only = false;
+  mrp::LacamOptions lacam_options;
+  lacam->add_option("--map", lacam_map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  lacam->add_option("--scen", lacam_scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  lacam->add_option("--agents", lacam_agents, "Team sizes K, comma separated")->delimiter(',');
+  lacam->add_option("--time-limit", lacam_limit_s, "CPU seconds per run")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  lacam->add_flag("--first", lacam_first_only, "Stop at the first solution (LaCAM, not LaCAM*)");
+  lacam->add_option("--pibt-runs", lacam_options.pibt_runs, "PIBT runs per successor, best kept")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  lacam->add_option("--seed", lacam_options.seed)->capture_default_str();
+  bool lacam_no_suo = false;
+  lacam->add_flag("--no-space-utilization", lacam_no_suo, "PIBT without SUO paths to guide it");
   std::vector<std::string> cbs_off;
   cbs->add_option("--off", cbs_off, "Switch improvements off (ablation), comma separated")
       ->delimiter(',')
@@ -433,6 +535,11 @@ int run(int argc, char** argv) {
   }
   if (*market) {
     return runMarket(market_map, robots, per_robot, seeds, first_seed, epsilon, max_resales);
+  }
+  if (*lacam) {
+    lacam_options.anytime = !lacam_first_only;
+    lacam_options.space_utilization = !lacam_no_suo;
+    return runLacam(lacam_map, lacam_scen, lacam_agents, lacam_options, lacam_limit_s);
   }
   if (*cbs) return runCbs(cbs_map, cbs_scen, cbs_agents, cbs_solver, cbs_w, cbs_limit_s, cbs_off);
   return runSippQuery(query_map, reserved, queries, seed);

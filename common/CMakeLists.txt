@@ -29,6 +29,13 @@ add_library(mrp_common
   src/cbs_rectangle.cpp
   src/cbs_corridor.cpp
   src/cbs.cpp
+  src/cbs_open.cpp
+  src/cbs_search.cpp
+  src/cbs_classify.cpp
+  src/cbs_heuristic.cpp
+  src/space_utilization.cpp
+  src/pibt.cpp
+  src/lacam.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

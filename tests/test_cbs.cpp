@@ -12,6 +12,7 @@
 #include "mrp/mdd.hpp"
 #include "mrp/validator.hpp"
 #include "mrp/weighted_vertex_cover.hpp"
+#include "plan_check.hpp"
 #include "random_instances.hpp"
 
 namespace mrp {
@@ -36,11 +37,7 @@ Instance makeInstance(const Grid& grid, const std::vector<std::pair<Point, Point
 }
 
 std::string check(const Instance& instance, const MultiAgentResult& r) {
-  const ValidationReport report = validateSolution(instance, r.paths);
-  if (!report.conflicts.empty()) return describe(report.conflicts.front(), instance);
-  if (!report.errors.empty()) return report.errors.front();
-  if (report.sum_of_costs != r.sum_of_costs) return "reported sum of costs differs";
-  return "";
+  return test::planError(instance, r);
 }
 
 TEST(JointAStar, SwapInTwoRowsCostsSix) {
@@ -262,20 +259,23 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
       EXPECT_EQ(cbs.stats.lower_bound, joint.sum_of_costs) << v.name << " " << where;
     }
     for (const double weight : {1.2, 1.5, 2.0}) {
-      CbsOptions options = CbsOptions::ecbs(weight);
-      options.max_hl_nodes = kNodeBudget;
-      const auto ecbs = solveCbs(instance, d, options);
-      if (ecbs.plan.status == PlanStatus::Timeout) {
-        ++variant_timeouts;
-        continue;
+      for (CbsOptions options : {CbsOptions::ecbs(weight), CbsOptions::eecbs(weight)}) {
+        const std::string name = options.explicit_estimation ? "eecbs " : "ecbs ";
+        options.max_hl_nodes = kNodeBudget;
+        const auto ecbs = solveCbs(instance, d, options);
+        if (ecbs.plan.status == PlanStatus::Timeout) {
+          ++variant_timeouts;
+          continue;
+        }
+        ASSERT_TRUE(ecbs.plan.solved()) << name << weight << " " << where;
+        EXPECT_EQ(check(instance, ecbs.plan), "") << name << weight << " " << where;
+        EXPECT_GE(ecbs.plan.sum_of_costs, joint.sum_of_costs) << where;
+        EXPECT_LE(static_cast<double>(ecbs.plan.sum_of_costs),
+                  weight * static_cast<double>(joint.sum_of_costs) + 1e-9)
+            << name << weight << " " << where;
+        EXPECT_LE(ecbs.stats.lower_bound, joint.sum_of_costs) << name << where;
+        EXPECT_LE(ecbs.stats.root_lower_bound, joint.sum_of_costs) << name << where;
       }
-      ASSERT_TRUE(ecbs.plan.solved()) << "ecbs " << weight << " " << where;
-      EXPECT_EQ(check(instance, ecbs.plan), "") << "ecbs " << weight << " " << where;
-      EXPECT_GE(ecbs.plan.sum_of_costs, joint.sum_of_costs) << where;
-      EXPECT_LE(static_cast<double>(ecbs.plan.sum_of_costs),
-                weight * static_cast<double>(joint.sum_of_costs) + 1e-9)
-          << "ecbs " << weight << " " << where;
-      EXPECT_LE(ecbs.stats.lower_bound, joint.sum_of_costs) << where;
     }
   }
   EXPECT_GE(compared, 300) << "skipped (oracle timeout) " << skipped;
@@ -287,7 +287,8 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   EXPECT_GT(inner_rectangle_splits, 0);  // the generalised rule, with its dominator check
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 0);
   EXPECT_GT(pseudo_corridor_splits, 0);
-  // Out of 320 * 11 runs of the weaker variants and ECBS, only a handful may hit the budget.
+  // Out of 320 * 17 runs of the weaker variants, ECBS and EECBS, only a handful may hit the
+  // budget.
   EXPECT_LE(variant_timeouts, 10);
   RecordProperty("compared", compared);
   RecordProperty("unsolvable", unsolvable);

@@ -89,7 +89,9 @@ bool goalsReachable(const Grid& grid, const Codec& codec, const std::vector<Cell
 }  // namespace
 
 MultiAgentResult planJointAStar(const Instance& instance, DistanceCache& distances,
-                                const Deadline& deadline, std::int64_t max_expansions) {
+                                const Deadline& deadline, std::int64_t max_expansions,
+                                JointObjective objective) {
+  const bool loss = objective == JointObjective::SumOfLoss;
   const Stopwatch watch;
   MultiAgentResult result;
   const Grid& grid = instance.grid;
@@ -176,7 +178,7 @@ MultiAgentResult planJointAStar(const Instance& instance, DistanceCache& distanc
       for (std::size_t r = 0; r < k; ++r) {
         const bool was_at_goal = node.state.cells[r] == goals[r];
         if (next[r] == goals[r] && was_at_goal) {
-          ++s.parked[r];  // free for now, charged if the robot leaves again
+          if (!loss) ++s.parked[r];  // free for now, charged if the robot leaves again
         } else {
           cost += 1 + s.parked[r];
           s.parked[r] = 0;

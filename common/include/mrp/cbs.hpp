@@ -1,6 +1,7 @@
 // Conflict-Based Search (Sharon et al., AIJ 2015), optimal for sum of costs, with the high-level
-// improvements of ICBS and CBSH2-RTC, each switchable for ablation; and ECBS (Barer et al.,
-// SoCS 2014), bounded-suboptimal with focal search at both levels.
+// improvements of ICBS and CBSH2-RTC, each switchable for ablation; and its bounded-suboptimal
+// versions: EECBS (Li, Ruml and Koenig, AAAI 2021; see mrp/eecbs.hpp), with the same
+// reasoning, and ECBS (Barer et al., SoCS 2014), focal search at both levels.
 #pragma once
 
 #include <array>
@@ -42,17 +43,26 @@ struct CbsOptions {
   /// solution sets are disjoint. Edge conflicts split as usual. On the benchmark suite it
   /// solved one run more and was 0.73x as fast (geometric mean, docs/benchmarks.md).
   bool disjoint_splitting = true;
-  /// Suboptimality bound w: 1 is CBS; w > 1 is ECBS (sum of costs <= w * optimal), which
-  /// ignores the ICBS, bypass, WDG, rectangle, corridor and disjoint switches and always counts
-  /// conflicts in the low level (its focal lists need them); target reasoning still applies.
+  /// Suboptimality bound w: 1 is CBS; w > 1 finds a sum of costs <= w * optimal, with EECBS
+  /// (explicit_estimation) or else ECBS, which ignores the ICBS, bypass, WDG, rectangle,
+  /// corridor and disjoint switches (target reasoning still applies). Both always count
+  /// conflicts in the low level: their focal lists need them.
   double suboptimality = 1.0;
+  /// w > 1: EECBS's explicit estimation search at the high level (else ECBS's focal search).
+  bool explicit_estimation = true;
   /// High-level node budget (< 0: none); reaching it returns Timeout.
   std::int64_t max_hl_nodes = -1;
 
   static CbsOptions none() {
-    return {false, false, false, false, false, false, false, false, 1.0, -1};
+    return {false, false, false, false, false, false, false, false, 1.0, false, -1};
   }
   static CbsOptions ecbs(double w) {
+    CbsOptions o;
+    o.suboptimality = w;
+    o.explicit_estimation = false;
+    return o;
+  }
+  static CbsOptions eecbs(double w) {
     CbsOptions o;
     o.suboptimality = w;
     return o;
@@ -67,7 +77,7 @@ struct CbsStats {
   std::int64_t bypasses = 0;
   std::int64_t wdg_subproblems = 0;  // 2-agent CBS runs for WDG edge weights
   double runtime_s = 0.0;
-  /// f of the root (after its heuristic) for CBS, its sum of low-level bounds for ECBS.
+  /// f of the root, after its heuristic.
   std::int64_t root_lower_bound = 0;
   /// The best proven lower bound on the optimal sum of costs when the search stopped.
   std::int64_t lower_bound = 0;
@@ -78,6 +88,10 @@ struct CbsStats {
   std::int64_t inner_rectangle_splits = 0;
   /// Corridor splits on a pseudo-corridor (one edge between two open areas).
   std::int64_t pseudo_corridor_splits = 0;
+  /// EECBS: nodes expanded from CLEANUP (to raise the bound), OPEN (best f^) and FOCAL (best d).
+  std::int64_t expanded_cleanup = 0;
+  std::int64_t expanded_open = 0;
+  std::int64_t expanded_focal = 0;
 };
 
 struct CbsResult {
@@ -85,7 +99,7 @@ struct CbsResult {
   CbsStats stats;
 };
 
-/// CBS (options.suboptimality == 1) or ECBS (> 1). The deadline is polled at both levels.
+/// CBS (options.suboptimality == 1), else EECBS or ECBS. The deadline is polled at both levels.
 CbsResult solveCbs(const Instance& instance, DistanceCache& distances,
                    const CbsOptions& options = {}, const Deadline& deadline = Deadline::never());
 

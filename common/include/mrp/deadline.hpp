@@ -2,8 +2,10 @@
 // use the process's CPU time instead, as the published MAPF solvers do.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <limits>
 
 namespace mrp {
 
@@ -30,6 +32,25 @@ class Deadline {
   static Deadline inCpuSeconds(double s) {
     Deadline d;
     d.cpu_at_ = processCpuSeconds() + s;
+    return d;
+  }
+
+  /// Seconds until it expires (in its own clock); infinity for never.
+  double secondsLeft() const {
+    if (cpu_at_ >= 0.0) return cpu_at_ - processCpuSeconds();
+    if (at_ == Clock::time_point::max()) return std::numeric_limits<double>::infinity();
+    return std::chrono::duration<double>(at_ - Clock::now()).count();
+  }
+  /// A deadline in the same clock at most `s` seconds from now (and no later than this one).
+  Deadline within(double s) const {
+    Deadline d = *this;
+    if (cpu_at_ >= 0.0) {
+      d.cpu_at_ = std::min(cpu_at_, processCpuSeconds() + s);
+    } else {
+      const auto at = Clock::now() +
+                      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+      d.at_ = std::min(at_, at);
+    }
     return d;
   }
 

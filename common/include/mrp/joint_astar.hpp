@@ -17,8 +17,12 @@ namespace mrp {
 /// Throws std::invalid_argument if the state does not fit in 64 bits (roughly: more than 4
 /// robots or more than 64 cells).
 /// `max_expansions` (< 0: none) bounds the A* deterministically; reaching it returns Timeout.
+/// With SumOfLoss, waits at a goal are free even if the robot leaves it again (LaCAM*'s cost,
+/// mrp/lacam.hpp): the paths minimise that, and sum_of_costs is still theirs.
+enum class JointObjective { SumOfCosts, SumOfLoss };
 MultiAgentResult planJointAStar(const Instance& instance, DistanceCache& distances,
                                 const Deadline& deadline = Deadline::never(),
-                                std::int64_t max_expansions = -1);
+                                std::int64_t max_expansions = -1,
+                                JointObjective objective = JointObjective::SumOfCosts);
 
 }  // namespace mrp
