@@ -2,6 +2,7 @@
 //   mrp-bench mapf --map M.map --scen S.scen --agents 10,50,100 [--solver pp-sipp] [--paths-out F]
 //   mrp-bench sipp-query --map M.map --reserved 100 --queries 1000
 //   mrp-bench lacam --map M.map --scen S.scen --agents 100,1000 [--first] [--pibt-runs N]
+//   mrp-bench validate --map M.map --scen S.scen --agents K --paths P.txt
 //   mrp-bench market [--map M.map] --robots 10,25,50 --tasks-per-robot 1,3 --seeds 5
 //   mrp-bench cbs --map M.map --scen S.scen --agents 10,20 [--solver cbs-all|cbs-none|eecbs|ecbs
 //     --w 1.2]
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 #include "mrp/auction.hpp"
 #include "mrp/cbs.hpp"
@@ -224,6 +226,50 @@ int runLacam(const std::string& map_file, const std::string& scen_file,
     std::cout << line.dump() << std::endl;
   }
   return 0;
+}
+
+/// Reads another solver's plan: one line per agent of "x,y" cells separated by spaces (tick k is
+/// entry k), as bench/run_planners_suite.py writes them from the peers' outputs.
+std::vector<mrp::Path> readPlainPaths(const std::string& file, const mrp::Grid& grid) {
+  std::ifstream in(file);
+  if (!in) throw mrp::InputError(file + ": cannot read");
+  std::vector<mrp::Path> paths;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    mrp::Path path;
+    std::string cell;
+    while (cells >> cell) {
+      const auto comma = cell.find(',');
+      if (comma == std::string::npos) throw mrp::InputError(file + ": bad cell '" + cell + "'");
+      const mrp::Point p{std::stoi(cell.substr(0, comma)), std::stoi(cell.substr(comma + 1))};
+      if (!grid.inBounds(p)) throw mrp::InputError(file + ": cell outside the map");
+      path.push_back(grid.cellOf(p));
+    }
+    mrp::trimTrailingWaits(path);
+    paths.push_back(std::move(path));
+  }
+  return paths;
+}
+
+int runValidate(const std::string& map_file, const std::string& scen_file, std::size_t k,
+                const std::string& paths_file) {
+  const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
+  const mrp::Instance instance = scenInstance(grid, scen_file, k);
+  const std::vector<mrp::Path> paths = readPlainPaths(paths_file, grid);
+  const mrp::ValidationReport report = mrp::validateSolution(instance, paths);
+  std::cout << nlohmann::json{{"map", std::filesystem::path(map_file).filename().string()},
+                              {"scen", std::filesystem::path(scen_file).filename().string()},
+                              {"K", k},
+                              {"valid", report.valid()},
+                              {"sum_of_costs", report.sum_of_costs},
+                              {"sum_of_loss", mrp::sumOfLoss(instance, paths)},
+                              {"makespan", report.makespan},
+                              {"conflicts", report.conflicts.size()},
+                              {"errors", report.errors}}
+                   .dump()
+            << std::endl;
+  return report.valid() ? 0 : 1;
 }
 
 int runSippQuery(const std::string& map_file, std::size_t reserved, std::size_t queries,
@@ -519,6 +565,22 @@ int run(int argc, char** argv) {
   lacam->add_option("--seed", lacam_options.seed)->capture_default_str();
   bool lacam_no_suo = false;
   lacam->add_flag("--no-space-utilization", lacam_no_suo, "PIBT without SUO paths to guide it");
+  auto* validate = app.add_subcommand(
+      "validate", "Check another solver's plan for the first K agents of a .scen");
+  std::string validate_map;
+  std::string validate_scen;
+  std::size_t validate_agents = 0;
+  std::string validate_paths;
+  validate->add_option("--map", validate_map, "MovingAI .map")
+      ->required()
+      ->check(CLI::ExistingFile);
+  validate->add_option("--scen", validate_scen, "MovingAI .scen")
+      ->required()
+      ->check(CLI::ExistingFile);
+  validate->add_option("--agents", validate_agents, "K")->required()->check(CLI::PositiveNumber);
+  validate->add_option("--paths", validate_paths, "One line per agent: x,y cells by tick")
+      ->required()
+      ->check(CLI::ExistingFile);
   std::vector<std::string> cbs_off;
   cbs->add_option("--off", cbs_off, "Switch improvements off (ablation), comma separated")
       ->delimiter(',')
@@ -536,6 +598,7 @@ int run(int argc, char** argv) {
   if (*market) {
     return runMarket(market_map, robots, per_robot, seeds, first_seed, epsilon, max_resales);
   }
+  if (*validate) return runValidate(validate_map, validate_scen, validate_agents, validate_paths);
   if (*lacam) {
     lacam_options.anytime = !lacam_first_only;
     lacam_options.space_utilization = !lacam_no_suo;

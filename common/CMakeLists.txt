@@ -36,6 +36,7 @@ add_library(mrp_common
   src/space_utilization.cpp
   src/pibt.cpp
   src/lacam.cpp
+  src/central_planner.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

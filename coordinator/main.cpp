@@ -1,5 +1,6 @@
 // coordinator: the optional central planner (DESIGN.md section 6). Collects plan requests over
-// DDS, solves them jointly with Conflict-Based Search under a deadline, publishes each robot's
+// DDS, solves them jointly under a deadline (mrp/central_planner.hpp: CBS or EECBS while the
+// fleet is small enough, else LaCAM), publishes each robot's
 // plan, and stays (so late readers still get the plans) until the runner's STOP or a signal.
 // Robots that hear nothing in time plan by themselves, so the coordinator may fail at any point.
 #include <CLI/CLI.hpp>
@@ -12,7 +13,7 @@
 
 #include "Control.h"
 #include "Coordination.h"
-#include "mrp/cbs.hpp"
+#include "mrp/central_planner.hpp"
 #include "mrp/dds/participant.hpp"
 #include "mrp/dds/validation.hpp"
 #include "mrp/guarded_main.hpp"
@@ -35,6 +36,7 @@ struct Options {
   int deadline_ms = -1;
   int stall_ms = 0;
   double w = 1.0;
+  std::string solver = "auto";
 };
 
 /// What the DDS callbacks learn, under one lock.
@@ -120,9 +122,11 @@ int run(const Options& opt) {
   for (int waited = 0; waited < opt.stall_ms && !g_stop; waited += 50)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   mrp::DistanceCache distances(instance.grid);
-  const mrp::CbsOptions options = opt.w > 1.0 ? mrp::CbsOptions::ecbs(opt.w) : mrp::CbsOptions{};
-  const mrp::CbsResult result =
-      mrp::solveCbs(instance, distances, options, mrp::Deadline::inSeconds(deadline_ms / 1000.0));
+  mrp::CentralOptions options;
+  options.solver = mrp::parseCentralSolver(opt.solver);
+  options.w = opt.w;
+  const mrp::CentralPlan result = mrp::planCentrally(
+      instance, distances, options, mrp::Deadline::inSeconds(deadline_ms / 1000.0));
   if (!result.plan.solved()) {
     say(std::string("no solution (") + mrp::toString(result.plan.status) + ") within " +
         std::to_string(deadline_ms) + " ms: robots plan by themselves");
@@ -145,7 +149,7 @@ int run(const Options& opt) {
     say("published " + std::to_string(instance.agents.size()) + " plans, sum of costs " +
         std::to_string(result.plan.sum_of_costs) + ", makespan " +
         std::to_string(result.plan.makespan) + ", solved in " +
-        std::to_string(result.stats.runtime_s) + " s");
+        std::to_string(result.plan.stats.runtime_s) + " s by " + result.solver);
   }
   std::unique_lock lock(inbox.mutex);
   while (!stopped())
@@ -157,7 +161,9 @@ int run(const Options& opt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"mrp coordinator: collects plan requests over DDS and publishes CBS-optimal plans"};
+  CLI::App app{
+      "mrp coordinator: collects plan requests over DDS and publishes joint plans (CBS-optimal "
+      "when it finishes in time)"};
   Options opt;
   app.add_option("--scenario", opt.scenario_file, "Scenario YAML file")->required();
   app.add_option("--domain", opt.domain, "DDS domain id")->check(CLI::Range(0, 232));
@@ -172,8 +178,13 @@ int main(int argc, char** argv) {
   app.add_option("--deadline-ms", opt.deadline_ms,
                  "Solver deadline (default: the scenario's coordinator.deadline_ms)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--w", opt.w, "Suboptimality bound: > 1 solves with ECBS")
+  app.add_option("--w", opt.w, "Suboptimality bound: > 1 solves with EECBS instead of CBS")
       ->check(CLI::Range(1.0, 100.0));
+  app.add_option("--solver", opt.solver,
+                 "auto: CBS (EECBS with --w) for half the deadline, then LaCAM; cbs: only CBS "
+                 "(EECBS); lacam: only LaCAM")
+      ->check(CLI::IsMember({"auto", "cbs", "lacam"}))
+      ->capture_default_str();
   app.add_option("--stall-ms", opt.stall_ms,
                  "Fault injection: wait this long before solving (a slow solver)")
       ->check(CLI::NonNegativeNumber);

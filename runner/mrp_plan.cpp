@@ -1,5 +1,5 @@
-// mrp-plan: plans a scenario in one process with prioritized planning, checks the result with the
-// independent validator, and writes a JSON report and an SVG picture.
+// mrp-plan: plans a scenario in one process (prioritized planning, CBS, EECBS, ECBS or LaCAM*),
+// checks the result with the independent validator, and writes a JSON report and an SVG picture.
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
@@ -8,6 +8,7 @@
 #include "mrp/cbs.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/lacam.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/scenario.hpp"
@@ -24,7 +25,9 @@ void writeFile(const std::string& path, const std::string& text) {
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"Plan a scenario in one process with prioritized planning (SIPP or space-time A*)"};
+  CLI::App app{
+      "Plan a scenario in one process: prioritized planning (SIPP or space-time A*), "
+      "CBS, EECBS, ECBS or LaCAM*"};
   std::string scenario_file;
   std::string solver = "sipp";
   std::string order;
@@ -37,8 +40,10 @@ int run(int argc, char** argv) {
   std::size_t agents = 0;
   double w = 1.2;
   app.add_option("--solver", solver,
-                 "Prioritized planning with SIPP or space-time A*, or CBS (optimal), or ECBS")
-      ->check(CLI::IsMember({"sipp", "astar", "cbs", "ecbs"}))
+                 "Prioritized planning with SIPP or space-time A*; CBS (optimal); EECBS or ECBS "
+                 "(within --w of optimal); LaCAM (its first solution) or LaCAM* (improved until "
+                 "--time-limit or proven optimal for the sum of loss)")
+      ->check(CLI::IsMember({"sipp", "astar", "cbs", "eecbs", "ecbs", "lacam", "lacam-star"}))
       ->capture_default_str();
   app.add_option("--order", order, "Priority order (default: the scenario's planner.order)")
       ->check(CLI::IsMember({"id", "longest_first"}));
@@ -50,7 +55,7 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--agents", agents, "Use only the first N robots")->check(CLI::PositiveNumber);
-  app.add_option("--w", w, "ECBS suboptimality bound")
+  app.add_option("--w", w, "EECBS / ECBS suboptimality bound")
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
   app.add_option("--report", report_file, "Write the JSON report here");
@@ -72,14 +77,22 @@ int run(int argc, char** argv) {
                                        : mrp::SingleAgentAlgorithm::SpaceTimeAStar;
 
   mrp::DistanceCache distances(instance.grid);
-  const bool central = solver == "cbs" || solver == "ecbs";
-  const std::string label = central ? solver : "pp-" + solver;
+  const bool prioritized = solver == "sipp" || solver == "astar";
+  const std::string label = prioritized ? "pp-" + solver : solver;
   const mrp::Deadline deadline = mrp::Deadline::inSeconds(time_limit_s);
-  const mrp::MultiAgentResult result =
-      solver == "cbs" ? mrp::solveCbs(instance, distances, {}, deadline).plan
-      : solver == "ecbs"
-          ? mrp::solveCbs(instance, distances, mrp::CbsOptions::ecbs(w), deadline).plan
-          : mrp::planPrioritized(instance, distances, options, deadline);
+  mrp::MultiAgentResult result;
+  if (solver == "cbs") {
+    result = mrp::solveCbs(instance, distances, {}, deadline).plan;
+  } else if (solver == "eecbs" || solver == "ecbs") {
+    const auto o = solver == "eecbs" ? mrp::CbsOptions::eecbs(w) : mrp::CbsOptions::ecbs(w);
+    result = mrp::solveCbs(instance, distances, o, deadline).plan;
+  } else if (solver == "lacam" || solver == "lacam-star") {
+    mrp::LacamOptions o;
+    o.anytime = solver == "lacam-star";
+    result = mrp::solveLacam(instance, distances, o, deadline).plan;
+  } else {
+    result = mrp::planPrioritized(instance, distances, options, deadline);
+  }
   mrp::ValidationReport validation;
   if (result.solved()) validation = mrp::validateSolution(instance, result.paths);
 
@@ -113,6 +126,8 @@ int run(int argc, char** argv) {
   } else {
     std::cout << "result   " << mrp::toString(result.status) << ": " << result.failure << "\n";
   }
+  for (const auto& warning : result.warnings)
+    std::cout << "warning  " << warning << "\n";
   if (!report_file.empty()) {
     writeFile(report_file, report.dump(2) + "\n");
     std::cout << "report   " << report_file << "\n";

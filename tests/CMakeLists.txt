@@ -22,6 +22,8 @@ mrp_unit_test(test_market_node test_market_node.cpp random_instances.cpp)
 mrp_unit_test(test_cbs test_cbs.cpp random_instances.cpp)
 mrp_unit_test(test_eecbs test_eecbs.cpp random_instances.cpp)
 mrp_unit_test(test_lacam test_lacam.cpp random_instances.cpp)
+mrp_unit_test(test_rpp test_rpp.cpp random_instances.cpp)
+mrp_unit_test(test_central_planner test_central_planner.cpp random_instances.cpp)
 
 # The executables as a user runs them: exit codes, one-line errors, reports.
 add_executable(test_cli test_cli.cpp)

@@ -32,6 +32,7 @@ nlohmann::json resultJson(const MultiAgentResult& result, const ValidationReport
                    {"makespan", result.makespan},         {"expansions", result.stats.expansions},
                    {"generated", result.stats.generated}, {"restarts", result.restarts}};
   if (!result.failure.empty()) j["failure"] = result.failure;
+  if (!result.warnings.empty()) j["warnings"] = result.warnings;
   if (result.solved()) {
     j["valid"] = validation.valid();
     j["conflicts"] = validation.conflicts.size();

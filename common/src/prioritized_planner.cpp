@@ -92,18 +92,60 @@ Attempt planInOrder(const Instance& instance, DistanceCache& distances,
 
 }  // namespace
 
-MultiAgentResult planPrioritized(const Instance& instance, DistanceCache& distances,
-                                 const PrioritizedOptions& options, const Deadline& deadline) {
-  const Stopwatch watch;
-  MultiAgentResult result;
-  result.paths.resize(instance.agents.size());
-  std::vector<std::size_t> order = priorityOrder(instance, distances, options.order);
+std::string wellFormedViolation(const Instance& instance) {
+  const Grid& grid = instance.grid;
+  std::vector<int> endpoint(static_cast<std::size_t>(grid.size()), -1);  // robot index, or -1
+  const auto& agents = instance.agents;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    for (const Cell c : {agents[i].start, agents[i].goal}) {
+      int& e = endpoint[static_cast<std::size_t>(c)];
+      if (e >= 0 && e != static_cast<int>(i)) {
+        return "robot " + std::to_string(agents[i].id) + " and robot " +
+               std::to_string(agents[static_cast<std::size_t>(e)].id) + " share the cell " +
+               toString(grid.pointOf(c)) + " as start or goal";
+      }
+      e = static_cast<int>(i);
+    }
+  }
+  // One breadth-first search per robot through the cells that are nobody else's endpoint.
+  std::vector<std::uint32_t> seen(static_cast<std::size_t>(grid.size()), 0);
+  std::vector<Cell> queue;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const auto stamp = static_cast<std::uint32_t>(i + 1);
+    queue.assign(1, agents[i].start);
+    seen[static_cast<std::size_t>(agents[i].start)] = stamp;
+    bool reached = agents[i].start == agents[i].goal;
+    for (std::size_t head = 0; head < queue.size() && !reached; ++head) {
+      for (const Cell n : grid.neighbours(queue[head])) {
+        const auto k = static_cast<std::size_t>(n);
+        if (seen[k] == stamp || (endpoint[k] >= 0 && endpoint[k] != static_cast<int>(i))) continue;
+        seen[k] = stamp;
+        reached = reached || n == agents[i].goal;
+        queue.push_back(n);
+      }
+    }
+    if (!reached) {
+      return "robot " + std::to_string(agents[i].id) +
+             " cannot reach its goal without entering another robot's start or goal";
+    }
+  }
+  return "";
+}
+
+namespace {
+
+/// Prioritized planning with restarts in `order`; the result's paths and status.
+void planWithRestarts(const Instance& instance, DistanceCache& distances,
+                      const PrioritizedOptions& options, std::vector<std::size_t> order,
+                      const Deadline& deadline, MultiAgentResult& result) {
+  result.paths.assign(instance.agents.size(), {});
   for (int attempt = 0;; ++attempt) {
     const Attempt outcome = planInOrder(instance, distances, options, order, deadline, result);
     result.restarts = attempt;
     if (outcome.solved) {
       result.status = PlanStatus::Solved;
-      break;
+      result.failure.clear();
+      return;
     }
     const Agent& failed = instance.agents[order[outcome.failed_rank]];
     if (outcome.status == PlanStatus::NoPath && attempt < options.max_restarts &&
@@ -122,7 +164,32 @@ MultiAgentResult planPrioritized(const Instance& instance, DistanceCache& distan
     result.paths.clear();
     result.sum_of_costs = 0;
     result.makespan = 0;
-    break;
+    return;
+  }
+}
+
+}  // namespace
+
+MultiAgentResult planPrioritized(const Instance& instance, DistanceCache& distances,
+                                 const PrioritizedOptions& options, const Deadline& deadline) {
+  const Stopwatch watch;
+  MultiAgentResult result;
+  const std::vector<std::size_t> order = priorityOrder(instance, distances, options.order);
+  std::string not_well_formed;
+  if (options.avoid_lower_priority_starts) {
+    not_well_formed = wellFormedViolation(instance);
+    if (!not_well_formed.empty()) {
+      result.warnings.push_back("not well-formed, so RPP guarantees nothing: " + not_well_formed);
+    }
+  }
+  planWithRestarts(instance, distances, options, order, deadline, result);
+  if (!result.solved() && !not_well_formed.empty() && options.rpp_fallback &&
+      result.status != PlanStatus::Timeout && !deadline.expired()) {
+    const std::string rpp_failure = result.failure;
+    PrioritizedOptions plain = options;
+    plain.avoid_lower_priority_starts = false;
+    planWithRestarts(instance, distances, plain, order, deadline, result);  // stats add up
+    result.warnings.push_back("RPP failed (" + rpp_failure + "); planned with plain ordering");
   }
   result.stats.runtime_s = watch.seconds();
   return result;

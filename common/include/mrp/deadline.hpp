@@ -44,6 +44,7 @@ class Deadline {
   /// A deadline in the same clock at most `s` seconds from now (and no later than this one).
   Deadline within(double s) const {
     Deadline d = *this;
+    if (!(s < 1e9)) return d;  // infinite (never): no earlier bound
     if (cpu_at_ >= 0.0) {
       d.cpu_at_ = std::min(cpu_at_, processCpuSeconds() + s);
     } else {

@@ -47,6 +47,9 @@ struct MultiAgentResult {
   std::string failure;
   /// Prioritized planning: how many times the order was changed and planning started over.
   int restarts = 0;
+  /// One line each: what the caller should know even when solved (e.g. the instance is not
+  /// well-formed, so revised prioritized planning fell back to plain ordering).
+  std::vector<std::string> warnings;
   bool solved() const { return status == PlanStatus::Solved; }
 };
 
