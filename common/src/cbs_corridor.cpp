@@ -1,9 +1,10 @@
 #include "mrp/cbs_corridor.hpp"
 
+#include "state_table.hpp"
+
 #include <algorithm>
 #include <queue>
 #include <tuple>
-#include <unordered_set>
 
 namespace mrp::cbs {
 namespace {
@@ -64,14 +65,22 @@ int earliestVisit(const Grid& grid, const DistanceTable& h, Cell start,
            static_cast<std::uint64_t>(c);
   };
   using Entry = std::tuple<int, int, Cell>;  // f, -t, cell
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  std::unordered_set<std::uint64_t> seen;
+  // Both reused across calls of a thread (earliestVisit never nests): no allocation per call.
+  thread_local std::vector<Entry> open;
+  thread_local StateTable seen;
+  open.clear();
+  seen.reset();
   if (h.at(start) > bound) return bound + 1;
-  open.emplace(h.at(start), 0, start);
+  const auto push = [&](int f, int t, Cell c) {
+    open.emplace_back(f, -t, c);
+    std::push_heap(open.begin(), open.end(), std::greater<>{});
+  };
+  push(h.at(start), 0, start);
   seen.insert(key(start, 0));
   while (!open.empty()) {
-    const auto [f, neg_t, cell] = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<>{});
+    const auto [f, neg_t, cell] = open.back();
+    open.pop_back();
     const int t = -neg_t;
     if (cell == target) return t;
     const auto generate = [&](Cell next) {
@@ -79,8 +88,8 @@ int earliestVisit(const Grid& grid, const DistanceTable& h, Cell start,
       if (nt + h.at(next) > bound || !h.reachable(next)) return;
       if (next == target && cell == banned_from) return;
       if (constraints.vertexBlocked(next, nt) || constraints.edgeBlocked(cell, next, t)) return;
-      if (!seen.insert(key(next, nt)).second) return;
-      open.emplace(nt + h.at(next), -nt, next);
+      if (!seen.insert(key(next, nt))) return;
+      push(nt + h.at(next), nt, next);
     };
     generate(cell);
     for (const Cell n : grid.neighbours(cell))

@@ -2,12 +2,13 @@
 // and nothing is ever reopened; the same holds under focal search.
 #include "mrp/cbs_low_level.hpp"
 
+#include "state_table.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <queue>
 #include <set>
 #include <tuple>
-#include <unordered_map>
 
 namespace mrp::cbs {
 
@@ -84,41 +85,8 @@ struct Node {
   bool closed = false;
 };
 
-/// Node index per state key, reused across searches of a thread: a generation stamp replaces
-/// clearing. Falls back to a hash map for state spaces too large to index directly.
-class DuplicateTable {
- public:
-  void reset(std::uint64_t size) {
-    direct_ = size <= kMaxDirect;
-    map_.clear();
-    if (!direct_) return;
-    if (size > stamp_.size()) {
-      stamp_.assign(size, 0);
-      index_.resize(size);
-      generation_ = 0;
-    }
-    ++generation_;
-  }
-  int& slot(std::uint64_t key) {
-    if (!direct_) return map_.try_emplace(key, -1).first->second;
-    if (stamp_[key] != generation_) {
-      stamp_[key] = generation_;
-      index_[key] = -1;
-    }
-    return index_[key];
-  }
-
- private:
-  static constexpr std::uint64_t kMaxDirect = std::uint64_t{1} << 24;
-  bool direct_ = true;
-  std::uint32_t generation_ = 0;
-  std::vector<std::uint32_t> stamp_;
-  std::vector<int> index_;
-  std::unordered_map<std::uint64_t, int> map_;
-};
-
-DuplicateTable& duplicateTable() {
-  thread_local DuplicateTable table;
+StateTable& duplicateTable() {
+  thread_local StateTable table;
   return table;
 }
 
@@ -169,9 +137,8 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
                2 +
            (wait_at_goal ? 1 : 0);
   };
-  DuplicateTable& seen = duplicateTable();
-  seen.reset(static_cast<std::uint64_t>(static_from + 1) * static_cast<std::uint64_t>(grid.size()) *
-             2);
+  StateTable& seen = duplicateTable();
+  seen.reset();
   // Node storage and the queue are reused across the searches of a thread (no allocation once
   // they have grown); planAgent never nests.
   thread_local std::vector<Node> nodes;

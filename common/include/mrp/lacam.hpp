@@ -34,7 +34,7 @@ struct LacamOptions {
   /// PIBT's swap emulation (LaCAM*, after push-and-swap): needed on corridors and dead ends.
   bool swap = true;
   /// PIBT runs per successor, the best kept (lacam3's Monte-Carlo configuration generator).
-  int pibt_runs = 1;
+  int pibt_runs = 10;
   /// Guide PIBT along SUO paths (mrp/space_utilization.hpp), computed first within half the
   /// time left and this margin over each agent's distance.
   bool space_utilization = true;
