@@ -6,10 +6,9 @@
 namespace mrp::cbs {
 
 HlOpen::Key HlOpen::cleanupKey(const HlNode* n) const {
-  const auto conflicts = static_cast<std::int64_t>(n->conflicts.size());
   switch (mode_) {
     case Mode::BestFirst:
-      return {n->f(), conflicts, -n->id, 0, const_cast<HlNode*>(n)};
+      return {n->f(), n->distance, -n->id, 0, const_cast<HlNode*>(n)};
     case Mode::Focal:
       return {n->lb, -n->id, 0, 0, const_cast<HlNode*>(n)};
     case Mode::ExplicitEstimation:

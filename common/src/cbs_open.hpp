@@ -19,7 +19,7 @@ class HlOpen {
   void push(HlNode* n);
   bool empty() const { return cleanup_.empty(); }
   /// Takes the next node to expand out of every list and records where it came from.
-  ///  - BestFirst: least f, then fewer conflicts, then the newest.
+  ///  - BestFirst: least f, then fewer conflicting pairs (CBSH2-RTC), then the newest.
   ///  - Focal: least conflicts among the nodes with g <= w * (least lb).
   ///  - ExplicitEstimation: LB = least f (CLEANUP); f^min = least f^ (OPEN); FOCAL = the nodes
   ///    with f^ <= w * f^min by distance to go. The best of FOCAL if its g <= w * LB, else the
