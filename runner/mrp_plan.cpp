@@ -9,6 +9,7 @@
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/lacam.hpp"
+#include "mrp/log_level_option.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/scenario.hpp"
@@ -28,6 +29,7 @@ int run(int argc, char** argv) {
   CLI::App app{
       "Plan a scenario in one process: prioritized planning (SIPP or space-time A*), "
       "CBS, EECBS, ECBS or LaCAM*"};
+  mrp::addLogLevelOption(app, "mrp-plan");
   std::string scenario_file;
   std::string solver = "sipp";
   std::string order;

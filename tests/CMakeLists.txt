@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# Every DDS-free test executable, so that a build can make them alone: scripts/test.sh builds
+# this target with sanitizers (-DMRP_SANITIZE=address,undefined) and runs `ctest -L 'unit|sim'`
+# there. A test that links no DDS joins it with add_dependencies(mrp_unit_tests NAME).
+add_custom_target(mrp_unit_tests)
+
 # Unit tests of the planning core link mrp::common and GoogleTest only: that they link at all
 # proves the core carries no DDS dependency.
 function(mrp_unit_test name)
@@ -7,6 +12,7 @@ function(mrp_unit_test name)
   target_link_libraries(${name} PRIVATE mrp::common GTest::gtest_main mrp_warnings)
   target_compile_definitions(${name} PRIVATE MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  add_dependencies(mrp_unit_tests ${name})
 endfunction()
 
 mrp_unit_test(test_reservation_table test_reservation_table.cpp)
@@ -24,6 +30,16 @@ mrp_unit_test(test_eecbs test_eecbs.cpp random_instances.cpp)
 mrp_unit_test(test_lacam test_lacam.cpp random_instances.cpp)
 mrp_unit_test(test_rpp test_rpp.cpp random_instances.cpp)
 mrp_unit_test(test_central_planner test_central_planner.cpp random_instances.cpp)
+mrp_unit_test(test_agent_core test_agent_core.cpp)
+
+# The fleet's protocol in one process: agent cores over a simulated network (label sim).
+add_executable(test_fleet_sim test_fleet_sim.cpp random_instances.cpp)
+target_link_libraries(test_fleet_sim PRIVATE mrp::common GTest::gtest_main mrp_warnings)
+gtest_discover_tests(test_fleet_sim DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim TIMEOUT 600)
+add_dependencies(mrp_unit_tests test_fleet_sim)
+mrp_unit_test(test_run_verdict test_run_verdict.cpp)
+mrp_unit_test(test_run_settings test_run_settings.cpp)
+mrp_unit_test(test_start_gate test_start_gate.cpp)
 
 # The executables as a user runs them: exit codes, one-line errors, reports.
 add_executable(test_cli test_cli.cpp)
@@ -67,10 +83,19 @@ add_executable(test_market_inbox test_market_inbox.cpp)
 target_link_libraries(test_market_inbox PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
 gtest_discover_tests(test_market_inbox DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 120)
 
-# Soak (issue 4): seeded runs with loss, kills and partitions, each checked from the logs by
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Every reference to a document in docs/ (with its section or heading), and every link and
+# repository path in the docs, resolves; the self-test proves the checker finds bad ones.
+add_test(NAME doc_refs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_refs.py
+                               ${PROJECT_SOURCE_DIR})
+add_test(NAME doc_refs_self_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_refs.py --self-test)
+set_tests_properties(doc_refs doc_refs_self_test PROPERTIES LABELS docs)
+
+# Soak: seeded runs with loss, kills and partitions, each checked from the logs by
 # tests/soak.py. Ten small runs are in the default suite; the full soak (100 runs, 5 to 30
 # robots) runs with `ctest --test-dir build -C soak -L soak` (docs/reliability.md).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(seed RANGE 1 10)
   add_test(NAME soak_ci_${seed}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
@@ -109,9 +134,7 @@ add_test(NAME soak_market_1_20 CONFIGURATIONS soak
                  --results ${CMAKE_BINARY_DIR}/soak-market-results.jsonl)
 set_tests_properties(soak_market_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
 
-
-# The runner's task verdicts (impossible or lost), on its own sources.
-add_executable(test_task_report test_task_report.cpp ${PROJECT_SOURCE_DIR}/runner/task_report.cpp)
-target_include_directories(test_task_report PRIVATE ${PROJECT_SOURCE_DIR}/runner)
-target_link_libraries(test_task_report PRIVATE mrp::common GTest::gtest_main nlohmann_json::nlohmann_json mrp_warnings)
-gtest_discover_tests(test_task_report DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# scripts/fetch-benchmarks.sh --from DIR: copies and checks the benchmark files docs use.
+add_test(NAME fetch_benchmarks_from_dir
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fetch_benchmarks.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(fetch_benchmarks_from_dir PROPERTIES LABELS cli)

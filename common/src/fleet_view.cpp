@@ -5,6 +5,20 @@
 
 namespace mrp {
 
+const SeenOf* SeenList::find(RobotId id) const {
+  const auto it = std::lower_bound(entries.begin(), entries.end(), id,
+                                   [](const auto& e, RobotId r) { return e.first < r; });
+  return it != entries.end() && it->first == id ? &it->second : nullptr;
+}
+
+void PeerView::setSeen(std::vector<std::pair<RobotId, SeenOf>> entries) {
+  std::sort(entries.begin(), entries.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  auto list = std::make_shared<SeenList>();
+  list->entries = std::move(entries);
+  seen = std::move(list);
+}
+
 std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans() const {
   std::vector<std::pair<std::uint32_t, const TimedPath*>> out;
   for (const auto& [version, plan] : plans) {
@@ -37,6 +51,14 @@ std::vector<Cell> PeerView::deadCellsFromOurNews() const {
   return cells;
 }
 
+std::uint64_t basisEntryFingerprint(RobotId robot, std::uint32_t version) {
+  // splitmix64 of the pair.
+  std::uint64_t z = (static_cast<std::uint64_t>(robot) << 32 | version) + 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
 bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below) {
   std::vector<const PeerView*> above;
   for (const PeerView* p : peers) {
@@ -46,10 +68,12 @@ bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const Priorit
   }
   std::sort(above.begin(), above.end(),
             [](const PeerView* a, const PeerView* b) { return a->priority < b->priority; });
-  std::map<RobotId, std::uint32_t> versions_above;
+  std::uint64_t fingerprint = 0;
+  std::size_t count = 0;
   for (const PeerView* p : above) {
-    if (p->latest_basis != versions_above) return false;
-    versions_above[p->id] = p->latestVersion();
+    if (p->latest_basis_size != count || p->latest_basis_fingerprint != fingerprint) return false;
+    fingerprint += basisEntryFingerprint(p->id, p->latestVersion());
+    ++count;
   }
   return true;
 }
@@ -114,9 +138,9 @@ std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
   for (const PeerView* peer : peers) {
     if (!peer->alive || !peer->has_state) continue;
     ++heard;
-    const auto it = peer->seen.find(own.id);
-    if (it == peer->seen.end() || it->second.executing_version != own.version ||
-        it->second.step_index < step - 1 - kUnconfirmedSteps) {
+    const SeenOf* seen = peer->seenOf(own.id);
+    if (seen == nullptr || seen->executing_version != own.version ||
+        seen->step_index < step - 1 - kUnconfirmedSteps) {
       return MoveBlock{peer->id, "progress not confirmed"};
     }
   }

@@ -1,4 +1,4 @@
-// The central planner of the coordinator (DESIGN.md section 6): an optimal (CBS) or bounded-
+// The central planner of the coordinator (docs/design.md section 6): an optimal (CBS) or bounded-
 // suboptimal (EECBS) plan when the fleet is small enough to get one in time, else a complete
 // one from LaCAM (Okumura, AAAI 2023), whose first solution for a thousand robots takes about a
 // second. Every plan it returns has passed the validator.

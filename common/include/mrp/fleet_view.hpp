@@ -3,15 +3,16 @@
 // rule (precedence) and the replanning rule (ADPP) are decided from this view alone.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "mrp/instance.hpp"
+#include "mrp/tick_clock.hpp"
 #include "mrp/timed_path.hpp"
 
 namespace mrp {
@@ -46,6 +47,14 @@ struct SeenOf {
   bool operator==(const SeenOf&) const = default;
 };
 
+/// What a robot has received of the others (its state's seen list), sorted by robot id. One list
+/// is shared by every robot that holds the state: it has an entry per robot of the fleet.
+struct SeenList {
+  std::vector<std::pair<RobotId, SeenOf>> entries;
+  /// nullptr if the robot is not listed (binary search: entries must be sorted by id).
+  const SeenOf* find(RobotId id) const;
+};
+
 /// Where another robot believes a robot it declared dead may be (its dead report).
 struct ReportedDeath {
   SeenOf knowledge;  // what the reporter had received of the dead robot
@@ -68,10 +77,13 @@ struct PeerView {
   std::map<std::uint32_t, TimedPath> plans;
   /// The higher-priority plan versions that latestPlan() was made against (its reservation's
   /// basis). Only the latest plan's is kept: plans are pruned from the oldest, never the latest.
-  std::map<RobotId, std::uint32_t> latest_basis;
+  /// Its size and order-independent fingerprint (mrp::basisFingerprint): the basis itself has
+  /// an entry per robot above the peer, and every robot keeps one of every peer.
+  std::size_t latest_basis_size = 0;
+  std::uint64_t latest_basis_fingerprint = 0;
   // Latest state report (tick -1: sent before the epoch).
   bool has_state = false;
-  std::chrono::steady_clock::time_point last_heard{};
+  Time last_heard{};
   int state_tick = -1;
   Cell cell = kNoCell;
   std::uint32_t executing_version = 0;  // 0: not executing any plan yet
@@ -79,10 +91,15 @@ struct PeerView {
   bool settled = false;
   int step_index = -1;
   PeerStatus status = PeerStatus::Starting;
-  /// What this peer has received of the other robots (and of us).
-  std::unordered_map<RobotId, SeenOf> seen;
+  /// What this peer has received of the other robots (and of us); see seenOf.
+  std::shared_ptr<const SeenList> seen;
   /// By reporter: where the others believe this robot may be if it is dead.
   std::map<RobotId, ReportedDeath> reported_dead;
+
+  /// What this peer reports having received of robot `id` (nullptr: nothing).
+  const SeenOf* seenOf(RobotId id) const { return seen ? seen->find(id) : nullptr; }
+  /// Replaces the seen list (tests and the runner; states bring theirs already shared).
+  void setSeen(std::vector<std::pair<RobotId, SeenOf>> entries);
 
   /// What we have received of this robot, as a peer reports it in SeenOf.
   SeenOf knowledge() const { return {latestVersion(), executing_version, step_index}; }
@@ -110,11 +127,23 @@ struct PeerView {
   std::vector<std::pair<std::uint32_t, const TimedPath*>> candidatePlans() const;
 };
 
+/// An order-independent 64-bit fingerprint of a set of (robot, plan version) pairs: the sum of a
+/// strong mix of each pair. Two different sets share one with probability about 2^-64.
+std::uint64_t basisEntryFingerprint(RobotId robot, std::uint32_t version);
+template <class Map>
+std::uint64_t basisFingerprint(const Map& basis) {
+  std::uint64_t f = 0;
+  for (const auto& [robot, version] : basis)
+    f += basisEntryFingerprint(robot, version);
+  return f;
+}
+
 /// True when the plans of the live robots above `below` are final: each was made against
 /// exactly the latest plans that `peers` holds of the live robots above it, and none reports a
 /// plan newer than the one held. None of them then has a reason to change, so a robot below may
 /// replan once against them; decided from their reservations alone, without news rippling
-/// down the priority order robot by robot.
+/// down the priority order robot by robot. Each basis is compared by its fingerprint (linear in
+/// the robots above; entry by entry it was quadratic, with a basis per peer in memory).
 bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below);
 
 /// This robot's own plan as the execution rule needs it.
@@ -134,7 +163,7 @@ struct MoveBlock {
   std::string reason;
 };
 
-/// The precedence rule of DESIGN.md section 4 (after Honig et al., RA-L 2019) for entering
+/// The precedence rule of docs/design.md section 4 (after Honig et al., RA-L 2019) for entering
 /// own.path.cells[step]: no peer may be reported in that cell (dead peers also block the next
 /// cell of their plan), and every visit of a peer to it that is planned before ours (by start
 /// tick, then priority) must be reported finished, in every plan the peer may be following.

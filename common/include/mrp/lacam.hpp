@@ -13,7 +13,7 @@
 // the deadline.
 //
 // Its cost is the sum of loss, lacam3's: every action that is not staying at one's goal costs
-// 1. It equals the sum of costs (mrp's, DESIGN.md section 1) except for waits at a goal that
+// 1. It equals the sum of costs (mrp's, docs/design.md section 1) except for waits at a goal that
 // the agent leaves again, which the sum of costs counts and the sum of loss does not, so the
 // optimum of one may differ from the other's; the result reports both.
 #pragma once
