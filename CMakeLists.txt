@@ -19,6 +19,11 @@ set(MRP_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for mrp's tar
 # Warnings (and sanitizers) are attached to our own targets only, never to generated DDS code.
 add_library(mrp_warnings INTERFACE)
 target_compile_options(mrp_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MRP_WERROR}>:-Werror>)
+# GCC 12 at -O3 (Release) reports -Wrestrict on `"literal" + std::string` inside libstdc++
+# (GCC bug 105329; Debian 12 has GCC 12.2): a false positive in grid.cpp, movingai.cpp and others.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(mrp_warnings INTERFACE -Wno-restrict)
+endif()
 if(MRP_SANITIZE)
   set(mrp_sanitize_flags -fsanitize=${MRP_SANITIZE} -fno-omit-frame-pointer)
   # Undefined behaviour aborts instead of printing and going on, so a test sees it as a failure.
