@@ -3,7 +3,7 @@
 run, progress on stderr. Every plan, mrp's and the peers', goes through mrp's validator.
 
     bench/run_planners_suite.py BENCH_DIR --suite optimal|bounded|fast|anytime \\
-        [--scens 1-10] [--maps M,...] [--time-limit 30] [--mrp-bench PATH] \\
+        [--scens 1-10] [--maps M,...] [--time-limit 30] [--nice 19] [--mrp-bench PATH] \\
         [--cbsh2rtc PATH] [--eecbs PATH] [--lacam3 PATH] > suite.jsonl
 
 BENCH_DIR holds the MovingAI maps/ and scen/ folders. Suites and their solvers:
@@ -52,12 +52,16 @@ class Runner:
         root = self.args.bench_dir
         return f"{root}/maps/{m}.map", f"{root}/scen/{m}-random-{s}.scen"
 
+    def wall_limit(self):
+        """Wall seconds after which a run counts as hung (a loaded machine stretches CPU time)."""
+        return self.args.time_limit * self.args.wall_factor + 60
+
     def timed(self, cmd, wall_limit):
         """Runs cmd; its CPU seconds (user + system, all threads and children)."""
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         try:
-            p = subprocess.run(["nice", "-n", "19"] + cmd, capture_output=True, text=True,
-                               timeout=wall_limit)
+            p = subprocess.run(["nice", "-n", str(self.args.nice)] + cmd, capture_output=True,
+                               text=True, timeout=wall_limit)
             out, code = p.stdout, p.returncode
         except subprocess.TimeoutExpired:  # a hung run counts as unsolved
             out, code = "", -9
@@ -88,7 +92,7 @@ class Runner:
         elif solver in ("pp", "rpp"):
             cmd = ["mapf", "--solver", "pp-sipp", "--restarts", "100"] + common + \
                   (["--rpp"] if solver == "rpp" else [])
-        out, code, cpu = self.timed([self.args.mrp_bench] + cmd, self.args.time_limit * 3 + 60)
+        out, code, cpu = self.timed([self.args.mrp_bench] + cmd, self.wall_limit())
         lines = [l for l in out.splitlines() if l.startswith("{")]
         r = json.loads(lines[-1]) if lines else {"solved": False, "status": f"exit {code}"}
         r["process_cpu_s"] = cpu
@@ -105,7 +109,7 @@ class Runner:
                 os.remove(f)
         cmd = [exe, "-m", mapf, "-a", scen, "-k", str(k), "-t", str(self.args.time_limit),
                "-o", csv, "--outputPaths", paths, "-s", "0"] + extra
-        _, code, cpu = self.timed(cmd, self.args.time_limit * 3 + 60)
+        _, code, cpu = self.timed(cmd, self.wall_limit())
         r = {"solver": name, "process_cpu_s": cpu, "solved": False}
         if not os.path.exists(csv):
             r["status"] = f"exit {code}"
@@ -136,7 +140,7 @@ class Runner:
             os.remove(out)
         cmd = [self.args.lacam3, "-m", mapf, "-i", scen, "-N", str(k), "-t",
                str(self.args.time_limit), "-v", "0", "-o", out] + ([] if star else ["--no-star"])
-        _, code, cpu = self.timed(cmd, self.args.time_limit * 3 + 60)
+        _, code, cpu = self.timed(cmd, self.wall_limit())
         r = {"solver": "lacam3" if star else "lacam3-first", "process_cpu_s": cpu,
              "cpu_s": cpu, "solved": False}
         if not os.path.exists(out):
@@ -174,6 +178,9 @@ def main():
     ap.add_argument("--scens", default="1-10", help="scen numbers, e.g. 1-10 (keep 11-25 unseen)")
     ap.add_argument("--time-limit", type=float, default=30.0, help="CPU seconds per run")
     ap.add_argument("--w", type=float, default=1.2)
+    ap.add_argument("--nice", type=int, default=19, help="niceness of every solver run")
+    ap.add_argument("--wall-factor", type=float, default=3.0,
+                    help="a run is killed after time-limit * this + 60 wall seconds")
     ap.add_argument("--mrp-bench", default=os.path.join(os.path.dirname(__file__), "..", "build",
                                                         "bench", "mrp-bench"))
     ap.add_argument("--cbsh2rtc")
