@@ -466,6 +466,85 @@ int runMarket(const std::string& map_file, const std::vector<std::size_t>& robot
   return 0;
 }
 
+/// The cbs subcommand's settings.
+struct CbsArgs {
+  std::string map;
+  std::string scen;
+  std::vector<std::size_t> agents{10};
+  std::string solver = "cbs-all";
+  double w = 1.2;
+  double limit_s = 30.0;
+  std::vector<std::string> off;
+};
+
+CLI::App* addCbsCommand(CLI::App& app, CbsArgs& a) {
+  auto* cbs = app.add_subcommand("cbs", "CBS / EECBS / ECBS on the first K agents of a .scen");
+  cbs->add_option("--map", a.map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  cbs->add_option("--scen", a.scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  cbs->add_option("--agents", a.agents, "Team sizes K, comma separated")->delimiter(',');
+  cbs->add_option("--solver", a.solver)
+      ->check(CLI::IsMember({"cbs-all", "cbs-none", "ecbs", "eecbs"}))
+      ->capture_default_str();
+  cbs->add_option("--w", a.w, "EECBS / ECBS suboptimality bound")
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
+  cbs->add_option("--time-limit", a.limit_s, "CPU seconds per run")->capture_default_str();
+  cbs->add_option("--off", a.off, "Switch improvements off (ablation), comma separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember(
+          {"icbs", "bypass", "cat", "wdg", "target", "rectangle", "corridor", "disjoint"}));
+  return cbs;
+}
+
+/// The lacam subcommand's settings.
+struct LacamArgs {
+  std::string map;
+  std::string scen;
+  std::vector<std::size_t> agents{100};
+  double limit_s = 30.0;
+  bool first_only = false;
+  bool no_suo = false;
+  mrp::LacamOptions options;
+};
+
+CLI::App* addLacamCommand(CLI::App& app, LacamArgs& a) {
+  auto* lacam =
+      app.add_subcommand("lacam", "LaCAM* (PIBT inside) on the first K agents of a .scen");
+  lacam->add_option("--map", a.map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  lacam->add_option("--scen", a.scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  lacam->add_option("--agents", a.agents, "Team sizes K, comma separated")->delimiter(',');
+  lacam->add_option("--time-limit", a.limit_s, "CPU seconds per run")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  lacam->add_flag("--first", a.first_only, "Stop at the first solution (LaCAM, not LaCAM*)");
+  lacam->add_option("--pibt-runs", a.options.pibt_runs, "PIBT runs per successor, best kept")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  lacam->add_option("--seed", a.options.seed)->capture_default_str();
+  lacam->add_flag("--no-space-utilization", a.no_suo, "PIBT without SUO paths to guide it");
+  return lacam;
+}
+
+/// The validate subcommand's settings.
+struct ValidateArgs {
+  std::string map;
+  std::string scen;
+  std::size_t agents = 0;
+  std::string paths;
+};
+
+CLI::App* addValidateCommand(CLI::App& app, ValidateArgs& a) {
+  auto* validate = app.add_subcommand(
+      "validate", "Check another solver's plan for the first K agents of a .scen");
+  validate->add_option("--map", a.map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  validate->add_option("--scen", a.scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  validate->add_option("--agents", a.agents, "K")->required()->check(CLI::PositiveNumber);
+  validate->add_option("--paths", a.paths, "One line per agent: x,y cells by tick")
+      ->required()
+      ->check(CLI::ExistingFile);
+  return validate;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"mrp planner benchmarks on MovingAI maps; JSON lines on stdout"};
   mrp::addLogLevelOption(app, "mrp-bench");
@@ -529,65 +608,12 @@ int run(int argc, char** argv) {
   market->add_option("--epsilon", epsilon)->check(CLI::NonNegativeNumber)->capture_default_str();
   market->add_option("--max-resales", max_resales, "Resale chain length of capacity-chains")
       ->capture_default_str();
-  auto* cbs = app.add_subcommand("cbs", "CBS / EECBS / ECBS on the first K agents of a .scen");
-  std::string cbs_map;
-  std::string cbs_scen;
-  std::vector<std::size_t> cbs_agents{10};
-  std::string cbs_solver = "cbs-all";
-  double cbs_w = 1.2;
-  double cbs_limit_s = 30.0;
-  cbs->add_option("--map", cbs_map, "MovingAI .map")->required()->check(CLI::ExistingFile);
-  cbs->add_option("--scen", cbs_scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
-  cbs->add_option("--agents", cbs_agents, "Team sizes K, comma separated")->delimiter(',');
-  cbs->add_option("--solver", cbs_solver)
-      ->check(CLI::IsMember({"cbs-all", "cbs-none", "ecbs", "eecbs"}))
-      ->capture_default_str();
-  cbs->add_option("--w", cbs_w, "EECBS / ECBS suboptimality bound")
-      ->check(CLI::Range(1.0, 100.0))
-      ->capture_default_str();
-  cbs->add_option("--time-limit", cbs_limit_s, "CPU seconds per run")->capture_default_str();
-  auto* lacam =
-      app.add_subcommand("lacam", "LaCAM* (PIBT inside) on the first K agents of a .scen");
-  std::string lacam_map;
-  std::string lacam_scen;
-  std::vector<std::size_t> lacam_agents{100};
-  double lacam_limit_s = 30.0;
-  bool lacam_first_only = false;
-  mrp::LacamOptions lacam_options;
-  lacam->add_option("--map", lacam_map, "MovingAI .map")->required()->check(CLI::ExistingFile);
-  lacam->add_option("--scen", lacam_scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
-  lacam->add_option("--agents", lacam_agents, "Team sizes K, comma separated")->delimiter(',');
-  lacam->add_option("--time-limit", lacam_limit_s, "CPU seconds per run")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  lacam->add_flag("--first", lacam_first_only, "Stop at the first solution (LaCAM, not LaCAM*)");
-  lacam->add_option("--pibt-runs", lacam_options.pibt_runs, "PIBT runs per successor, best kept")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  lacam->add_option("--seed", lacam_options.seed)->capture_default_str();
-  bool lacam_no_suo = false;
-  lacam->add_flag("--no-space-utilization", lacam_no_suo, "PIBT without SUO paths to guide it");
-  auto* validate = app.add_subcommand(
-      "validate", "Check another solver's plan for the first K agents of a .scen");
-  std::string validate_map;
-  std::string validate_scen;
-  std::size_t validate_agents = 0;
-  std::string validate_paths;
-  validate->add_option("--map", validate_map, "MovingAI .map")
-      ->required()
-      ->check(CLI::ExistingFile);
-  validate->add_option("--scen", validate_scen, "MovingAI .scen")
-      ->required()
-      ->check(CLI::ExistingFile);
-  validate->add_option("--agents", validate_agents, "K")->required()->check(CLI::PositiveNumber);
-  validate->add_option("--paths", validate_paths, "One line per agent: x,y cells by tick")
-      ->required()
-      ->check(CLI::ExistingFile);
-  std::vector<std::string> cbs_off;
-  cbs->add_option("--off", cbs_off, "Switch improvements off (ablation), comma separated")
-      ->delimiter(',')
-      ->check(CLI::IsMember(
-          {"icbs", "bypass", "cat", "wdg", "target", "rectangle", "corridor", "disjoint"}));
+  CbsArgs cbs_args;
+  auto* cbs = addCbsCommand(app, cbs_args);
+  LacamArgs lacam_args;
+  auto* lacam = addLacamCommand(app, lacam_args);
+  ValidateArgs validate_args;
+  auto* validate = addValidateCommand(app, validate_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -600,13 +626,20 @@ int run(int argc, char** argv) {
   if (*market) {
     return runMarket(market_map, robots, per_robot, seeds, first_seed, epsilon, max_resales);
   }
-  if (*validate) return runValidate(validate_map, validate_scen, validate_agents, validate_paths);
-  if (*lacam) {
-    lacam_options.anytime = !lacam_first_only;
-    lacam_options.space_utilization = !lacam_no_suo;
-    return runLacam(lacam_map, lacam_scen, lacam_agents, lacam_options, lacam_limit_s);
+  if (*validate) {
+    const ValidateArgs& a = validate_args;
+    return runValidate(a.map, a.scen, a.agents, a.paths);
   }
-  if (*cbs) return runCbs(cbs_map, cbs_scen, cbs_agents, cbs_solver, cbs_w, cbs_limit_s, cbs_off);
+  if (*lacam) {
+    LacamArgs& a = lacam_args;
+    a.options.anytime = !a.first_only;
+    a.options.space_utilization = !a.no_suo;
+    return runLacam(a.map, a.scen, a.agents, a.options, a.limit_s);
+  }
+  if (*cbs) {
+    const CbsArgs& a = cbs_args;
+    return runCbs(a.map, a.scen, a.agents, a.solver, a.w, a.limit_s, a.off);
+  }
   return runSippQuery(query_map, reserved, queries, seed);
 }
 

@@ -25,6 +25,42 @@ void writeFile(const std::string& path, const std::string& text) {
   if (!out) throw mrp::InputError(path + ": write failed");
 }
 
+/// The solver named on the command line (validated by CLI11's IsMember).
+mrp::MultiAgentResult solve(const std::string& solver, const mrp::Instance& instance,
+                            mrp::DistanceCache& distances, const mrp::PrioritizedOptions& options,
+                            double w, const mrp::Deadline& deadline) {
+  if (solver == "cbs") return mrp::solveCbs(instance, distances, {}, deadline).plan;
+  if (solver == "eecbs" || solver == "ecbs") {
+    const auto o = solver == "eecbs" ? mrp::CbsOptions::eecbs(w) : mrp::CbsOptions::ecbs(w);
+    return mrp::solveCbs(instance, distances, o, deadline).plan;
+  }
+  if (solver == "lacam" || solver == "lacam-star") {
+    mrp::LacamOptions o;
+    o.anytime = solver == "lacam-star";
+    return mrp::solveLacam(instance, distances, o, deadline).plan;
+  }
+  return mrp::planPrioritized(instance, distances, options, deadline);
+}
+
+void printResult(const mrp::Instance& instance, const mrp::MultiAgentResult& result,
+                 const mrp::ValidationReport& validation) {
+  if (result.solved()) {
+    std::cout << "result   solved in " << result.stats.runtime_s << " s, sum of costs "
+              << result.sum_of_costs << ", makespan " << result.makespan << ", expansions "
+              << result.stats.expansions << "\n";
+    std::cout << "check    " << (validation.valid() ? "valid" : "INVALID") << ", "
+              << validation.conflicts.size() << " conflicts\n";
+    for (const auto& c : validation.conflicts)
+      std::cout << "  " << mrp::describe(c, instance) << "\n";
+    for (const auto& e : validation.errors)
+      std::cout << "  " << e << "\n";
+  } else {
+    std::cout << "result   " << mrp::toString(result.status) << ": " << result.failure << "\n";
+  }
+  for (const auto& warning : result.warnings)
+    std::cout << "warning  " << warning << "\n";
+}
+
 int run(int argc, char** argv) {
   CLI::App app{
       "Plan a scenario in one process: prioritized planning (SIPP or space-time A*), "
@@ -82,19 +118,7 @@ int run(int argc, char** argv) {
   const bool prioritized = solver == "sipp" || solver == "astar";
   const std::string label = prioritized ? "pp-" + solver : solver;
   const mrp::Deadline deadline = mrp::Deadline::inSeconds(time_limit_s);
-  mrp::MultiAgentResult result;
-  if (solver == "cbs") {
-    result = mrp::solveCbs(instance, distances, {}, deadline).plan;
-  } else if (solver == "eecbs" || solver == "ecbs") {
-    const auto o = solver == "eecbs" ? mrp::CbsOptions::eecbs(w) : mrp::CbsOptions::ecbs(w);
-    result = mrp::solveCbs(instance, distances, o, deadline).plan;
-  } else if (solver == "lacam" || solver == "lacam-star") {
-    mrp::LacamOptions o;
-    o.anytime = solver == "lacam-star";
-    result = mrp::solveLacam(instance, distances, o, deadline).plan;
-  } else {
-    result = mrp::planPrioritized(instance, distances, options, deadline);
-  }
+  const mrp::MultiAgentResult result = solve(solver, instance, distances, options, w, deadline);
   mrp::ValidationReport validation;
   if (result.solved()) validation = mrp::validateSolution(instance, result.paths);
 
@@ -115,21 +139,7 @@ int run(int argc, char** argv) {
             << scenario.map_source << ")\n";
   std::cout << "planner  " << label << ", order " << mrp::toString(options.order)
             << (options.avoid_lower_priority_starts ? ", rpp" : "") << "\n";
-  if (result.solved()) {
-    std::cout << "result   solved in " << result.stats.runtime_s << " s, sum of costs "
-              << result.sum_of_costs << ", makespan " << result.makespan << ", expansions "
-              << result.stats.expansions << "\n";
-    std::cout << "check    " << (validation.valid() ? "valid" : "INVALID") << ", "
-              << validation.conflicts.size() << " conflicts\n";
-    for (const auto& c : validation.conflicts)
-      std::cout << "  " << mrp::describe(c, instance) << "\n";
-    for (const auto& e : validation.errors)
-      std::cout << "  " << e << "\n";
-  } else {
-    std::cout << "result   " << mrp::toString(result.status) << ": " << result.failure << "\n";
-  }
-  for (const auto& warning : result.warnings)
-    std::cout << "warning  " << warning << "\n";
+  printResult(instance, result, validation);
   if (!report_file.empty()) {
     writeFile(report_file, report.dump(2) + "\n");
     std::cout << "report   " << report_file << "\n";
