@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The centralized planners' benchmark suites (docs/planners.md): JSON lines on stdout, one per
-run, progress on stderr. Every plan, mrp's and the peers', goes through mrp's validator.
+"""The centralized planners' benchmark suites (docs/planners.md section 7): JSON lines on stdout,
+one per run, progress on stderr. Every plan, mrp's and the peers', goes through mrp's validator.
 
     bench/run_planners_suite.py BENCH_DIR --suite optimal|bounded|fast|anytime \\
         [--scens 1-10] [--maps M,...] [--time-limit 30] [--nice 19] [--mrp-bench PATH] \\
@@ -14,8 +14,9 @@ BENCH_DIR holds the MovingAI maps/ and scen/ folders. Suites and their solvers:
   anytime  the scen's full K:  mrp lacam-star; lacam3 (its default: improves until the limit)
 For each map, scen and solver the ladder of K stops at its first failure; at each K the solvers
 run one after the other (peer and mrp interleaved). Time limits are CPU seconds (the peers
-measure CPU time too; lacam3's threads are all counted). The peers are run, never built, here;
-docs/planners.md says which commits and commands built them.
+measure CPU time too, except lacam3, whose -t is wall time; its threads' CPU time is counted in
+process_cpu_s). The peers are run, never built, here; which commits and commands built them:
+docs/benchmarks.md, "Centralized planners against CBSH2-RTC, EECBS and lacam3".
 """
 import argparse
 import json

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Summarises bench/run_planners_suite.py output as Markdown (docs/planners.md): solved counts
-per map and solver, runtime and search-tree ratios against the peers on the instances both
-solved, cost checks. Exits 1 if a plan was invalid, two optimal solvers disagree on a cost, or a
-bounded-suboptimal plan broke its bound.
+"""Summarises bench/run_planners_suite.py output as Markdown for
+docs/benchmarks.md, "Centralized planners against CBSH2-RTC, EECBS and lacam3": solved counts per
+map and solver, runtime and search-tree ratios against the peers on the instances both solved,
+cost checks. Exits 1 if a plan was invalid, two optimal solvers disagree on a cost, or a
+bounded-suboptimal plan (either solver's) costs more than w times the best lower bound any
+solver proved for its instance (an optimal cost of the optimal suite counts as one).
 
     bench/summarize_planners.py optimal.jsonl bounded.jsonl fast.jsonl anytime.jsonl
 """
@@ -56,6 +58,10 @@ def compare(runs, suite, problems):
     print(f"\n{suite}: {mine} vs {peer} on the {len(both)} runs both solved: CPU time ratio "
           f"{geomean(slow):.2f} (geometric mean over the {len(slow)} runs where either took "
           f"> 50 ms; < 1: {mine} faster)")
+    if suite == "bounded":
+        costs = [a[k]["sum_of_costs"] / b[k]["sum_of_costs"] for k in both]
+        print(f"sum of costs, {mine}/{peer}: geometric mean {geomean(costs):.4f}; each within w of "
+              f"the best lower bound of any solver (checked below)")
     if suite == "optimal":
         hl = [(a[k]["hl_expanded"], b[k]["hl_expanded"]) for k in both]
         more = sum(1 for x, y in hl if x > y)
@@ -106,12 +112,20 @@ def main(files):
     if not runs:
         sys.exit("no runs")
     problems = []
+    # The best lower bound known per instance: every solver's proven bound, and optimal costs.
+    key = lambda r: (r["map"], r["scen"], r["K"])
+    bound = defaultdict(int)
+    for r in runs:
+        if r["suite"] in ("optimal", "bounded") and "lower_bound" in r:
+            bound[key(r)] = max(bound[key(r)], r["lower_bound"])
+        if r["suite"] == "optimal" and r.get("solved"):
+            bound[key(r)] = max(bound[key(r)], r["sum_of_costs"])
     for r in runs:
         if r.get("solved") and not r.get("valid"):
             problems.append(f"invalid plan: {r['map']} {r['scen']} K={r['K']} {r['solver']}")
-        if r["suite"] == "bounded" and r.get("solved") and r["solver"].startswith("mrp"):
-            if r["sum_of_costs"] > r["w"] * r["lower_bound"] + 1e-9:
-                problems.append(f"bound broken: {r['map']} {r['scen']} K={r['K']}")
+        if r["suite"] == "bounded" and r.get("solved"):
+            if r["sum_of_costs"] > r["w"] * bound[key(r)] + 1e-9:
+                problems.append(f"bound broken: {r['map']} {r['scen']} K={r['K']} {r['solver']}")
     by_suite = defaultdict(list)
     for r in runs:
         by_suite[r["suite"]].append(r)
