@@ -1,8 +1,11 @@
 // mrp-bench: planners on MovingAI benchmarks, one JSON line per run on stdout, progress on stderr.
 //   mrp-bench mapf --map M.map --scen S.scen --agents 10,50,100 [--solver pp-sipp] [--paths-out F]
 //   mrp-bench sipp-query --map M.map --reserved 100 --queries 1000
+//   mrp-bench lacam --map M.map --scen S.scen --agents 100,1000 [--first] [--pibt-runs N]
+//   mrp-bench validate --map M.map --scen S.scen --agents K --paths P.txt
 //   mrp-bench market [--map M.map] --robots 10,25,50 --tasks-per-robot 1,3 --seeds 5
-//   mrp-bench cbs --map M.map --scen S.scen --agents 10,20 [--solver cbs-all|cbs-none|ecbs --w 1.2]
+//   mrp-bench cbs --map M.map --scen S.scen --agents 10,20 [--solver cbs-all|cbs-none|eecbs|ecbs
+//     --w 1.2]
 //     [--off corridor,rectangle,disjoint,...]
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -10,12 +13,14 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 #include "mrp/auction.hpp"
 #include "mrp/cbs.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/hungarian.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/lacam.hpp"
 #include "mrp/log_level_option.hpp"
 #include "mrp/movingai.hpp"
 #include "mrp/plan_report.hpp"
@@ -32,6 +37,29 @@ mrp::Instance scenInstance(const mrp::Grid& grid, const std::string& scen, std::
                                grid.cellOf(entries[i].goal)});
   }
   return instance;
+}
+
+/// A solver's result on one instance with its CPU seconds and the validator's report (empty
+/// unless solved).
+template <typename Result>
+struct Timed {
+  Result result;
+  double cpu_s = 0.0;
+  mrp::ValidationReport validation;
+};
+
+/// Runs `solve(instance, distances, deadline)` with a fresh distance cache (the BFS tables are
+/// part of the time) and a CPU-time deadline, then validates the plan `plan(result)`.
+template <typename Solve, typename Plan>
+auto timedRun(const mrp::Instance& instance, double time_limit_s, Solve&& solve, Plan&& plan) {
+  mrp::DistanceCache distances(instance.grid);
+  const mrp::CpuStopwatch cpu;
+  Timed<decltype(solve(instance, distances, mrp::Deadline::never()))> run{
+      solve(instance, distances, mrp::Deadline::inCpuSeconds(time_limit_s)), 0.0, {}};
+  run.cpu_s = cpu.seconds();
+  const mrp::MultiAgentResult& p = plan(run.result);
+  if (p.solved()) run.validation = mrp::validateSolution(instance, p.paths);
+  return run;
 }
 
 int runMapf(const std::string& map_file, const std::string& scen_file,
@@ -54,8 +82,10 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
     const mrp::Instance instance = scenInstance(grid, scen_file, k);
     // A fresh cache per run: BFS tables are part of the planning time we report.
     mrp::DistanceCache distances(grid);
-    const mrp::MultiAgentResult result =
-        mrp::planPrioritized(instance, distances, options, mrp::Deadline::inSeconds(time_limit_s));
+    const mrp::CpuStopwatch cpu;
+    const mrp::MultiAgentResult result = mrp::planPrioritized(
+        instance, distances, options, mrp::Deadline::inCpuSeconds(time_limit_s));
+    const double cpu_s = cpu.seconds();
     mrp::ValidationReport validation;
     if (result.solved()) validation = mrp::validateSolution(instance, result.paths);
     nlohmann::json line{{"map", std::filesystem::path(map_file).filename().string()},
@@ -66,6 +96,7 @@ int runMapf(const std::string& map_file, const std::string& scen_file,
                         {"rpp", rpp},
                         {"max_restarts", restarts}};
     line.update(mrp::resultJson(result, validation));
+    line["cpu_s"] = cpu_s;
     line.erase("errors");
     std::cout << line.dump() << std::endl;
     if (paths_stream) {
@@ -88,6 +119,7 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
   mrp::CbsOptions options;
   if (solver == "cbs-none") options = mrp::CbsOptions::none();
   if (solver == "ecbs") options = mrp::CbsOptions::ecbs(w);
+  if (solver == "eecbs") options = mrp::CbsOptions::eecbs(w);
   for (const std::string& name : off) {
     if (name == "icbs") options.prioritize_conflicts = false;
     if (name == "bypass") options.bypass = false;
@@ -100,43 +132,145 @@ int runCbs(const std::string& map_file, const std::string& scen_file,
   }
   for (const std::size_t k : agent_counts) {
     const mrp::Instance instance = scenInstance(grid, scen_file, k);
-    mrp::DistanceCache distances(grid);
-    const mrp::CbsResult result =
-        mrp::solveCbs(instance, distances, options, mrp::Deadline::inSeconds(time_limit_s));
-    mrp::ValidationReport validation;
-    if (result.plan.solved()) validation = mrp::validateSolution(instance, result.plan.paths);
+    const auto run = timedRun(
+        instance, time_limit_s,
+        [&](const mrp::Instance& i, mrp::DistanceCache& d, const mrp::Deadline& deadline) {
+          return mrp::solveCbs(i, d, options, deadline);
+        },
+        [](const mrp::CbsResult& r) -> const mrp::MultiAgentResult& { return r.plan; });
+    const mrp::CbsResult& result = run.result;
+    const double cpu_s = run.cpu_s;
+    const mrp::ValidationReport& validation = run.validation;
     const mrp::CbsStats& s = result.stats;
     nlohmann::json conflicts;
     for (int i = 0; i < mrp::cbs::kConflictKinds; ++i) {
       conflicts[mrp::cbs::toString(static_cast<mrp::cbs::ConflictKind>(i))] =
           s.conflicts_split[static_cast<std::size_t>(i)];
     }
-    nlohmann::json line{{"map", std::filesystem::path(map_file).filename().string()},
-                        {"scen", std::filesystem::path(scen_file).filename().string()},
-                        {"K", k},
-                        {"solver", solver},
-                        {"off", off},
-                        {"w", solver == "ecbs" ? w : 1.0},
-                        {"status", mrp::toString(result.plan.status)},
-                        {"solved", result.plan.solved()},
-                        {"valid", result.plan.solved() && validation.valid()},
-                        {"runtime_s", s.runtime_s},
-                        {"sum_of_costs", result.plan.solved() ? result.plan.sum_of_costs : -1},
-                        {"hl_expanded", s.hl_expanded},
-                        {"hl_generated", s.hl_generated},
-                        {"ll_expanded", s.ll_expanded},
-                        {"ll_searches", s.ll_searches},
-                        {"root_lower_bound", s.root_lower_bound},
-                        {"lower_bound", s.lower_bound},
-                        {"bypasses", s.bypasses},
-                        {"wdg_subproblems", s.wdg_subproblems},
-                        {"cardinal_splits", s.cardinal_splits},
-                        {"inner_rectangle_splits", s.inner_rectangle_splits},
-                        {"conflicts_split", conflicts}};
+    nlohmann::json line{
+        {"map", std::filesystem::path(map_file).filename().string()},
+        {"scen", std::filesystem::path(scen_file).filename().string()},
+        {"K", k},
+        {"solver", solver},
+        {"off", off},
+        {"w", options.suboptimality},
+        {"status", mrp::toString(result.plan.status)},
+        {"solved", result.plan.solved()},
+        {"valid", result.plan.solved() && validation.valid()},
+        {"runtime_s", s.runtime_s},
+        {"cpu_s", cpu_s},
+        {"sum_of_costs", result.plan.solved() ? result.plan.sum_of_costs : -1},
+        {"hl_expanded", s.hl_expanded},
+        {"hl_generated", s.hl_generated},
+        {"ll_expanded", s.ll_expanded},
+        {"ll_searches", s.ll_searches},
+        {"root_lower_bound", s.root_lower_bound},
+        {"lower_bound", s.lower_bound},
+        {"bypasses", s.bypasses},
+        {"wdg_subproblems", s.wdg_subproblems},
+        {"cardinal_splits", s.cardinal_splits},
+        {"inner_rectangle_splits", s.inner_rectangle_splits},
+        {"pseudo_corridor_splits", s.pseudo_corridor_splits},
+        {"expanded_from",
+         {{"cleanup", s.expanded_cleanup}, {"open", s.expanded_open}, {"focal", s.expanded_focal}}},
+        {"conflicts_split", conflicts}};
     std::cout << line.dump() << std::endl;
     if (result.plan.solved() && !validation.valid()) return 1;  // a solver bug
   }
   return 0;
+}
+
+int runLacam(const std::string& map_file, const std::string& scen_file,
+             const std::vector<std::size_t>& agent_counts, const mrp::LacamOptions& options,
+             double time_limit_s) {
+  const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
+  for (const std::size_t k : agent_counts) {
+    const mrp::Instance instance = scenInstance(grid, scen_file, k);
+    mrp::DistanceCache distances(grid);
+    const mrp::CpuStopwatch cpu;
+    const mrp::LacamResult result =
+        mrp::solveLacam(instance, distances, options, mrp::Deadline::inCpuSeconds(time_limit_s));
+    const double cpu_s = cpu.seconds();
+    mrp::ValidationReport validation;
+    if (result.plan.solved()) validation = mrp::validateSolution(instance, result.plan.paths);
+    const mrp::LacamStats& s = result.stats;
+    const bool solved = result.plan.solved();
+    nlohmann::json line{{"map", std::filesystem::path(map_file).filename().string()},
+                        {"scen", std::filesystem::path(scen_file).filename().string()},
+                        {"K", k},
+                        {"solver", options.anytime ? "lacam-star" : "lacam"},
+                        {"status", mrp::toString(result.plan.status)},
+                        {"solved", solved},
+                        {"valid", solved && validation.valid()},
+                        {"cpu_s", cpu_s},
+                        {"sum_of_costs", solved ? result.plan.sum_of_costs : -1},
+                        {"sum_of_loss", s.sum_of_loss},
+                        {"makespan", solved ? result.plan.makespan : -1},
+                        {"first_solution_s", s.first_solution_s},
+                        {"first_sum_of_costs", s.first_sum_of_costs},
+                        {"first_sum_of_loss", s.first_sum_of_loss},
+                        {"improvements", s.improvements},
+                        {"proved_optimal_loss", solved && s.exhausted},
+                        {"iterations", s.iterations},
+                        {"hl_nodes", s.hl_nodes},
+                        {"ll_nodes", s.ll_nodes},
+                        {"pibt_runs", options.pibt_runs},
+                        {"space_utilization", options.space_utilization},
+                        {"space_utilization_s", s.space_utilization_s},
+                        {"space_utilization_collisions", s.space_utilization_collisions},
+                        {"seed", options.seed}};
+    if (solved && !validation.valid()) {
+      line["errors"] = validation.errors;
+      std::cout << line.dump() << std::endl;
+      return 1;  // a solver bug
+    }
+    std::cout << line.dump() << std::endl;
+  }
+  return 0;
+}
+
+/// Reads another solver's plan: one line per agent of "x,y" cells separated by spaces (tick k is
+/// entry k), as bench/run_planners_suite.py writes them from the peers' outputs.
+std::vector<mrp::Path> readPlainPaths(const std::string& file, const mrp::Grid& grid) {
+  std::ifstream in(file);
+  if (!in) throw mrp::InputError(file + ": cannot read");
+  std::vector<mrp::Path> paths;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    mrp::Path path;
+    std::string cell;
+    while (cells >> cell) {
+      const auto comma = cell.find(',');
+      if (comma == std::string::npos) throw mrp::InputError(file + ": bad cell '" + cell + "'");
+      const mrp::Point p{std::stoi(cell.substr(0, comma)), std::stoi(cell.substr(comma + 1))};
+      if (!grid.inBounds(p)) throw mrp::InputError(file + ": cell outside the map");
+      path.push_back(grid.cellOf(p));
+    }
+    mrp::trimTrailingWaits(path);
+    paths.push_back(std::move(path));
+  }
+  return paths;
+}
+
+int runValidate(const std::string& map_file, const std::string& scen_file, std::size_t k,
+                const std::string& paths_file) {
+  const mrp::Grid grid = mrp::loadMovingAiMap(map_file);
+  const mrp::Instance instance = scenInstance(grid, scen_file, k);
+  const std::vector<mrp::Path> paths = readPlainPaths(paths_file, grid);
+  const mrp::ValidationReport report = mrp::validateSolution(instance, paths);
+  std::cout << nlohmann::json{{"map", std::filesystem::path(map_file).filename().string()},
+                              {"scen", std::filesystem::path(scen_file).filename().string()},
+                              {"K", k},
+                              {"valid", report.valid()},
+                              {"sum_of_costs", report.sum_of_costs},
+                              {"sum_of_loss", mrp::sumOfLoss(instance, paths)},
+                              {"makespan", report.makespan},
+                              {"conflicts", report.conflicts.size()},
+                              {"errors", report.errors}}
+                   .dump()
+            << std::endl;
+  return report.valid() ? 0 : 1;
 }
 
 int runSippQuery(const std::string& map_file, std::size_t reserved, std::size_t queries,
@@ -332,6 +466,85 @@ int runMarket(const std::string& map_file, const std::vector<std::size_t>& robot
   return 0;
 }
 
+/// The cbs subcommand's settings.
+struct CbsArgs {
+  std::string map;
+  std::string scen;
+  std::vector<std::size_t> agents{10};
+  std::string solver = "cbs-all";
+  double w = 1.2;
+  double limit_s = 30.0;
+  std::vector<std::string> off;
+};
+
+CLI::App* addCbsCommand(CLI::App& app, CbsArgs& a) {
+  auto* cbs = app.add_subcommand("cbs", "CBS / EECBS / ECBS on the first K agents of a .scen");
+  cbs->add_option("--map", a.map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  cbs->add_option("--scen", a.scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  cbs->add_option("--agents", a.agents, "Team sizes K, comma separated")->delimiter(',');
+  cbs->add_option("--solver", a.solver)
+      ->check(CLI::IsMember({"cbs-all", "cbs-none", "ecbs", "eecbs"}))
+      ->capture_default_str();
+  cbs->add_option("--w", a.w, "EECBS / ECBS suboptimality bound")
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
+  cbs->add_option("--time-limit", a.limit_s, "CPU seconds per run")->capture_default_str();
+  cbs->add_option("--off", a.off, "Switch improvements off (ablation), comma separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember(
+          {"icbs", "bypass", "cat", "wdg", "target", "rectangle", "corridor", "disjoint"}));
+  return cbs;
+}
+
+/// The lacam subcommand's settings.
+struct LacamArgs {
+  std::string map;
+  std::string scen;
+  std::vector<std::size_t> agents{100};
+  double limit_s = 30.0;
+  bool first_only = false;
+  bool no_suo = false;
+  mrp::LacamOptions options;
+};
+
+CLI::App* addLacamCommand(CLI::App& app, LacamArgs& a) {
+  auto* lacam =
+      app.add_subcommand("lacam", "LaCAM* (PIBT inside) on the first K agents of a .scen");
+  lacam->add_option("--map", a.map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  lacam->add_option("--scen", a.scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  lacam->add_option("--agents", a.agents, "Team sizes K, comma separated")->delimiter(',');
+  lacam->add_option("--time-limit", a.limit_s, "CPU seconds per run")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  lacam->add_flag("--first", a.first_only, "Stop at the first solution (LaCAM, not LaCAM*)");
+  lacam->add_option("--pibt-runs", a.options.pibt_runs, "PIBT runs per successor, best kept")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  lacam->add_option("--seed", a.options.seed)->capture_default_str();
+  lacam->add_flag("--no-space-utilization", a.no_suo, "PIBT without SUO paths to guide it");
+  return lacam;
+}
+
+/// The validate subcommand's settings.
+struct ValidateArgs {
+  std::string map;
+  std::string scen;
+  std::size_t agents = 0;
+  std::string paths;
+};
+
+CLI::App* addValidateCommand(CLI::App& app, ValidateArgs& a) {
+  auto* validate = app.add_subcommand(
+      "validate", "Check another solver's plan for the first K agents of a .scen");
+  validate->add_option("--map", a.map, "MovingAI .map")->required()->check(CLI::ExistingFile);
+  validate->add_option("--scen", a.scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
+  validate->add_option("--agents", a.agents, "K")->required()->check(CLI::PositiveNumber);
+  validate->add_option("--paths", a.paths, "One line per agent: x,y cells by tick")
+      ->required()
+      ->check(CLI::ExistingFile);
+  return validate;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"mrp planner benchmarks on MovingAI maps; JSON lines on stdout"};
   mrp::addLogLevelOption(app, "mrp-bench");
@@ -360,7 +573,7 @@ int run(int argc, char** argv) {
   mapf->add_option("--restarts", restarts,
                    "On failure, promote the failed robot and replan, this many times")
       ->check(CLI::NonNegativeNumber);
-  mapf->add_option("--time-limit", time_limit_s, "Seconds per run")->capture_default_str();
+  mapf->add_option("--time-limit", time_limit_s, "CPU seconds per run")->capture_default_str();
   mapf->add_option("--paths-out", paths_out, "Write the paths, one JSON line per run");
 
   auto* sipp =
@@ -395,28 +608,12 @@ int run(int argc, char** argv) {
   market->add_option("--epsilon", epsilon)->check(CLI::NonNegativeNumber)->capture_default_str();
   market->add_option("--max-resales", max_resales, "Resale chain length of capacity-chains")
       ->capture_default_str();
-  auto* cbs = app.add_subcommand("cbs", "CBS / ECBS on the first K agents of a .scen");
-  std::string cbs_map;
-  std::string cbs_scen;
-  std::vector<std::size_t> cbs_agents{10};
-  std::string cbs_solver = "cbs-all";
-  double cbs_w = 1.2;
-  double cbs_limit_s = 30.0;
-  cbs->add_option("--map", cbs_map, "MovingAI .map")->required()->check(CLI::ExistingFile);
-  cbs->add_option("--scen", cbs_scen, "MovingAI .scen")->required()->check(CLI::ExistingFile);
-  cbs->add_option("--agents", cbs_agents, "Team sizes K, comma separated")->delimiter(',');
-  cbs->add_option("--solver", cbs_solver)
-      ->check(CLI::IsMember({"cbs-all", "cbs-none", "ecbs"}))
-      ->capture_default_str();
-  cbs->add_option("--w", cbs_w, "ECBS suboptimality bound")
-      ->check(CLI::Range(1.0, 100.0))
-      ->capture_default_str();
-  cbs->add_option("--time-limit", cbs_limit_s, "Seconds per run")->capture_default_str();
-  std::vector<std::string> cbs_off;
-  cbs->add_option("--off", cbs_off, "Switch improvements off (ablation), comma separated")
-      ->delimiter(',')
-      ->check(CLI::IsMember(
-          {"icbs", "bypass", "cat", "wdg", "target", "rectangle", "corridor", "disjoint"}));
+  CbsArgs cbs_args;
+  auto* cbs = addCbsCommand(app, cbs_args);
+  LacamArgs lacam_args;
+  auto* lacam = addLacamCommand(app, lacam_args);
+  ValidateArgs validate_args;
+  auto* validate = addValidateCommand(app, validate_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -429,7 +626,20 @@ int run(int argc, char** argv) {
   if (*market) {
     return runMarket(market_map, robots, per_robot, seeds, first_seed, epsilon, max_resales);
   }
-  if (*cbs) return runCbs(cbs_map, cbs_scen, cbs_agents, cbs_solver, cbs_w, cbs_limit_s, cbs_off);
+  if (*validate) {
+    const ValidateArgs& a = validate_args;
+    return runValidate(a.map, a.scen, a.agents, a.paths);
+  }
+  if (*lacam) {
+    LacamArgs& a = lacam_args;
+    a.options.anytime = !a.first_only;
+    a.options.space_utilization = !a.no_suo;
+    return runLacam(a.map, a.scen, a.agents, a.options, a.limit_s);
+  }
+  if (*cbs) {
+    const CbsArgs& a = cbs_args;
+    return runCbs(a.map, a.scen, a.agents, a.solver, a.w, a.limit_s, a.off);
+  }
   return runSippQuery(query_map, reserved, queries, seed);
 }
 

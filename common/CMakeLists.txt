@@ -29,6 +29,14 @@ add_library(mrp_common
   src/cbs_rectangle.cpp
   src/cbs_corridor.cpp
   src/cbs.cpp
+  src/cbs_open.cpp
+  src/cbs_search.cpp
+  src/cbs_classify.cpp
+  src/cbs_heuristic.cpp
+  src/space_utilization.cpp
+  src/pibt.cpp
+  src/lacam.cpp
+  src/central_planner.cpp
   src/agent/peer_updates.cpp
   src/agent/sample_checks.cpp
   src/agent/leases.cpp

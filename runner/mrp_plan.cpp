@@ -1,5 +1,5 @@
-// mrp-plan: plans a scenario in one process with prioritized planning, checks the result with the
-// independent validator, and writes a JSON report and an SVG picture.
+// mrp-plan: plans a scenario in one process (prioritized planning, CBS, EECBS, ECBS or LaCAM*),
+// checks the result with the independent validator, and writes a JSON report and an SVG picture.
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
@@ -8,6 +8,7 @@
 #include "mrp/cbs.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
+#include "mrp/lacam.hpp"
 #include "mrp/log_level_option.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/prioritized_planner.hpp"
@@ -24,8 +25,46 @@ void writeFile(const std::string& path, const std::string& text) {
   if (!out) throw mrp::InputError(path + ": write failed");
 }
 
+/// The solver named on the command line (validated by CLI11's IsMember).
+mrp::MultiAgentResult solve(const std::string& solver, const mrp::Instance& instance,
+                            mrp::DistanceCache& distances, const mrp::PrioritizedOptions& options,
+                            double w, const mrp::Deadline& deadline) {
+  if (solver == "cbs") return mrp::solveCbs(instance, distances, {}, deadline).plan;
+  if (solver == "eecbs" || solver == "ecbs") {
+    const auto o = solver == "eecbs" ? mrp::CbsOptions::eecbs(w) : mrp::CbsOptions::ecbs(w);
+    return mrp::solveCbs(instance, distances, o, deadline).plan;
+  }
+  if (solver == "lacam" || solver == "lacam-star") {
+    mrp::LacamOptions o;
+    o.anytime = solver == "lacam-star";
+    return mrp::solveLacam(instance, distances, o, deadline).plan;
+  }
+  return mrp::planPrioritized(instance, distances, options, deadline);
+}
+
+void printResult(const mrp::Instance& instance, const mrp::MultiAgentResult& result,
+                 const mrp::ValidationReport& validation) {
+  if (result.solved()) {
+    std::cout << "result   solved in " << result.stats.runtime_s << " s, sum of costs "
+              << result.sum_of_costs << ", makespan " << result.makespan << ", expansions "
+              << result.stats.expansions << "\n";
+    std::cout << "check    " << (validation.valid() ? "valid" : "INVALID") << ", "
+              << validation.conflicts.size() << " conflicts\n";
+    for (const auto& c : validation.conflicts)
+      std::cout << "  " << mrp::describe(c, instance) << "\n";
+    for (const auto& e : validation.errors)
+      std::cout << "  " << e << "\n";
+  } else {
+    std::cout << "result   " << mrp::toString(result.status) << ": " << result.failure << "\n";
+  }
+  for (const auto& warning : result.warnings)
+    std::cout << "warning  " << warning << "\n";
+}
+
 int run(int argc, char** argv) {
-  CLI::App app{"Plan a scenario in one process with prioritized planning (SIPP or space-time A*)"};
+  CLI::App app{
+      "Plan a scenario in one process: prioritized planning (SIPP or space-time A*), "
+      "CBS, EECBS, ECBS or LaCAM*"};
   mrp::addLogLevelOption(app, "mrp-plan");
   std::string scenario_file;
   std::string solver = "sipp";
@@ -39,8 +78,10 @@ int run(int argc, char** argv) {
   std::size_t agents = 0;
   double w = 1.2;
   app.add_option("--solver", solver,
-                 "Prioritized planning with SIPP or space-time A*, or CBS (optimal), or ECBS")
-      ->check(CLI::IsMember({"sipp", "astar", "cbs", "ecbs"}))
+                 "Prioritized planning with SIPP or space-time A*; CBS (optimal); EECBS or ECBS "
+                 "(within --w of optimal); LaCAM (its first solution) or LaCAM* (improved until "
+                 "--time-limit or proven optimal for the sum of loss)")
+      ->check(CLI::IsMember({"sipp", "astar", "cbs", "eecbs", "ecbs", "lacam", "lacam-star"}))
       ->capture_default_str();
   app.add_option("--order", order, "Priority order (default: the scenario's planner.order)")
       ->check(CLI::IsMember({"id", "longest_first"}));
@@ -52,7 +93,7 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--agents", agents, "Use only the first N robots")->check(CLI::PositiveNumber);
-  app.add_option("--w", w, "ECBS suboptimality bound")
+  app.add_option("--w", w, "EECBS / ECBS suboptimality bound")
       ->check(CLI::Range(1.0, 100.0))
       ->capture_default_str();
   app.add_option("--report", report_file, "Write the JSON report here");
@@ -74,14 +115,10 @@ int run(int argc, char** argv) {
                                        : mrp::SingleAgentAlgorithm::SpaceTimeAStar;
 
   mrp::DistanceCache distances(instance.grid);
-  const bool central = solver == "cbs" || solver == "ecbs";
-  const std::string label = central ? solver : "pp-" + solver;
+  const bool prioritized = solver == "sipp" || solver == "astar";
+  const std::string label = prioritized ? "pp-" + solver : solver;
   const mrp::Deadline deadline = mrp::Deadline::inSeconds(time_limit_s);
-  const mrp::MultiAgentResult result =
-      solver == "cbs" ? mrp::solveCbs(instance, distances, {}, deadline).plan
-      : solver == "ecbs"
-          ? mrp::solveCbs(instance, distances, mrp::CbsOptions::ecbs(w), deadline).plan
-          : mrp::planPrioritized(instance, distances, options, deadline);
+  const mrp::MultiAgentResult result = solve(solver, instance, distances, options, w, deadline);
   mrp::ValidationReport validation;
   if (result.solved()) validation = mrp::validateSolution(instance, result.paths);
 
@@ -102,19 +139,7 @@ int run(int argc, char** argv) {
             << scenario.map_source << ")\n";
   std::cout << "planner  " << label << ", order " << mrp::toString(options.order)
             << (options.avoid_lower_priority_starts ? ", rpp" : "") << "\n";
-  if (result.solved()) {
-    std::cout << "result   solved in " << result.stats.runtime_s << " s, sum of costs "
-              << result.sum_of_costs << ", makespan " << result.makespan << ", expansions "
-              << result.stats.expansions << "\n";
-    std::cout << "check    " << (validation.valid() ? "valid" : "INVALID") << ", "
-              << validation.conflicts.size() << " conflicts\n";
-    for (const auto& c : validation.conflicts)
-      std::cout << "  " << mrp::describe(c, instance) << "\n";
-    for (const auto& e : validation.errors)
-      std::cout << "  " << e << "\n";
-  } else {
-    std::cout << "result   " << mrp::toString(result.status) << ": " << result.failure << "\n";
-  }
+  printResult(instance, result, validation);
   if (!report_file.empty()) {
     writeFile(report_file, report.dump(2) + "\n");
     std::cout << "report   " << report_file << "\n";

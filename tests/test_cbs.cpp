@@ -12,6 +12,7 @@
 #include "mrp/mdd.hpp"
 #include "mrp/validator.hpp"
 #include "mrp/weighted_vertex_cover.hpp"
+#include "plan_check.hpp"
 #include "random_instances.hpp"
 
 namespace mrp {
@@ -36,11 +37,7 @@ Instance makeInstance(const Grid& grid, const std::vector<std::pair<Point, Point
 }
 
 std::string check(const Instance& instance, const MultiAgentResult& r) {
-  const ValidationReport report = validateSolution(instance, r.paths);
-  if (!report.conflicts.empty()) return describe(report.conflicts.front(), instance);
-  if (!report.errors.empty()) return report.errors.front();
-  if (report.sum_of_costs != r.sum_of_costs) return "reported sum of costs differs";
-  return "";
+  return test::planError(instance, r);
 }
 
 TEST(JointAStar, SwapInTwoRowsCostsSix) {
@@ -201,6 +198,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   int variant_timeouts = 0;
   std::array<std::int64_t, cbs::kConflictKinds> splits{};  // of the full solver
   std::int64_t inner_rectangle_splits = 0;                 // of the full solver
+  std::int64_t pseudo_corridor_splits = 0;                 // of the full solver
   constexpr std::int64_t kNodeBudget = 20000;
   for (int iter = 0; compared < 320 && iter < 2000; ++iter) {
     std::uniform_int_distribution<int> side(3, 6);
@@ -246,6 +244,7 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
       }
       if (v.name == "all") {
         inner_rectangle_splits += cbs.stats.inner_rectangle_splits;
+        pseudo_corridor_splits += cbs.stats.pseudo_corridor_splits;
         for (int i = 0; i < cbs::kConflictKinds; ++i)
           splits[static_cast<std::size_t>(i)] +=
               cbs.stats.conflicts_split[static_cast<std::size_t>(i)];
@@ -260,20 +259,23 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
       EXPECT_EQ(cbs.stats.lower_bound, joint.sum_of_costs) << v.name << " " << where;
     }
     for (const double weight : {1.2, 1.5, 2.0}) {
-      CbsOptions options = CbsOptions::ecbs(weight);
-      options.max_hl_nodes = kNodeBudget;
-      const auto ecbs = solveCbs(instance, d, options);
-      if (ecbs.plan.status == PlanStatus::Timeout) {
-        ++variant_timeouts;
-        continue;
+      for (CbsOptions options : {CbsOptions::ecbs(weight), CbsOptions::eecbs(weight)}) {
+        const std::string name = options.explicit_estimation ? "eecbs " : "ecbs ";
+        options.max_hl_nodes = kNodeBudget;
+        const auto ecbs = solveCbs(instance, d, options);
+        if (ecbs.plan.status == PlanStatus::Timeout) {
+          ++variant_timeouts;
+          continue;
+        }
+        ASSERT_TRUE(ecbs.plan.solved()) << name << weight << " " << where;
+        EXPECT_EQ(check(instance, ecbs.plan), "") << name << weight << " " << where;
+        EXPECT_GE(ecbs.plan.sum_of_costs, joint.sum_of_costs) << where;
+        EXPECT_LE(static_cast<double>(ecbs.plan.sum_of_costs),
+                  weight * static_cast<double>(joint.sum_of_costs) + 1e-9)
+            << name << weight << " " << where;
+        EXPECT_LE(ecbs.stats.lower_bound, joint.sum_of_costs) << name << where;
+        EXPECT_LE(ecbs.stats.root_lower_bound, joint.sum_of_costs) << name << where;
       }
-      ASSERT_TRUE(ecbs.plan.solved()) << "ecbs " << weight << " " << where;
-      EXPECT_EQ(check(instance, ecbs.plan), "") << "ecbs " << weight << " " << where;
-      EXPECT_GE(ecbs.plan.sum_of_costs, joint.sum_of_costs) << where;
-      EXPECT_LE(static_cast<double>(ecbs.plan.sum_of_costs),
-                weight * static_cast<double>(joint.sum_of_costs) + 1e-9)
-          << "ecbs " << weight << " " << where;
-      EXPECT_LE(ecbs.stats.lower_bound, joint.sum_of_costs) << where;
     }
   }
   EXPECT_GE(compared, 300) << "skipped (oracle timeout) " << skipped;
@@ -284,7 +286,9 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Rectangle)], 0);
   EXPECT_GT(inner_rectangle_splits, 0);  // the generalised rule, with its dominator check
   EXPECT_GT(splits[static_cast<std::size_t>(cbs::ConflictKind::Corridor)], 0);
-  // Out of 320 * 11 runs of the weaker variants and ECBS, only a handful may hit the budget.
+  EXPECT_GT(pseudo_corridor_splits, 0);
+  // Out of 320 * 17 runs of the weaker variants, ECBS and EECBS, only a handful may hit the
+  // budget.
   EXPECT_LE(variant_timeouts, 10);
   RecordProperty("compared", compared);
   RecordProperty("unsolvable", unsolvable);
@@ -294,7 +298,8 @@ TEST(Cbs, MatchesJointAStarOnRandomTinyInstances) {
             << ", variant runs over budget " << variant_timeouts << "; full solver split "
             << splits[0] << " vertex, " << splits[1] << " edge, " << splits[2] << " target, "
             << splits[3] << " rectangle (" << inner_rectangle_splits
-            << " entered after the start), " << splits[4] << " corridor conflicts\n";
+            << " entered after the start), " << splits[4] << " corridor conflicts ("
+            << pseudo_corridor_splits << " pseudo-corridors)\n";
 }
 
 TEST(Cbs, CorridorReasoningMatchesJointAStarOnDenseGrids) {

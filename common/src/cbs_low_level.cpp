@@ -2,38 +2,34 @@
 // and nothing is ever reopened; the same holds under focal search.
 #include "mrp/cbs_low_level.hpp"
 
+#include "state_table.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <queue>
 #include <set>
 #include <tuple>
-#include <unordered_map>
 
 namespace mrp::cbs {
 
 void ConflictAvoidanceTable::reset(int cells) {
-  if (cells != cells_) {
-    cells_ = cells;
-    slots_.clear();
+  if (static_cast<std::size_t>(cells) != visits_.size()) {
+    visits_.assign(static_cast<std::size_t>(cells), {});
     parked_.assign(static_cast<std::size_t>(cells), {});
-    generation_ = 0;
   } else {
-    for (auto& p : parked_)
-      p.clear();
+    for (const Cell c : touched_) {
+      visits_[static_cast<std::size_t>(c)].clear();
+      parked_[static_cast<std::size_t>(c)].clear();
+    }
   }
-  ++generation_;
+  touched_.clear();
   paths_ = 0;
 }
 
-ConflictAvoidanceTable::Slot& ConflictAvoidanceTable::slotForWrite(Cell c, int t) {
-  const std::size_t i =
-      static_cast<std::size_t>(t) * static_cast<std::size_t>(cells_) + static_cast<std::size_t>(c);
-  if (i >= slots_.size()) {
-    slots_.resize((static_cast<std::size_t>(t) + 8) * static_cast<std::size_t>(cells_));
-  }
-  Slot& s = slots_[i];
-  if (s.stamp != generation_) s = Slot{generation_, 0, {}};
-  return s;
+std::vector<ConflictAvoidanceTable::Visit>& ConflictAvoidanceTable::visitsForWrite(Cell c) {
+  auto& v = visits_[static_cast<std::size_t>(c)];
+  if (v.empty() && parked_[static_cast<std::size_t>(c)].empty()) touched_.push_back(c);
+  return v;
 }
 
 void ConflictAvoidanceTable::addPath(const Path& path) {
@@ -42,39 +38,34 @@ void ConflictAvoidanceTable::addPath(const Path& path) {
   const int last = static_cast<int>(path.size()) - 1;
   for (int t = 0; t < last; ++t) {
     const Cell a = path[static_cast<std::size_t>(t)];
-    const Cell b = path[static_cast<std::size_t>(t + 1)];
-    Slot& s = slotForWrite(a, t);
-    ++s.agents;
-    if (a != b) ++s.moves[static_cast<std::size_t>(direction(b - a))];
+    visitsForWrite(a).push_back({t, path[static_cast<std::size_t>(t + 1)]});
   }
+  visitsForWrite(path.back());  // marks the cell touched
   parked_[static_cast<std::size_t>(path.back())].push_back(last);
 }
 
 void ConflictAvoidanceTable::removePath(const Path& path) {
   if (path.empty()) return;
   --paths_;
+  const auto take = [](auto& list, const auto& value) {
+    const auto it = std::find(list.begin(), list.end(), value);
+    if (it == list.end()) return;
+    *it = list.back();
+    list.pop_back();
+  };
   const int last = static_cast<int>(path.size()) - 1;
   for (int t = 0; t < last; ++t) {
     const Cell a = path[static_cast<std::size_t>(t)];
-    const Cell b = path[static_cast<std::size_t>(t + 1)];
-    Slot& s = slotForWrite(a, t);
-    --s.agents;
-    if (a != b) --s.moves[static_cast<std::size_t>(direction(b - a))];
+    take(visits_[static_cast<std::size_t>(a)], Visit{t, path[static_cast<std::size_t>(t + 1)]});
   }
-  auto& p = parked_[static_cast<std::size_t>(path.back())];
-  const auto it = std::find(p.begin(), p.end(), last);
-  if (it != p.end()) {
-    *it = p.back();
-    p.pop_back();
-  }
+  take(parked_[static_cast<std::size_t>(path.back())], last);
 }
 
 int ConflictAvoidanceTable::conflicts(Cell from, Cell to, int t) const {
   int n = 0;
-  if (const Slot* s = slot(to, t + 1)) n += s->agents;
-  if (from != to) {
-    // Someone moving from `to` to `from` between t and t+1.
-    if (const Slot* s = slot(to, t)) n += s->moves[static_cast<std::size_t>(direction(from - to))];
+  for (const Visit& v : visits_[static_cast<std::size_t>(to)]) {
+    // Someone in `to` at t+1, or moving from `to` to `from` between t and t+1.
+    if (v.t == t + 1 || (v.t == t && v.next == from && from != to)) ++n;
   }
   for (const int from_tick : parked_[static_cast<std::size_t>(to)]) {
     if (from_tick <= t + 1) ++n;
@@ -91,43 +82,11 @@ struct Node {
   int conflicts;
   int parent;
   std::uint64_t key;
+  bool closed = false;
 };
 
-/// Node index per state key, reused across searches of a thread: a generation stamp replaces
-/// clearing. Falls back to a hash map for state spaces too large to index directly.
-class DuplicateTable {
- public:
-  void reset(std::uint64_t size) {
-    direct_ = size <= kMaxDirect;
-    map_.clear();
-    if (!direct_) return;
-    if (size > stamp_.size()) {
-      stamp_.assign(size, 0);
-      index_.resize(size);
-      generation_ = 0;
-    }
-    ++generation_;
-  }
-  int& slot(std::uint64_t key) {
-    if (!direct_) return map_.try_emplace(key, -1).first->second;
-    if (stamp_[key] != generation_) {
-      stamp_[key] = generation_;
-      index_[key] = -1;
-    }
-    return index_[key];
-  }
-
- private:
-  static constexpr std::uint64_t kMaxDirect = std::uint64_t{1} << 24;
-  bool direct_ = true;
-  std::uint32_t generation_ = 0;
-  std::vector<std::uint32_t> stamp_;
-  std::vector<int> index_;
-  std::unordered_map<std::uint64_t, int> map_;
-};
-
-DuplicateTable& duplicateTable() {
-  thread_local DuplicateTable table;
+StateTable& duplicateTable() {
+  thread_local StateTable table;
   return table;
 }
 
@@ -178,9 +137,8 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
                2 +
            (wait_at_goal ? 1 : 0);
   };
-  DuplicateTable& seen = duplicateTable();
-  seen.reset(static_cast<std::uint64_t>(static_from + 1) * static_cast<std::uint64_t>(grid.size()) *
-             2);
+  StateTable& seen = duplicateTable();
+  seen.reset();
   // Node storage and the queue are reused across the searches of a thread (no allocation once
   // they have grown); planAgent never nests.
   thread_local std::vector<Node> nodes;
@@ -247,6 +205,7 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
       focal_set.erase(focal_set.begin());
       open.erase({nodes[static_cast<std::size_t>(index)].f, index});
     }
+    nodes[static_cast<std::size_t>(index)].closed = true;
     const Node node = nodes[static_cast<std::size_t>(index)];
     ++result.expansions;
     // An arrival by waiting at the goal is not an arrival: the path's cost would be earlier.
@@ -272,11 +231,15 @@ LowLevelResult planAgent(const Grid& grid, const DistanceTable& h, Cell start,
       if (f > latest || !h.reachable(next)) return;
       const std::uint64_t k = key(next, t, next == goal && node.cell == goal);
       int& slot = seen.slot(k);
-      if (slot >= 0) {
-        if (nodes[static_cast<std::size_t>(slot)].t <= t) return;
-        if (focal) drop(slot);
-      }
       const int c = node.conflicts + (cat ? cat->conflicts(node.cell, next, node.t) : 0);
+      if (slot >= 0) {
+        // Reached before: keep the earlier arrival, or at the same tick the one with fewer
+        // conflicts (a later path with fewer conflicts must replace it, or the search would
+        // not minimise conflicts among the shortest paths).
+        const Node& old = nodes[static_cast<std::size_t>(slot)];
+        if (old.t < t || (old.t == t && (old.conflicts <= c || old.closed))) return;
+        if (focal && !old.closed) drop(slot);
+      }
       slot = static_cast<int>(nodes.size());
       nodes.push_back({next, t, f, c, index, k});
       push(slot);
