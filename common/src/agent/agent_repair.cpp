@@ -1,6 +1,8 @@
 // The agent core's deadlock handling (mrp/agent/agent_core.hpp, docs/design.md section 10): what
 // it waits for, seeing a deadlock it is in, leading a joint repair, and adopting a repair's path.
 #include <algorithm>
+#include <cstdlib>
+#include <limits>
 
 #include "mrp/agent/agent_core.hpp"
 #include "mrp/agent/wait_for.hpp"
@@ -10,7 +12,7 @@ namespace mrp::agent {
 namespace {
 
 constexpr int kRepairLeadTicks = 3;  // a repair's paths start this many ticks ahead
-constexpr std::int64_t kMaxRepairBudget = 3200;
+constexpr std::int64_t kMaxRepairBudget = 16 * 20000;
 
 }  // namespace
 
@@ -70,10 +72,30 @@ void AgentCore::noteWait(int tick, const std::optional<MoveBlock>& block, bool m
   } else if (!plans_.hasPlan() && tick >= 0) {
     w.reason = WaitReason::NoPlan;
   }
-  // Waiting in place as planned, moving, or done is no wait.
-  stuck_ticks_ = (w.reason == WaitReason::None || moved) ? 0 : stuck_ticks_ + 1;
+  // Stuck: no step closer to the target than ever before. A robot that steps aside and back
+  // (escapes, yields) moves but is stuck; one that waits in place as planned is not.
+  const Cell target = legTarget();
+  if (target != stuck_target_) {
+    stuck_target_ = target;
+    best_distance_ = std::numeric_limits<int>::max();
+  }
+  const int distance = progress_.entered ? distanceTo(target, progress_.cell) : best_distance_;
+  const bool closer = distance < best_distance_;
+  best_distance_ = std::min(best_distance_, distance);
+  if (closer || arrived()) {
+    stuck_ticks_ = 0;
+  } else if (w.reason != WaitReason::None || moved) {
+    ++stuck_ticks_;
+  }
   w.ticks = stuck_ticks_;
   waiting_ = w;
+}
+
+int AgentCore::distanceTo(Cell target, Cell from) const {
+  if (target == self_.goal) return distances_.reachable(from) ? distances_.at(from) : grid_.size();
+  const Point a = grid_.pointOf(target);
+  const Point b = grid_.pointOf(from);
+  return std::abs(a.x - b.x) + std::abs(a.y - b.y);
 }
 
 bool AgentCore::preStartStuck(Time t) const {
@@ -131,6 +153,46 @@ void AgentCore::startRepairIfDeadlocked(int now, Time t) {
   news_ = true;
 }
 
+void AgentCore::enterAfterRepair(const JointRepair::Order& order, int now) {
+  // Not on the map yet: our old plan's visits, timed before the repair, would hold every
+  // member behind them (precedence) while we wait for our start cell. We plan our entry
+  // around every member's repaired path instead, whatever their priority: the repair's paths
+  // keep our start free at their ends.
+  ReservationTable table(grid_);
+  for (const Cell dead : peers_.deadCells(kNoCell))
+    table.reserveForever(dead, 0);
+  for (const RepairPath& p : order.all) {
+    table.reserveVertexRange(p.cells.front(), std::max(now, 0), order.first_tick);
+    table.reservePath(p.cells, order.first_tick);
+  }
+  // We enter once our start is free: the first tick from which a plan exists.
+  std::size_t longest = 1;
+  for (const RepairPath& p : order.all)
+    longest = std::max(longest, p.cells.size());
+  const int earliest = std::max(now + kRepairLeadTicks, order.first_tick);
+  int anchor = earliest;
+  SingleAgentResult r;
+  for (; anchor <= order.first_tick + static_cast<int>(longest) + 1 && !r.solved(); ++anchor) {
+    r = behaviour_->planRoute(table, self_.start, anchor, behaviour_->waypoints(), self_.goal,
+                              planDeadline(1.0));
+  }
+  --anchor;
+  if (!r.solved()) {
+    replan_after_repair_ = true;  // by the usual rules, next time
+    return;
+  }
+  repair_stale_.clear();
+  for (const PeerView& p : peers_.all())
+    if (p.alive) repair_stale_[p.id] = p.latestVersion();
+  plans_.setBasis(peers_.higherPriorityVersions());
+  const OwnPlan& p = plans_.propose(OwnPlan{self_.id, priority_, 0, TimedPath{anchor, r.path}});
+  joint_version_ = p.version;
+  ++stats_.repairs_adopted;
+  outbox_.event("planned our entry around joint repair paths: plan " + std::to_string(p.version));
+  publishReservation(p);
+  news_ = true;
+}
+
 std::vector<RepairAgent> AgentCore::repairAgents() const {
   std::vector<RepairAgent> agents;
   for (const RobotId id : repair_.liveMembers(peers_)) {
@@ -179,7 +241,7 @@ void AgentCore::leadRepair(int now, Time t) {
   stats_.planning_time_s += watch.seconds();
   if (!paths) {
     outbox_.event("joint repair found no plan (budget " + std::to_string(repair_budget_) +
-                  " high-level nodes)");
+                  " LaCAM iterations)");
     repair_budget_ = std::min(2 * repair_budget_, kMaxRepairBudget);
     endRepairWithoutPlan(t);
     return;
@@ -189,6 +251,7 @@ void AgentCore::leadRepair(int now, Time t) {
   own.first_tick = now < 0 ? 0 : now + kRepairLeadTicks;
   for (const RepairPath& p : *paths)
     if (p.robot == self_.id) own.path = p;
+  own.all = *paths;
   outbox_.publish(repair_.plan(own.first_tick, std::move(*paths)));
   ++stats_.messages_sent;
   adoptRepair(own, now);
@@ -203,9 +266,12 @@ void AgentCore::endRepairWithoutPlan(Time t) {
 }
 
 void AgentCore::adoptRepair(const JointRepair::Order& order, int now) {
+  // The waits that led to this repair are over; new ones count from now.
+  stuck_ticks_ = 0;
+  waiting_ = {};
+  best_distance_ = std::numeric_limits<int>::max();
   if (!order.path) {
-    // Not on the map yet: we enter by a plan of our own, against the repair's new plans.
-    if (!progress_.entered) replan_after_repair_ = true;
+    if (!progress_.entered) enterAfterRepair(order, now);
     return;
   }
   const std::vector<Cell>& cells = order.path->cells;
@@ -223,8 +289,6 @@ void AgentCore::adoptRepair(const JointRepair::Order& order, int now) {
       plans_.propose(OwnPlan{self_.id, priority_, 0, TimedPath{order.first_tick, cells}});
   joint_version_ = p.version;
   progress_.blocked_ticks = 0;
-  stuck_ticks_ = 0;
-  waiting_ = {};
   ++stats_.repairs_adopted;
   outbox_.event("adopted joint repair plan " + std::to_string(p.version) + " at tick " +
                 std::to_string(now));

@@ -24,6 +24,7 @@ JointRepair::Order JointRepair::receive(const RepairMsg& m, Time now) {
   if (m.kind != RepairKind::Plan) return order;
   order.plan = true;
   order.first_tick = m.first_tick;
+  order.all = m.paths;
   for (const RepairPath& p : m.paths) {
     if (p.robot == self_) order.path = p;
   }

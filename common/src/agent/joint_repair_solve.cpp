@@ -1,11 +1,11 @@
 // solveRepair (mrp/agent/joint_repair.hpp): the targets made distinct and reachable, then the
-// joint plan by prioritized planning with restarts, else CBS, else ECBS, within the budget.
+// joint plan by prioritized planning with restarts, else LaCAM within the budget.
 #include <algorithm>
 #include <deque>
 #include <set>
 
 #include "mrp/agent/joint_repair.hpp"
-#include "mrp/cbs.hpp"
+#include "mrp/lacam.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/validator.hpp"
 
@@ -61,23 +61,23 @@ std::vector<Agent> repairInstance(const Grid& grid, const std::vector<RepairAgen
 
 std::optional<std::vector<RepairPath>> solveRepair(const Grid& grid,
                                                    const std::vector<RepairAgent>& agents,
-                                                   std::int64_t hl_nodes,
+                                                   std::int64_t iterations,
                                                    const Deadline& deadline) {
   DistanceCache distances(grid);
   Instance instance{grid, repairInstance(grid, agents, distances)};
   if (instance.agents.empty()) return std::nullopt;
-  // Prioritized planning with restarts is fast and usually enough; CBS, then ECBS, make the
-  // repair complete within the budget where it is not (a ring of corridors with goals inside
-  // took prioritized planning 3 restarts and 0.1 s, CBS 5354 high-level nodes and 7 s).
+  // Prioritized planning with restarts is fast and usually enough; LaCAM (complete) where it
+  // is not. CBS was no fallback: a ring of corridors with six goals inside, which LaCAM solved
+  // in 0.7 ms, took it past 2000 high-level nodes and 17 s.
   PrioritizedOptions pp;
   pp.max_restarts = 2 * static_cast<int>(instance.agents.size());
   MultiAgentResult result = planPrioritized(instance, distances, pp, deadline);
-  CbsOptions optimal;
-  optimal.max_hl_nodes = hl_nodes;
-  if (!result.solved()) result = solveCbs(instance, distances, optimal, deadline).plan;
-  CbsOptions bounded = CbsOptions::ecbs(2.0);
-  bounded.max_hl_nodes = hl_nodes;
-  if (!result.solved()) result = solveCbs(instance, distances, bounded, deadline).plan;
+  if (!result.solved()) {
+    LacamOptions lacam;
+    lacam.anytime = false;
+    lacam.max_iterations = iterations;
+    result = solveLacam(instance, distances, lacam, deadline).plan;
+  }
   if (!result.solved() || !validateSolution(instance, result.paths).valid()) return std::nullopt;
   std::vector<RepairPath> paths;
   for (std::size_t i = 0; i < instance.agents.size(); ++i)

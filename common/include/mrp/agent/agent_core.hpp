@@ -159,8 +159,11 @@ class AgentCore {
   void leadRepair(int now, Time t);
   void endRepairWithoutPlan(Time t);
   void adoptRepair(const JointRepair::Order& order, int now);
+  void enterAfterRepair(const JointRepair::Order& order, int now);
   std::vector<RepairAgent> repairAgents() const;
   bool preStartStuck(Time t) const;
+  /// Steps from `from` to `target` (exact to the goal; Manhattan to a waypoint).
+  int distanceTo(Cell target, Cell from) const;
   JointRepair::Timeouts repairTimeouts() const;
   WaitBounds waitBounds() const;
   /// Where our current leg ends: the next waypoint, else the goal.
@@ -228,13 +231,15 @@ class AgentCore {
   std::optional<RobotId> yielding_to_;
   // Deadlocks: what we wait for, the repair we lead or hold still for, what it replaced.
   WaitInfo waiting_;
-  int stuck_ticks_ = 0;
+  int stuck_ticks_ = 0;  // ticks without a step closer to the target than ever before
+  Cell stuck_target_ = kNoCell;
+  int best_distance_ = 0;
   JointRepair repair_;
   std::optional<JointRepair::Order> repair_order_;
   std::map<RobotId, std::uint32_t> repair_stale_;
   std::uint32_t joint_version_ = 0;
   Time repair_backoff_until_{};
-  std::int64_t repair_budget_ = 200;  // high-level nodes; doubles after a failed solve
+  std::int64_t repair_budget_ = 20000;  // LaCAM iterations; doubles after a failed solve
   bool replan_after_repair_ = false;
   RepairId published_frozen_for_;
   mutable std::pair<std::uint64_t, std::uint64_t> basis_checked_{~0ull, ~0ull};

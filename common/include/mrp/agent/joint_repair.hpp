@@ -1,11 +1,11 @@
 // The joint repair of a deadlock (docs/design.md section 10), as a pure state machine. The robot
 // that leads it (mrp/agent/wait_for.hpp says which) asks every live robot to hold still
 // (Freeze); once every one reports holding still for it, it plans them all jointly from where
-// they stand to where they are going (prioritized planning with restarts, then CBS, then ECBS, each
-// within a budget) and sends the paths (Plan). Each robot adopts its path as a new plan version,
-// switched with the usual acknowledgements and executed under precedence and fencing, so safety
-// never rests on the repair. A repair that cannot gather or solve lets the robots go (Release) and
-// is tried again later with twice the budget.
+// they stand to where they are going (prioritized planning with restarts, then LaCAM within a
+// budget) and sends the paths (Plan). Each robot adopts its path as a new plan version, switched
+// with the usual acknowledgements and executed under precedence and fencing, so safety never rests
+// on the repair. A repair that cannot gather or solve lets the robots go (Release) and is tried
+// again later with twice the budget.
 #pragma once
 
 #include <cstdint>
@@ -30,11 +30,13 @@ struct RepairAgent {
 /// The paths of a joint plan, one per robot on the map, from `from` to a target: its own, or
 /// the nearest free cell when its own is taken by another robot's target or is the start of a
 /// robot not yet on the map (which must be able to enter), or where it stands when its target
-/// is unreachable. `grid` has the dead robots' cells blocked. Collision-free by the validator,
+/// is unreachable. `grid` has the dead robots' cells blocked. Prioritized planning with
+/// restarts, else LaCAM (mrp/lacam.hpp) within `iterations`. Collision-free by the validator,
 /// or nullopt.
 std::optional<std::vector<RepairPath>> solveRepair(const Grid& grid,
                                                    const std::vector<RepairAgent>& agents,
-                                                   std::int64_t hl_nodes, const Deadline& deadline);
+                                                   std::int64_t iterations,
+                                                   const Deadline& deadline);
 
 class JointRepair {
  public:
@@ -53,6 +55,8 @@ class JointRepair {
     bool plan = false;
     std::optional<RepairPath> path;
     int first_tick = 0;
+    /// Every member's path: a robot not on the map plans its entry around them.
+    std::vector<RepairPath> all;
   };
   Order receive(const RepairMsg& m, Time now);
   /// The repair we hold still for (invalid: none).
