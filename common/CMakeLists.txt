@@ -10,6 +10,7 @@ add_library(mrp_common
   src/validator.cpp
   src/movingai.cpp
   src/scenario.cpp
+  src/scenario_writer.cpp
   src/svg_writer.cpp
   src/plan_report.cpp
   src/timed_path.cpp
@@ -48,6 +49,9 @@ add_library(mrp_common
   src/run_settings.cpp
   src/run_verdict.cpp
   src/start_gate.cpp
+  src/corpus/sketch.cpp
+  src/corpus/hard_instances.cpp
+  src/corpus/solvability.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -27,6 +27,7 @@ mrp_unit_test(test_market test_market.cpp random_instances.cpp)
 mrp_unit_test(test_market_node test_market_node.cpp random_instances.cpp)
 mrp_unit_test(test_cbs test_cbs.cpp random_instances.cpp)
 mrp_unit_test(test_agent_core test_agent_core.cpp)
+mrp_unit_test(test_corpus test_corpus.cpp random_instances.cpp)
 
 # The fleet's protocol in one process: agent cores over a simulated network (label sim).
 add_executable(test_fleet_sim test_fleet_sim.cpp random_instances.cpp)

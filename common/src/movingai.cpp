@@ -253,4 +253,12 @@ std::vector<ScenEntry> loadMovingAiScen(const std::filesystem::path& file, std::
   return entries;
 }
 
+std::string movingAiMapText(const Grid& grid) {
+  std::string text = "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " +
+                     std::to_string(grid.width()) + "\nmap\n";
+  for (const std::string& row : grid.toRows())
+    text += row + "\n";
+  return text;
+}
+
 }  // namespace mrp

@@ -17,6 +17,9 @@ namespace mrp {
 Grid loadMovingAiMap(const std::filesystem::path& file);
 /// Same, from a stream; `source` names it in error messages.
 Grid parseMovingAiMap(std::istream& in, const std::string& source);
+/// The `.map` text of a grid (type octile, as the benchmark files say; mrp moves 4-connected),
+/// which parseMovingAiMap reads back as the same grid.
+std::string movingAiMapText(const Grid& grid);
 
 /// One agent line of a `.scen` file (x = column, y = row).
 struct ScenEntry {
