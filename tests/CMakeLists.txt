@@ -45,9 +45,11 @@ target_compile_definitions(test_cli PRIVATE
   MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MRP_PLAN_EXE="$<TARGET_FILE:mrp-plan>"
   MRP_BENCH_EXE="$<TARGET_FILE:mrp-bench>"
+  MRP_CORPUS_EXE="$<TARGET_FILE:mrp-corpus>"
+  MRP_SIM_EXE="$<TARGET_FILE:mrp-sim>"
   MRP_AGENT_EXE="$<TARGET_FILE:robot_agent>"
   MRP_COORDINATOR_EXE="$<TARGET_FILE:coordinator>")
-add_dependencies(test_cli mrp-plan mrp-bench robot_agent coordinator)
+add_dependencies(test_cli mrp-plan mrp-bench mrp-corpus mrp-sim robot_agent coordinator)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # Multi-process runs over DDS: each test uses its own domain id, so they may run in parallel.

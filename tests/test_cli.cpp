@@ -8,7 +8,9 @@
 #include <sstream>
 #include <string>
 
+#include "mrp/corpus/hard_instances.hpp"
 #include "mrp/run_settings.hpp"
+#include "mrp/scenario_writer.hpp"
 
 namespace {
 
@@ -116,11 +118,55 @@ robots:
 }
 
 TEST_F(Cli, ExecutablesAnswerHelp) {
-  for (const char* exe : {MRP_PLAN_EXE, MRP_BENCH_EXE, MRP_AGENT_EXE, MRP_COORDINATOR_EXE}) {
+  for (const char* exe : {MRP_PLAN_EXE, MRP_BENCH_EXE, MRP_AGENT_EXE, MRP_COORDINATOR_EXE,
+                          MRP_CORPUS_EXE, MRP_SIM_EXE}) {
     const auto r = run(std::string(exe) + " --help");
     EXPECT_EQ(r.exit_code, 0) << exe;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << exe << r.out;
   }
+}
+
+TEST_F(Cli, CorpusWritesScenariosThatLoadBackAndRunInTheSimulator) {
+  const fs::path out = dir_ / "corpus";
+  const auto r = run(std::string(MRP_CORPUS_EXE) + " --family head-on-swap,dead-ends --seeds 3-4 " +
+                     "--out " + out.string() + " --cbs-nodes 500");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto index = nlohmann::json::parse(slurp(out / "index.json"));
+  ASSERT_EQ(index["instances"].size(), 4u);
+  for (const auto& i : index["instances"]) {
+    const auto family = mrp::corpus::parseFamily(i["family"].get<std::string>());
+    ASSERT_TRUE(family) << i;
+    const mrp::Scenario generated = mrp::corpus::generateHard(*family, i["seed"]);
+    const mrp::Scenario written = mrp::loadScenario(out / i["file"].get<std::string>());
+    EXPECT_EQ(mrp::firstDifference(generated, written), "") << i;
+    EXPECT_EQ(i["name"], generated.name);
+    for (const char* key : {"solvable", "solvability", "cbs_sum_of_costs", "cbs_makespan",
+                            "best_sum_of_costs", "lower_bound", "robots", "late_robots", "tasks"})
+      EXPECT_TRUE(i.contains(key)) << key;
+  }
+  const fs::path file = out / index["instances"][0]["file"].get<std::string>();
+  const auto sim = run(std::string(MRP_SIM_EXE) + " " + file.string() + " --quiet --report " +
+                       (dir_ / "sim.json").string());
+  EXPECT_TRUE(sim.exit_code == 0 || sim.exit_code == 1) << sim.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "sim.json"))["collisions"], 0);
+}
+
+TEST_F(Cli, CorpusRejectsBadInputInOneLineWithExitCode2) {
+  const std::string exe = std::string(MRP_CORPUS_EXE) + " --out " + (dir_ / "c").string();
+  for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
+           {" --family corridors", "unknown family 'corridors'"},
+           {" --seeds 5-2", "ends before it begins"},
+           {" --seeds x", "'x' is not a seed"},
+           {" --seeds 1-", "'' is not a seed"},
+           {" --cbs-nodes 0", "--cbs-nodes"}}) {
+    const auto r = run(exe + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  }
+  const auto no_out = run(std::string(MRP_CORPUS_EXE) + " --seeds 1");
+  EXPECT_EQ(no_out.exit_code, 2);
+  EXPECT_NE(no_out.err.find("--out"), std::string::npos) << no_out.err;
 }
 
 TEST_F(Cli, AgentRejectsUnknownRobot) {
