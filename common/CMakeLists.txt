@@ -49,6 +49,8 @@ add_library(mrp_common
   src/run_settings.cpp
   src/run_verdict.cpp
   src/start_gate.cpp
+  src/tick_limit.cpp
+  src/run_failure.cpp
   src/corpus/sketch.cpp
   src/corpus/hard_instances.cpp
   src/corpus/solvability.cpp

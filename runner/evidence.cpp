@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "mrp/run_failure.hpp"
 #include "mrp/trajectory_log.hpp"
 #include "task_report.hpp"
 
@@ -52,6 +53,7 @@ RunEvidence gatherEvidence(const fs::path& log_dir, std::vector<Path> executed,
   }
   for (const auto& [id, summary] : summaries) {
     if (!summary.is_object()) continue;
+    e.waits[id] = robotWaits(summary);
     for (const auto& c : summary.value("dead_cells", nlohmann::json::array())) {
       if (c.is_number_integer()) e.believed_dead[id].push_back(c.get<Cell>());
     }

@@ -8,6 +8,7 @@
 
 #include "mrp/logging.hpp"
 #include "mrp/run_verdict.hpp"
+#include "mrp/tick_limit.hpp"
 #include "task_report.hpp"
 
 namespace mrp::runner {
@@ -22,21 +23,18 @@ void onSignal(int) {
   g_interrupted = 1;
 }
 
-/// Every move waits for messages both ways, so loss slows execution; partitions hold robots
-/// up until they end.
-int derivedTickLimit(const RunSettings& s, const FleetPeers& peers) {
-  int planned_makespan = 0;
+/// The run's tick limit and idle limit (mrp/tick_limit.hpp), from the plans at GO.
+ProgressWatch progressWatch(const ResolvedRun& run, const FleetPeers& peers) {
+  TickLimitInputs in;
   for (const auto& [id, p] : peers) {
     if (const TimedPath* plan = p.latestPlan())
-      planned_makespan = std::max(planned_makespan, plan->arrivalTick());
+      in.planned_makespan = std::max(in.planned_makespan, plan->arrivalTick());
   }
-  int last_partition_tick = 0;
-  for (const auto& p : s.partitions)
-    last_partition_tick = std::max(last_partition_tick, p.to_tick);
-  const double delivered = (1.0 - s.link_loss) * (1.0 - s.link_loss);
-  return static_cast<int>((2 * planned_makespan + 40 + static_cast<int>(s.robots.size())) /
-                          delivered) +
-         last_partition_tick;
+  in.link_loss = run.settings.link_loss;
+  in.patience_ticks = run.settings.patience_ticks;
+  in.partitions = run.settings.partitions;
+  in.kills = run.kills;
+  return ProgressWatch(run.scenario, in, deriveTickLimit(run.scenario, in, run.settings.max_ticks));
 }
 
 /// The execution phase's state from one poll to the next.
@@ -51,7 +49,7 @@ class ExecutionWatch {
         instance_(run.scenario.instance()),
         launched_(run.scenario.robots.size(), false) {}
 
-  ExecutionOutcome run(const TickClock& clock, int max_ticks);
+  ExecutionOutcome run(const TickClock& clock, ProgressWatch progress);
 
  private:
   struct Count {
@@ -62,6 +60,7 @@ class ExecutionWatch {
   void launchAndKillDue(int tick);
   Count count(const FleetPeers& peers);
   bool tasksSettled(const FleetPeers& peers) const;
+  std::vector<Cell> cells(const FleetPeers& peers) const;
   std::size_t fleetSize() const { return run_.scenario.robots.size(); }
 
   const ResolvedRun& run_;
@@ -136,13 +135,24 @@ bool ExecutionWatch::tasksSettled(const FleetPeers& peers) const {
   return done.size() + impossible.size() == run_.scenario.tasks.size();
 }
 
-ExecutionOutcome ExecutionWatch::run(const TickClock& clock, int max_ticks) {
+/// Where the runner last heard each robot, in the scenario's order.
+std::vector<Cell> ExecutionWatch::cells(const FleetPeers& peers) const {
+  std::vector<Cell> out;
+  for (const auto& r : run_.scenario.robots) {
+    const PeerView& p = peers.at(r.id);
+    out.push_back(p.has_state ? p.cell : kNoCell);
+  }
+  return out;
+}
+
+ExecutionOutcome ExecutionWatch::run(const TickClock& clock, ProgressWatch progress) {
   const int n = static_cast<int>(fleetSize());
   const auto& robots = run_.scenario.robots;
   const bool with_tasks = !run_.scenario.tasks.empty();
   int all_done_since = -1;
   bool tasks_settled = false;
   int last_shown = -2;  // the tick of the last progress line
+  int tasks_done = 0;
   for (;; std::this_thread::sleep_for(kPoll)) {
     const int tick = clock.tickAt(wallClock());
     launchAndKillDue(tick);
@@ -161,6 +171,12 @@ ExecutionOutcome ExecutionWatch::run(const TickClock& clock, int max_ticks) {
     }
     if (tick != last_shown) {
       last_shown = tick;
+      // The task logs are files: read once a tick, and only by a run with tasks.
+      if (with_tasks) {
+        tasks_done = 0;
+        for (const auto& [task, times] : taskCompletions(run_.settings.log_dir))
+          tasks_done += times;
+      }
       const std::uint32_t versions = c.versions;
       progress_.show("tick " + std::to_string(tick) + " | arrived " + std::to_string(c.done) + "/" +
                      std::to_string(n) + " | replans " +
@@ -170,9 +186,9 @@ ExecutionOutcome ExecutionWatch::run(const TickClock& clock, int max_ticks) {
     launcher_.reap();
     out_.final_tick = tick;
     if (all_done_since >= 0 && tick >= all_done_since + 2) break;
-    if (tick > max_ticks) {
-      out_.failure =
-          "tick limit " + std::to_string(max_ticks) + " reached before every robot arrived";
+    progress.observe(tick, cells(peers), tasks_done);
+    if (const StopCause cause = progress.stopCause(tick); cause != StopCause::None) {
+      out_.failure = progress.describe(cause, tick);
       out_.tick_limit_reached = true;
       break;
     }
@@ -256,19 +272,17 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
 
 ExecutionOutcome execute(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
                          const Progress& progress) {
-  const int max_ticks = run.settings.max_ticks > 0 ? run.settings.max_ticks
-                                                   : monitor.withPeers([&](const FleetPeers& p) {
-                                                       return derivedTickLimit(run.settings, p);
-                                                     });
+  const ProgressWatch limits =
+      monitor.withPeers([&](const FleetPeers& p) { return progressWatch(run, p); });
   // GO a little ahead, so every robot hears it before tick 0; on whole milliseconds, as the
   // wire carries it.
   const auto lead = std::chrono::milliseconds(std::max(500, 2 * run.settings.step_ms));
   const TickClock clock(fromUnixMs(unixMs(wallClock() + lead)),
                         std::chrono::milliseconds(run.settings.step_ms));
-  spdlog::debug("GO: tick 0 at {} ms since the Unix epoch, tick limit {}", unixMs(clock.epoch()),
-                max_ticks);
+  spdlog::debug("GO: tick 0 at {} ms since the Unix epoch, tick limit {}, idle limit {}",
+                unixMs(clock.epoch()), limits.limit().max_ticks, limits.limit().idle_ticks);
   monitor.go(clock.epoch());
-  return ExecutionWatch(run, monitor, launcher, progress).run(clock, max_ticks);
+  return ExecutionWatch(run, monitor, launcher, progress).run(clock, limits);
 }
 
 }  // namespace mrp::runner

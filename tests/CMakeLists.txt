@@ -36,6 +36,7 @@ gtest_discover_tests(test_fleet_sim DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim T
 add_dependencies(mrp_unit_tests test_fleet_sim)
 mrp_unit_test(test_run_verdict test_run_verdict.cpp)
 mrp_unit_test(test_run_settings test_run_settings.cpp)
+mrp_unit_test(test_tick_limit test_tick_limit.cpp)
 mrp_unit_test(test_start_gate test_start_gate.cpp)
 
 # The executables as a user runs them: exit codes, one-line errors, reports.

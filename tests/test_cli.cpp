@@ -169,6 +169,41 @@ TEST_F(Cli, CorpusRejectsBadInputInOneLineWithExitCode2) {
   EXPECT_NE(no_out.err.find("--out"), std::string::npos) << no_out.err;
 }
 
+TEST_F(Cli, SimulatorNamesWhyARunStoppedAndWhoDidNotArrive) {
+  // Robot 2 launches onto robot 1's goal: it never enters, and the run ends at its tick limit,
+  // which leaves room for the late launch (2 x (3 + 4) + 40 + 2).
+  const fs::path onto_goal = write("onto-goal.yaml", R"(map:
+  rows: ["....."]
+robots:
+  - {id: 1, start: [0, 0], goal: [4, 0]}
+  - {id: 2, start: [4, 0], goal: [0, 0], launch_tick: 3}
+)");
+  auto r = run(std::string(MRP_SIM_EXE) + " " + onto_goal.string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("failure  tick limit 56 reached; robot 2 did not arrive: never entered the "
+                       "map at (4,0), goal (0,0)"),
+            std::string::npos)
+      << r.out;
+  // Robot 2 enters but robot 1 parks in its corridor: nothing moves after a few ticks, and the
+  // idle limit ends the run long before the scenario's tick limit.
+  const fs::path corridor = write("corridor.yaml", R"(map:
+  rows: [".........."]
+robots:
+  - {id: 1, start: [0, 0], goal: [5, 0]}
+  - {id: 2, start: [9, 0], goal: [0, 0], launch_tick: 3}
+max_ticks: 1000
+)");
+  r = run(std::string(MRP_SIM_EXE) + " " + corridor.string() + " --quiet --report " +
+          (dir_ / "r.json").string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("failure  no robot moved and no task was done for 81 ticks"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("robot 2 did not arrive: at (6,0), goal (0,0), waited"), std::string::npos)
+      << r.out;
+  EXPECT_LT(nlohmann::json::parse(slurp(dir_ / "r.json"))["final_tick"], 200);
+}
+
 TEST_F(Cli, AgentRejectsUnknownRobot) {
   const auto r = run(std::string(MRP_AGENT_EXE) + " --scenario " MRP_SOURCE_DIR
                                                   "/scenarios/lecture-example.yaml --robot 9");

@@ -1,7 +1,9 @@
 // The judgement of a run (mrp::judgeRun): who arrived, was killed or excused, the costs, the
-// tasks, and success; and its parts, the tasks dead robots made impossible.
+// tasks, and success; and its parts, the tasks dead robots made impossible and the failure text
+// that names what was not done.
 #include <gtest/gtest.h>
 
+#include "mrp/run_failure.hpp"
 #include "mrp/run_verdict.hpp"
 #include "mrp/scenario.hpp"
 
@@ -71,16 +73,21 @@ TEST(JudgeRun, EveryoneArrivedIsASuccessWithTheirCosts) {
   EXPECT_EQ(v.makespan, 4);
 }
 
-TEST(JudgeRun, ARobotShortOfItsGoalFailsTheRunWithTheWatchersReason) {
+TEST(JudgeRun, ARobotShortOfItsGoalFailsTheRunWithTheWatchersReasonAndWhatItWaitedFor) {
   const auto s = corridorWithPocket(
       "  - {id: 1, start: [0, 0], goal: [3, 0]}\n  - {id: 2, start: [6, 0], goal: [5, 0]}\n");
   RunEvidence e;
   e.executed = {{0, 1, 2, 2}, {6, 5, 5, 5}};
-  e.failure = "tick limit 3 reached before every robot arrived";
+  e.failure = "tick limit 3 reached";
   e.tick_limit_reached = true;
+  e.waits[1] = mrp::robotWaits(nlohmann::json{
+      {"waiting_by_reason", {{"occupied", 54}, {"planned there before us", 3}, {"no quorum", 1}}},
+      {"plan_failures", 7}});
   const auto v = judgeRun(s, e);
   EXPECT_FALSE(v.success);
-  EXPECT_EQ(v.failure, e.failure);
+  EXPECT_EQ(v.failure,
+            "tick limit 3 reached; robot 1 did not arrive: at (2,0), goal (3,0), waited 58 ticks "
+            "(occupied 54, planned there before us 3), 7 planning failures");
   EXPECT_EQ(v.robots[0].outcome, RobotOutcome::NotArrived);
   EXPECT_EQ(v.robots[0].arrival_tick, -1);
   EXPECT_EQ(v.arrived, 1);
@@ -183,6 +190,48 @@ TEST(JudgeRun, TasksDoneTwiceOrLostFailTheRunAndImpossibleOnesAreExcused) {
   EXPECT_EQ(v.tasks_lost, 0);
   EXPECT_EQ(v.tasks_done, 1);
   EXPECT_TRUE(v.success);
+}
+
+TEST(JudgeRun, TheFailureNamesTheLostTasksEvenWhenEveryRobotArrived) {
+  const auto s = corridor();  // robots parked at their starts 0, 1, 2; tasks 1 and 2
+  RunEvidence e;
+  e.executed = {{0}, {1}, {2}};
+  e.task_completions = {{2, 1}};
+  e.failure = "no robot moved and no task was done for 81 ticks (since tick 40)";
+  e.tick_limit_reached = true;
+  const auto v = judgeRun(s, e);
+  EXPECT_FALSE(v.success);
+  EXPECT_EQ(v.failure, e.failure + "; tasks lost: 1");
+  EXPECT_EQ(v.failure.find("did not arrive"), std::string::npos);
+}
+
+TEST(JudgeRun, TheFailureNamesALateRobotThatNeverEnteredAndWhatItWaitsFor) {
+  const auto s = corridorWithPocket(
+      "  - {id: 1, start: [0, 0], goal: [3, 0]}\n"
+      "  - {id: 4, start: [3, 0], goal: [6, 0], launch_tick: 2}\n");
+  RunEvidence e;
+  e.executed = {{0, 1, 2, 3, 3},
+                {mrp::kNoCell, mrp::kNoCell, mrp::kNoCell, mrp::kNoCell, mrp::kNoCell}};
+  e.failure = "tick limit 4 reached";
+  e.tick_limit_reached = true;
+  e.waits[4] =
+      mrp::robotWaits(nlohmann::json{{"plan_failures", 128}, {"waiting_for", "robot 1 at (3,0)"}});
+  const auto v = judgeRun(s, e);
+  EXPECT_EQ(v.failure,
+            "tick limit 4 reached; robot 4 did not arrive: never entered the map at (3,0), goal "
+            "(6,0), waits for robot 1 at (3,0), 128 planning failures");
+}
+
+TEST(JudgeRun, TheFailureCountsCollisionsAndTasksDoneTwiceWithoutAWatchersReason) {
+  const auto s = corridor();
+  RunEvidence e;
+  e.executed = {{0, 1}, {1, 0}, {2, 2}};  // robots 1 and 2 swap: a collision
+  e.task_completions = {{1, 1}, {2, 2}};
+  const auto v = judgeRun(s, e);
+  EXPECT_FALSE(v.success);
+  EXPECT_EQ(v.failure.rfind("robot 1 did not arrive", 0), 0u) << v.failure;
+  EXPECT_NE(v.failure.find("; tasks done twice: 2; 1 collisions, the first: "), std::string::npos)
+      << v.failure;
 }
 
 TEST(JudgeRun, OutcomeNamesAreTheReportsStatuses) {

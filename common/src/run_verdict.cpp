@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mrp/distance_table.hpp"
+#include "mrp/run_failure.hpp"
 
 namespace mrp {
 
@@ -151,7 +152,7 @@ RunVerdict judgeRun(const Scenario& scenario, const RunEvidence& e) {
       (e.failure.empty() || e.tick_limit_reached) &&
       v.arrived + v.killed + v.goal_unreachable == static_cast<int>(scenario.robots.size()) &&
       v.conflicts.empty() && v.tasks_lost == 0 && v.tasks_doubled == 0;
-  v.failure = v.success ? "" : e.failure;
+  v.failure = v.success ? "" : describeFailure(scenario, e, v);
   return v;
 }
 

@@ -45,6 +45,16 @@ struct KilledRobot {
   std::vector<Cell> planned_cells;
 };
 
+/// What a robot waited for during the run, from its summary (mrp::robotWaits): the failure
+/// text of a run names it for each robot that did not arrive.
+struct RobotWaits {
+  /// Ticks it could not move, by reason ("occupied", "planned there before us", ...).
+  std::map<std::string, int> ticks_by_reason;
+  int plan_failures = 0;
+  /// What it waits for at the end, e.g. "robot 3 at (4,1)", if its summary says.
+  std::string waiting_for;
+};
+
 struct RunEvidence {
   /// Per robot of the scenario, in its order, from tick 0 (kNoCell: not on the map yet).
   std::vector<Path> executed;
@@ -53,9 +63,12 @@ struct RunEvidence {
   std::map<RobotId, std::vector<Cell>> believed_dead;
   /// How often each task was done.
   std::map<std::uint32_t, int> task_completions;
+  /// What each robot waited for (robots without a summary are left out).
+  std::map<RobotId, RobotWaits> waits;
   /// Why watching the run ended early ("" if it ended with every robot done).
   std::string failure;
-  /// The run was stopped at its tick limit, which alone is no failure.
+  /// The run was stopped at its tick limit or its idle limit (mrp/tick_limit.hpp), which alone
+  /// is no failure.
   bool tick_limit_reached = false;
 };
 
@@ -82,7 +95,9 @@ struct RunVerdict {
   int tasks_doubled = 0;
   std::vector<std::uint32_t> tasks_impossible;  // in the scenario's order
   bool success = false;
-  std::string failure;  // "" on success
+  /// "" on success; otherwise why watching stopped and what was not done, in one line
+  /// (mrp::describeFailure).
+  std::string failure;
 };
 
 /// A run succeeds when every robot arrived, was killed, or was cut off from its goal by dead

@@ -9,8 +9,10 @@
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/partition.hpp"
+#include "mrp/run_failure.hpp"
 #include "mrp/run_verdict.hpp"
 #include "mrp/start_gate.hpp"
+#include "mrp/tick_limit.hpp"
 #include "mrp/trajectory_log.hpp"
 
 namespace mrp::sim {
@@ -42,6 +44,9 @@ class FleetSimulation {
   bool startIfReady(Time now);
   bool watchExecution(Time now);
   bool everyoneDone(int tick) const;
+  /// The tick limit and idle limit of mrp-run (mrp/tick_limit.hpp), from the plans at GO.
+  ProgressWatch progressWatch(int planned_makespan) const;
+  bool limitReached(int tick);
   void finish(SimResult& result);
 
   const Scenario& scenario_;
@@ -66,7 +71,7 @@ class FleetSimulation {
   Time next_poll_{};
   std::map<RobotId, int> killed_;
   std::vector<bool> launched_;
-  int max_ticks_ = 0;
+  std::optional<ProgressWatch> progress_;
   int all_done_since_ = -1;
   std::string failure_;
   bool tick_limit_reached_ = false;
@@ -198,19 +203,7 @@ bool FleetSimulation::startIfReady(Time now) {
     for (const auto& [id, p] : seen_by_runner_)
       if (const TimedPath* plan = p.latestPlan())
         planned_makespan = std::max(planned_makespan, plan->arrivalTick());
-    max_ticks_ = options_.max_ticks > 0 ? options_.max_ticks : scenario_.max_ticks;
-    if (max_ticks_ == 0) {
-      // As mrp-run: every move waits for messages both ways, so loss slows execution.
-      double worst = options_.network.loss;
-      for (const auto& [id, p] : options_.robot_loss)
-        worst = std::max(worst, p);
-      int last_partition_tick = 0;
-      for (const auto& p : partitions_)
-        last_partition_tick = std::max(last_partition_tick, p.to_tick);
-      max_ticks_ =
-          static_cast<int>((2 * planned_makespan + 40 + n()) / ((1 - worst) * (1 - worst))) +
-          last_partition_tick;
-    }
+    progress_.emplace(progressWatch(planned_makespan));
     // GO, a little ahead so every robot hears it before tick 0.
     const Duration step = std::chrono::milliseconds(scenario_.step_ms);
     const Time epoch = now + std::max<Duration>(std::chrono::milliseconds(500), 2 * step);
@@ -278,13 +271,38 @@ bool FleetSimulation::watchExecution(Time now) {
     final_tick_ = tick;
     return true;
   }
-  if (tick > max_ticks_) {
-    failure_ = "tick limit " + std::to_string(max_ticks_) + " reached before every robot arrived";
-    tick_limit_reached_ = true;
-    final_tick_ = tick;
-    return true;
+  return limitReached(tick);
+}
+
+ProgressWatch FleetSimulation::progressWatch(int planned_makespan) const {
+  TickLimitInputs in;
+  in.planned_makespan = planned_makespan;
+  in.link_loss = options_.network.loss;
+  for (const auto& [id, p] : options_.robot_loss)
+    in.link_loss = std::max(in.link_loss, p);
+  in.patience_ticks = options_.patience_ticks;
+  in.partitions = partitions_;
+  in.kills = options_.kills;
+  const int fixed = options_.max_ticks > 0 ? options_.max_ticks : scenario_.max_ticks;
+  return ProgressWatch(scenario_, in, deriveTickLimit(scenario_, in, fixed));
+}
+
+bool FleetSimulation::limitReached(int tick) {
+  std::vector<Cell> cells;
+  for (const RobotSpec& r : scenario_.robots) {
+    const PeerView& p = seen_by_runner_.at(r.id);
+    cells.push_back(p.has_state ? p.cell : kNoCell);
   }
-  return false;
+  int done = 0;
+  for (const auto& [task, times] : completions_)
+    done += times;
+  progress_->observe(tick, cells, done);
+  const StopCause cause = progress_->stopCause(tick);
+  if (cause == StopCause::None) return false;
+  failure_ = progress_->describe(cause, tick);
+  tick_limit_reached_ = true;
+  final_tick_ = tick;
+  return true;
 }
 
 bool FleetSimulation::runnerPoll(Time now) {
@@ -366,6 +384,7 @@ void FleetSimulation::finish(SimResult& result) {
     if (!summaries_[k].is_object()) summaries_[k] = nlohmann::json::object();  // never launched
     for (const auto& c : summaries_[k].value("dead_cells", nlohmann::json::array()))
       evidence.believed_dead[scenario_.robots[k].id].push_back(c.get<Cell>());
+    evidence.waits[scenario_.robots[k].id] = robotWaits(summaries_[k]);
   }
   evidence.task_completions = completions_;
   evidence.failure = failure_;
