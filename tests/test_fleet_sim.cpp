@@ -8,6 +8,7 @@
 #include <iostream>
 #include <random>
 
+#include "mrp/corpus/hard_instances.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/sim/fleet_sim.hpp"
 #include "random_instances.hpp"
@@ -220,6 +221,32 @@ TEST(FleetSim, MarketNeverDoesATaskTwiceUnderLossAndKills) {
   }
   EXPECT_GT(done, 100);
   reportUnfinished(unfinished, 40);
+}
+
+TEST(FleetSim, TheHardCorpusIsRunSafelyAndAStuckRunEndsAtTheIdleLimit) {
+  // The corpus of mrp/corpus/ (docs/corpus.md) is built to defeat prioritized planning: safety
+  // is asserted; the runs that did not complete are counted and reported (issue 17).
+  std::vector<std::uint64_t> unfinished;
+  int runs = 0;
+  for (const corpus::CorpusFamily family : corpus::allFamilies()) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      const Scenario s = corpus::generateHard(family, seed);
+      const SimResult r = sim::simulateFleet(s, networkOptions(seed));
+      expectSafe(r, s, seed);
+      ++runs;
+      if (!r.success()) unfinished.push_back(100 * static_cast<std::uint64_t>(family) + seed);
+      // Stopped while stuck, the run ends at the idle limit or the tick limit, and says which.
+      const bool stopped =
+          r.final_tick > 0 && r.verdict.arrived < static_cast<int>(s.robots.size());
+      if (stopped) {
+        EXPECT_TRUE(r.verdict.failure.rfind("no robot moved", 0) == 0 ||
+                    r.verdict.failure.rfind("tick limit", 0) == 0)
+            << s.name << ": " << r.verdict.failure;
+      }
+    }
+  }
+  std::cout << "(family * 100 + seed) ";
+  reportUnfinished(unfinished, runs);
 }
 
 TEST(FleetSim, ASeedReplaysExactly) {
