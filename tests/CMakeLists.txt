@@ -32,6 +32,7 @@ mrp_unit_test(test_rpp test_rpp.cpp random_instances.cpp)
 mrp_unit_test(test_central_planner test_central_planner.cpp random_instances.cpp)
 mrp_unit_test(test_agent_core test_agent_core.cpp)
 mrp_unit_test(test_deadlock test_deadlock.cpp)
+mrp_unit_test(test_corpus test_corpus.cpp random_instances.cpp)
 
 # The fleet's protocol in one process: agent cores over a simulated network (label sim).
 add_executable(test_fleet_sim test_fleet_sim.cpp random_instances.cpp)
@@ -40,6 +41,7 @@ gtest_discover_tests(test_fleet_sim DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim T
 add_dependencies(mrp_unit_tests test_fleet_sim)
 mrp_unit_test(test_run_verdict test_run_verdict.cpp)
 mrp_unit_test(test_run_settings test_run_settings.cpp)
+mrp_unit_test(test_tick_limit test_tick_limit.cpp)
 mrp_unit_test(test_start_gate test_start_gate.cpp)
 
 # The executables as a user runs them: exit codes, one-line errors, reports.
@@ -49,9 +51,11 @@ target_compile_definitions(test_cli PRIVATE
   MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MRP_PLAN_EXE="$<TARGET_FILE:mrp-plan>"
   MRP_BENCH_EXE="$<TARGET_FILE:mrp-bench>"
+  MRP_CORPUS_EXE="$<TARGET_FILE:mrp-corpus>"
+  MRP_SIM_EXE="$<TARGET_FILE:mrp-sim>"
   MRP_AGENT_EXE="$<TARGET_FILE:robot_agent>"
   MRP_COORDINATOR_EXE="$<TARGET_FILE:coordinator>")
-add_dependencies(test_cli mrp-plan mrp-bench robot_agent coordinator)
+add_dependencies(test_cli mrp-plan mrp-bench mrp-corpus mrp-sim robot_agent coordinator)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # Multi-process runs over DDS: each test uses its own domain id, so they may run in parallel.
