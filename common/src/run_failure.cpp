@@ -81,8 +81,16 @@ RobotWaits robotWaits(const nlohmann::json& summary) {
     if (ticks.is_number_integer()) w.ticks_by_reason[reason] = ticks.get<int>();
   if (const auto f = summary.find("plan_failures"); f != summary.end() && f->is_number_integer())
     w.plan_failures = f->get<int>();
-  if (const auto f = summary.find("waiting_for"); f != summary.end() && f->is_string())
-    w.waiting_for = f->get<std::string>();
+  // The agent's last wait: {"robot", "cell", "reason", "ticks"} (null when it waits for nothing).
+  if (const auto f = summary.find("waiting_for"); f != summary.end() && f->is_object()) {
+    w.waiting_for = "'" + f->value("reason", std::string("?")) + "'";
+    if (f->value("reason", std::string()) == "occupied" ||
+        f->value("reason", std::string()) == "planned there before us" ||
+        f->value("reason", std::string()) == "where a dead robot may be")
+      w.waiting_for = "robot " + std::to_string(f->value("robot", 0)) + " (" +
+                      f->value("reason", std::string()) + ")";
+    w.waiting_for += " for " + std::to_string(f->value("ticks", 0)) + " ticks";
+  }
   return w;
 }
 

@@ -181,16 +181,24 @@ void AgentCore::enterAfterRepair(const JointRepair::Order& order, int now) {
     replan_after_repair_ = true;  // by the usual rules, next time
     return;
   }
+  const std::uint32_t version = proposeJoint(TimedPath{anchor, r.path});
+  outbox_.event("planned our entry around joint repair paths: plan " + std::to_string(version));
+}
+
+std::uint32_t AgentCore::proposeJoint(TimedPath path) {
+  // The other members' plans we hold are the ones the repair replaces: no reason to replan
+  // until their repaired ones arrive.
   repair_stale_.clear();
   for (const PeerView& p : peers_.all())
     if (p.alive) repair_stale_[p.id] = p.latestVersion();
   plans_.setBasis(peers_.higherPriorityVersions());
-  const OwnPlan& p = plans_.propose(OwnPlan{self_.id, priority_, 0, TimedPath{anchor, r.path}});
+  const OwnPlan& p = plans_.propose(OwnPlan{self_.id, priority_, 0, std::move(path)});
   joint_version_ = p.version;
+  progress_.blocked_ticks = 0;
   ++stats_.repairs_adopted;
-  outbox_.event("planned our entry around joint repair paths: plan " + std::to_string(p.version));
   publishReservation(p);
   news_ = true;
+  return p.version;
 }
 
 std::vector<RepairAgent> AgentCore::repairAgents() const {
@@ -279,21 +287,9 @@ void AgentCore::adoptRepair(const JointRepair::Order& order, int now) {
     outbox_.event("joint repair path does not start where we stand: not adopted");
     return;
   }
-  // The other members' plans we hold are the ones the repair replaces: no reason to replan
-  // until their repaired ones arrive.
-  repair_stale_.clear();
-  for (const PeerView& p : peers_.all())
-    if (p.alive) repair_stale_[p.id] = p.latestVersion();
-  plans_.setBasis(peers_.higherPriorityVersions());
-  const OwnPlan& p =
-      plans_.propose(OwnPlan{self_.id, priority_, 0, TimedPath{order.first_tick, cells}});
-  joint_version_ = p.version;
-  progress_.blocked_ticks = 0;
-  ++stats_.repairs_adopted;
-  outbox_.event("adopted joint repair plan " + std::to_string(p.version) + " at tick " +
+  const std::uint32_t version = proposeJoint(TimedPath{order.first_tick, cells});
+  outbox_.event("adopted joint repair plan " + std::to_string(version) + " at tick " +
                 std::to_string(now));
-  publishReservation(p);
-  news_ = true;
 }
 
 }  // namespace mrp::agent

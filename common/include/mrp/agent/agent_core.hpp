@@ -160,6 +160,8 @@ class AgentCore {
   void endRepairWithoutPlan(Time t);
   void adoptRepair(const JointRepair::Order& order, int now);
   void enterAfterRepair(const JointRepair::Order& order, int now);
+  /// Proposes and publishes a repair's path as our newest plan; its version.
+  std::uint32_t proposeJoint(TimedPath path);
   std::vector<RepairAgent> repairAgents() const;
   bool preStartStuck(Time t) const;
   /// Steps from `from` to `target` (exact to the goal; Manhattan to a waypoint).
