@@ -223,30 +223,20 @@ TEST(FleetSim, MarketNeverDoesATaskTwiceUnderLossAndKills) {
   reportUnfinished(unfinished, 40);
 }
 
-TEST(FleetSim, TheHardCorpusIsRunSafelyAndAStuckRunEndsAtTheIdleLimit) {
-  // The corpus of mrp/corpus/ (docs/corpus.md) is built to defeat prioritized planning: safety
-  // is asserted; the runs that did not complete are counted and reported (issue 17).
-  std::vector<std::uint64_t> unfinished;
-  int runs = 0;
+TEST(FleetSim, EveryInstanceOfTheHardCorpusCompletes) {
+  // The corpus of mrp/corpus/ (docs/corpus.md) is built to defeat prioritized planning: rings of
+  // corridors, dead ends, doors, aisles, head-on swaps, late robots, tasks released over time.
+  // Every instance of seeds 1 to 6 is solvable; with deadlock detection and joint repair
+  // (docs/design.md section 10) the fleet completes each, safely (13 of these 42 did not
+  // complete without it).
   for (const corpus::CorpusFamily family : corpus::allFamilies()) {
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
       const Scenario s = corpus::generateHard(family, seed);
       const SimResult r = sim::simulateFleet(s, networkOptions(seed));
       expectSafe(r, s, seed);
-      ++runs;
-      if (!r.success()) unfinished.push_back(100 * static_cast<std::uint64_t>(family) + seed);
-      // Stopped while stuck, the run ends at the idle limit or the tick limit, and says which.
-      const bool stopped =
-          r.final_tick > 0 && r.verdict.arrived < static_cast<int>(s.robots.size());
-      if (stopped) {
-        EXPECT_TRUE(r.verdict.failure.rfind("no robot moved", 0) == 0 ||
-                    r.verdict.failure.rfind("tick limit", 0) == 0)
-            << s.name << ": " << r.verdict.failure;
-      }
+      EXPECT_TRUE(r.success()) << s.name << ": " << r.verdict.failure;
     }
   }
-  std::cout << "(family * 100 + seed) ";
-  reportUnfinished(unfinished, runs);
 }
 
 TEST(FleetSim, ASeedReplaysExactly) {
