@@ -180,8 +180,9 @@ robots:
 )");
   auto r = run(std::string(MRP_SIM_EXE) + " " + onto_goal.string() + " --quiet");
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("failure  tick limit 56 reached; robot 2 did not arrive: never entered the "
-                       "map at (4,0), goal (0,0)"),
+  // (Robot 1 steps off robot 2's start in a joint repair, so it does not arrive either.)
+  EXPECT_NE(r.out.find("failure  tick limit 56 reached; "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("robot 2 did not arrive: never entered the map at (4,0), goal (0,0)"),
             std::string::npos)
       << r.out;
   // Robot 2 enters but robot 1 parks in its corridor: nothing moves after a few ticks, and the
