@@ -14,4 +14,9 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRP_WERROR=ON \
   -DMRP_SANITIZE=address,undefined
 cmake --build "$build_dir" -j "$jobs" --target mrp_unit_tests
-ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -L '^(unit|sim)$' --no-tests=error "$@"
+# Two long randomized oracle checks are left out (the plain build runs them): sanitized, the
+# CBS-against-joint-A* one alone took about 15 minutes on 2 cores; faster tests cover the same
+# code under the sanitizers.
+slow='^(Cbs\.MatchesJointAStarOnRandomTinyInstances|LacamStar\.ImprovesTheFirstSolution)$'
+ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -L '^(unit|sim)$' -E "$slow" \
+  --no-tests=error "$@"
