@@ -191,6 +191,8 @@ TEST_F(Repair, TheResolverGivesUpToARepairLedByASmallerId) {
   again.start({1, 2, 3}, t0);
   again.receive(freeze(1, 7, {1, 2, 3}), t0);  // we hold still for robot 1's repair now
   EXPECT_EQ(again.gather(peers_, t0), JointRepair::Gather::Abort);
+  EXPECT_EQ(again.release().id, (RepairId{2, 1}));
+  EXPECT_EQ(again.frozenFor(), (RepairId{1, 7})) << "our release does not end robot 1's repair";
 }
 
 Grid gridOf(const std::vector<std::string>& rows) {

@@ -92,8 +92,9 @@ RepairMsg JointRepair::release() {
   RepairMsg m;
   m.kind = RepairKind::Release;
   m.id = leading_;
+  // We may hold still for a repair led by a smaller id by now: that one stands.
+  if (frozen_for_ == leading_) frozen_for_ = {};
   leading_ = {};
-  frozen_for_ = {};
   return m;
 }
 
