@@ -107,6 +107,12 @@ foreach(seed RANGE 1 10)
                    --mrp-run $<TARGET_FILE:mrp-run> --seed ${seed} --quick --timeout 240)
   set_tests_properties(soak_ci_${seed} PROPERTIES LABELS integration TIMEOUT 300)
 endforeach()
+# The hard corpus with real processes (docs/corpus.md): instances that need a joint repair.
+add_test(NAME corpus_processes
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_corpus_processes.py
+                 --mrp-corpus $<TARGET_FILE:mrp-corpus> --mrp-run $<TARGET_FILE:mrp-run>
+                 head-on-swap:3 corridor-ring:2 late-joiners:6 doors:3)
+set_tests_properties(corpus_processes PROPERTIES LABELS integration TIMEOUT 900)
 foreach(first RANGE 1 91 10)
   math(EXPR last "${first} + 9")
   add_test(NAME soak_${first}_${last} CONFIGURATIONS soak
