@@ -214,12 +214,14 @@ TEST(JudgeRun, TheFailureNamesALateRobotThatNeverEnteredAndWhatItWaitsFor) {
                 {mrp::kNoCell, mrp::kNoCell, mrp::kNoCell, mrp::kNoCell, mrp::kNoCell}};
   e.failure = "tick limit 4 reached";
   e.tick_limit_reached = true;
-  e.waits[4] =
-      mrp::robotWaits(nlohmann::json{{"plan_failures", 128}, {"waiting_for", "robot 1 at (3,0)"}});
+  // The agent's summary reports its last wait as the core's WaitInfo.
+  e.waits[4] = mrp::robotWaits(nlohmann::json{
+      {"plan_failures", 128},
+      {"waiting_for", {{"robot", 1}, {"cell", 3}, {"reason", "occupied"}, {"ticks", 12}}}});
   const auto v = judgeRun(s, e);
   EXPECT_EQ(v.failure,
             "tick limit 4 reached; robot 4 did not arrive: never entered the map at (3,0), goal "
-            "(6,0), waits for robot 1 at (3,0), 128 planning failures");
+            "(6,0), waits for robot 1 (occupied) for 12 ticks, 128 planning failures");
 }
 
 TEST(JudgeRun, TheFailureCountsCollisionsAndTasksDoneTwiceWithoutAWatchersReason) {
