@@ -19,8 +19,8 @@ bool recordReservation(PeerView& peer, const ReservationMsg& r,
                        std::size_t max_versions = kMaxKeptVersions);
 
 struct StateUpdate {
-  bool accepted = false;       // false: older than the state already held
-  bool plans_dropped = false;  // plans older than the one now executed were forgotten
+  bool accepted = false;          // false: older than the state already held
+  bool plans_dropped = false;     // plans older than the one now executed were forgotten
   bool progress_changed = false;  // another executed plan or step than before
 };
 
