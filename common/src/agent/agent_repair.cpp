@@ -192,6 +192,9 @@ std::uint32_t AgentCore::proposeJoint(TimedPath path) {
   for (const PeerView& p : peers_.all())
     if (p.alive) repair_stale_[p.id] = p.latestVersion();
   plans_.setBasis(peers_.higherPriorityVersions());
+  // Made for the behaviour's current cells (it goes to the first; the rest is planned once the
+  // path is walked, by the check of a plan that ends short of the goal).
+  planned_waypoints_ = behaviour_->waypoints();
   const OwnPlan& p = plans_.propose(OwnPlan{self_.id, priority_, 0, std::move(path)});
   joint_version_ = p.version;
   progress_.blocked_ticks = 0;
