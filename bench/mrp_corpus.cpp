@@ -14,6 +14,7 @@
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/movingai.hpp"
+#include "mrp/parse_command_line.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/scenario_writer.hpp"
 
@@ -177,12 +178,6 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1.01, 100.0))
       ->capture_default_str();
   app.add_flag("--quiet", opt.quiet, "No line per instance on stderr");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
   return mrp::guardedMain([&] { return run(opt); });
 }

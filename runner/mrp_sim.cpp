@@ -9,6 +9,7 @@
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/log_level_option.hpp"
+#include "mrp/parse_command_line.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/sim/fleet_sim.hpp"
 #include "mrp/svg_writer.hpp"
@@ -127,12 +128,6 @@ int main(int argc, char** argv) {
   app.add_option("--svg", r.svg_file, "Write an animated SVG of the executed paths here");
   app.add_flag("--quiet", r.quiet, "No progress output");
   mrp::addLogLevelOption(app, "mrp-sim");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
   return mrp::guardedMain([&] { return run(opt); });
 }

@@ -83,12 +83,13 @@ RobotWaits robotWaits(const nlohmann::json& summary) {
     w.plan_failures = f->get<int>();
   // The agent's last wait: {"robot", "cell", "reason", "ticks"} (null when it waits for nothing).
   if (const auto f = summary.find("waiting_for"); f != summary.end() && f->is_object()) {
-    w.waiting_for = "'" + f->value("reason", std::string("?")) + "'";
-    if (f->value("reason", std::string()) == "occupied" ||
-        f->value("reason", std::string()) == "planned there before us" ||
-        f->value("reason", std::string()) == "where a dead robot may be")
-      w.waiting_for = "robot " + std::to_string(f->value("robot", 0)) + " (" +
-                      f->value("reason", std::string()) + ")";
+    const std::string reason = f->value("reason", std::string("?"));
+    // The reasons that name the robot in the way (mrp::waitsOnARobot, as toString spells them).
+    const bool names_robot = reason == "occupied" || reason == "planned there before us" ||
+                             reason == "where a dead robot may be";
+    w.waiting_for = names_robot
+                        ? "robot " + std::to_string(f->value("robot", 0)) + " (" + reason + ")"
+                        : "'" + reason + "'";
     w.waiting_for += " for " + std::to_string(f->value("ticks", 0)) + " ticks";
   }
   return w;
