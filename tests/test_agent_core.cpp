@@ -151,13 +151,13 @@ TEST(ExecutionGateTest, AMoveWaitsForPrecedenceAndPlannedWaitsCostNoTime) {
   // blocked while the leader is reported in 2.
   EXPECT_FALSE(tryAdvance(progress, own, 3, {&leader}, 2, false, block));
   ASSERT_TRUE(block);
-  EXPECT_EQ(block->reason, "occupied");
+  EXPECT_EQ(block->reason(), "occupied");
   EXPECT_EQ(progress.step, 2);
   leader.step_index = 2;
   leader.cell = 3;
   leader.setSeen({{1, SeenOf{1, 1, 2}}});
   EXPECT_FALSE(tryAdvance(progress, own, 3, {&leader}, 2, true, block));  // the tick is over
-  EXPECT_EQ(block->reason, "late: the tick was over");
+  EXPECT_EQ(block->reason(), "late: the tick was over");
   EXPECT_TRUE(tryAdvance(progress, own, 3, {&leader}, 2, false, block));
   EXPECT_EQ(progress.cell, 2);
 }
@@ -175,7 +175,7 @@ TEST(ExecutionGateTest, ALateRobotEntersItsStartOnlyWhenNobodyIsThere) {
   std::optional<MoveBlock> block;
   EXPECT_FALSE(tryAdvance(progress, own, 3, {&other}, 2, false, block));  // before its tick
   EXPECT_FALSE(tryAdvance(progress, own, 4, {&other}, 2, false, block));
-  EXPECT_EQ(block->reason, "occupied");
+  EXPECT_EQ(block->reason(), "occupied");
   other.cell = 7;
   EXPECT_TRUE(tryAdvance(progress, own, 4, {&other}, 2, false, block));
   EXPECT_TRUE(progress.entered);

@@ -151,7 +151,7 @@ TEST(Fencing, MinorityDoesNotMove) {
   b.alive = false;
   const auto block = progressUnconfirmed(me, 1, {&a, &b}, 5);  // 2 of 5
   ASSERT_TRUE(block);
-  EXPECT_EQ(block->reason, "no quorum");
+  EXPECT_EQ(block->reason(), "no quorum");
 }
 
 }  // namespace

@@ -116,7 +116,7 @@ const char* toString(WaitReason reason) {
     case WaitReason::NoQuorum:
       return "no quorum";
     case WaitReason::Late:
-      return "late";
+      return "late: the tick was over";
     case WaitReason::Acknowledging:
       return "new plan not yet acknowledged";
     case WaitReason::NoPlan:
@@ -132,11 +132,10 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
   const Cell target = own.path.cells[static_cast<std::size_t>(step)];
   const int my_start = own.path.first_tick + step;
   for (const PeerView* peer : peers) {
-    if (peer->cell == target) return MoveBlock{peer->id, "occupied", WaitReason::Occupied};
+    if (peer->cell == target) return MoveBlock{peer->id, WaitReason::Occupied};
     if (!peer->alive) {
       for (const Cell c : peer->deadCells()) {
-        if (c == target)
-          return MoveBlock{peer->id, "where a dead robot may be", WaitReason::DeadCell};
+        if (c == target) return MoveBlock{peer->id, WaitReason::DeadCell};
       }
       continue;  // its remaining plan will never be executed
     }
@@ -150,8 +149,7 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
             their_start < my_start || (their_start == my_start && peer->priority < own.priority);
         if (!theirs_first) return;
         const bool finished = executing && peer->step_index > v.last_step;
-        if (!finished)
-          block = MoveBlock{peer->id, "planned there before us", WaitReason::Precedence};
+        if (!finished) block = MoveBlock{peer->id, WaitReason::Precedence};
       });
       if (block) return block;
     }
@@ -169,10 +167,10 @@ std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
     const SeenOf* seen = peer->seenOf(own.id);
     if (seen == nullptr || seen->executing_version != own.version ||
         seen->step_index < step - 1 - kUnconfirmedSteps) {
-      return MoveBlock{peer->id, "progress not confirmed", WaitReason::Unconfirmed};
+      return MoveBlock{peer->id, WaitReason::Unconfirmed};
     }
   }
-  if (2 * heard <= fleet_size) return MoveBlock{0, "no quorum", WaitReason::NoQuorum};
+  if (2 * heard <= fleet_size) return MoveBlock{0, WaitReason::NoQuorum};
   return std::nullopt;
 }
 

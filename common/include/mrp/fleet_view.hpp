@@ -198,8 +198,8 @@ struct OwnPlan {
 /// Why a move is not allowed now, for logs and statistics.
 struct MoveBlock {
   RobotId peer = 0;
-  std::string reason;
   WaitReason kind = WaitReason::None;
+  std::string reason() const { return toString(kind); }
 };
 
 /// The precedence rule of docs/design.md section 4 (after Honig et al., RA-L 2019) for entering

@@ -263,8 +263,7 @@ bool AgentCore::executeTick(int tick, Time now) {
   bool moved = false;
   if (repair_.frozen()) {
     // Held still for a joint repair: its resolver plans from where we stand.
-    block = MoveBlock{repair_.frozenFor().resolver, "held still for a joint repair",
-                      WaitReason::Frozen};
+    block = MoveBlock{repair_.frozenFor().resolver, WaitReason::Frozen};
     finishTick(tick, block, now);
     return true;
   }
@@ -280,13 +279,13 @@ bool AgentCore::executeTick(int tick, Time now) {
 void AgentCore::finishTick(int tick, const std::optional<MoveBlock>& block, Time now) {
   if (block || plans_.pending()) {
     ++stats_.waiting_ticks;
-    ++stats_.waiting_by_reason[block ? block->reason : "new plan not yet acknowledged"];
+    ++stats_.waiting_by_reason[block ? block->reason() : toString(WaitReason::Acknowledging)];
     if (block) ++progress_.blocked_ticks;
   } else {
     progress_.blocked_ticks = 0;
   }
   // Whom we wait for in our next cell, and which plan of theirs we saw then (replanDue).
-  if (block && block->reason == "occupied") {
+  if (block && block->kind == WaitReason::Occupied) {
     if (!progress_.occupied_by || progress_.occupied_by->first != block->peer) {
       const PeerView* p = peers_.find(block->peer);
       progress_.occupied_by = {block->peer, p == nullptr ? 0u : p->latestVersion()};

@@ -11,7 +11,7 @@ bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
   // What keeps us from entering path.cells[step] now (precedence, unconfirmed progress).
   const auto blockedAt = [&](int step) {
     if (late) {
-      block = MoveBlock{0, "late: the tick was over", WaitReason::Late};
+      block = MoveBlock{0, WaitReason::Late};
     } else {
       block = moveBlockedBy(plan, step, peers);
       if (!block) block = progressUnconfirmed(plan, step, peers, fleet_size);
