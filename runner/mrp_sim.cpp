@@ -22,6 +22,7 @@ struct Options {
   mrp::runner::RunOptions run;
   double min_delay_ms = 0.2;
   double max_delay_ms = 3.0;
+  double discovery_ms = 1000.0;
 };
 
 /// The simulator's settings of a run as mrp-run resolves it.
@@ -36,6 +37,8 @@ mrp::sim::SimOptions simOptions(const mrp::runner::ResolvedRun& run, const Optio
       std::chrono::microseconds(static_cast<std::int64_t>(opt.max_delay_ms * 1000));
   if (o.network.max_delay < o.network.min_delay)
     throw mrp::InputError("--max-delay-ms: smaller than --min-delay-ms");
+  o.network.discovery =
+      std::chrono::microseconds(static_cast<std::int64_t>(opt.discovery_ms * 1000));
   // The agents' heartbeat period (mrp/dds/participant.hpp).
   o.network.repair = std::chrono::milliseconds(std::max(50, run.settings.step_ms));
   o.kills = run.kills;
@@ -123,6 +126,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-delay-ms", opt.max_delay_ms, "Largest one-way delay of a sample")
       ->check(CLI::Range(0.0, 10000.0))
+      ->capture_default_str();
+  app.add_option("--discovery-ms", opt.discovery_ms,
+                 "Each pair of processes hears nothing of each other until a time drawn in "
+                 "[0, this] after the later one started (DDS discovery)")
+      ->check(CLI::Range(0.0, 60000.0))
       ->capture_default_str();
   app.add_option("--report", r.report_file, "Write the JSON report here");
   app.add_option("--svg", r.svg_file, "Write an animated SVG of the executed paths here");

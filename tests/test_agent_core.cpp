@@ -182,6 +182,98 @@ TEST(ExecutionGateTest, ALateRobotEntersItsStartOnlyWhenNobodyIsThere) {
   EXPECT_EQ(progress.cell, 5);
 }
 
+TEST(ExecutionGateTest, NoMoveWhileAPeerExecutesAPlanWeHaveNotReceived) {
+  // The peer switched to version 2 before it heard us (we joined late); we hold only its
+  // state. Where version 2 goes we do not know, so no cell is safe to enter.
+  const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1}}};
+  PeerView other;
+  other.id = 2;
+  other.has_state = true;
+  other.cell = 3;
+  other.executing_version = 2;
+  other.step_index = 0;
+  other.setSeen({{1, SeenOf{1, 1, 0}}});
+  Progress progress;
+  progress.cell = 0;
+  std::optional<MoveBlock> block;
+  EXPECT_FALSE(tryAdvance(progress, own, 1, {&other}, 2, false, block));
+  ASSERT_TRUE(block);
+  EXPECT_EQ(block->kind, WaitReason::PlanUnknown);
+  EXPECT_EQ(block->peer, 2u);
+  other.plans[2] = TimedPath{0, {3, 4}};  // it arrives: it goes the other way
+  EXPECT_TRUE(tryAdvance(progress, own, 1, {&other}, 2, false, block));
+  EXPECT_EQ(progress.cell, 1);
+}
+
+/// A fleet of three on an open 6 x 2 grid; robot 3 joins late at (5, 0), bound for (1, 0).
+class LateJoiner : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scenario_.grid = Grid(6, 2, std::vector<std::uint8_t>(12, 1));
+    scenario_.robots = {{1, {0, 0}, {0, 1}}, {2, {1, 0}, {3, 0}}, {3, {5, 0}, {1, 0}}};
+    scenario_.robots[2].launch_tick = 3;
+    scenario_.step_ms = 100;
+    AgentOptions o;
+    o.plan_time_limit_s = 0.0;
+    o.join_late = true;
+    late_ = std::make_unique<AgentCore>(scenario_, 3, o, t0);
+    late_->receive(ControlMsg{ControlCommand::Go, unixMs(t0)}, {100, false}, t0);
+  }
+
+  /// Robot `id`'s state at tick 2, executing version 1 of a plan it parks on in `cell`.
+  void hear(RobotId id, Cell cell, bool with_plan) {
+    if (with_plan) {
+      ReservationMsg r;
+      r.robot = id;
+      r.priority = 0;
+      r.plan_version = 1;
+      r.first_tick = 0;
+      r.cells = {cell};
+      late_->receive(r, {id, false}, now_);
+    }
+    late_->receive(state(id, 2, cell, {{3, SeenOf{}}}, 1, 0), {id, false}, now_);
+  }
+
+  void stepTo(Time t) {
+    for (; now_ < t; now_ += milliseconds(5)) {
+      late_->step(now_);
+      late_->takeOutput();
+    }
+  }
+
+  Scenario scenario_;
+  std::unique_ptr<AgentCore> late_;
+  Time now_ = t0 + milliseconds(250);
+};
+
+TEST_F(LateJoiner, PlansOnlyOnceItKnowsWhereEveryOtherRobotIs) {
+  // Robot 1 and we make a majority of three, but robot 2 may be anywhere.
+  hear(1, 6, true);
+  stepTo(now_ + milliseconds(300));
+  EXPECT_FALSE(late_->plans().hasPlan());
+  hear(2, 3, false);  // its state, not yet its plan
+  stepTo(now_ + milliseconds(300));
+  EXPECT_FALSE(late_->plans().hasPlan());
+  hear(2, 3, true);
+  stepTo(now_ + milliseconds(300));
+  EXPECT_TRUE(late_->plans().hasPlan());
+}
+
+TEST_F(LateJoiner, ARobotReportedDeadBeforeWeHeardItIsPlannedAround) {
+  hear(1, 6, true);
+  DeadReportMsg report;
+  report.reporter = 1;
+  report.dead = {{2, 1, SeenOf{1, 1, 0}, {3}}};
+  late_->receive(report, {1, false}, now_);
+  EXPECT_FALSE(late_->peers().find(2)->alive);
+  stepTo(now_ + milliseconds(300));
+  ASSERT_TRUE(late_->plans().hasPlan());
+  // Its reported cell 3, on the straight way, is closed for ever: we go round by row 1.
+  const TimedPath& path = late_->plans().newest()->path;
+  for (const Cell c : path.cells)
+    EXPECT_NE(c, 3);
+}
+
 TEST(ReservationBuilderTest, PlansAboveTheDeadAndLowerStartsAreReserved) {
   const Grid grid(5, 1, std::vector<std::uint8_t>(5, 1));
   const FleetIds fleet({1, 2, 3, 4});

@@ -11,6 +11,7 @@
 #include "mrp/corpus/hard_instances.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/sim/fleet_sim.hpp"
+#include "mrp/sim/sim_network.hpp"
 #include "random_instances.hpp"
 
 namespace mrp {
@@ -55,6 +56,10 @@ SimOptions networkOptions(std::uint64_t seed, double loss = 0.0) {
   o.network.max_delay =
       std::chrono::microseconds(std::uniform_int_distribution<std::int64_t>(500, 30000)(rng));
   o.network.repair = std::chrono::milliseconds(200);
+  // Each pair of processes discovers the other in its own time: a late joiner hears the fleet
+  // robot by robot.
+  o.network.discovery =
+      std::chrono::milliseconds(std::uniform_int_distribution<std::int64_t>(0, 2000)(rng));
   return o;
 }
 
@@ -110,6 +115,48 @@ void reportUnfinished(const std::vector<std::uint64_t>& seeds, int runs) {
 void expectSuccess(const SimResult& r, const Scenario& s, std::uint64_t seed) {
   EXPECT_EQ(r.verdict.conflicts.size(), 0u) << "seed " << seed << ": " << describe(r, s);
   EXPECT_TRUE(r.success()) << "seed " << seed << ": " << r.verdict.failure << " " << describe(r, s);
+}
+
+TEST(SimNetwork, ALateJoinerHearsAWriterOnlyAfterDiscoveringItAndThenItsLatestSample) {
+  // Endpoint 0 writes three states of one key; endpoint 2 joins after them. It gets the latest
+  // only, at its own discovery of endpoint 0: spread over [0, 2 s] across seeds.
+  Duration earliest = Duration::max(), latest = Duration::min();
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    sim::NetworkOptions o;
+    o.discovery = std::chrono::seconds(2);
+    o.repair = std::chrono::milliseconds(100);
+    o.seed = seed;
+    sim::SimNetwork net(3, o);
+    const Time t0 = Time(std::chrono::seconds(1000));
+    net.join(0, t0);
+    net.join(1, t0);
+    const Time written = t0 + std::chrono::seconds(3);  // 0 and 1 know each other by then
+    for (int tick = 0; tick < 3; ++tick) {
+      agent::StateMsg s;
+      s.robot = 1;
+      s.tick = tick;
+      net.send(0, s, written + std::chrono::milliseconds(10 * tick));
+    }
+    const Time joined = written + std::chrono::milliseconds(300);
+    net.join(2, joined);
+    std::vector<int> at_1, at_2;
+    Time first_at_2 = Time::max();
+    net.deliverDue(
+        joined + std::chrono::seconds(10),
+        [&](int to, const agent::Message& m, const agent::Sender&, Time at) {
+          (to == 1 ? at_1 : at_2).push_back(std::get<agent::StateMsg>(m).tick);
+          if (to == 2) first_at_2 = std::min(first_at_2, at);
+        },
+        [](int, std::uint64_t, Time) {});
+    EXPECT_EQ(at_1, (std::vector<int>{0, 1, 2})) << "seed " << seed;
+    EXPECT_EQ(at_2, (std::vector<int>{2})) << "seed " << seed;
+    EXPECT_GT(net.stats().undiscovered, 0) << "seed " << seed;
+    earliest = std::min(earliest, first_at_2 - joined);
+    latest = std::max(latest, first_at_2 - joined);
+  }
+  EXPECT_LT(earliest, std::chrono::milliseconds(500));
+  EXPECT_GT(latest, std::chrono::milliseconds(1000));
+  EXPECT_LT(latest, std::chrono::milliseconds(2500));  // discovery, one heartbeat, round trip
 }
 
 TEST(FleetSim, FaultFreeFleetConvergesToTheInProcessPrioritizedPlan) {
@@ -195,6 +242,24 @@ TEST(FleetSim, LateRobotsEnterTheirStartOnlyWhenItIsSafe) {
   }
   EXPECT_GT(entered, 60);
   reportUnfinished(unfinished, 40);
+}
+
+TEST(FleetSim, LateJoinersNeverCollideWhileTheyDiscoverTheFleetRobotByRobot) {
+  // A late robot hears a majority of the fleet before it hears every robot, and may hear a
+  // robot's state before the plan it executes (that robot switched to it before it heard the
+  // late one). Here some late robots start on another's goal (corpus late-joiners). Without
+  // waiting to know every robot, 5 of these 100 runs collided.
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Scenario s = corpus::generateHard(corpus::CorpusFamily::LateJoiners, seed);
+    for (std::uint64_t sim_seed = 1; sim_seed <= 5; ++sim_seed) {
+      SimOptions o = networkOptions(sim_seed);
+      o.network.discovery = std::chrono::milliseconds(1500);
+      const SimResult r = sim::simulateFleet(s, o);
+      expectSafe(r, s, seed * 100 + sim_seed);
+      EXPECT_TRUE(r.success()) << s.name << ", simulator seed " << sim_seed << ": "
+                               << r.verdict.failure;
+    }
+  }
 }
 
 TEST(FleetSim, MarketNeverDoesATaskTwiceUnderLossAndKills) {

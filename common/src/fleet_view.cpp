@@ -123,6 +123,8 @@ const char* toString(WaitReason reason) {
       return "no plan";
     case WaitReason::Frozen:
       return "held still for a joint repair";
+    case WaitReason::PlanUnknown:
+      return "its plan not yet received";
   }
   return "unknown";
 }
@@ -138,6 +140,11 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
         if (c == target) return MoveBlock{peer->id, WaitReason::DeadCell};
       }
       continue;  // its remaining plan will never be executed
+    }
+    // It switched without our acknowledgement (it had not heard us yet: we joined late).
+    if (peer->has_state && peer->executing_version != 0 &&
+        !peer->plans.count(peer->executing_version)) {
+      return MoveBlock{peer->id, WaitReason::PlanUnknown};
     }
     for (const auto& [version, plan] : peer->candidatePlans()) {
       const bool executing = version == peer->executing_version;

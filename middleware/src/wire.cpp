@@ -66,7 +66,7 @@ agent::StateMsg fromWire(const mrp::msg::RobotState& w) {
   m.step_index = w.step_index();
   m.status = enumOf(w.status(), PeerStatus::Stopped);
   m.waiting = {w.waiting().robot_id(), w.waiting().cell(),
-               enumOf(w.waiting().reason(), WaitReason::Frozen), w.waiting().ticks()};
+               enumOf(w.waiting().reason(), WaitReason::PlanUnknown), w.waiting().ticks()};
   m.target = w.target();
   m.frozen_for = {w.repair_resolver(), w.repair_seq()};
   auto seen = std::make_shared<SeenList>();

@@ -80,7 +80,8 @@ enum class WaitReason : std::uint8_t {
   Late,           // the tick was over before we could decide
   Acknowledging,  // a new plan waits for every live peer's acknowledgement
   NoPlan,         // planning failed and we hold no plan
-  Frozen          // held still for a joint repair (mrp/agent/joint_repair.hpp)
+  Frozen,         // held still for a joint repair (mrp/agent/joint_repair.hpp)
+  PlanUnknown     // a robot executes a plan we have not received yet
 };
 
 const char* toString(WaitReason reason);
@@ -206,6 +207,7 @@ struct MoveBlock {
 /// own.path.cells[step]: no peer may be reported in that cell (dead peers also block the next
 /// cell of their plan), and every visit of a peer to it that is planned before ours (by start
 /// tick, then priority) must be reported finished, in every plan the peer may be following.
+/// A live peer reported executing a plan we do not hold may go anywhere: no move until it comes.
 std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
                                        const std::vector<const PeerView*>& peers);
 

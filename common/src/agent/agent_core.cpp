@@ -159,6 +159,12 @@ void AgentCore::onDeadReport(const DeadReportMsg& r, const Sender& from, Time no
     listed.insert(d.robot);
     PeerView& p = peers_.peer(d.robot);
     p.reported_dead[r.reporter] = {d.knowledge, d.cells};
+    // Dead before we ever heard it (we joined late): the reports are all we will learn of it.
+    if (!p.has_state && p.alive) {
+      p.alive = false;
+      outbox_.event("robot " + std::to_string(p.id) + " reported dead before we heard it");
+      behaviour_->peerDead(p.id, peers_.deadCells(progress_.heldCell()), now, outbox_);
+    }
     if (!p.alive) peers_.markChanged(p.id);  // more places where it may be
   }
   for (PeerView& p : peers_.all()) {

@@ -124,8 +124,9 @@ bool AgentCore::replanDue(int now) {
 
 void AgentCore::replanIfNeeded(int now, Time t) {
   if (repairStep(now, t)) return;  // held still for a joint repair
-  // A late robot plans only once it knows the clock: its plan must start in the present.
-  if (options_.join_late && !clock_) return;
+  // A late robot plans only once it knows the clock (its plan must start in the present) and
+  // the fleet: the others did not wait for it, and a quorum heard says nothing of the rest.
+  if (options_.join_late && (!clock_ || (!progress_.entered && !knowsTheFleet()))) return;
   if (followCoordinator(now, t)) return;
   behaviour_->poll(now, t, outbox_);
   if (!plans_.hasPlan() && !behaviour_->readyToPlan(t)) return;  // e.g. the market first
@@ -152,6 +153,15 @@ void AgentCore::replanIfNeeded(int now, Time t) {
   } else if (need) {
     conflict_unresolved_ = true;
   }
+}
+
+bool AgentCore::knowsTheFleet() const {
+  for (const PeerView& p : peers_.all()) {
+    if (!p.alive) continue;  // its dead cells are reserved
+    if (!p.has_state) return false;
+    if (p.executing_version != 0 && !p.plans.count(p.executing_version)) return false;
+  }
+  return true;
 }
 
 bool AgentCore::cutOffFromGoal(const Grid& without_dead, Cell from) const {

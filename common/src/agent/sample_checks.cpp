@@ -43,6 +43,8 @@ std::optional<std::string> checkState(const StateMsg& s, const SampleLimits& lim
   if (s.step_index < -1 || s.step_index >= limits.max_plan_length) return "implausible step";
   if (s.seen && s.seen->entries.size() > limits.robots->size()) return "oversized seen list";
   if (static_cast<int>(s.status) > static_cast<int>(PeerStatus::Stopped)) return "unknown status";
+  if (static_cast<int>(s.waiting.reason) > static_cast<int>(WaitReason::PlanUnknown))
+    return "unknown wait reason";
   return std::nullopt;
 }
 

@@ -21,7 +21,11 @@ SimNetwork::SimNetwork(int endpoints, NetworkOptions options)
       died_at_(static_cast<std::size_t>(endpoints), Time::max()),
       history_(static_cast<std::size_t>(endpoints) * kTopics),
       channel_(static_cast<std::size_t>(endpoints) * kTopics * static_cast<std::size_t>(endpoints),
-               Time::min()) {}
+               Time::min()),
+      discovered_(options.discovery > Duration(0)
+                      ? static_cast<std::size_t>(endpoints) * static_cast<std::size_t>(endpoints)
+                      : 0,
+                  Time::min()) {}
 
 Time SimNetwork::rounded(Time t) const {
   const auto grain = options_.grain.count();
@@ -47,6 +51,13 @@ std::uint64_t SimNetwork::keyOf(const agent::Message& m) const {
 
 void SimNetwork::join(Endpoint e, Time now) {
   alive_[static_cast<std::size_t>(e)] = true;
+  if (!discovered_.empty()) {
+    std::uniform_int_distribution<std::int64_t> after(0, options_.discovery.count());
+    for (Endpoint w = 0; w < endpoints_; ++w) {
+      if (w == e) continue;
+      discoveredAt(w, e) = discoveredAt(e, w) = now + Duration(after(rng_));
+    }
+  }
   // TRANSIENT_LOCAL: the latest sample of every key of every live writer.
   for (Endpoint w = 0; w < endpoints_; ++w) {
     if (w == e || !alive(w)) continue;
@@ -96,7 +107,9 @@ void SimNetwork::transmit(const std::shared_ptr<Sample>& sample, Endpoint to, Ti
   Time at = now;
   for (;;) {
     ++stats_.transmissions;
-    if (link_down_ && link_down_(sample->from, to, at)) {
+    if (!discovered_.empty() && at < discoveredAt(sample->from, to)) {
+      ++stats_.undiscovered;
+    } else if (link_down_ && link_down_(sample->from, to, at)) {
       ++stats_.cut;
     } else if (loss > 0.0 && coin(rng_) < loss) {
       ++stats_.lost;

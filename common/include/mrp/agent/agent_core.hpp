@@ -146,6 +146,9 @@ class AgentCore {
   /// True if the dead robots' cells (closed in `without_dead`) close every way from `from` to
   /// our goal.
   bool cutOffFromGoal(const Grid& without_dead, Cell from) const;
+  /// A late joiner plans and enters only once it knows where every other robot may be: it
+  /// holds each one's state and executing plan, or a report of its death.
+  bool knowsTheFleet() const;
   /// A peer that has waited `patience` / 2 ticks to enter the cell where we stay for good.
   std::optional<RobotId> peerWaitingForOurCell(int now);
   Deadline planDeadline(double seconds) const;

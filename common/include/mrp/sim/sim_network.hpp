@@ -40,6 +40,11 @@ struct NetworkOptions {
   Duration repair = std::chrono::milliseconds(200);
   /// How long a dead writer's liveliness takes to be reported lost.
   Duration liveliness_lease = std::chrono::seconds(1);
+  /// Two endpoints exchange nothing until they have discovered each other: uniform in
+  /// [0, discovery] after the later of them joined, drawn per pair (DDS discovery of each
+  /// remote participant takes its own time). Samples sent before are repaired after it, as on
+  /// a link that was down: a late joiner hears the fleet robot by robot.
+  Duration discovery = Duration(0);
   std::uint64_t seed = 1;
 };
 
@@ -50,9 +55,10 @@ struct NetworkStats {
   std::int64_t sent = 0;        // samples written
   std::int64_t deliveries = 0;  // samples handed to a reader
   std::int64_t transmissions = 0;
-  std::int64_t lost = 0;        // transmissions lost to `loss`
-  std::int64_t cut = 0;         // transmissions lost to a link that was down
-  std::int64_t superseded = 0;  // never delivered: a newer sample of the key came first
+  std::int64_t lost = 0;          // transmissions lost to `loss`
+  std::int64_t cut = 0;           // transmissions lost to a link that was down
+  std::int64_t undiscovered = 0;  // transmissions before the two endpoints discovered each other
+  std::int64_t superseded = 0;    // never delivered: a newer sample of the key came first
   std::array<std::int64_t, kTopics> sent_by_topic{};
 };
 
@@ -117,6 +123,10 @@ class SimNetwork {
   void transmit(const std::shared_ptr<Sample>& sample, Endpoint to, Time now);
   std::uint64_t keyOf(const agent::Message& m) const;
   Time& channelClock(Endpoint from, std::size_t topic, Endpoint to);
+  Time& discoveredAt(Endpoint a, Endpoint b) {
+    return discovered_[static_cast<std::size_t>(a) * static_cast<std::size_t>(endpoints_) +
+                       static_cast<std::size_t>(b)];
+  }
 
   int endpoints_;
   NetworkOptions options_;
@@ -133,6 +143,8 @@ class SimNetwork {
   std::vector<std::map<std::uint64_t, std::shared_ptr<Sample>>> history_;
   // Per (writer, topic, reader): the time of the last delivery, for in-order delivery.
   std::vector<Time> channel_;
+  // Per (endpoint, endpoint): when they discovered each other (empty without options.discovery).
+  std::vector<Time> discovered_;
   // Scratch space of deliverDue.
   std::vector<std::size_t> sort_start_;
   std::vector<const Transmission*> sorted_;
