@@ -8,6 +8,8 @@
 //   the reader then never gets it;
 // - market bids and declines reach only the robot they are addressed to (the inbox filter);
 // - an endpoint that joins late receives every live writer's latest sample of each key;
+// - two endpoints hear nothing of each other until they have discovered each other, each pair
+//   at its own time after the later one joined (options.discovery);
 // - a dead endpoint sends and receives nothing more; what it already sent still arrives, and
 //   its state writer's liveliness is reported lost after the liveliness lease.
 // Samples of different writers or topics may be reordered.
