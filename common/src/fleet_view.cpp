@@ -78,29 +78,6 @@ bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const Priorit
   return true;
 }
 
-namespace {
-
-/// Visits of a plan to one cell: maximal runs of consecutive steps in it.
-struct Visit {
-  int first_step;
-  int last_step;  // INT_MAX for the final visit: the robot never leaves
-};
-
-template <class F>
-void forEachVisit(const TimedPath& path, Cell cell, F&& f) {
-  const int n = static_cast<int>(path.cells.size());
-  for (int k = 0; k < n; ++k) {
-    if (path.cells[static_cast<std::size_t>(k)] != cell) continue;
-    int end = k;
-    while (end + 1 < n && path.cells[static_cast<std::size_t>(end + 1)] == cell)
-      ++end;
-    f(Visit{k, end + 1 == n ? std::numeric_limits<int>::max() : end});
-    k = end;
-  }
-}
-
-}  // namespace
-
 const char* toString(WaitReason reason) {
   switch (reason) {
     case WaitReason::None:
@@ -146,19 +123,31 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
         !peer->plans.count(peer->executing_version)) {
       return MoveBlock{peer->id, WaitReason::PlanUnknown};
     }
-    for (const auto& [version, plan] : peer->candidatePlans()) {
-      const bool executing = version == peer->executing_version;
-      std::optional<MoveBlock> block;
-      forEachVisit(*plan, target, [&](const Visit& v) {
-        if (block) return;
-        const int their_start = plan->first_tick + v.first_step;
+    // Only visits that start by our move and are not finished can come first: in a plan it
+    // follows, from the step it reports on; in a newer one, from its start. Robots run near
+    // their plans' times, so this window is a few steps of each plan, not the whole of it.
+    for (auto it = peer->plans.lower_bound(peer->executing_version); it != peer->plans.end();
+         ++it) {
+      const TimedPath& plan = it->second;
+      const bool executing = it->first == peer->executing_version;
+      const int n = static_cast<int>(plan.cells.size());
+      if (n == 0) continue;
+      // (A visit under way started earlier than the step it reports, but the robot is in the
+      // target then: occupied, above. A step past the end stays in the last cell for ever.)
+      int from = executing ? std::clamp(peer->step_index, 0, n - 1) : 0;
+      if (executing && peer->step_index > n - 1) {
+        while (from > 0 && plan.cells[static_cast<std::size_t>(from - 1)] == plan.cells.back())
+          --from;
+      }
+      const int to = std::min(n - 1, my_start - plan.first_tick);
+      for (int k = from; k <= to; ++k) {
+        if (plan.cells[static_cast<std::size_t>(k)] != target) continue;
+        const int their_start = plan.first_tick + k;
         const bool theirs_first =
             their_start < my_start || (their_start == my_start && peer->priority < own.priority);
-        if (!theirs_first) return;
-        const bool finished = executing && peer->step_index > v.last_step;
-        if (!finished) block = MoveBlock{peer->id, WaitReason::Precedence};
-      });
-      if (block) return block;
+        if (theirs_first) return MoveBlock{peer->id, WaitReason::Precedence};
+        break;  // later steps start later still
+      }
     }
   }
   return std::nullopt;

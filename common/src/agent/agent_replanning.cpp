@@ -208,7 +208,7 @@ std::optional<RobotId> AgentCore::peerWaitingForOurCell(int now) {
   // Only the robots whose next step enters our cell can wait for it; the others' counts are 0
   // (absent). Visiting the counted ones too, in id order, keeps the counts as a visit of every
   // peer would.
-  const std::vector<RobotId>& entering = peers_.enteringNext(progress_.cell);
+  const std::vector<RobotId> entering = peers_.enteringNext(progress_.cell);
   std::set<RobotId> visit(entering.begin(), entering.end());
   for (const auto& [id, ticks] : waiting_for_us_)
     visit.insert(id);

@@ -16,6 +16,7 @@ PeerTable::PeerTable(RobotId self, const FleetIds& fleet, PriorityKey self_prior
   for (const PeerView& p : peers_)
     view_.push_back(&p);
   next_cell_.assign(peers_.size(), kNoCell);
+  next_cell_stale_.assign(peers_.size(), 0);
 }
 
 PeerView* PeerTable::find(RobotId id) {
@@ -66,30 +67,20 @@ void PeerTable::markHigherDirty(RobotId id) {
     higher_dirty_ = true;
 }
 
-void PeerTable::reindex(RobotId id) {
-  const std::size_t k = static_cast<std::size_t>(find(id) - peers_.data());
-  const PeerView& p = peers_[k];
-  const TimedPath* plan = p.executingPlan();
-  const Cell next = plan && p.step_index + 1 < static_cast<int>(plan->cells.size())
-                        ? plan->cells[static_cast<std::size_t>(p.step_index + 1)]
-                        : kNoCell;
-  if (next_cell_[k] == next) return;
-  if (next_cell_[k] != kNoCell) {
-    auto old = by_next_cell_.find(next_cell_[k]);
-    std::erase(old->second, id);
-    if (old->second.empty()) by_next_cell_.erase(old);
+std::vector<RobotId> PeerTable::enteringNext(Cell cell) const {
+  std::vector<RobotId> ids;
+  for (std::size_t k = 0; k < next_cell_.size(); ++k) {
+    if (next_cell_stale_[k]) {
+      const PeerView& p = peers_[k];
+      const TimedPath* plan = p.executingPlan();
+      next_cell_[k] = plan && p.step_index + 1 < static_cast<int>(plan->cells.size())
+                          ? plan->cells[static_cast<std::size_t>(p.step_index + 1)]
+                          : kNoCell;
+      next_cell_stale_[k] = 0;
+    }
+    if (next_cell_[k] == cell) ids.push_back(peers_[k].id);
   }
-  next_cell_[k] = next;
-  if (next != kNoCell) {
-    std::vector<RobotId>& ids = by_next_cell_[next];
-    ids.insert(std::lower_bound(ids.begin(), ids.end(), id), id);
-  }
-}
-
-const std::vector<RobotId>& PeerTable::enteringNext(Cell cell) const {
-  static const std::vector<RobotId> none;
-  const auto it = by_next_cell_.find(cell);
-  return it == by_next_cell_.end() ? none : it->second;
+  return ids;
 }
 
 void PeerTable::refreshHigherView() const {

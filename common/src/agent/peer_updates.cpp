@@ -26,8 +26,8 @@ bool recordReservation(PeerView& peer, const ReservationMsg& r, std::size_t max_
 
 StateUpdate recordState(PeerView& peer, const StateMsg& s, Time now) {
   if (peer.has_state && s.tick < peer.state_tick) return {};
-  const bool progress_changed = !peer.has_state || s.plan_version != peer.executing_version ||
-                                s.step_index != peer.step_index;
+  const bool version_changed = !peer.has_state || s.plan_version != peer.executing_version;
+  const bool progress_changed = version_changed || s.step_index != peer.step_index;
   peer.has_state = true;
   peer.last_heard = now;
   peer.state_tick = s.tick;
@@ -42,7 +42,10 @@ StateUpdate recordState(PeerView& peer, const StateMsg& s, Time now) {
   peer.frozen_for = s.frozen_for;
   peer.seen = s.seen;
   std::size_t dropped = 0;
-  if (!peer.plans.empty() && peer.plans.begin()->first < peer.executing_version) {
+  // Older versions go when it switches (not looked for on every state: the plans' nodes are
+  // far from the view in memory, and a fleet's states come by the thousand).
+  if (version_changed && !peer.plans.empty() &&
+      peer.plans.begin()->first < peer.executing_version) {
     dropped = std::erase_if(peer.plans,
                             [&](const auto& kv) { return kv.first < peer.executing_version; });
   }

@@ -9,7 +9,6 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <unordered_map>
 #include <vector>
 
 #include "mrp/agent/fleet_ids.hpp"
@@ -53,10 +52,15 @@ class PeerTable {
     return higher_stamp_;
   }
 
-  /// Robot `id`'s plans or progress changed: index where its executed plan goes next.
-  void reindex(RobotId id);
-  /// The robots whose executed plan's next step enters `cell` (sorted by id).
-  const std::vector<RobotId>& enteringNext(Cell cell) const;
+  /// Robot `id`'s plans or progress changed: where its executed plan goes next is looked up
+  /// again when next asked.
+  void reindex(RobotId id) {
+    next_cell_stale_[static_cast<std::size_t>(find(id) - peers_.data())] = 1;
+  }
+  /// The robots whose executed plan's next step enters `cell` (sorted by id). Only a parked
+  /// robot asks, so the lookups wait for it: done on every state received, they cost the
+  /// simulator of a large fleet a fifth of its time (each reads the peer's plan).
+  std::vector<RobotId> enteringNext(Cell cell) const;
 
   /// Every cell a dead robot may hold, less `except` (the cell we stand in: not theirs).
   std::vector<Cell> deadCells(Cell except) const;
@@ -75,8 +79,9 @@ class PeerTable {
   std::vector<bool> writer_known_;
   std::map<std::uint64_t, RobotId> other_writers_;
   std::set<RobotId> changed_;
-  std::vector<Cell> next_cell_;  // by position in peers_
-  std::unordered_map<Cell, std::vector<RobotId>> by_next_cell_;
+  // By position in peers_: the next cell of each one's executed plan, and whether it is stale.
+  mutable std::vector<Cell> next_cell_;
+  mutable std::vector<char> next_cell_stale_;
   mutable std::map<RobotId, std::uint32_t> higher_versions_;
   mutable bool higher_final_ = false;
   mutable bool higher_dirty_ = true;
