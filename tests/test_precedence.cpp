@@ -1,6 +1,8 @@
 // The execution rule (docs/design.md section 4): who may enter a cell, from what a robot knows.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "mrp/fleet_view.hpp"
 
 namespace mrp {
@@ -108,6 +110,74 @@ TEST(Precedence, ParkedRobotBlocksForEver) {
   const auto block = moveBlockedBy(me, 3, {&parked});
   ASSERT_TRUE(block);
   EXPECT_EQ(block->peer, 1u);
+}
+
+/// The rule as written in docs/design.md section 4, visit by visit over whole plans: the
+/// oracle of the windowed check (live peers that report the plan they execute).
+bool blockedByTheRule(const OwnPlan& own, int step, const std::vector<const PeerView*>& peers) {
+  const Cell target = own.path.cells[static_cast<std::size_t>(step)];
+  const int my_start = own.path.first_tick + step;
+  for (const PeerView* peer : peers) {
+    if (peer->cell == target) return true;
+    for (const auto& [version, plan] : peer->candidatePlans()) {
+      const int n = static_cast<int>(plan->cells.size());
+      for (int k = 0; k < n; ++k) {
+        if (plan->cells[static_cast<std::size_t>(k)] != target) continue;
+        int end = k;
+        while (end + 1 < n && plan->cells[static_cast<std::size_t>(end + 1)] == target)
+          ++end;
+        const int last = end + 1 == n ? std::numeric_limits<int>::max() : end;
+        const int their_start = plan->first_tick + k;
+        const bool first =
+            their_start < my_start || (their_start == my_start && peer->priority < own.priority);
+        const bool finished = version == peer->executing_version && peer->step_index > last;
+        if (first && !finished) return true;
+        k = end;
+      }
+    }
+  }
+  return false;
+}
+
+TEST(Precedence, TheWindowedCheckDecidesAsTheRuleOnRandomViews) {
+  std::mt19937_64 rng(11);
+  const auto uniform = [&](int lo, int hi) {
+    return std::uniform_int_distribution<int>(lo, hi)(rng);
+  };
+  const auto walk = [&](int length) {
+    std::vector<Cell> cells;
+    for (int k = 0; k < length; ++k)
+      cells.push_back(k > 0 && uniform(0, 2) == 0 ? cells.back() : uniform(0, 5));  // waits too
+    return cells;
+  };
+  int blocked = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const OwnPlan own{9, {0, 9}, 1, TimedPath{uniform(0, 6), walk(uniform(2, 8))}};
+    std::vector<PeerView> views(static_cast<std::size_t>(uniform(1, 3)));
+    std::vector<const PeerView*> peers;
+    for (std::size_t i = 0; i < views.size(); ++i) {
+      PeerView& p = views[i];
+      p.id = static_cast<RobotId>(i + 1);
+      p.priority = {static_cast<std::uint64_t>(uniform(0, 1)), p.id};
+      p.has_state = true;
+      p.executing_version = static_cast<std::uint32_t>(uniform(1, 2));
+      for (std::uint32_t v = p.executing_version; v <= 3; ++v) {
+        if (v == p.executing_version || uniform(0, 1) == 1)
+          p.plans[v] = TimedPath{uniform(0, 8), walk(uniform(1, 9))};
+      }
+      // A state names the cell of the step it reports (or none before it enters).
+      const TimedPath& executing = p.plans.at(p.executing_version);
+      p.step_index = uniform(-1, static_cast<int>(executing.cells.size()) - 1);
+      p.cell = p.step_index < 0 ? kNoCell : executing.cells[static_cast<std::size_t>(p.step_index)];
+      peers.push_back(&p);
+    }
+    const int step = uniform(0, static_cast<int>(own.path.cells.size()) - 1);
+    const bool expected = blockedByTheRule(own, step, peers);
+    ASSERT_EQ(moveBlockedBy(own, step, peers).has_value(), expected) << "trial " << trial;
+    blocked += expected;
+  }
+  EXPECT_GT(blocked, 2000);
+  EXPECT_LT(blocked, 18000);
 }
 
 TEST(TimedPath, ConflictsIncludeWaitingBeforeStartAndStayingAtTheEnd) {

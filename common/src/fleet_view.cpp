@@ -62,15 +62,19 @@ std::uint64_t basisEntryFingerprint(RobotId robot, std::uint32_t version) {
 bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below) {
   std::vector<const PeerView*> above;
   for (const PeerView* p : peers) {
-    if (!p->alive || !(p->priority < below) || p->plans.empty()) continue;
-    if (p->reported_latest_version > p->latestVersion()) return false;  // a newer one is coming
-    above.push_back(p);
+    if (p->priority < below) above.push_back(p);
   }
   std::sort(above.begin(), above.end(),
             [](const PeerView* a, const PeerView* b) { return a->priority < b->priority; });
+  return plansAboveAreFinalInOrder(above);
+}
+
+bool plansAboveAreFinalInOrder(const std::vector<const PeerView*>& above) {
   std::uint64_t fingerprint = 0;
   std::size_t count = 0;
   for (const PeerView* p : above) {
+    if (!p->alive || p->plans.empty()) continue;
+    if (p->reported_latest_version > p->latestVersion()) return false;  // a newer one is coming
     if (p->latest_basis_size != count || p->latest_basis_fingerprint != fingerprint) return false;
     fingerprint += basisEntryFingerprint(p->id, p->latestVersion());
     ++count;

@@ -184,6 +184,9 @@ std::uint64_t basisFingerprint(const Map& basis) {
 /// down the priority order robot by robot. Each basis is compared by its fingerprint (linear in
 /// the robots above; entry by entry it was quadratic, with a basis per peer in memory).
 bool plansAboveAreFinal(const std::vector<const PeerView*>& peers, const PriorityKey& below);
+/// The same for `above`, the robots above in priority order (dead ones and ones without a plan
+/// are skipped): what plansAboveAreFinal decides once it has sorted them.
+bool plansAboveAreFinalInOrder(const std::vector<const PeerView*>& above);
 
 /// This robot's own plan as the execution rule needs it.
 struct OwnPlan {

@@ -16,6 +16,11 @@ PeerTable::PeerTable(RobotId self, const FleetIds& fleet, PriorityKey self_prior
   for (const PeerView& p : peers_)
     view_.push_back(&p);
   next_cell_.assign(peers_.size(), kNoCell);
+  placed_at_.assign(peers_.size(), std::nullopt);
+  // The first look sees every peer (tests and the runner fill views in by hand).
+  is_dirty_.assign(peers_.size(), 1);
+  for (std::size_t k = 0; k < peers_.size(); ++k)
+    dirty_.push_back(k);
   next_cell_stale_.assign(peers_.size(), 0);
 }
 
@@ -62,9 +67,13 @@ void PeerTable::markChanged(RobotId id) {
 }
 
 void PeerTable::markHigherDirty(RobotId id) {
-  // Only robots above us count in the view; a robot's first plan may place it above us.
-  if (const PeerView* p = find(id); p != nullptr && p->priority < self_priority_)
-    higher_dirty_ = true;
+  const PeerView* p = find(id);
+  if (p == nullptr) return;
+  const auto k = static_cast<std::size_t>(p - peers_.data());
+  if (!is_dirty_[k]) {
+    is_dirty_[k] = 1;
+    dirty_.push_back(k);
+  }
 }
 
 std::vector<RobotId> PeerTable::enteringNext(Cell cell) const {
@@ -83,19 +92,49 @@ std::vector<RobotId> PeerTable::enteringNext(Cell cell) const {
   return ids;
 }
 
+void PeerTable::refreshAbove(std::size_t k) const {
+  const PeerView& p = peers_[k];
+  const bool above = p.priority < self_priority_;
+  // above_ is in the order of the keys its robots were placed with.
+  const auto placed_before = [this](const PeerView* a, const PriorityKey& key) {
+    return *placed_at_[static_cast<std::size_t>(a - peers_.data())] < key;
+  };
+  std::optional<PriorityKey>& placed = placed_at_[k];
+  if (placed && (!above || *placed != p.priority)) {
+    // Found by the key it was placed with (its priority may have changed since).
+    auto it = std::lower_bound(above_.begin(), above_.end(), *placed, placed_before);
+    while (*it != &p)
+      ++it;
+    above_.erase(it);
+    placed.reset();
+  }
+  if (above && !placed) {
+    above_.insert(std::lower_bound(above_.begin(), above_.end(), p.priority, placed_before), &p);
+    placed = p.priority;
+  }
+  const bool counts = above && p.alive && !p.plans.empty();
+  const auto it = higher_versions_.find(p.id);
+  if (!counts) {
+    if (it == higher_versions_.end()) return;
+    higher_versions_.erase(it);
+  } else if (it == higher_versions_.end()) {
+    higher_versions_.emplace(p.id, p.latestVersion());
+  } else if (it->second != p.latestVersion()) {
+    it->second = p.latestVersion();
+  } else {
+    return;
+  }
+  ++higher_stamp_;
+}
+
 void PeerTable::refreshHigherView() const {
-  if (!higher_dirty_) return;
-  std::map<RobotId, std::uint32_t> versions;
-  for (const PeerView& p : peers_) {
-    if (p.alive && p.priority < self_priority_ && !p.plans.empty())
-      versions.emplace_hint(versions.end(), p.id, p.latestVersion());
+  if (dirty_.empty()) return;
+  for (const std::size_t k : dirty_) {
+    is_dirty_[k] = 0;
+    refreshAbove(k);
   }
-  if (versions != higher_versions_) {
-    higher_versions_ = std::move(versions);
-    ++higher_stamp_;
-  }
-  higher_final_ = plansAboveAreFinal(view_, self_priority_);
-  higher_dirty_ = false;
+  dirty_.clear();
+  final_dirty_ = true;
 }
 
 const std::map<RobotId, std::uint32_t>& PeerTable::higherPriorityVersions() const {
@@ -105,6 +144,10 @@ const std::map<RobotId, std::uint32_t>& PeerTable::higherPriorityVersions() cons
 
 bool PeerTable::higherPrioritySettled() const {
   refreshHigherView();
+  if (final_dirty_) {
+    higher_final_ = plansAboveAreFinalInOrder(above_);
+    final_dirty_ = false;
+  }
   return higher_final_;
 }
 

@@ -67,6 +67,8 @@ class PeerTable {
 
  private:
   void refreshHigherView() const;
+  /// Brings peer k's place in above_ and its entry in higher_versions_ up to date.
+  void refreshAbove(std::size_t k) const;
 
   const FleetIds* fleet_;
   int self_index_;
@@ -82,9 +84,15 @@ class PeerTable {
   // By position in peers_: the next cell of each one's executed plan, and whether it is stale.
   mutable std::vector<Cell> next_cell_;
   mutable std::vector<char> next_cell_stale_;
+  // The view of the robots above us, brought up to date robot by robot: refreshing it whole
+  // on every change was cubic in the fleet (each robot, each change of each robot above it).
   mutable std::map<RobotId, std::uint32_t> higher_versions_;
+  mutable std::vector<const PeerView*> above_;                 // priority < ours, by priority
+  mutable std::vector<std::optional<PriorityKey>> placed_at_;  // by position: where in above_
+  mutable std::vector<std::size_t> dirty_;                     // positions in peers_
+  mutable std::vector<char> is_dirty_;
   mutable bool higher_final_ = false;
-  mutable bool higher_dirty_ = true;
+  mutable bool final_dirty_ = true;
   mutable std::uint64_t higher_stamp_ = 0;
 };
 
