@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 
 #include "mrp/guarded_main.hpp"
@@ -51,7 +52,16 @@ int run(const Options& opt) {
   const mrp::runner::ResolvedRun resolved =
       mrp::runner::resolveRun(opt.run, 0, std::filesystem::temp_directory_path());
   const mrp::Scenario& scenario = resolved.scenario;
-  const mrp::sim::SimOptions o = simOptions(resolved, opt);
+  mrp::sim::SimOptions o = simOptions(resolved, opt);
+  if (!opt.run.quiet) {
+    o.progress = [](const mrp::sim::SimProgress& p) {
+      std::cerr << std::fixed << std::setprecision(1) << "  " << p.wall_s << " s: virtual "
+                << p.virtual_s << " s, "
+                << (p.tick < 0 ? std::string("planning") : "tick " + std::to_string(p.tick))
+                << ", arrived " << p.arrived << "/" << p.robots << ", deliveries " << p.deliveries
+                << "\n";
+    };
+  }
   if (!opt.run.quiet)
     std::cerr << "simulating " << scenario.robots.size() << " robots of " << scenario.name
               << " (seed " << o.network.seed << ")\n";

@@ -44,6 +44,7 @@ class FleetSimulation {
   void schedule(int i, Time at);
   /// The virtual mrp-run: true once the run is over.
   bool runnerPoll(Time now);
+  void reportProgress(Time now);
   bool startIfReady(Time now);
   bool watchExecution(Time now);
   bool everyoneDone(int tick) const;
@@ -82,6 +83,8 @@ class FleetSimulation {
   double planned_s_ = -1.0;
   std::map<TaskId, int> completions_;
   std::int64_t core_steps_ = 0;
+  Stopwatch wall_;
+  double next_progress_s_ = -1.0;  // the first report after progress_every_s
 };
 
 FleetSimulation::FleetSimulation(const Scenario& scenario, const SimOptions& options)
@@ -313,14 +316,32 @@ bool FleetSimulation::limitReached(int tick) {
   return true;
 }
 
+void FleetSimulation::reportProgress(Time now) {
+  const double wall = wall_.seconds();
+  if (!options_.progress) return;
+  if (next_progress_s_ < 0.0) next_progress_s_ = options_.progress_every_s;
+  if (wall < next_progress_s_) return;
+  next_progress_s_ = wall + options_.progress_every_s;
+  SimProgress p;
+  p.virtual_s = std::chrono::duration<double>(now - kOrigin).count();
+  p.tick = clock_ ? clock_->tickAt(now) : -1;
+  for (const auto& core : cores_)
+    p.arrived += core && core->arrived();
+  p.robots = n();
+  p.deliveries = network_.stats().deliveries;
+  p.wall_s = wall;
+  options_.progress(p);
+}
+
 bool FleetSimulation::runnerPoll(Time now) {
   next_poll_ = now + options_.runner_poll;
+  reportProgress(now);
   if (!clock_) return startIfReady(now);
   return watchExecution(now);
 }
 
 SimResult FleetSimulation::run() {
-  const Stopwatch wall;
+  const Stopwatch& wall = wall_;
   network_.join(runnerEndpoint(), kOrigin);
   launched_at_ = kOrigin;
   std::uniform_int_distribution<std::int64_t> spread(0, options_.launch_spread.count());

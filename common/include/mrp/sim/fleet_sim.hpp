@@ -7,6 +7,8 @@
 // replays exactly.
 #pragma once
 
+#include <functional>
+
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -19,6 +21,16 @@
 #include "mrp/sim/sim_network.hpp"
 
 namespace mrp::sim {
+
+/// How far a simulation has got, for a progress line.
+struct SimProgress {
+  double virtual_s = 0.0;  // since the launch
+  int tick = -1;           // -1: before GO
+  int arrived = 0;         // robots at their goal with nothing left to do
+  int robots = 0;
+  std::int64_t deliveries = 0;
+  double wall_s = 0.0;
+};
 
 struct SimOptions {
   /// Delays, loss and the seed of the network (loss: every robot's outgoing samples).
@@ -38,6 +50,10 @@ struct SimOptions {
   Duration launch_spread = std::chrono::milliseconds(50);
   /// How often the virtual runner looks at the fleet (mrp-run polls every 20 ms).
   Duration runner_poll = std::chrono::milliseconds(20);
+  /// Called with the progress about every `progress_every` of wall time (output only: the
+  /// run does not depend on it).
+  std::function<void(const SimProgress&)> progress;
+  double progress_every_s = 2.0;
 };
 
 struct SimRobotResult {
