@@ -37,6 +37,7 @@ add_library(mrp_common
   src/space_utilization.cpp
   src/pibt.cpp
   src/lacam.cpp
+  src/rotation.cpp
   src/central_planner.cpp
   src/agent/peer_updates.cpp
   src/agent/sample_checks.cpp

@@ -7,6 +7,7 @@
 #include "mrp/agent/peer_updates.hpp"
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/agent/wait_for.hpp"
+#include "mrp/rotation.hpp"
 #include "mrp/validator.hpp"
 
 namespace mrp::agent {
@@ -255,6 +256,37 @@ TEST(SolveRepair, TakenAndUnreachableTargetsAreReplaced) {
   EXPECT_EQ(ends.at(3), 9) << "stays where it stands";
   EXPECT_FALSE(solveRepair(grid, {{1, 0, 2}, {2, 0, 4}}, 1000, Deadline::never()))
       << "two robots in one cell";
+}
+
+TEST(Rotation, RobotsFollowingEachOtherRoundACycleRotate) {
+  // Cells of a 2 x 2 square: 0 1 / 2 3.
+  EXPECT_TRUE(hasRotation({0, 1, 3, 2}, {1, 3, 2, 0}));   // round the square
+  EXPECT_TRUE(hasRotation({0, 1}, {1, 0}));               // a swap is a cycle of two
+  EXPECT_FALSE(hasRotation({0, 1, 3}, {1, 3, 2}));        // a chain into a free cell
+  EXPECT_FALSE(hasRotation({0, 1, 3, 2}, {0, 1, 3, 2}));  // nobody moves
+  EXPECT_FALSE(hasRotation({kNoCell, 1}, {0, 0}));
+  EXPECT_EQ(firstRotation({{0, 0, 1}, {1, 1, 3}, {3, 3, 2}, {2, 2, 0}}), 1);
+  EXPECT_EQ(firstRotation({{0, 1}, {1, 2}}), -1);
+}
+
+TEST(SolveRepair, TheJointPlanNeverMakesRobotsRotate) {
+  // Four robots on a square of a 3 x 2 room, each bound for the next corner clockwise: in one
+  // tick as a rotation, which precedence-based execution never starts (each waits for the
+  // next to leave). The joint plan goes round through the free cells instead.
+  const Grid grid = gridOf({"...", "..."});
+  const std::vector<RepairAgent> agents{{1, 0, 1}, {2, 1, 4}, {3, 4, 3}, {4, 3, 0}};
+  const auto paths = solveRepair(grid, agents, 1000, Deadline::never());
+  ASSERT_TRUE(paths);
+  const auto ends = checkedEnds(grid, agents, *paths);
+  EXPECT_EQ(ends.at(1), 1);
+  EXPECT_EQ(ends.at(3), 3);
+  std::vector<Path> cells;
+  for (const RepairPath& p : *paths)
+    cells.push_back(p.cells);
+  EXPECT_EQ(firstRotation(cells), -1);
+  // With no free cell, only a rotation would do: no joint plan.
+  EXPECT_FALSE(solveRepair(gridOf({"..", ".."}), {{1, 0, 1}, {2, 1, 3}, {3, 3, 2}, {4, 2, 0}}, 1000,
+                           Deadline::never()));
 }
 
 TEST(CheckRepair, ImplausibleRepairsAreRejected) {

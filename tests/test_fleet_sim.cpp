@@ -291,11 +291,11 @@ TEST(FleetSim, MarketNeverDoesATaskTwiceUnderLossAndKills) {
 TEST(FleetSim, EveryInstanceOfTheHardCorpusCompletes) {
   // The corpus of mrp/corpus/ (docs/corpus.md) is built to defeat prioritized planning: rings of
   // corridors, dead ends, doors, aisles, head-on swaps, late robots, tasks released over time.
-  // Every instance of seeds 1 to 6 is solvable; with deadlock detection and joint repair
-  // (docs/design.md section 10) the fleet completes each, safely (13 of these 42 did not
-  // complete without it).
+  // Every instance of seeds 1 to 10 is solvable; with deadlock detection and joint repair
+  // (docs/design.md section 10) the fleet completes each, safely (13 of the 42 of seeds 1 to 6
+  // did not complete without it; doors-7 did not while joint plans could make robots rotate).
   for (const corpus::CorpusFamily family : corpus::allFamilies()) {
-    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
       const Scenario s = corpus::generateHard(family, seed);
       const SimResult r = sim::simulateFleet(s, networkOptions(seed));
       expectSafe(r, s, seed);

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "mrp/pibt.hpp"
+#include "mrp/rotation.hpp"
 
 namespace mrp {
 
@@ -194,6 +195,7 @@ bool Search::successor(const HighNode& n, const LowNode& constraints, Config& ou
     for (const LowNode* l = &constraints; l != nullptr && l->depth > 0; l = l->parent.get())
       q[static_cast<std::size_t>(l->agent)] = l->where;
     if (!pibt.next(n.config, q, n.order)) continue;
+    if (!options_.rotations && hasRotation(n.config, q)) continue;
     const std::int64_t f = edgeCost(n.config, q) + heuristic(q);
     if (best < 0 || f < best) {
       best = f;

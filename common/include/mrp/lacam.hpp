@@ -45,6 +45,9 @@ struct LacamOptions {
   double restart_probability = 0.1;
   double random_node_probability = 0.01;
   std::uint64_t seed = 0;
+  /// Successors in which robots rotate (mrp/rotation.hpp): allowed in MAPF, but a plan for
+  /// precedence-based execution must have none.
+  bool rotations = true;
   /// Search iterations (configurations generated) before Timeout; < 0: none.
   std::int64_t max_iterations = -1;
 };

@@ -7,6 +7,7 @@
 #include "mrp/agent/joint_repair.hpp"
 #include "mrp/lacam.hpp"
 #include "mrp/prioritized_planner.hpp"
+#include "mrp/rotation.hpp"
 #include "mrp/validator.hpp"
 
 namespace mrp::agent {
@@ -71,14 +72,19 @@ std::optional<std::vector<RepairPath>> solveRepair(const Grid& grid,
   // in 0.7 ms, took it past 2000 high-level nodes and 17 s.
   PrioritizedOptions pp;
   pp.max_restarts = 2 * static_cast<int>(instance.agents.size());
+  // Neither may make the robots rotate: executed by precedence, a rotation never starts, and
+  // the same deadlock came back after every repair (corpus doors-7: four robots in a square).
   MultiAgentResult result = planPrioritized(instance, distances, pp, deadline);
-  if (!result.solved()) {
+  if (!result.solved() || firstRotation(result.paths) >= 0) {
     LacamOptions lacam;
     lacam.anytime = false;
+    lacam.rotations = false;
     lacam.max_iterations = iterations;
     result = solveLacam(instance, distances, lacam, deadline).plan;
   }
-  if (!result.solved() || !validateSolution(instance, result.paths).valid()) return std::nullopt;
+  if (!result.solved() || !validateSolution(instance, result.paths).valid() ||
+      firstRotation(result.paths) >= 0)
+    return std::nullopt;
   std::vector<RepairPath> paths;
   for (std::size_t i = 0; i < instance.agents.size(); ++i)
     paths.push_back({instance.agents[i].id, result.paths[i]});

@@ -1,0 +1,54 @@
+#include "mrp/rotation.hpp"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace mrp {
+
+bool hasRotation(const std::vector<Cell>& from, const std::vector<Cell>& to) {
+  const std::size_t n = from.size();
+  std::unordered_map<Cell, std::size_t> at;
+  at.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (from[i] != kNoCell) at[from[i]] = i;
+  // Each robot follows at most one other (the one in the cell it enters): a functional graph,
+  // where a cycle is found by walking from each robot not yet visited.
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> follows(n, kNone);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (to[i] == from[i] || to[i] == kNoCell) continue;
+    if (const auto it = at.find(to[i]); it != at.end() && it->second != i) follows[i] = it->second;
+  }
+  std::vector<int> mark(n, 0);  // 0 unvisited, 1 on the current walk, 2 done
+  for (std::size_t s = 0; s < n; ++s) {
+    std::size_t i = s;
+    while (i != kNone && mark[i] == 0) {
+      mark[i] = 1;
+      i = follows[i];
+    }
+    if (i != kNone && mark[i] == 1) return true;
+    for (i = s; i != kNone && mark[i] == 1; i = follows[i])
+      mark[i] = 2;
+  }
+  return false;
+}
+
+int firstRotation(const std::vector<Path>& paths) {
+  std::size_t horizon = 0;
+  for (const Path& p : paths)
+    horizon = std::max(horizon, p.size());
+  const auto cellAt = [](const Path& p, std::size_t t) {
+    return p.empty() ? kNoCell : p[std::min(t, p.size() - 1)];
+  };
+  std::vector<Cell> from(paths.size()), to(paths.size());
+  for (std::size_t t = 0; t + 1 < horizon; ++t) {
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      from[i] = cellAt(paths[i], t);
+      to[i] = cellAt(paths[i], t + 1);
+    }
+    if (hasRotation(from, to)) return static_cast<int>(t);
+  }
+  return -1;
+}
+
+}  // namespace mrp
