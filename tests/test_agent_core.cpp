@@ -205,13 +205,18 @@ TEST(ExecutionGateTest, NoMoveWhileAPeerExecutesAPlanWeHaveNotReceived) {
   EXPECT_EQ(progress.cell, 1);
 }
 
-/// A fleet of three on an open 6 x 2 grid; robot 3 joins late at (5, 0), bound for (1, 0).
+/// A fleet of four on an open 6 x 2 grid; robot 3 joins late at (5, 0), bound for (1, 0), and
+/// robot 4 later still.
 class LateJoiner : public ::testing::Test {
  protected:
-  void SetUp() override {
+  void SetUp() override { make(9); }
+
+  void make(int launch_of_4) {
     scenario_.grid = Grid(6, 2, std::vector<std::uint8_t>(12, 1));
-    scenario_.robots = {{1, {0, 0}, {0, 1}}, {2, {1, 0}, {3, 0}}, {3, {5, 0}, {1, 0}}};
+    scenario_.robots = {
+        {1, {0, 0}, {0, 1}}, {2, {1, 0}, {3, 0}}, {3, {5, 0}, {1, 0}}, {4, {5, 1}, {4, 1}}};
     scenario_.robots[2].launch_tick = 3;
+    scenario_.robots[3].launch_tick = launch_of_4;
     scenario_.step_ms = 100;
     AgentOptions o;
     o.plan_time_limit_s = 0.0;
@@ -255,6 +260,19 @@ TEST_F(LateJoiner, PlansOnlyOnceItKnowsWhereEveryOtherRobotIs) {
   stepTo(now_ + milliseconds(300));
   EXPECT_FALSE(late_->plans().hasPlan());
   hear(2, 3, true);
+  stepTo(now_ + milliseconds(300));
+  EXPECT_TRUE(late_->plans().hasPlan());
+}
+
+TEST_F(LateJoiner, ARobotLaunchedAtTheSameTickMustBeHeardToo) {
+  // Robot 4 launched later enters only once we confirmed its plan; one launched with us may
+  // not wait for us, so we wait for it.
+  make(3);
+  hear(1, 6, true);
+  hear(2, 3, true);
+  stepTo(now_ + milliseconds(300));
+  EXPECT_FALSE(late_->plans().hasPlan());
+  hear(4, 11, true);
   stepTo(now_ + milliseconds(300));
   EXPECT_TRUE(late_->plans().hasPlan());
 }

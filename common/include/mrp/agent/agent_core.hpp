@@ -147,7 +147,8 @@ class AgentCore {
   /// our goal.
   bool cutOffFromGoal(const Grid& without_dead, Cell from) const;
   /// A late joiner plans and enters only once it knows where every other robot may be: it
-  /// holds each one's state and executing plan, or a report of its death.
+  /// holds the state and executing plan, or a report of the death, of each robot launched no
+  /// later than itself and of each one it heard.
   bool knowsTheFleet() const;
   /// A peer that has waited `patience` / 2 ticks to enter the cell where we stay for good.
   std::optional<RobotId> peerWaitingForOurCell(int now);
