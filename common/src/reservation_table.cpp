@@ -6,7 +6,9 @@
 namespace mrp {
 
 ReservationTable::ReservationTable(const Grid& grid)
-    : grid_(&grid), vertex_(static_cast<std::size_t>(grid.size())) {}
+    : grid_(&grid),
+      vertex_(static_cast<std::size_t>(grid.size())),
+      moves_(static_cast<std::size_t>(grid.size())) {}
 
 void ReservationTable::reserveVertexRange(Cell c, int lo, int hi) {
   if (!grid_->inBounds(c)) throw std::out_of_range("reservation outside the map");
@@ -36,19 +38,27 @@ void ReservationTable::reserveVertexRange(Cell c, int lo, int hi) {
     last_finite_tick_ = std::max(last_finite_tick_, lo);
 }
 
-std::uint64_t ReservationTable::edgeKey(Cell from, Cell to, int tick) const {
-  // The direction of a 4-neighbour move fits in 2 bits.
-  const int delta = to - from;
-  const std::uint64_t dir = delta == 1 ? 0 : delta == -1 ? 1 : delta > 0 ? 2 : 3;
-  return ((static_cast<std::uint64_t>(static_cast<std::uint32_t>(tick)) << 32) |
-          static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 2) |
-         dir;
-}
-
 void ReservationTable::reserveMove(Cell from, Cell to, int tick) {
   if (from == to) return;
-  edges_.insert(edgeKey(from, to, tick));
+  if (!grid_->inBounds(from) || !grid_->inBounds(to))
+    throw std::out_of_range("reservation outside the map");
+  auto& list = moves_[static_cast<std::size_t>(from)];
+  const auto at = std::upper_bound(list.begin(), list.end(), tick,
+                                   [](int t, const Move& m) { return t < m.tick; });
+  list.insert(at, Move{tick, to});
+  ++move_count_;
   last_finite_tick_ = std::max(last_finite_tick_, tick + 1);
+}
+
+bool ReservationTable::moveFree(Cell from, Cell to, int tick) const {
+  // Free unless someone moves to -> from at the same time (a swap).
+  if (move_count_ == 0) return true;
+  const auto& list = moves_[static_cast<std::size_t>(to)];
+  auto it = std::lower_bound(list.begin(), list.end(), tick,
+                             [](const Move& m, int t) { return m.tick < t; });
+  for (; it != list.end() && it->tick == tick; ++it)
+    if (it->to == from) return false;
+  return true;
 }
 
 void ReservationTable::reservePath(const Path& path, int first_tick) {
@@ -75,7 +85,9 @@ void ReservationTable::releaseCell(Cell c) {
 void ReservationTable::clear() {
   for (auto& list : vertex_)
     list.clear();
-  edges_.clear();
+  for (auto& list : moves_)
+    list.clear();
+  move_count_ = 0;
   last_finite_tick_ = -1;
 }
 

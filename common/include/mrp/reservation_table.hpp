@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <limits>
-#include <unordered_set>
 #include <vector>
 
 #include "mrp/grid.hpp"
@@ -42,9 +41,7 @@ class ReservationTable {
 
   bool vertexFree(Cell c, int tick) const;
   /// May a robot move from -> to between ticks t and t+1 without swapping with someone?
-  bool moveFree(Cell from, Cell to, int tick) const {
-    return edges_.empty() || edges_.find(edgeKey(to, from, tick)) == edges_.end();
-  }
+  bool moveFree(Cell from, Cell to, int tick) const;
 
   /// Sorted, disjoint, non-adjacent reserved intervals of a cell.
   const std::vector<Interval>& reserved(Cell c) const {
@@ -61,11 +58,18 @@ class ReservationTable {
   }
 
  private:
-  std::uint64_t edgeKey(Cell from, Cell to, int tick) const;
+  /// A reserved move out of a cell: where to, between ticks `tick` and `tick` + 1.
+  struct Move {
+    int tick;
+    Cell to;
+  };
 
   const Grid* grid_;
   std::vector<std::vector<Interval>> vertex_;
-  std::unordered_set<std::uint64_t> edges_;
+  // By the cell moved out of, sorted by tick: a few per cell, in storage that clear() keeps (a
+  // hash set of moves allocated a node for each one, a table of a thousand paths at a time).
+  std::vector<std::vector<Move>> moves_;
+  std::size_t move_count_ = 0;
   int last_finite_tick_ = -1;
 };
 

@@ -259,7 +259,7 @@ bool AgentCore::plan(int now, bool escape, bool through_parked) {
   request.through_parked = through_parked;
   request.yielding_to = yielding_to_;
   request.avoid_lower_priority_starts = scenario_.planner.avoid_lower_priority_starts;
-  const ReservationTable table = buildReservations(grid_, peers_, request);
+  const ReservationTable& table = buildReservations(grid_, peers_, request);
   std::vector<Cell> waypoints = behaviour_->waypoints();
   SingleAgentResult result =
       behaviour_->planRoute(table, anchor, anchor_tick, waypoints, self_.goal, planDeadline(1.0));

@@ -1,6 +1,7 @@
 #include "mrp/agent/reservation_builder.hpp"
 
 #include <algorithm>
+#include <memory>
 
 namespace mrp::agent {
 
@@ -59,9 +60,27 @@ bool parkedForGood(const PeerView& p) {
          p.step_index + 1 >= static_cast<int>(plan->cells.size());
 }
 
-ReservationTable buildReservations(const Grid& grid, const PeerTable& peers,
-                                   const ReservationRequest& r) {
-  ReservationTable table(grid);
+namespace {
+
+ReservationTable& scratchTable(const Grid& grid) {
+  // One per thread, for the grid of its last call (a grid of another size at the same address
+  // gets a new one).
+  thread_local std::unique_ptr<ReservationTable> table;
+  thread_local Cell cells = 0;
+  if (table && &table->grid() == &grid && cells == grid.size()) {
+    table->clear();
+  } else {
+    table = std::make_unique<ReservationTable>(grid);
+    cells = grid.size();
+  }
+  return *table;
+}
+
+}  // namespace
+
+const ReservationTable& buildReservations(const Grid& grid, const PeerTable& peers,
+                                          const ReservationRequest& r) {
+  ReservationTable& table = scratchTable(grid);
   const int from = std::max(r.now, 0);
   for (const PeerView& p : peers.all()) {
     const RobotId id = p.id;

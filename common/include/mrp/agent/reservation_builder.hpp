@@ -33,7 +33,9 @@ struct ReservationRequest {
   bool avoid_lower_priority_starts = false;
 };
 
-ReservationTable buildReservations(const Grid& grid, const PeerTable& peers,
-                                   const ReservationRequest& request);
+/// The table is one the calling thread reuses, valid until its next call: its storage is kept
+/// from plan to plan (a fleet of a thousand robots plans against a thousand paths each time).
+const ReservationTable& buildReservations(const Grid& grid, const PeerTable& peers,
+                                          const ReservationRequest& request);
 
 }  // namespace mrp::agent
