@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 
@@ -36,7 +37,10 @@ struct Received {
   std::mutex mutex;
   std::condition_variable changed;
   std::map<std::uint32_t, int> by_kind;
+  std::set<std::uint32_t> bid_tasks;
   bool offer_seen = false;
+  int bids_at_offer = -1;
+  std::uint32_t missing_at_offer = 0;  // the first bid's task not come by then
 };
 
 struct MatchWaiter : eprosima::fastdds::dds::DataWriterListener {
@@ -63,8 +67,10 @@ mrp::dds::ParticipantConfig config(int domain, int id) {
 }
 
 /// Robot 1 writes `bids` bids to robot 3, one bid to robot 2, then an offer; robot 2 reads with
-/// or without its inbox. Returns what robot 2 got and how many RTPS messages robot 1 sent.
-std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool inbox, int bids) {
+/// or without its inbox, until the offer and `expected` bids came (or 20 s). Returns what robot 2
+/// got and how many RTPS messages robot 1 sent.
+std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool inbox, int bids,
+                                                               int expected) {
   mrp::dds::Participant writer_side(config(domain, 1));
   mrp::dds::Participant reader_side(config(domain, 2));
   Received got;
@@ -73,7 +79,14 @@ std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool 
       [&](const mrp::msg::MarketMessage& m, const mrp::dds::Handle&) {
         std::lock_guard lock(got.mutex);
         ++got.by_kind[m.kind()];
-        if (m.kind() == static_cast<std::uint32_t>(MarketMsgKind::Offer)) got.offer_seen = true;
+        if (m.kind() == static_cast<std::uint32_t>(MarketMsgKind::Offer)) {
+          got.offer_seen = true;
+          got.bids_at_offer = got.by_kind[static_cast<std::uint32_t>(MarketMsgKind::Bid)];
+          while (got.bid_tasks.count(got.missing_at_offer))
+            ++got.missing_at_offer;
+        }
+        if (m.kind() == static_cast<std::uint32_t>(MarketMsgKind::Bid))
+          got.bid_tasks.insert(m.task_id());
         got.changed.notify_all();
       },
       {}, inbox ? std::optional<std::uint32_t>(2) : std::nullopt);
@@ -107,9 +120,25 @@ std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool 
   m.kind(static_cast<std::uint32_t>(MarketMsgKind::Offer));
   m.to(0);
   typed.write(m);
+  // Wait for the count, not for the offer: samples of different instances may come out of the
+  // order they were written in. Under load (a CI run; 8 of 60 runs beside the sanitizer build),
+  // the offer came before the bid written just before it (task 500, to robot 2), which came
+  // later. The market does not rely on that order (mrp/market_node.hpp is tested with reordering).
+  const auto bid = static_cast<std::uint32_t>(MarketMsgKind::Bid);
   std::unique_lock lock(got.mutex);
-  EXPECT_TRUE(got.changed.wait_for(lock, std::chrono::seconds(20), [&] { return got.offer_seen; }));
-  // Reliable and in order: the offer came last, so every bid that was sent has come too.
+  const bool all = got.changed.wait_for(lock, std::chrono::seconds(20), [&] {
+    return got.offer_seen && got.by_kind[bid] >= expected;
+  });
+  EXPECT_TRUE(all) << "offer " << got.offer_seen << ", " << got.by_kind[bid] << " of " << expected
+                   << " bids; first task missing: " << [&] {
+                        std::uint32_t t = 0;
+                        while (got.bid_tasks.count(t))
+                          ++t;
+                        return t;
+                      }();
+  if (got.bids_at_offer < expected)
+    std::cout << "the offer came after " << got.bids_at_offer << " of " << expected
+              << " bids (the first missing then: task " << got.missing_at_offer << ")\n";
   const std::int64_t sent = writer_side.lossCounters().sent - sent_before;
   return {got.by_kind, sent};
 }
@@ -118,8 +147,8 @@ TEST(MarketInboxFilter, BidsToOthersAreFilteredAtTheWriter) {
   constexpr int kBids = 500;
   const auto bid = static_cast<std::uint32_t>(MarketMsgKind::Bid);
   const auto offer = static_cast<std::uint32_t>(MarketMsgKind::Offer);
-  auto [plain, plain_sent] = exchange(95, false, kBids);
-  auto [filtered, filtered_sent] = exchange(96, true, kBids);
+  auto [plain, plain_sent] = exchange(95, false, kBids, kBids + 1);
+  auto [filtered, filtered_sent] = exchange(96, true, kBids, 1);
   EXPECT_EQ(plain[bid], kBids + 1);
   EXPECT_EQ(plain[offer], 1);
   EXPECT_EQ(filtered[bid], 1);  // only the one addressed to robot 2
