@@ -123,10 +123,7 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
       continue;  // its remaining plan will never be executed
     }
     // It switched without our acknowledgement (it had not heard us yet: we joined late).
-    if (peer->has_state && peer->executing_version != 0 &&
-        !peer->plans.count(peer->executing_version)) {
-      return MoveBlock{peer->id, WaitReason::PlanUnknown};
-    }
+    if (peer->executesUnknownPlan()) return MoveBlock{peer->id, WaitReason::PlanUnknown};
     // Only visits that start by our move and are not finished can come first: in a plan it
     // follows, from the step it reports on; in a newer one, from its start. Robots run near
     // their plans' times, so this window is a few steps of each plan, not the whole of it.

@@ -150,6 +150,10 @@ struct PeerView {
     const auto it = plans.find(executing_version);
     return it == plans.end() ? nullptr : &it->second;
   }
+  /// It reports executing a plan we have not received (it switched before it heard us).
+  bool executesUnknownPlan() const {
+    return has_state && executing_version != 0 && executingPlan() == nullptr;
+  }
   /// Where a robot declared dead may be for ever. It moves at most kUnconfirmedSteps beyond
   /// what we confirmed, and we confirm only what it reported, so: its reported cell and the
   /// next kUnconfirmedSteps + 1 steps of its plan, and the first steps of any newer plan it

@@ -47,10 +47,9 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
       }())),
       peers_(self, fleet_, priority_),
       detector_(self, scenario.robots.size(), options.liveliness_lease),
-      repair_(self, JointRepair::Timeouts{}) {
+      created_at_(now),
+      repair_(self, repairTimeouts()) {
   limits_ = {&grid_, &fleet_, std::max(10000, 4 * grid_.size()), 1000};
-  repair_ = JointRepair(self, repairTimeouts());
-  created_at_ = now;
   if (options_.epoch)
     clock_ = TickClock(*options_.epoch, std::chrono::milliseconds(scenario.step_ms));
   progress_.cell = options_.join_late ? kNoCell : self_.start;

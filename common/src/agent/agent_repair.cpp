@@ -245,10 +245,7 @@ void AgentCore::leadRepair(int now, Time t) {
         " " + std::to_string(a.id) + ":" + std::to_string(a.from) + "->" + std::to_string(a.target);
   outbox_.event("joint repair of robot:from->target" + listed, true);
   const Stopwatch watch;
-  const Deadline deadline = options_.plan_time_limit_s > 0
-                                ? Deadline::inSeconds(5 * options_.plan_time_limit_s)
-                                : Deadline::never();
-  auto paths = solveRepair(grid_.withBlocked(dead), agents, repair_budget_, deadline);
+  auto paths = solveRepair(grid_.withBlocked(dead), agents, repair_budget_, planDeadline(5.0));
   stats_.planning_time_s += watch.seconds();
   if (!paths) {
     outbox_.event("joint repair found no plan (budget " + std::to_string(repair_budget_) +

@@ -159,9 +159,8 @@ bool AgentCore::knowsTheFleet() const {
   // Every robot launched no later than us (by the scenario's launch ticks), and every robot we
   // heard. One launched later enters only once every robot it hears, which includes us, has
   // confirmed its plan: we then hold its state, so we know it before it is on the map.
-  int own_launch = 0;
-  for (const RobotSpec& r : scenario_.robots)
-    if (r.id == self_.id) own_launch = r.launch_tick;
+  const int own_launch =
+      scenario_.robots[static_cast<std::size_t>(scenario_.indexOf(self_.id))].launch_tick;
   for (const RobotSpec& r : scenario_.robots) {
     const PeerView* p = peers_.find(r.id);
     if (p == nullptr || !p->alive) continue;  // a dead robot's cells are reserved
@@ -169,7 +168,7 @@ bool AgentCore::knowsTheFleet() const {
       if (r.launch_tick > own_launch) continue;
       return false;
     }
-    if (p->executing_version != 0 && !p->plans.count(p->executing_version)) return false;
+    if (p->executesUnknownPlan()) return false;
   }
   return true;
 }
