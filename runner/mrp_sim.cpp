@@ -61,10 +61,9 @@ int run(const Options& opt) {
                 << ", arrived " << p.arrived << "/" << p.robots << ", deliveries " << p.deliveries
                 << "\n";
     };
-  }
-  if (!opt.run.quiet)
     std::cerr << "simulating " << scenario.robots.size() << " robots of " << scenario.name
               << " (seed " << o.network.seed << ")\n";
+  }
   const mrp::sim::SimResult r = mrp::sim::simulateFleet(scenario, o);
   const nlohmann::json report = r.toJson(scenario);
   if (!opt.run.report_file.empty()) {

@@ -1,10 +1,10 @@
 #include "mrp/sim/fleet_sim.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <array>
 #include <random>
-
-#include <spdlog/spdlog.h>
 #include <set>
 
 #include "mrp/agent/leases.hpp"
@@ -317,8 +317,8 @@ bool FleetSimulation::limitReached(int tick) {
 }
 
 void FleetSimulation::reportProgress(Time now) {
-  const double wall = wall_.seconds();
   if (!options_.progress) return;
+  const double wall = wall_.seconds();
   if (next_progress_s_ < 0.0) next_progress_s_ = options_.progress_every_s;
   if (wall < next_progress_s_) return;
   next_progress_s_ = wall + options_.progress_every_s;
@@ -341,7 +341,6 @@ bool FleetSimulation::runnerPoll(Time now) {
 }
 
 SimResult FleetSimulation::run() {
-  const Stopwatch& wall = wall_;
   network_.join(runnerEndpoint(), kOrigin);
   launched_at_ = kOrigin;
   std::uniform_int_distribution<std::int64_t> spread(0, options_.launch_spread.count());
@@ -388,7 +387,7 @@ SimResult FleetSimulation::run() {
   }
   SimResult result;
   finish(result);
-  result.wall_s = wall.seconds();
+  result.wall_s = wall_.seconds();
   return result;
 }
 

@@ -7,9 +7,8 @@
 // replays exactly.
 #pragma once
 
-#include <functional>
-
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
