@@ -130,18 +130,25 @@ TEST(PlanSwitchTest, ANewPlanIsExecutedOnlyOnceEveryLivePeerHoldsIt) {
   EXPECT_FALSE(plans.pending());
 }
 
+/// Robot 2 as robot 1 sees it: heard, reported in `cell`, having seen robot 1's plan 1 executed
+/// up to `seen_step`.
+PeerView heardPeer(Cell cell, int seen_step) {
+  PeerView p;
+  p.id = 2;
+  p.priority = {0, 2};
+  p.has_state = true;
+  p.cell = cell;
+  p.setSeen({{1, SeenOf{1, 1, seen_step}}});
+  return p;
+}
+
 TEST(ExecutionGateTest, AMoveWaitsForPrecedenceAndPlannedWaitsCostNoTime) {
   // Corridor 0-1-2-3; a peer in cell 2 leaves it at tick 1; we plan to wait, then enter 2.
   const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1, 1, 2, 3}}};
-  PeerView leader;
-  leader.id = 2;
-  leader.priority = {0, 2};
-  leader.has_state = true;
+  PeerView leader = heardPeer(2, 0);
   leader.plans[1] = TimedPath{0, {2, 2, 3}};
   leader.executing_version = 1;
   leader.step_index = 0;
-  leader.cell = 2;
-  leader.setSeen({{1, SeenOf{1, 1, 0}}});
   Progress progress;
   progress.cell = 0;
   std::optional<MoveBlock> block;
@@ -164,11 +171,7 @@ TEST(ExecutionGateTest, AMoveWaitsForPrecedenceAndPlannedWaitsCostNoTime) {
 
 TEST(ExecutionGateTest, ALateRobotEntersItsStartOnlyWhenNobodyIsThere) {
   const OwnPlan own{1, {0, 1}, 1, TimedPath{4, {5, 6}}};
-  PeerView other;
-  other.id = 2;
-  other.has_state = true;
-  other.cell = 5;
-  other.setSeen({{1, SeenOf{1, 1, -1}}});
+  PeerView other = heardPeer(5, -1);
   Progress progress;
   progress.entered = false;
   progress.cell = kNoCell;
@@ -186,13 +189,9 @@ TEST(ExecutionGateTest, NoMoveWhileAPeerExecutesAPlanWeHaveNotReceived) {
   // The peer switched to version 2 before it heard us (we joined late); we hold only its
   // state. Where version 2 goes we do not know, so no cell is safe to enter.
   const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1}}};
-  PeerView other;
-  other.id = 2;
-  other.has_state = true;
-  other.cell = 3;
+  PeerView other = heardPeer(3, 0);
   other.executing_version = 2;
   other.step_index = 0;
-  other.setSeen({{1, SeenOf{1, 1, 0}}});
   Progress progress;
   progress.cell = 0;
   std::optional<MoveBlock> block;
