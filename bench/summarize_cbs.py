@@ -10,13 +10,19 @@ import sys
 from collections import defaultdict
 
 
-def main(files):
+def read_runs(files):
+    """Every JSON line of the files (other lines are progress); exits if there is none."""
     runs = []
     for name in files:
         with open(name) as f:
             runs += [json.loads(line) for line in f if line.startswith("{")]
     if not runs:
         sys.exit("no runs")
+    return runs
+
+
+def main(files):
+    runs = read_runs(files)
     invalid = [r for r in runs if r["solved"] and not r["valid"]]
     for r in runs:  # an ablation names a solver of its own
         r["solver"] += "".join(" -" + name for name in r.get("off", []))

@@ -8,10 +8,11 @@ solver proved for its instance (an optimal cost of the optimal suite counts as o
 
     bench/summarize_planners.py optimal.jsonl bounded.jsonl fast.jsonl anytime.jsonl
 """
-import json
 import math
 import sys
 from collections import defaultdict
+
+from summarize_cbs import read_runs  # bench/, next to this script
 
 PEER = {"optimal": ("mrp-cbs-all", "cbsh2rtc"), "bounded": ("mrp-eecbs", "eecbs"),
         "fast": ("mrp-lacam", "lacam3-first"), "anytime": ("mrp-lacam-star", "lacam3")}
@@ -105,12 +106,7 @@ def per_run(runs, suite):
 
 
 def main(files):
-    runs = []
-    for name in files:
-        with open(name) as f:
-            runs += [json.loads(line) for line in f if line.startswith("{")]
-    if not runs:
-        sys.exit("no runs")
+    runs = read_runs(files)
     problems = []
     # The best lower bound known per instance: every solver's proven bound, and optimal costs.
     key = lambda r: (r["map"], r["scen"], r["K"])
