@@ -23,6 +23,7 @@
 #include "mrp/lacam.hpp"
 #include "mrp/log_level_option.hpp"
 #include "mrp/movingai.hpp"
+#include "mrp/parse_command_line.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/validator.hpp"
@@ -614,11 +615,7 @@ int run(int argc, char** argv) {
   auto* lacam = addLacamCommand(app, lacam_args);
   ValidateArgs validate_args;
   auto* validate = addValidateCommand(app, validate_args);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
   if (*mapf) {
     return runMapf(map_file, scen_file, agents, solver, order, rpp, restarts, time_limit_s,
                    paths_out);

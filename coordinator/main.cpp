@@ -18,6 +18,7 @@
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/log_level_option.hpp"
+#include "mrp/parse_command_line.hpp"
 #include "mrp/run_source_option.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/tick_clock.hpp"
@@ -179,11 +180,7 @@ int main(int argc, char** argv) {
                  "(EECBS); lacam: only LaCAM")
       ->check(CLI::IsMember({"auto", "cbs", "lacam"}))
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   return mrp::guardedMain([&] { return run(opt); });

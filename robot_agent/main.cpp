@@ -9,6 +9,7 @@
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/log_level_option.hpp"
+#include "mrp/parse_command_line.hpp"
 #include "mrp/run_source_option.hpp"
 
 namespace {
@@ -56,11 +57,7 @@ int run(int argc, char** argv) {
                  "Start of tick 0 in ms since the Unix epoch (default: wait for the runner's GO)");
   app.add_option("--max-ticks", max_ticks, "Exit after this tick (0: on STOP only)")
       ->check(CLI::NonNegativeNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
   mrp::initLogging("robot-" + std::to_string(robot), spdlog::get_level());
   mrp::agent::AgentConfig config = configFor(source.load(), robot);
   if (epoch_ms > 0) config.epoch_ms = epoch_ms;

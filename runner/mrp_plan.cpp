@@ -10,6 +10,7 @@
 #include "mrp/input_error.hpp"
 #include "mrp/lacam.hpp"
 #include "mrp/log_level_option.hpp"
+#include "mrp/parse_command_line.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/scenario.hpp"
@@ -98,11 +99,7 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--report", report_file, "Write the JSON report here");
   app.add_option("--svg", svg_file, "Write an animated SVG of the paths here");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
 
   mrp::Scenario scenario = mrp::loadScenario(scenario_file);
   scenario.keepFirstRobots(agents);

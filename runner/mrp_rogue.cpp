@@ -13,6 +13,7 @@
 #include "mrp/dds/participant.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/log_level_option.hpp"
+#include "mrp/parse_command_line.hpp"
 #include "mrp/run_source_option.hpp"
 #include "mrp/scenario.hpp"
 
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--fleet", source.by_hand.fleet,
                  "Only the first N robots of the scenario take part (with --scenario)")
       ->excludes(run_option);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
   return mrp::guardedMain([&] {
     const mrp::Run run = source.load();
     const mrp::Scenario& scenario = run.scenario;

@@ -14,6 +14,7 @@
 #include "monitor.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/log_level_option.hpp"
+#include "mrp/parse_command_line.hpp"
 #include "mrp/run_verdict.hpp"
 #include "report.hpp"
 #include "run_options.hpp"
@@ -81,10 +82,6 @@ int main(int argc, char** argv) {
   mrp::addLogLevelOption(app, "mrp-run");
   RunOptions opt;
   addRunOptions(app, opt);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
   return mrp::guardedMain([&] { return run(opt); });
 }

@@ -54,8 +54,11 @@ target_compile_definitions(test_cli PRIVATE
   MRP_CORPUS_EXE="$<TARGET_FILE:mrp-corpus>"
   MRP_SIM_EXE="$<TARGET_FILE:mrp-sim>"
   MRP_AGENT_EXE="$<TARGET_FILE:robot_agent>"
-  MRP_COORDINATOR_EXE="$<TARGET_FILE:coordinator>")
-add_dependencies(test_cli mrp-plan mrp-bench mrp-corpus mrp-sim robot_agent coordinator)
+  MRP_COORDINATOR_EXE="$<TARGET_FILE:coordinator>"
+  MRP_RUN_EXE="$<TARGET_FILE:mrp-run>"
+  MRP_ROGUE_EXE="$<TARGET_FILE:mrp-rogue>")
+add_dependencies(test_cli mrp-plan mrp-bench mrp-corpus mrp-sim robot_agent coordinator mrp-run
+  mrp-rogue)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # Multi-process runs over DDS: each test uses its own domain id, so they may run in parallel.

@@ -117,12 +117,24 @@ robots:
   EXPECT_NE(r.out.find("robot 2"), std::string::npos) << r.out;
 }
 
+constexpr const char* kExecutables[] = {MRP_PLAN_EXE,        MRP_BENCH_EXE,  MRP_AGENT_EXE,
+                                        MRP_COORDINATOR_EXE, MRP_CORPUS_EXE, MRP_SIM_EXE,
+                                        MRP_RUN_EXE,         MRP_ROGUE_EXE};
+
 TEST_F(Cli, ExecutablesAnswerHelp) {
-  for (const char* exe : {MRP_PLAN_EXE, MRP_BENCH_EXE, MRP_AGENT_EXE, MRP_COORDINATOR_EXE,
-                          MRP_CORPUS_EXE, MRP_SIM_EXE}) {
+  for (const char* exe : kExecutables) {
     const auto r = run(std::string(exe) + " --help");
     EXPECT_EQ(r.exit_code, 0) << exe;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << exe << r.out;
+  }
+}
+
+TEST_F(Cli, EveryExecutableRejectsAnUnknownFlagInOneLineWithExitCode2) {
+  for (const char* exe : kExecutables) {
+    const auto r = run(std::string(exe) + " --no-such-flag");
+    EXPECT_EQ(r.exit_code, 2) << exe << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << exe << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << exe << r.err;
   }
 }
 
