@@ -14,6 +14,7 @@ add_library(mrp_common
   src/svg_writer.cpp
   src/plan_report.cpp
   src/timed_path.cpp
+  src/death_reports.cpp
   src/fleet_view.cpp
   src/trajectory_log.cpp
   src/partition.cpp

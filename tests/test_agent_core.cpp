@@ -91,7 +91,7 @@ TEST_F(Detector, ADeathWaitsForTheReportOfAPeerWithMoreNewsOfIt) {
   EXPECT_TRUE(detector_.detect(peers_, later, true).empty());
   EXPECT_TRUE(detector_.deathsAwaitingReports().count(5));
   // Its report comes: robot 5 may be in cells 7 or 8.
-  peers_.peer(5).reported_dead[2] = {SeenOf{1, 1, 4}, {7, 8}};
+  peers_.peer(5).reported_dead.record(2, {SeenOf{1, 1, 4}, {7, 8}});
   EXPECT_EQ(detector_.detect(peers_, later, true), std::vector<RobotId>{5});
   const std::vector<Cell> dead = peers_.find(5)->deadCells();
   EXPECT_NE(std::find(dead.begin(), dead.end(), 8), dead.end());

@@ -29,25 +29,40 @@ std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans
 
 std::vector<Cell> PeerView::deadCells() const {
   std::vector<Cell> cells = deadCellsFromOurNews();
-  for (const auto& [reporter, report] : reported_dead) {
-    for (const Cell c : report.cells)
-      if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
-  }
+  for (const Cell c : reported_dead.cells())
+    if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
   return cells;
+}
+
+namespace {
+
+// Calls `visit` on each cell where a dead robot may be by our own news, until it returns true.
+template <class Visit>
+bool anyCellFromOurNews(const PeerView& p, Visit&& visit) {
+  if (p.cell != kNoCell && visit(p.cell)) return true;
+  for (auto it = p.plans.lower_bound(p.executing_version); it != p.plans.end(); ++it) {
+    const std::vector<Cell>& cells = it->second.cells;
+    const int from = it->first == p.executing_version ? std::max(p.step_index, 0) : 0;
+    const int to = std::min(from + kUnconfirmedSteps + 1, static_cast<int>(cells.size()) - 1);
+    for (int k = from; k <= to; ++k)
+      if (visit(cells[static_cast<std::size_t>(k)])) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool PeerView::mayBeDeadAt(Cell c) const {
+  return c != kNoCell &&
+         (reported_dead.names(c) || anyCellFromOurNews(*this, [c](Cell at) { return at == c; }));
 }
 
 std::vector<Cell> PeerView::deadCellsFromOurNews() const {
   std::vector<Cell> cells;
-  const auto add = [&](Cell c) {
-    if (c != kNoCell && std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
-  };
-  add(cell);
-  for (const auto& [version, plan] : candidatePlans()) {
-    const int from = version == executing_version ? std::max(step_index, 0) : 0;
-    const int to = std::min(from + kUnconfirmedSteps + 1, static_cast<int>(plan->cells.size()) - 1);
-    for (int k = from; k <= to; ++k)
-      add(plan->cells[static_cast<std::size_t>(k)]);
-  }
+  anyCellFromOurNews(*this, [&](Cell c) {
+    if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
+    return false;
+  });
   return cells;
 }
 
@@ -117,9 +132,7 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
   for (const PeerView* peer : peers) {
     if (peer->cell == target) return MoveBlock{peer->id, WaitReason::Occupied};
     if (!peer->alive) {
-      for (const Cell c : peer->deadCells()) {
-        if (c == target) return MoveBlock{peer->id, WaitReason::DeadCell};
-      }
+      if (peer->mayBeDeadAt(target)) return MoveBlock{peer->id, WaitReason::DeadCell};
       continue;  // its remaining plan will never be executed
     }
     // It switched without our acknowledgement (it had not heard us yet: we joined late).

@@ -11,7 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "mrp/death_reports.hpp"
 #include "mrp/instance.hpp"
+#include "mrp/seen_of.hpp"
 #include "mrp/tick_clock.hpp"
 #include "mrp/timed_path.hpp"
 
@@ -39,14 +41,6 @@ enum class PeerStatus : std::uint8_t {
 /// many steps beyond what every live peer has confirmed (robot state `seen_versions`).
 inline constexpr int kUnconfirmedSteps = 1;
 
-/// What a peer reports having received of another robot.
-struct SeenOf {
-  std::uint32_t plan_version = 0;       // newest plan received
-  std::uint32_t executing_version = 0;  // from its latest state
-  int step_index = -1;
-  bool operator==(const SeenOf&) const = default;
-};
-
 /// What a robot has received of the others (its state's seen list), sorted by robot id. One list
 /// is shared by every robot that holds the state: it has an entry per robot of the fleet.
 struct SeenList {
@@ -54,20 +48,6 @@ struct SeenList {
   /// nullptr if the robot is not listed (binary search: entries must be sorted by id).
   const SeenOf* find(RobotId id) const;
 };
-
-/// Where another robot believes a robot it declared dead may be (its dead report).
-struct ReportedDeath {
-  SeenOf knowledge;  // what the reporter had received of the dead robot
-  std::vector<Cell> cells;
-};
-
-/// True if `a` holds at least everything of a robot that `b` holds: its plans up to as new a
-/// version, and its progress as far.
-inline bool knowsAsMuch(const SeenOf& a, const SeenOf& b) {
-  return a.plan_version >= b.plan_version &&
-         (a.executing_version > b.executing_version ||
-          (a.executing_version == b.executing_version && a.step_index >= b.step_index));
-}
 
 /// What keeps a robot from moving, as robots report it to each other (deadlock detection).
 enum class WaitReason : std::uint8_t {
@@ -133,7 +113,7 @@ struct PeerView {
   /// What this peer has received of the other robots (and of us); see seenOf.
   std::shared_ptr<const SeenList> seen;
   /// By reporter: where the others believe this robot may be if it is dead.
-  std::map<RobotId, ReportedDeath> reported_dead;
+  DeathReports reported_dead;
 
   /// What this peer reports having received of robot `id` (nullptr: nothing).
   const SeenOf* seenOf(RobotId id) const { return seen ? seen->find(id) : nullptr; }
@@ -163,6 +143,8 @@ struct PeerView {
   /// counts: it may hold a plan we never received (a reporter that hears the robot again stops
   /// listing it, and until its next report arrives the extra cells only cost a detour).
   std::vector<Cell> deadCells() const;
+  /// Whether `c` is one of deadCells() (without building them: move checks ask per step).
+  bool mayBeDeadAt(Cell c) const;
   /// The same from our own news alone: what we report to the others.
   std::vector<Cell> deadCellsFromOurNews() const;
   /// The plans this peer may be following now: the one it reports, and every newer one it may

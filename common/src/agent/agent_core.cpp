@@ -157,7 +157,7 @@ void AgentCore::onDeadReport(const DeadReportMsg& r, const Sender& from, Time no
     if (d.robot == self_.id) continue;  // we know better
     listed.insert(d.robot);
     PeerView& p = peers_.peer(d.robot);
-    p.reported_dead[r.reporter] = {d.knowledge, d.cells};
+    p.reported_dead.record(r.reporter, {d.knowledge, d.cells});
     // Dead before we ever heard it (we joined late): the reports are all we will learn of it.
     if (!p.has_state && p.alive) {
       p.alive = false;
@@ -166,10 +166,14 @@ void AgentCore::onDeadReport(const DeadReportMsg& r, const Sender& from, Time no
     }
     if (!p.alive) peers_.markChanged(p.id);  // more places where it may be
   }
-  for (PeerView& p : peers_.all()) {
-    const RobotId id = p.id;
-    if (!listed.count(id)) p.reported_dead.erase(r.reporter);
+  // Only the robots its previous report listed can have left the list (a loop over the fleet
+  // per report was cubic in the fleet's size).
+  std::set<RobotId>& before = listed_dead_by_[r.reporter];
+  for (const RobotId id : before) {
+    PeerView* p = peers_.find(id);
+    if (!listed.count(id) && p != nullptr) p->reported_dead.erase(r.reporter);
   }
+  before = std::move(listed);
   detector_.noteChange();
   news_ = true;
 }

@@ -97,10 +97,10 @@ bool FailureDetector::othersReportedWhatTheyKnow(const PeerTable& peers, const P
     if (id == dead.id || !p.alive || !p.has_state || now - p.last_heard > recent) continue;
     const SeenOf* seen = p.seenOf(dead.id);
     if (seen == nullptr || knowsAsMuch(ours, *seen)) continue;
-    const auto report = dead.reported_dead.find(id);
+    const ReportedDeath* report = dead.reported_dead.find(id);
     // A report made on an older state than our last one still counts: under loss, a reporter
     // may have missed the robot's last state but received its last plan, which we missed.
-    if (report == dead.reported_dead.end() || !knowsAsMuch(report->second.knowledge, *seen)) {
+    if (report == nullptr || !knowsAsMuch(report->knowledge, *seen)) {
       deaths_awaiting_reports_.insert(dead.id);
       return false;
     }

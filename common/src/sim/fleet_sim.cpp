@@ -48,6 +48,8 @@ class FleetSimulation {
   bool startIfReady(Time now);
   bool watchExecution(Time now);
   bool everyoneDone(int tick) const;
+  /// Whether the dead cut robot `id` at `from` off from its goal (runner's view of the dead).
+  bool cutOff(RobotId id, Cell from, Cell goal, std::vector<Cell> dead) const;
   /// The tick limit and idle limit of mrp-run (mrp/tick_limit.hpp), from the plans at GO.
   ProgressWatch progressWatch(int planned_makespan) const;
   bool limitReached(int tick);
@@ -74,6 +76,8 @@ class FleetSimulation {
   Time launched_at_{};
   Time next_poll_{};
   std::map<RobotId, int> killed_;
+  mutable std::vector<Cell> cut_off_dead_;                    // cutOff's view of the dead
+  mutable std::map<RobotId, std::pair<Cell, bool>> cut_off_;  // its answers for that view
   std::vector<bool> launched_;
   std::optional<ProgressWatch> progress_;
   int all_done_since_ = -1;
@@ -234,6 +238,21 @@ bool FleetSimulation::startIfReady(Time now) {
   return false;
 }
 
+bool FleetSimulation::cutOff(RobotId id, Cell from, Cell goal, std::vector<Cell> dead) const {
+  // Polled several times a tick: one search per robot, cell and view of the dead.
+  std::sort(dead.begin(), dead.end());
+  if (dead != cut_off_dead_) {
+    cut_off_dead_ = dead;
+    cut_off_.clear();
+  }
+  const auto known = cut_off_.find(id);
+  if (known != cut_off_.end() && known->second.first == from) return known->second.second;
+  std::erase(dead, from);
+  const bool cut = !DistanceTable(scenario_.grid.withBlocked(dead), goal).reachable(from);
+  cut_off_[id] = {from, cut};
+  return cut;
+}
+
 bool FleetSimulation::everyoneDone(int tick) const {
   // Where the others believe the dead robots may be, by the rule they use.
   std::vector<Cell> dead;
@@ -249,9 +268,7 @@ bool FleetSimulation::everyoneDone(int tick) const {
     const Cell goal = scenario_.grid.cellOf(r.goal);
     if (p.status == PeerStatus::Arrived || std::count(dead.begin(), dead.end(), goal)) continue;
     if (dead.empty() || p.cell == kNoCell) return false;
-    std::vector<Cell> blocked = dead;
-    std::erase(blocked, p.cell);
-    if (DistanceTable(scenario_.grid.withBlocked(blocked), goal).reachable(p.cell)) return false;
+    if (!cutOff(r.id, p.cell, goal, dead)) return false;
   }
   return scenario_.tasks.empty() || completions_.size() == scenario_.tasks.size();
 }

@@ -223,6 +223,8 @@ class AgentCore {
   Cell cell_before_tick_ = kNoCell;
   int last_tick_done_ = -1;
   int arrival_tick_ = -1;
+  // By reporter: the robots its last dead report listed (the next one replaces that list).
+  std::map<RobotId, std::set<RobotId>> listed_dead_by_;
   // Replanning triggers.
   std::uint32_t checked_version_ = 0;  // own plan version last checked for conflicts
   bool conflict_unresolved_ = false;
