@@ -3,6 +3,8 @@
 // table a robot plans against, and the whole core driven by hand.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "mrp/agent/agent_core.hpp"
 #include "mrp/agent/execution_gate.hpp"
 #include "mrp/agent/failure_detector.hpp"
@@ -202,6 +204,96 @@ TEST(ExecutionGateTest, NoMoveWhileAPeerExecutesAPlanWeHaveNotReceived) {
   other.plans[2] = TimedPath{0, {3, 4}};  // it arrives: it goes the other way
   EXPECT_TRUE(tryAdvance(progress, own, 1, {&other}, 2, false, block));
   EXPECT_EQ(progress.cell, 1);
+}
+
+TEST(ExecutionGateTest, ABlockIsRecalledOnlyWhileTheRobotBehindItLooksTheSame) {
+  const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1, 2, 3}}};
+  PeerView leader = heardPeer(2, 0);
+  leader.plans[1] = TimedPath{0, {2, 2, 3}};
+  leader.executing_version = 1;
+  leader.step_index = 0;
+  Progress progress;
+  progress.cell = 0;
+  progress.step = 1;
+  progress.cell = 1;
+  std::optional<MoveBlock> block;
+  ASSERT_FALSE(tryAdvance(progress, own, 2, {&leader}, 2, false, block));
+  BlockMemo memo;
+  memo.remember(2, own, progress, block, &leader);
+  EXPECT_EQ(memo.peer(), 2u);
+  ASSERT_TRUE(memo.recall(2, own, progress, leader));
+  EXPECT_EQ(memo.recall(2, own, progress, leader)->kind, WaitReason::Occupied);
+  EXPECT_FALSE(memo.recall(3, own, progress, leader));  // another tick
+  const auto changed = [&](auto change) {
+    PeerView p = leader;
+    change(p);
+    return !memo.recall(2, own, progress, p).has_value();
+  };
+  EXPECT_TRUE(changed([](PeerView& p) { p.cell = 3; }));
+  EXPECT_TRUE(changed([](PeerView& p) { p.step_index = 1; }));
+  EXPECT_TRUE(changed([](PeerView& p) { p.alive = false; }));
+  EXPECT_TRUE(changed([](PeerView& p) { p.plans[2] = TimedPath{3, {3}}; }));
+  EXPECT_TRUE(changed([](PeerView& p) { p.setSeen({{1, SeenOf{1, 1, 1}}}); }));
+  EXPECT_TRUE(changed([](PeerView& p) { p.reported_dead.record(3, {{}, {9}}); }));
+  EXPECT_TRUE(changed([](PeerView& p) { p.priority = {5, 2}; }));
+  // No quorum rests on every peer, not one: never kept.
+  memo.remember(2, own, progress, MoveBlock{0, WaitReason::NoQuorum}, nullptr);
+  EXPECT_EQ(memo.peer(), 0u);
+}
+
+TEST(ExecutionGateTest, ARecalledBlockIsOneTheFullCheckFindsToo) {
+  // A peer on a 3 x 3 grid changes at random between the checks of one waiting robot: every
+  // block the memo recalls must be one tryAdvance itself still finds.
+  std::mt19937 rng(7);
+  const auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  int recalled = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1, 2, 5, 8}}};
+    PeerView peer = heardPeer(pick(9), 0);
+    peer.plans[1] = TimedPath{0, {4, 1, 2, 5}};
+    peer.executing_version = 1;
+    peer.step_index = 0;
+    BlockMemo memo;
+    for (int round = 0; round < 30; ++round) {
+      switch (pick(7)) {
+        case 0:
+          peer.cell = pick(9);
+          break;
+        case 1:
+          peer.step_index = pick(4);
+          break;
+        case 2:
+          peer.plans[peer.latestVersion() + 1] = TimedPath{pick(4), {pick(9), pick(9)}};
+          break;
+        case 3:
+          peer.executing_version = std::min(peer.latestVersion(), 1u + pick(2));
+          break;
+        case 4:
+          peer.setSeen({{1, SeenOf{1, 1, pick(4) - 1}}});
+          break;
+        case 5:
+          peer.alive = !peer.alive;
+          break;
+        default:
+          break;  // news of another robot: this one is as it was
+      }
+      for (int step = 1; step <= 3; ++step) {
+        Progress progress;
+        progress.step = step - 1;
+        progress.cell = own.path.cells[static_cast<std::size_t>(step - 1)];
+        const int tick = step;
+        Progress fresh = progress;
+        std::optional<MoveBlock> block;
+        const bool moved = tryAdvance(fresh, own, tick, {&peer}, 2, false, block);
+        if (const auto kept = memo.recall(tick, own, progress, peer)) {
+          ++recalled;
+          EXPECT_FALSE(moved) << "trial " << trial << " round " << round << " step " << step;
+        }
+        if (!moved) memo.remember(tick, own, fresh, block, block ? &peer : nullptr);
+      }
+    }
+  }
+  EXPECT_GT(recalled, 100);  // the property was exercised
 }
 
 /// A fleet of four on an open 6 x 2 grid; robot 3 joins late at (5, 0), bound for (1, 0), and

@@ -41,6 +41,7 @@ void DeathReports::count(const std::vector<Cell>& cells, int delta) {
     if (n == 0) reports_naming_.erase(c);
   }
   if (!union_changed) return;
+  ++revision_;
   cells_.clear();
   for (const auto& [c, n] : reports_naming_)
     cells_.push_back(c);

@@ -1,6 +1,7 @@
 // The dead reports other robots made about one robot (docs/design.md section 6).
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <vector>
 
@@ -29,6 +30,8 @@ class DeathReports {
   /// Every cell some report names, once each, in increasing order.
   const std::vector<Cell>& cells() const { return cells_; }
   bool names(Cell c) const;
+  /// Changes whenever cells() does.
+  std::uint64_t revision() const { return revision_; }
 
  private:
   void count(const std::vector<Cell>& cells, int delta);
@@ -36,6 +39,7 @@ class DeathReports {
   std::map<RobotId, ReportedDeath> by_reporter_;
   std::map<Cell, int> reports_naming_;
   std::vector<Cell> cells_;
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace mrp

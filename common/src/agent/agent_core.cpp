@@ -277,8 +277,14 @@ bool AgentCore::executeTick(int tick, Time now) {
     return true;
   }
   if (plans_.executing() && !plans_.pending()) {
-    moved =
-        tryAdvance(progress_, *plans_.executing(), tick, peers_.view(), fleet_.size(), late, block);
+    const OwnPlan& plan = *plans_.executing();
+    const PeerView* behind = block_memo_.peer() ? peers_.find(block_memo_.peer()) : nullptr;
+    if (!late && behind) block = block_memo_.recall(tick, plan, progress_, *behind);
+    if (!block) {
+      moved = tryAdvance(progress_, plan, tick, peers_.view(), fleet_.size(), late, block);
+      block_memo_.remember(tick, plan, progress_, block,
+                           block ? peers_.find(block->peer) : nullptr);
+    }
   }
   if (!moved && block && now < decide_by) return false;  // wait for news of the others
   finishTick(tick, block, now);

@@ -38,4 +38,41 @@ bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
   return true;
 }
 
+PeerStamp PeerStamp::of(const PeerView& p) {
+  PeerStamp s;
+  s.cell = p.cell;
+  s.alive = p.alive;
+  s.has_state = p.has_state;
+  s.step_index = p.step_index;
+  s.executing_version = p.executing_version;
+  s.plan_count = p.plans.size();
+  s.oldest_plan = p.plans.empty() ? 0 : p.plans.begin()->first;
+  s.newest_plan = p.latestVersion();
+  s.priority = p.priority;
+  s.death_reports = p.reported_dead.revision();
+  s.seen = p.seen;
+  return s;
+}
+
+std::optional<MoveBlock> BlockMemo::recall(int tick, const OwnPlan& plan, const Progress& progress,
+                                           const PeerView& behind) const {
+  if (!valid_ || tick != tick_ || plan.version != version_ || progress.step != step_ ||
+      progress.entered != entered_ || behind.id != block_.peer || PeerStamp::of(behind) != peer_)
+    return std::nullopt;
+  return block_;
+}
+
+void BlockMemo::remember(int tick, const OwnPlan& plan, const Progress& progress,
+                         const std::optional<MoveBlock>& block, const PeerView* behind) {
+  valid_ = block && behind != nullptr && behind->id == block->peer &&
+           block->kind != WaitReason::NoQuorum && block->kind != WaitReason::Late;
+  if (!valid_) return;
+  tick_ = tick;
+  version_ = plan.version;
+  step_ = progress.step;
+  entered_ = progress.entered;
+  block_ = *block;
+  peer_ = PeerStamp::of(*behind);
+}
+
 }  // namespace mrp::agent

@@ -222,6 +222,7 @@ class AgentCore {
   int tick_in_progress_ = -1;
   Cell cell_before_tick_ = kNoCell;
   int last_tick_done_ = -1;
+  BlockMemo block_memo_;  // the tick's block, while the robot behind it does not change
   int arrival_tick_ = -1;
   // By reporter: the robots its last dead report listed (the next one replaces that list).
   std::map<RobotId, std::set<RobotId>> listed_dead_by_;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -36,5 +38,53 @@ struct Progress {
 bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
                 const std::vector<const PeerView*>& peers, std::size_t fleet_size, bool late,
                 std::optional<MoveBlock>& block);
+
+/// What the gate's answer about one peer depends on. While a peer that blocked our move looks the
+/// same, it blocks it still.
+struct PeerStamp {
+  Cell cell = kNoCell;
+  bool alive = true;
+  bool has_state = false;
+  int step_index = -1;
+  std::uint32_t executing_version = 0;
+  std::size_t plan_count = 0;
+  std::uint32_t oldest_plan = 0;
+  std::uint32_t newest_plan = 0;
+  PriorityKey priority;
+  std::uint64_t death_reports = 0;
+  std::shared_ptr<const SeenList> seen;  // held, so a new list is never at an old one's address
+
+  static PeerStamp of(const PeerView& p);
+  bool operator==(const PeerStamp&) const = default;
+};
+
+/// The last block of a tick, kept while nothing it rests on changed. A waiting robot is woken by
+/// every sample that reaches it, and the gate reads every peer: checked again on each, the
+/// waits of a tick cost the fleet's size squared per robot. A remembered block is a real one
+/// (the same peer still blocks the same step), so skipping the check never lets a robot move
+/// that the gate would stop; it may name that peer where a full check would name another.
+class BlockMemo {
+ public:
+  /// The robot behind the remembered block (0: none).
+  RobotId peer() const { return valid_ ? block_.peer : 0; }
+  /// The block remembered for this tick, plan and step, if `behind` (the robot peer() names, as
+  /// it is now) did not change since.
+  std::optional<MoveBlock> recall(int tick, const OwnPlan& plan, const Progress& progress,
+                                  const PeerView& behind) const;
+  /// Keeps `block` (found by tryAdvance for this tick) and `behind`, the robot it names. Blocks
+  /// without one robot behind them (no quorum, a late tick) are not kept.
+  void remember(int tick, const OwnPlan& plan, const Progress& progress,
+                const std::optional<MoveBlock>& block, const PeerView* behind);
+  void forget() { valid_ = false; }
+
+ private:
+  bool valid_ = false;
+  int tick_ = -1;
+  std::uint32_t version_ = 0;
+  int step_ = -1;
+  bool entered_ = false;
+  MoveBlock block_;
+  PeerStamp peer_;
+};
 
 }  // namespace mrp::agent
