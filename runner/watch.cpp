@@ -255,8 +255,10 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
       out.failure = "robot " + std::to_string(*robot) + " exited before the start";
     launcher.killCoordinatorIfDue(options.kill_coordinator);
     if (elapsed > start_timeout)
-      out.failure = "no acknowledged conflict-free plan for every robot within " +
-                    std::to_string(static_cast<int>(start_timeout)) + " s";
+      out.failure =
+          "no acknowledged conflict-free plan for every robot within " +
+          std::to_string(static_cast<int>(start_timeout)) +
+          " s: " + monitor.withPeers([&](const FleetPeers& p) { return startBlocker(p, initial); });
     if (!out.failure.empty()) return out;
     if (polls % 25 == 0) {
       const auto ready =

@@ -41,7 +41,7 @@ bool finalByTheBases(const std::vector<Peer>& peers, const PriorityKey& below) {
             [](const Peer* a, const Peer* b) { return a->view.priority < b->view.priority; });
   Basis versions_above;
   for (const Peer* p : above) {
-    if (p->basis != versions_above) return false;
+    if (p->basis != versions_above && !p->view.latest_joint) return false;
     versions_above[p->view.id] = p->view.latestVersion();
   }
   return true;
@@ -69,6 +69,19 @@ TEST(PlansAbove, NotFinalWhileOneWasMadeAgainstAnOlderOrMissingPlan) {
   EXPECT_FALSE(finalAbove({peer(1, 3, {}), peer(2, 5, {})}, 4));
   // Robot 2 planned against a robot 1 we have not heard of: it may come, or be dead for us.
   EXPECT_FALSE(finalAbove({peer(2, 5, {{1, 3}})}, 4));
+}
+
+TEST(PlansAbove, AJointPlanIsFinalWhateverItsBasis) {
+  // Robots 1 and 2 adopted a repair's joint plans (versions 4 and 6), each made with the
+  // other's plan it replaced as its basis; robot 3 planned against both.
+  Peer one = peer(1, 4, {});
+  Peer two = peer(2, 6, {{1, 3}});
+  Peer three = peer(3, 2, {{1, 4}, {2, 6}});
+  EXPECT_FALSE(finalAbove({one, two, three}, 4));
+  two.view.latest_joint = true;
+  EXPECT_TRUE(finalAbove({one, two, three}, 4));
+  // A robot below a joint plan must still have planned against it.
+  EXPECT_FALSE(finalAbove({one, two, peer(3, 2, {{1, 4}, {2, 5}})}, 4));
 }
 
 TEST(PlansAbove, NotFinalWhileARobotAboveReportsAPlanWeDoNotHold) {
@@ -113,6 +126,7 @@ TEST(PlansAbove, FingerprintsDecideAsTheBasesThemselves) {
           break;
       }
       peers.push_back(peer(id, version, basis));
+      peers.back().view.latest_joint = std::uniform_int_distribution<int>(0, 9)(rng) == 0;
       above[id] = version;
     }
     finals += finalAbove(peers, static_cast<RobotId>(n + 1));

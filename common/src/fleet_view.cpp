@@ -90,7 +90,10 @@ bool plansAboveAreFinalInOrder(const std::vector<const PeerView*>& above) {
   for (const PeerView* p : above) {
     if (!p->alive || p->plans.empty()) continue;
     if (p->reported_latest_version > p->latestVersion()) return false;  // a newer one is coming
-    if (p->latest_basis_size != count || p->latest_basis_fingerprint != fingerprint) return false;
+    // A joint plan was solved with the plans it replaced above it: they change with it.
+    const bool basis_current =
+        p->latest_basis_size == count && p->latest_basis_fingerprint == fingerprint;
+    if (!basis_current && !p->latest_joint) return false;
     fingerprint += basisEntryFingerprint(p->id, p->latestVersion());
     ++count;
   }

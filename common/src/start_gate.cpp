@@ -46,6 +46,39 @@ bool fleetReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robo
   return true;
 }
 
+std::string startBlocker(const FleetPeers& peers, const std::vector<RobotId>& robots) {
+  const auto name = [](RobotId r) { return "robot " + std::to_string(r); };
+  for (RobotId r : robots) {
+    const PeerView& p = peers.at(r);
+    if (!p.has_state) return name(r) + " was never heard";
+    if (p.plans.empty()) return name(r) + " has no plan";
+    if (p.executing_version != p.latestVersion() ||
+        p.reported_latest_version != p.executing_version)
+      return name(r) + " executes plan " + std::to_string(p.executing_version) +
+             ", not its newest (" +
+             std::to_string(std::max(p.latestVersion(), p.reported_latest_version)) + ")";
+    if (!p.settled)
+      return name(r) + "'s plan " + std::to_string(p.latestVersion()) +
+             " is not settled (made before the plans above it were final)";
+    for (RobotId o : robots) {
+      const SeenOf* seen = o == r ? nullptr : peers.at(o).seenOf(r);
+      if (o != r && (seen == nullptr || seen->plan_version < p.latestVersion()))
+        return name(o) + " has not received plan " + std::to_string(p.latestVersion()) + " of " +
+               name(r);
+    }
+  }
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    for (std::size_t j = i + 1; j < robots.size(); ++j) {
+      const auto c =
+          firstConflict(*peers.at(robots[i]).latestPlan(), *peers.at(robots[j]).latestPlan(), 0);
+      if (c)
+        return "the plans of " + name(robots[i]) + " and " + name(robots[j]) + " conflict (" +
+               (c->swap ? "swap" : "vertex") + " at tick " + std::to_string(c->tick) + ")";
+    }
+  }
+  return {};
+}
+
 StartReadiness startReadiness(const FleetPeers& peers, const std::vector<RobotId>& robots) {
   StartReadiness out;
   for (RobotId r : robots) {

@@ -33,6 +33,7 @@ agent::ReservationMsg fromWire(const mrp::msg::Reservation& w) {
   m.basis.reserve(w.basis().size());
   for (const auto& b : w.basis())
     m.basis.emplace_back(b.robot_id(), b.plan_version());
+  m.joint = w.joint();
   return m;
 }
 
@@ -52,6 +53,7 @@ mrp::msg::Reservation toWire(const agent::ReservationMsg& m) {
     basis.push_back(b);
   }
   w.basis(std::move(basis));
+  w.joint(m.joint);
   return w;
 }
 

@@ -97,6 +97,8 @@ struct PeerView {
   /// an entry per robot above the peer, and every robot keeps one of every peer.
   std::size_t latest_basis_size = 0;
   std::uint64_t latest_basis_fingerprint = 0;
+  /// latestPlan() was made by a joint solve (ReservationMsg::joint): final without its basis.
+  bool latest_joint = false;
   // Latest state report (tick -1: sent before the epoch).
   bool has_state = false;
   Time last_heard{};

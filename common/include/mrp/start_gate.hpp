@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <string>
 #include <vector>
 
 #include "mrp/fleet_view.hpp"
@@ -17,6 +18,10 @@ bool fleetDiscovered(const FleetPeers& peers, const std::vector<RobotId>& robots
 /// Every robot executes its newest plan, made against settled robots above it, every other
 /// robot has seen that plan, and the plans are pairwise conflict-free: the moment to start.
 bool fleetReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robots);
+
+/// Why fleetReadyToStart is false, in words: the first robot that keeps the fleet from starting
+/// and what it lacks (empty when the fleet may start). For the runners' failure text.
+std::string startBlocker(const FleetPeers& peers, const std::vector<RobotId>& robots);
 
 /// How far the fleet is from the start: robots with a plan, robots that pass the start's first
 /// condition (a settled plan they execute) and its second (a plan every robot has seen).

@@ -393,6 +393,7 @@ void AgentCore::publishReservation(const OwnPlan& plan) {
   r.first_tick = plan.path.first_tick;
   r.cells = plan.path.cells;
   r.basis.assign(plans_.basis().begin(), plans_.basis().end());
+  r.joint = plan.version == joint_version_ || coordinator_.holdsItsPlan(plans_);
   outbox_.publish(std::move(r));
   ++stats_.messages_sent;
   // The plan goes into the trajectory log as a comment, so a run can be replayed by eye: which

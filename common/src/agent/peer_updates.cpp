@@ -18,6 +18,7 @@ bool recordReservation(PeerView& peer, const ReservationMsg& r, std::size_t max_
     const bool distinct = std::adjacent_find(robots.begin(), robots.end()) == robots.end();
     peer.latest_basis_size = distinct ? r.basis.size() : ~std::size_t{0};
     peer.latest_basis_fingerprint = basisFingerprint(r.basis);
+    peer.latest_joint = r.joint;
   }
   while (peer.plans.size() > max_versions)
     peer.plans.erase(peer.plans.begin());

@@ -232,7 +232,7 @@ bool FleetSimulation::startIfReady(Time now) {
         "no acknowledged conflict-free plan for every robot within " +
         std::to_string(
             std::chrono::duration_cast<std::chrono::seconds>(options_.start_timeout).count()) +
-        " s";
+        " s: " + startBlocker(seen_by_runner_, initial);
     return true;
   }
   return false;

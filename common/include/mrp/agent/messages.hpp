@@ -26,6 +26,9 @@ struct ReservationMsg {
   std::vector<Cell> cells;
   /// The plans of the higher-priority robots this plan was made against (robot, version).
   std::vector<std::pair<RobotId, std::uint32_t>> basis;
+  /// Made by a joint solve (a repair's or the coordinator's) with the plans it replaces as its
+  /// basis: final whatever the plans above, as long as none conflicts with it.
+  bool joint = false;
 };
 
 /// What a robot reports every tick and whenever it has news (topic mrp/robot_state).
