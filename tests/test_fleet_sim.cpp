@@ -291,17 +291,26 @@ TEST(FleetSim, MarketNeverDoesATaskTwiceUnderLossAndKills) {
 TEST(FleetSim, EveryInstanceOfTheHardCorpusCompletes) {
   // The corpus of mrp/corpus/ (docs/corpus.md) is built to defeat prioritized planning: rings of
   // corridors, dead ends, doors, aisles, head-on swaps, late robots, tasks released over time.
-  // Every instance of seeds 1 to 10 is solvable; with deadlock detection and joint repair
-  // (docs/design.md section 10) the fleet completes each, safely (13 of the 42 of seeds 1 to 6
-  // did not complete without it; doors-7 did not while joint plans could make robots rotate).
+  // Every instance of seeds 1 to 20 but four head-on swaps is solvable (docs/corpus.md); with
+  // deadlock detection and joint repair (docs/design.md section 10) the fleet completes each,
+  // safely (13 of the 42 of seeds 1 to 6 did not complete without it; doors-7 did not while
+  // joint plans could make robots rotate; released-tasks 11, 12, 17 and 19 did not while market
+  // robots left a repair's plan before the start, or its plans did not count as final).
+  int solvable = 0;
   for (const corpus::CorpusFamily family : corpus::allFamilies()) {
-    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
       const Scenario s = corpus::generateHard(family, seed);
       const SimResult r = sim::simulateFleet(s, networkOptions(seed));
       expectSafe(r, s, seed);
+      // Neither CBS nor ECBS decides these four within mrp-corpus's budgets: only safety counts.
+      if (s.name == "head-on-swap-3" || s.name == "head-on-swap-11" ||
+          s.name == "head-on-swap-13" || s.name == "head-on-swap-16")
+        continue;
+      ++solvable;
       EXPECT_TRUE(r.success()) << s.name << ": " << r.verdict.failure;
     }
   }
+  EXPECT_EQ(solvable, 136);  // of 140 (docs/corpus.md)
 }
 
 TEST(FleetSim, ASeedReplaysExactly) {

@@ -382,6 +382,7 @@ PlanView AgentCore::planView() const {
   v.executing = plans_.executing() ? &*plans_.executing() : nullptr;
   v.executed_step = progress_.step;
   v.planned_waypoints = &planned_waypoints_;
+  v.first_leg_only = jointHeld();
   return v;
 }
 

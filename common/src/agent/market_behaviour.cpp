@@ -203,11 +203,13 @@ bool MarketBehaviour::replanDue(const PlanView& plans) const {
     return true;
   // And the plan must still pass them: a robot that crossed a task cell while it was auctioning
   // that task (it may not complete it then) keeps the task if the award is declined, and has to
-  // go back for it.
-  if (plans.pending) return !visitsInOrder(plans.pending->path.cells, 0, now);
+  // go back for it. A joint repair's plan goes to the first of them only.
+  const std::vector<Cell> due =
+      plans.first_leg_only && !now.empty() ? std::vector<Cell>{now.front()} : now;
+  if (plans.pending) return !visitsInOrder(plans.pending->path.cells, 0, due);
   if (plans.executing)
     return !visitsInOrder(plans.executing->path.cells,
-                          static_cast<std::size_t>(plans.executed_step), now);
+                          static_cast<std::size_t>(plans.executed_step), due);
   return false;
 }
 

@@ -24,6 +24,9 @@ struct PlanView {
   int executed_step = 0;
   /// The cells to visit that the newest plan was made for.
   const std::vector<Cell>* planned_waypoints = nullptr;
+  /// The newest plan is a joint repair's not yet walked: it goes to the first cell to visit
+  /// only, and the rest is planned once it is walked.
+  bool first_leg_only = false;
 };
 
 class Behaviour {
