@@ -114,7 +114,7 @@ endforeach()
 add_test(NAME corpus_processes
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_corpus_processes.py
                  --mrp-corpus $<TARGET_FILE:mrp-corpus> --mrp-run $<TARGET_FILE:mrp-run>
-                 head-on-swap:3 corridor-ring:2 late-joiners:6 doors:3)
+                 head-on-swap:3 corridor-ring:2 late-joiners:6 doors:3 released-tasks:19)
 set_tests_properties(corpus_processes PROPERTIES LABELS integration TIMEOUT 900)
 foreach(first RANGE 1 91 10)
   math(EXPR last "${first} + 9")
