@@ -14,6 +14,8 @@ namespace mrp::agent {
 
 namespace {
 
+constexpr int kMaxRepairRestarts = 16;
+
 /// The nearest cell to `from` (by steps on the map) that `ok` accepts, or kNoCell.
 template <class Ok>
 Cell nearest(const Grid& grid, Cell from, Ok ok) {
@@ -71,7 +73,9 @@ std::optional<std::vector<RepairPath>> solveRepair(const Grid& grid,
   // is not. CBS was no fallback: a ring of corridors with six goals inside, which LaCAM solved
   // in 0.7 ms, took it past 2000 high-level nodes and 17 s.
   PrioritizedOptions pp;
-  pp.max_restarts = 2 * static_cast<int>(instance.agents.size());
+  // Each restart plans every member again: twice the members, but no more than 16 (a repair of
+  // 950 robots on Berlin_1_256 is 3 s per attempt, and 1900 attempts stalled a fleet for hours).
+  pp.max_restarts = std::min(2 * static_cast<int>(instance.agents.size()), kMaxRepairRestarts);
   // Neither may make the robots rotate: executed by precedence, a rotation never starts, and
   // the same deadlock came back after every repair (corpus doors-7: four robots in a square).
   MultiAgentResult result = planPrioritized(instance, distances, pp, deadline);
