@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "mrp/reservation_table.hpp"
 
 namespace mrp {
@@ -67,6 +69,39 @@ TEST(ReservationTable, PathReservesCellsMovesAndGoalForEver) {
   table.clear();
   EXPECT_TRUE(table.vertexFree(1, 4));
   EXPECT_TRUE(table.moveFree(1, 0, 3));
+}
+
+}  // namespace
+}  // namespace mrp
+
+namespace mrp {
+namespace {
+
+TEST(ReservationTable, APathReservedFromATickAnswersAsTheWholePathFromThen) {
+  // Random walks with waits on a 4 x 4 grid: from `from` on, every vertex and move query gets
+  // the same answer from the path reserved whole and from the part of it from `from` on.
+  const Grid grid(4, 4, std::vector<std::uint8_t>(16, 1));
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 300; ++trial) {
+    Path path{static_cast<Cell>(rng() % 16)};
+    for (int k = 0; k < 12; ++k) {
+      const auto next = grid.neighbours(path.back());
+      path.push_back(rng() % 3 == 0 ? path.back() : next[rng() % next.size()]);
+    }
+    const int first = static_cast<int>(rng() % 6);
+    const int from = static_cast<int>(rng() % 22) - 2;
+    ReservationTable whole(grid);
+    ReservationTable part(grid);
+    whole.reservePath(path, first);
+    part.reservePath(path, first, from);
+    for (int t = std::max(from, 0); t < 25; ++t) {
+      for (Cell c = 0; c < 16; ++c) {
+        ASSERT_EQ(whole.vertexFree(c, t), part.vertexFree(c, t)) << trial << " " << c << " " << t;
+        for (const Cell to : grid.neighbours(c))
+          ASSERT_EQ(whole.moveFree(c, to, t), part.moveFree(c, to, t)) << trial;
+      }
+    }
+  }
 }
 
 }  // namespace

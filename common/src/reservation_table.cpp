@@ -61,9 +61,12 @@ bool ReservationTable::moveFree(Cell from, Cell to, int tick) const {
   return true;
 }
 
-void ReservationTable::reservePath(const Path& path, int first_tick) {
+void ReservationTable::reservePath(const Path& path, int first_tick, int from_tick) {
   if (path.empty()) return;
-  std::size_t k = 0;
+  const auto n = static_cast<std::int64_t>(path.size());
+  // The step at from_tick (the last one for ever after); the ones before are skipped.
+  std::size_t k = static_cast<std::size_t>(
+      std::clamp<std::int64_t>(static_cast<std::int64_t>(from_tick) - first_tick, 0, n - 1));
   while (k < path.size()) {
     // Consecutive waits in one cell become one interval.
     std::size_t end = k;

@@ -33,8 +33,10 @@ class ReservationTable {
   /// Someone moves from -> to between ticks t and t+1, so nobody may move to -> from then.
   void reserveMove(Cell from, Cell to, int tick);
   /// Reserves every cell of a path starting at first_tick, its moves, and its last cell for
-  /// ever from the end (robots stay at their goal).
-  void reservePath(const Path& path, int first_tick = 0);
+  /// ever from the end (robots stay at their goal); only from tick `from_tick` on, when the
+  /// table is for plans that start no earlier (what a path did before then is never asked).
+  void reservePath(const Path& path, int first_tick = 0,
+                   int from_tick = std::numeric_limits<int>::min());
   /// Drops every vertex reservation of one cell (used to release a robot's own start cell).
   void releaseCell(Cell c);
   void clear();

@@ -96,7 +96,8 @@ const ReservationTable& buildReservations(const Grid& grid, const PeerTable& pee
     }
     if (p.priority < r.self) {
       if (const TimedPath* theirs = p.latestPlan()) {
-        table.reservePath(theirs->cells, theirs->first_tick);
+        // What their plan did before our plan can start is never asked.
+        table.reservePath(theirs->cells, theirs->first_tick, std::min(from, r.anchor_tick));
         table.reserveVertexRange(theirs->cells.front(), from, theirs->first_tick - 1);
         reserveOverduePath(table, p, r.now, r.anchor_tick);
       }
