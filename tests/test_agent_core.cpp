@@ -144,13 +144,19 @@ PeerView heardPeer(Cell cell, int seen_step) {
   return p;
 }
 
-TEST(ExecutionGateTest, AMoveWaitsForPrecedenceAndPlannedWaitsCostNoTime) {
-  // Corridor 0-1-2-3; a peer in cell 2 leaves it at tick 1; we plan to wait, then enter 2.
-  const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1, 1, 2, 3}}};
+/// Robot 2 in cell 2 of the corridor 0-1-2-3, executing its plan 1: it leaves for 3 at tick 1.
+PeerView leaderInCell2() {
   PeerView leader = heardPeer(2, 0);
   leader.plans[1] = TimedPath{0, {2, 2, 3}};
   leader.executing_version = 1;
   leader.step_index = 0;
+  return leader;
+}
+
+TEST(ExecutionGateTest, AMoveWaitsForPrecedenceAndPlannedWaitsCostNoTime) {
+  // We plan to wait in cell 1, then enter 2.
+  const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1, 1, 2, 3}}};
+  PeerView leader = leaderInCell2();
   Progress progress;
   progress.cell = 0;
   std::optional<MoveBlock> block;
@@ -208,12 +214,8 @@ TEST(ExecutionGateTest, NoMoveWhileAPeerExecutesAPlanWeHaveNotReceived) {
 
 TEST(ExecutionGateTest, ABlockIsRecalledOnlyWhileTheRobotBehindItLooksTheSame) {
   const OwnPlan own{1, {0, 1}, 1, TimedPath{0, {0, 1, 2, 3}}};
-  PeerView leader = heardPeer(2, 0);
-  leader.plans[1] = TimedPath{0, {2, 2, 3}};
-  leader.executing_version = 1;
-  leader.step_index = 0;
+  const PeerView leader = leaderInCell2();
   Progress progress;
-  progress.cell = 0;
   progress.step = 1;
   progress.cell = 1;
   std::optional<MoveBlock> block;
