@@ -44,6 +44,8 @@ def parse_args():
     p.add_argument("--json", help="also write the results here as JSON (-: to stdout)")
     p.add_argument("--jobs", type=int, default=1, help="simulations at once (the machine is shared)")
     p.add_argument("--timeout", type=float, default=900, help="seconds per simulation")
+    p.add_argument("--loss", type=float, help="mrp-sim --loss: each transmission lost with this probability")
+    p.add_argument("--kill-random", help="mrp-sim --kill-random COUNT:FROM:TO (seeded by the simulator seed)")
     return p.parse_args()
 
 
@@ -58,6 +60,10 @@ def simulate(args, folder, instance, sim_seed):
     report = os.path.join(folder, f"{instance['name']}.sim{sim_seed}.json")
     cmd = [args.mrp_sim, os.path.join(folder, instance["file"]), "--seed", str(sim_seed),
            "--quiet", "--report", report]
+    if args.loss is not None:
+        cmd += ["--loss", str(args.loss)]
+    if args.kill_random:
+        cmd += ["--kill-random", args.kill_random]
     run = {"name": instance["name"], "family": instance["family"], "sim_seed": sim_seed}
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
@@ -68,8 +74,12 @@ def simulate(args, folder, instance, sim_seed):
                 "failure": f"mrp-sim exit {proc.returncode}: {proc.stderr.strip()[:200]}"}
     with open(report) as f:
         r = json.load(f)
-    completed = r["arrived"] == r["robots_count"] and r["tasks_done"] == r["tasks"]
-    return {**run, "completed": completed, "collisions": r["collisions"],
+    if args.kill_random:
+        # The dead excuse themselves and whom they cut off from a goal (the simulator's verdict).
+        completed = bool(r["success"])
+    else:
+        completed = r["arrived"] == r["robots_count"] and r["tasks_done"] == r["tasks"]
+    return {**run, "completed": completed, "killed": r["killed"], "collisions": r["collisions"],
             "sum_of_costs": r["sum_of_costs"], "makespan": r["makespan"],
             "final_tick": r["final_tick"], "tasks": r["tasks"], "tasks_done": r["tasks_done"],
             "arrived": r["arrived"], "robots": r["robots_count"], "failure": r["failure"],
@@ -93,7 +103,8 @@ def summarize(instances, runs):
     for r in runs:
         i = by_name[r["name"]]
         optimum = i["cbs_sum_of_costs"]
-        if r["completed"] and i["tasks"] == 0 and i["late_robots"] == 0 and optimum:
+        if (r["completed"] and not r.get("killed") and i["tasks"] == 0 and i["late_robots"] == 0
+                and optimum):
             soc.append(r["sum_of_costs"] / i["cbs_sum_of_costs"])
             makespan.append(r["makespan"] / max(1, i["cbs_makespan"]))
     s["compared"] = len(soc)
