@@ -150,14 +150,14 @@ bool blockedByTheRule(const OwnPlan& own, int step, const std::vector<const Peer
   for (const PeerView* peer : peers) {
     if (peer->cell == target) return true;
     for (const auto& [version, plan] : peer->candidatePlans()) {
-      const int n = static_cast<int>(plan->cells.size());
+      const int n = static_cast<int>(plan.cells.size());
       for (int k = 0; k < n; ++k) {
-        if (plan->cells[static_cast<std::size_t>(k)] != target) continue;
+        if (plan.cells[static_cast<std::size_t>(k)] != target) continue;
         int end = k;
-        while (end + 1 < n && plan->cells[static_cast<std::size_t>(end + 1)] == target)
+        while (end + 1 < n && plan.cells[static_cast<std::size_t>(end + 1)] == target)
           ++end;
         const int last = end + 1 == n ? std::numeric_limits<int>::max() : end;
-        const int their_start = plan->first_tick + k;
+        const int their_start = plan.first_tick + k;
         const bool first =
             their_start < my_start || (their_start == my_start && peer->priority < own.priority);
         const bool finished = version == peer->executing_version && peer->step_index > last;

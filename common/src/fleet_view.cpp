@@ -19,14 +19,6 @@ void PeerView::setSeen(std::vector<std::pair<RobotId, SeenOf>> entries) {
   seen = std::move(list);
 }
 
-std::vector<std::pair<std::uint32_t, const TimedPath*>> PeerView::candidatePlans() const {
-  std::vector<std::pair<std::uint32_t, const TimedPath*>> out;
-  for (const auto& [version, plan] : plans) {
-    if (version >= executing_version) out.emplace_back(version, &plan);
-  }
-  return out;
-}
-
 std::vector<Cell> PeerView::deadCells() const {
   std::vector<Cell> cells = deadCellsFromOurNews();
   for (const Cell c : reported_dead.cells())
@@ -40,9 +32,9 @@ namespace {
 template <class Visit>
 bool anyCellFromOurNews(const PeerView& p, Visit&& visit) {
   if (p.cell != kNoCell && visit(p.cell)) return true;
-  for (auto it = p.plans.lower_bound(p.executing_version); it != p.plans.end(); ++it) {
-    const std::vector<Cell>& cells = it->second.cells;
-    const int from = it->first == p.executing_version ? std::max(p.step_index, 0) : 0;
+  for (const auto& [version, plan] : p.candidatePlans()) {
+    const std::vector<Cell>& cells = plan.cells;
+    const int from = version == p.executing_version ? std::max(p.step_index, 0) : 0;
     const int to = std::min(from + kUnconfirmedSteps + 1, static_cast<int>(cells.size()) - 1);
     for (int k = from; k <= to; ++k)
       if (visit(cells[static_cast<std::size_t>(k)])) return true;
@@ -143,10 +135,8 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
     // Only visits that start by our move and are not finished can come first: in a plan it
     // follows, from the step it reports on; in a newer one, from its start. Robots run near
     // their plans' times, so this window is a few steps of each plan, not the whole of it.
-    for (auto it = peer->plans.lower_bound(peer->executing_version); it != peer->plans.end();
-         ++it) {
-      const TimedPath& plan = it->second;
-      const bool executing = it->first == peer->executing_version;
+    for (const auto& [version, plan] : peer->candidatePlans()) {
+      const bool executing = version == peer->executing_version;
       const int n = static_cast<int>(plan.cells.size());
       if (n == 0) continue;
       // (A visit under way started earlier than the step it reports, but the robot is in the

@@ -26,7 +26,6 @@ class DeathReports {
   void erase(RobotId reporter);
   const ReportedDeath* find(RobotId reporter) const;
   bool empty() const { return by_reporter_.empty(); }
-  std::size_t size() const { return by_reporter_.size(); }
   /// Every cell some report names, once each, in increasing order.
   const std::vector<Cell>& cells() const { return cells_; }
   bool names(Cell c) const;

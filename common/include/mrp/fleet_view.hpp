@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <ranges>
 #include <string>
 #include <utility>
 #include <vector>
@@ -150,8 +151,10 @@ struct PeerView {
   /// The same from our own news alone: what we report to the others.
   std::vector<Cell> deadCellsFromOurNews() const;
   /// The plans this peer may be following now: the one it reports, and every newer one it may
-  /// switch to before we hear about it.
-  std::vector<std::pair<std::uint32_t, const TimedPath*>> candidatePlans() const;
+  /// switch to before we hear about it (a view of `plans`, by version).
+  auto candidatePlans() const {
+    return std::ranges::subrange(plans.lower_bound(executing_version), plans.end());
+  }
 };
 
 /// An order-independent 64-bit fingerprint of a set of (robot, plan version) pairs: the sum of a

@@ -47,7 +47,6 @@ PeerStamp PeerStamp::of(const PeerView& p) {
   s.executing_version = p.executing_version;
   s.plan_count = p.plans.size();
   s.oldest_plan = p.plans.empty() ? 0 : p.plans.begin()->first;
-  s.newest_plan = p.latestVersion();
   s.priority = p.priority;
   s.death_reports = p.reported_dead.revision();
   s.seen = p.seen;

@@ -47,9 +47,10 @@ struct PeerStamp {
   bool has_state = false;
   int step_index = -1;
   std::uint32_t executing_version = 0;
+  // Plans are only added, never replaced, and dropped from the oldest: a count and the oldest
+  // version tell any change.
   std::size_t plan_count = 0;
   std::uint32_t oldest_plan = 0;
-  std::uint32_t newest_plan = 0;
   PriorityKey priority;
   std::uint64_t death_reports = 0;
   std::shared_ptr<const SeenList> seen;  // held, so a new list is never at an old one's address
@@ -75,7 +76,6 @@ class BlockMemo {
   /// without one robot behind them (no quorum, a late tick) are not kept.
   void remember(int tick, const OwnPlan& plan, const Progress& progress,
                 const std::optional<MoveBlock>& block, const PeerView* behind);
-  void forget() { valid_ = false; }
 
  private:
   bool valid_ = false;
