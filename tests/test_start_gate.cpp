@@ -39,6 +39,7 @@ TEST(StartGate, OpensWhenEveryPlanIsSettledSeenAndConflictFree) {
   EXPECT_TRUE(mrp::fleetDiscovered(peers, kFleet));
   EXPECT_TRUE(mrp::fleetReadyToStart(peers, kFleet));
   EXPECT_EQ(mrp::startReadiness(peers, kFleet), (mrp::StartReadiness{2, 2, 2}));
+  EXPECT_EQ(mrp::startBlocker(peers, kFleet), "");
 }
 
 TEST(StartGate, StaysShutWhileAPlanIsUnseenByAnotherRobot) {
@@ -46,6 +47,7 @@ TEST(StartGate, StaysShutWhileAPlanIsUnseenByAnotherRobot) {
   peers.at(2).setSeen({{1, {0, 0, -1}}});  // robot 2 has not received robot 1's plan
   EXPECT_FALSE(mrp::fleetReadyToStart(peers, kFleet));
   EXPECT_EQ(mrp::startReadiness(peers, kFleet), (mrp::StartReadiness{2, 2, 1}));
+  EXPECT_EQ(mrp::startBlocker(peers, kFleet), "robot 2 has not received plan 1 of robot 1");
   EXPECT_TRUE(mrp::fleetDiscovered(peers, kFleet));
 }
 
@@ -54,10 +56,13 @@ TEST(StartGate, StaysShutWhileARobotIsUnsettledOrNotExecutingItsNewestPlan) {
   peers.at(1).settled = false;
   EXPECT_FALSE(mrp::fleetReadyToStart(peers, kFleet));
   EXPECT_EQ(mrp::startReadiness(peers, kFleet).settled, 1);
+  EXPECT_EQ(mrp::startBlocker(peers, kFleet),
+            "robot 1's plan 1 is not settled (made before the plans above it were final)");
   peers = twoRobots();
   peers.at(1).plans[2] = mrp::TimedPath{0, {0, 1}};  // newer than the one it executes
   peers.at(2).setSeen({{1, {2, 0, -1}}});
   EXPECT_FALSE(mrp::fleetReadyToStart(peers, kFleet));
+  EXPECT_EQ(mrp::startBlocker(peers, kFleet), "robot 1 executes plan 1, not its newest (2)");
 }
 
 TEST(StartGate, StaysShutWhenPlansConflict) {
@@ -65,6 +70,8 @@ TEST(StartGate, StaysShutWhenPlansConflict) {
   peers.at(2).plans[1] = mrp::TimedPath{0, {3, 2, 1}};  // meets robot 1 on the way
   EXPECT_EQ(mrp::startReadiness(peers, kFleet), (mrp::StartReadiness{2, 2, 2}));
   EXPECT_FALSE(mrp::fleetReadyToStart(peers, kFleet));
+  EXPECT_EQ(mrp::startBlocker(peers, kFleet),
+            "the plans of robot 1 and robot 2 conflict (swap at tick 1)");
 }
 
 TEST(StartGate, DiscoveryNeedsAStateAndEveryOtherRobotSeen) {

@@ -1,6 +1,7 @@
 #include "mrp/start_gate.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace mrp {
 
@@ -11,13 +12,31 @@ bool executesSettledPlan(const PeerView& p) {
          p.reported_latest_version == p.executing_version && p.settled;
 }
 
-bool seenByAll(const FleetPeers& peers, RobotId r, const std::vector<RobotId>& robots) {
+/// The first robot of `robots` that has not received r's newest plan.
+std::optional<RobotId> notSeenBy(const FleetPeers& peers, RobotId r,
+                                 const std::vector<RobotId>& robots) {
   const std::uint32_t latest = peers.at(r).latestVersion();
-  return std::all_of(robots.begin(), robots.end(), [&](RobotId o) {
-    if (o == r) return true;
-    const SeenOf* seen = peers.at(o).seenOf(r);
-    return seen != nullptr && seen->plan_version >= latest;
-  });
+  for (RobotId o : robots) {
+    const SeenOf* seen = o == r ? nullptr : peers.at(o).seenOf(r);
+    if (o != r && (seen == nullptr || seen->plan_version < latest)) return o;
+  }
+  return std::nullopt;
+}
+
+bool seenByAll(const FleetPeers& peers, RobotId r, const std::vector<RobotId>& robots) {
+  return !notSeenBy(peers, r, robots);
+}
+
+/// What a robot that fails executesSettledPlan lacks.
+std::string unsettled(RobotId r, const PeerView& p) {
+  const std::string name = "robot " + std::to_string(r);
+  if (!p.has_state) return name + " was never heard";
+  if (p.plans.empty()) return name + " has no plan";
+  if (p.executing_version != p.latestVersion() || p.reported_latest_version != p.executing_version)
+    return name + " executes plan " + std::to_string(p.executing_version) + ", not its newest (" +
+           std::to_string(std::max(p.latestVersion(), p.reported_latest_version)) + ")";
+  return name + "'s plan " + std::to_string(p.latestVersion()) +
+         " is not settled (made before the plans above it were final)";
 }
 
 }  // namespace
@@ -34,38 +53,17 @@ bool fleetDiscovered(const FleetPeers& peers, const std::vector<RobotId>& robots
 }
 
 bool fleetReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robots) {
-  for (RobotId r : robots) {
-    if (!executesSettledPlan(peers.at(r)) || !seenByAll(peers, r, robots)) return false;
-  }
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    for (std::size_t j = i + 1; j < robots.size(); ++j) {
-      if (firstConflict(*peers.at(robots[i]).latestPlan(), *peers.at(robots[j]).latestPlan(), 0))
-        return false;
-    }
-  }
-  return true;
+  return startBlocker(peers, robots).empty();
 }
 
 std::string startBlocker(const FleetPeers& peers, const std::vector<RobotId>& robots) {
   const auto name = [](RobotId r) { return "robot " + std::to_string(r); };
   for (RobotId r : robots) {
     const PeerView& p = peers.at(r);
-    if (!p.has_state) return name(r) + " was never heard";
-    if (p.plans.empty()) return name(r) + " has no plan";
-    if (p.executing_version != p.latestVersion() ||
-        p.reported_latest_version != p.executing_version)
-      return name(r) + " executes plan " + std::to_string(p.executing_version) +
-             ", not its newest (" +
-             std::to_string(std::max(p.latestVersion(), p.reported_latest_version)) + ")";
-    if (!p.settled)
-      return name(r) + "'s plan " + std::to_string(p.latestVersion()) +
-             " is not settled (made before the plans above it were final)";
-    for (RobotId o : robots) {
-      const SeenOf* seen = o == r ? nullptr : peers.at(o).seenOf(r);
-      if (o != r && (seen == nullptr || seen->plan_version < p.latestVersion()))
-        return name(o) + " has not received plan " + std::to_string(p.latestVersion()) + " of " +
-               name(r);
-    }
+    if (!executesSettledPlan(p)) return unsettled(r, p);
+    if (const auto o = notSeenBy(peers, r, robots))
+      return name(*o) + " has not received plan " + std::to_string(p.latestVersion()) + " of " +
+             name(r);
   }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     for (std::size_t j = i + 1; j < robots.size(); ++j) {
