@@ -32,11 +32,11 @@ TEST(Validator, CostIsTheLastArrivalAtTheGoal) {
 
 TEST(Validator, VisitsInOrderLooksOnlyAtWhatIsLeftOfThePath) {
   const Path path{0, 1, 2, 3, 2, 5};
-  EXPECT_TRUE(visitsInOrder(path, 0, {1, 3, 5}));
-  EXPECT_TRUE(visitsInOrder(path, 3, {2}));      // passes 2 again on the way back
-  EXPECT_FALSE(visitsInOrder(path, 2, {1}));     // already behind
-  EXPECT_FALSE(visitsInOrder(path, 0, {3, 1}));  // wrong order
-  EXPECT_TRUE(visitsInOrder(path, 6, {}));
+  EXPECT_TRUE(visitsInOrder(path, 0, Path{1, 3, 5}));
+  EXPECT_TRUE(visitsInOrder(path, 3, Path{2}));      // passes 2 again on the way back
+  EXPECT_FALSE(visitsInOrder(path, 2, Path{1}));     // already behind
+  EXPECT_FALSE(visitsInOrder(path, 0, Path{3, 1}));  // wrong order
+  EXPECT_TRUE(visitsInOrder(path, 6, Path{}));
 }
 
 TEST(Validator, CatchesVertexConflict) {

@@ -14,7 +14,7 @@ void trimTrailingWaits(Path& path) {
   path.resize(static_cast<std::size_t>(pathCost(path)) + (path.empty() ? 0 : 1));
 }
 
-bool visitsInOrder(const Path& path, std::size_t from, const std::vector<Cell>& cells) {
+bool visitsInOrder(const Path& path, std::size_t from, std::span<const Cell> cells) {
   std::size_t next = 0;
   for (std::size_t k = from; k < path.size() && next < cells.size(); ++k) {
     if (path[k] == cells[next]) ++next;

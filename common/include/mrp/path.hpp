@@ -1,6 +1,7 @@
 // Space-time paths: path[k] is the cell occupied at tick first_tick + k.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "mrp/grid.hpp"
@@ -25,6 +26,6 @@ inline Cell cellAt(const Path& path, int t) {
 void trimTrailingWaits(Path& path);
 
 /// True if path[from..] passes through `cells` in that order (other cells may come between).
-bool visitsInOrder(const Path& path, std::size_t from, const std::vector<Cell>& cells);
+bool visitsInOrder(const Path& path, std::size_t from, std::span<const Cell> cells);
 
 }  // namespace mrp

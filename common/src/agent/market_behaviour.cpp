@@ -204,8 +204,8 @@ bool MarketBehaviour::replanDue(const PlanView& plans) const {
   // And the plan must still pass them: a robot that crossed a task cell while it was auctioning
   // that task (it may not complete it then) keeps the task if the award is declined, and has to
   // go back for it. A joint repair's plan goes to the first of them only.
-  const std::vector<Cell> due =
-      plans.first_leg_only && !now.empty() ? std::vector<Cell>{now.front()} : now;
+  const std::span<const Cell> due = std::span(now).first(
+      plans.first_leg_only ? std::min<std::size_t>(now.size(), 1) : now.size());
   if (plans.pending) return !visitsInOrder(plans.pending->path.cells, 0, due);
   if (plans.executing)
     return !visitsInOrder(plans.executing->path.cells,
