@@ -49,7 +49,8 @@ class FleetSimulation {
   bool watchExecution(Time now);
   bool everyoneDone(int tick) const;
   /// Whether the dead cut robot `id` at `from` off from its goal (runner's view of the dead).
-  bool cutOff(RobotId id, Cell from, Cell goal, std::vector<Cell> dead) const;
+  /// `dead` sorted.
+  bool cutOff(RobotId id, Cell from, Cell goal, const std::vector<Cell>& dead) const;
   /// The tick limit and idle limit of mrp-run (mrp/tick_limit.hpp), from the plans at GO.
   ProgressWatch progressWatch(int planned_makespan) const;
   bool limitReached(int tick);
@@ -238,17 +239,18 @@ bool FleetSimulation::startIfReady(Time now) {
   return false;
 }
 
-bool FleetSimulation::cutOff(RobotId id, Cell from, Cell goal, std::vector<Cell> dead) const {
+bool FleetSimulation::cutOff(RobotId id, Cell from, Cell goal,
+                             const std::vector<Cell>& dead) const {
   // Polled several times a tick: one search per robot, cell and view of the dead.
-  std::sort(dead.begin(), dead.end());
   if (dead != cut_off_dead_) {
     cut_off_dead_ = dead;
     cut_off_.clear();
   }
   const auto known = cut_off_.find(id);
   if (known != cut_off_.end() && known->second.first == from) return known->second.second;
-  std::erase(dead, from);
-  const bool cut = !DistanceTable(scenario_.grid.withBlocked(dead), goal).reachable(from);
+  std::vector<Cell> blocked = dead;
+  std::erase(blocked, from);
+  const bool cut = !DistanceTable(scenario_.grid.withBlocked(blocked), goal).reachable(from);
   cut_off_[id] = {from, cut};
   return cut;
 }
@@ -259,6 +261,7 @@ bool FleetSimulation::everyoneDone(int tick) const {
   for (const auto& [id, t] : killed_)
     for (const Cell c : seen_by_runner_.at(id).deadCells())
       dead.push_back(c);
+  std::sort(dead.begin(), dead.end());
   for (int i = 0; i < n(); ++i) {
     const RobotSpec& r = scenario_.robots[static_cast<std::size_t>(i)];
     if (killed_.count(r.id)) continue;
@@ -266,7 +269,8 @@ bool FleetSimulation::everyoneDone(int tick) const {
     const PeerView& p = seen_by_runner_.at(r.id);
     if (!p.has_state) return false;
     const Cell goal = scenario_.grid.cellOf(r.goal);
-    if (p.status == PeerStatus::Arrived || std::count(dead.begin(), dead.end(), goal)) continue;
+    if (p.status == PeerStatus::Arrived || std::binary_search(dead.begin(), dead.end(), goal))
+      continue;
     if (dead.empty() || p.cell == kNoCell) return false;
     if (!cutOff(r.id, p.cell, goal, dead)) return false;
   }
