@@ -18,7 +18,8 @@ export MRP_BENCH_MANIFEST=$work/manifest
 "$fetch" --from "$work/src" "$work/dest" > "$work/out" || fail "a good source was refused: $(cat "$work/out")"
 cmp "$work/src/nested/maps/tiny.map" "$work/dest/maps/tiny.map" || fail "maps/tiny.map not copied"
 cmp "$work/src/other/tiny-random-1.scen" "$work/dest/scen/tiny-random-1.scen" || fail "scen not copied"
-"$fetch" --from "$work/src" "$work/dest" | grep -q "all 2 files present" || fail "second run fetched again"
+"$fetch" --from "$work/src" "$work/dest" > "$work/out" || fail "the second run failed: $(cat "$work/out")"
+grep -q "all 2 files present" "$work/out" || fail "second run fetched again"
 
 # A source file that differs from its checksum is refused, and not left in DEST.
 echo "@" >> "$work/src/nested/maps/tiny.map"
