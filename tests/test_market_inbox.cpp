@@ -39,9 +39,15 @@ struct Received {
   std::map<std::uint32_t, int> by_kind;
   std::set<std::uint32_t> bid_tasks;
   bool offer_seen = false;
-  int bids_at_offer = -1;
-  std::uint32_t missing_at_offer = 0;  // the first bid's task not come by then
 };
+
+/// The smallest task id of a bid that has not come (a diagnostic).
+std::uint32_t firstMissing(const std::set<std::uint32_t>& tasks) {
+  std::uint32_t t = 0;
+  while (tasks.count(t))
+    ++t;
+  return t;
+}
 
 struct MatchWaiter : eprosima::fastdds::dds::DataWriterListener {
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
@@ -79,12 +85,7 @@ std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool 
       [&](const mrp::msg::MarketMessage& m, const mrp::dds::Handle&) {
         std::lock_guard lock(got.mutex);
         ++got.by_kind[m.kind()];
-        if (m.kind() == static_cast<std::uint32_t>(MarketMsgKind::Offer)) {
-          got.offer_seen = true;
-          got.bids_at_offer = got.by_kind[static_cast<std::uint32_t>(MarketMsgKind::Bid)];
-          while (got.bid_tasks.count(got.missing_at_offer))
-            ++got.missing_at_offer;
-        }
+        if (m.kind() == static_cast<std::uint32_t>(MarketMsgKind::Offer)) got.offer_seen = true;
         if (m.kind() == static_cast<std::uint32_t>(MarketMsgKind::Bid))
           got.bid_tasks.insert(m.task_id());
         got.changed.notify_all();
@@ -130,15 +131,7 @@ std::pair<std::map<std::uint32_t, int>, std::int64_t> exchange(int domain, bool 
     return got.offer_seen && got.by_kind[bid] >= expected;
   });
   EXPECT_TRUE(all) << "offer " << got.offer_seen << ", " << got.by_kind[bid] << " of " << expected
-                   << " bids; first task missing: " << [&] {
-                        std::uint32_t t = 0;
-                        while (got.bid_tasks.count(t))
-                          ++t;
-                        return t;
-                      }();
-  if (got.bids_at_offer < expected)
-    std::cout << "the offer came after " << got.bids_at_offer << " of " << expected
-              << " bids (the first missing then: task " << got.missing_at_offer << ")\n";
+                   << " bids; first task missing: " << firstMissing(got.bid_tasks);
   const std::int64_t sent = writer_side.lossCounters().sent - sent_before;
   return {got.by_kind, sent};
 }
