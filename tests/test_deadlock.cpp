@@ -244,6 +244,22 @@ TEST(SolveRepair, ARobotParkedOnWhereALateRobotEntersStepsAside) {
   EXPECT_EQ(checkedEnds(grid, agents, *paths).at(1), 1) << "the nearest free cell";
 }
 
+TEST(SolveRepair, ARobotParkedOnTheWayOfALateRobotParksOffIt) {
+  // A corridor 0..4 with bays 6 and 8 below it. Robot 2, not on the map, enters at 0 bound for
+  // 4; robot 1 at 3 wants 2, on that way: parked there, it would keep robot 2 from its goal
+  // for good. It parks in a bay, off the way.
+  const Grid grid = gridOf({".....", "#.#.#"});
+  const std::vector<RepairAgent> agents{{1, 3, 2}, {2, kNoCell, 0, 4}};
+  const auto paths = solveRepair(grid, agents, 1000, Deadline::never());
+  ASSERT_TRUE(paths);
+  const Cell end = checkedEnds(grid, agents, *paths).at(1);
+  EXPECT_TRUE(end == 6 || end == 8) << end;
+  // With no cell off the way, it only keeps off where robot 2 enters.
+  const auto squeezed = solveRepair(gridOf({"....."}), agents, 1000, Deadline::never());
+  ASSERT_TRUE(squeezed);
+  EXPECT_EQ(checkedEnds(gridOf({"....."}), agents, *squeezed).at(1), 2);
+}
+
 TEST(SolveRepair, TakenAndUnreachableTargetsAreReplaced) {
   const Grid grid = gridOf({"...#.", "....."});
   // Robots 1 and 2 both want cell 2; robot 3 wants a blocked cell.

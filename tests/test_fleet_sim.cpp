@@ -313,6 +313,22 @@ TEST(FleetSim, EveryInstanceOfTheHardCorpusCompletes) {
   EXPECT_EQ(solvable, 136);  // of 140 (docs/corpus.md)
 }
 
+TEST(FleetSim, ALateRobotWhoseStartIsTakenEntersAfterTheRepair) {
+  // Corpus corridor-ring-16 on mrp-sim's default network, seed 6 (`mrp-sim FILE --seed 6`):
+  // robot 3, launched at tick 3, finds robot 5 on its start, and the robots' goals close every
+  // corridor to its own. The repair parks the others off its way, and the two robots keep the
+  // repair's plans although each one's plan, before its first tick, is in the other's start.
+  // Before, robot 3 led the same repair every 11 ticks until the tick limit.
+  const Scenario s = corpus::generateHard(corpus::CorpusFamily::CorridorRing, 16);
+  SimOptions o;
+  o.network.seed = 6;
+  o.network.discovery = std::chrono::seconds(1);
+  o.network.repair = std::chrono::milliseconds(s.step_ms);
+  const SimResult r = sim::simulateFleet(s, o);
+  expectSafe(r, s, 6);
+  EXPECT_TRUE(r.success()) << r.verdict.failure;
+}
+
 TEST(FleetSim, ASeedReplaysExactly) {
   const Scenario s = randomScenario(77, 10);
   SimOptions o = networkOptions(77, 0.2);

@@ -209,14 +209,16 @@ std::vector<RepairAgent> AgentCore::repairAgents() const {
   for (const RobotId id : repair_.liveMembers(peers_)) {
     if (id == self_.id) {
       agents.push_back(progress_.entered ? RepairAgent{id, progress_.cell, legTarget()}
-                                         : RepairAgent{id, kNoCell, self_.start});
+                                         : RepairAgent{id, kNoCell, self_.start, legTarget()});
       continue;
     }
     const PeerView& p = *peers_.find(id);
     if (p.cell != kNoCell) {
       agents.push_back({id, p.cell, p.target});
     } else if (const TimedPath* plan = p.latestPlan()) {
-      agents.push_back({id, kNoCell, plan->cells.front()});  // enters there
+      // Enters there, bound for its leg's end (its plan's end before it reports one).
+      const Cell then = p.has_state && p.target != kNoCell ? p.target : plan->cells.back();
+      agents.push_back({id, kNoCell, plan->cells.front(), then});
     }
   }
   return agents;

@@ -44,8 +44,15 @@ bool AgentCore::conflictsWithNewsOfOthers(const OwnPlan& ref, int from) {
   // for later ticks); a new plan of ours is checked against everyone.
   const bool all = ref.version != checked_version_ || conflict_unresolved_;
   const bool executing = plans_.executing() && &ref == &*plans_.executing();
+  const bool held = jointHeld();
   const auto conflicts = [&](const PeerView& p) {
     if (p.alive && repairStale(p)) return false;  // replaced by the repair's joint plan
+    // While we hold a repair's path, another joint plan is that repair's (conflict-free with
+    // ours by the validator) or an entry planned around its paths, which waits off the map
+    // until its start is free: its plan's first cell before its first tick is not a conflict
+    // (corpus corridor-ring-16: the robot on the late robot's start replanned away from the
+    // repair at once, and the two were in the same deadlock again 11 ticks later).
+    if (held && p.alive && p.latest_joint) return false;
     if (p.alive && p.priority < priority_) {
       // A plan made through parked robots conflicts with them on purpose: they will yield.
       if (ref.through_parked && parkedForGood(p)) return false;

@@ -36,13 +36,28 @@ Cell nearest(const Grid& grid, Cell from, Ok ok) {
   return kNoCell;
 }
 
-/// The instance to solve: the robots on the map, each with a distinct reachable target that is
-/// not where a robot off the map enters. Empty if two robots stand in one cell.
-std::vector<Agent> repairInstance(const Grid& grid, const std::vector<RepairAgent>& agents,
-                                  DistanceCache& distances) {
-  std::set<Cell> keep_free;
-  for (const RepairAgent& a : agents)
-    if (a.from == kNoCell && grid.passable(a.target)) keep_free.insert(a.target);
+/// A shortest way from `from` to `to` on the map (just `from` if `to` is unreachable or none).
+std::vector<Cell> shortestWay(const Grid& grid, Cell from, Cell to, DistanceCache& distances) {
+  std::vector<Cell> way{from};
+  if (to == kNoCell || !grid.passable(to)) return way;
+  const DistanceTable& d = distances.get(to);
+  if (!d.reachable(from)) return way;
+  for (Cell c = from; c != to;) {
+    for (const Cell n : grid.neighbours(c)) {
+      if (d.reachable(n) && d.at(n) < d.at(c)) {
+        c = n;
+        break;
+      }
+    }
+    way.push_back(c);
+  }
+  return way;
+}
+
+/// The robots on the map, each with a distinct reachable target outside `keep_free`. Empty if
+/// two robots stand in one cell or no such target is left.
+std::vector<Agent> onMapAgents(const Grid& grid, const std::vector<RepairAgent>& agents,
+                               const std::set<Cell>& keep_free, DistanceCache& distances) {
   std::set<Cell> starts;
   std::set<Cell> used;
   std::vector<Agent> out;
@@ -57,6 +72,25 @@ std::vector<Agent> repairInstance(const Grid& grid, const std::vector<RepairAgen
     used.insert(t);
     out.push_back({a.id, a.from, t});
   }
+  return out;
+}
+
+/// The instance to solve: the robots on the map, their targets off the ways of the robots not
+/// on the map (a robot parked across the only corridor to its goal kept a late robot out for
+/// good: corpus corridor-ring-16), else off where they enter.
+std::vector<Agent> repairInstance(const Grid& grid, const std::vector<RepairAgent>& agents,
+                                  DistanceCache& distances) {
+  std::set<Cell> entries;
+  std::set<Cell> ways;
+  for (const RepairAgent& a : agents) {
+    if (a.from != kNoCell || !grid.passable(a.target)) continue;
+    entries.insert(a.target);
+    for (const Cell c : shortestWay(grid, a.target, a.then, distances))
+      ways.insert(c);
+  }
+  std::vector<Agent> out = onMapAgents(grid, agents, ways, distances);
+  if (out.empty() && ways.size() > entries.size())
+    out = onMapAgents(grid, agents, entries, distances);
   return out;
 }
 

@@ -20,19 +20,22 @@
 
 namespace mrp::agent {
 
-/// One robot of a repair: where it stands (kNoCell: not on the map yet) and where it goes.
+/// One robot of a repair: where it stands (kNoCell: not on the map yet) and where it goes (for a
+/// robot not on the map: where it enters, and `then` where it drives from there).
 struct RepairAgent {
   RobotId id = 0;
   Cell from = kNoCell;
   Cell target = kNoCell;
+  Cell then = kNoCell;
 };
 
 /// The paths of a joint plan, one per robot on the map, from `from` to a target: its own, or
-/// the nearest free cell when its own is taken by another robot's target or is the start of a
-/// robot not yet on the map (which must be able to enter), or where it stands when its target
-/// is unreachable. `grid` has the dead robots' cells blocked. Prioritized planning with
-/// restarts, else LaCAM (mrp/lacam.hpp) within `iterations`. Collision-free by the validator,
-/// or nullopt.
+/// the nearest free cell when its own is taken by another robot's target or lies on the way of
+/// a robot not yet on the map (a shortest one from where it enters to `then`, which it must be
+/// able to drive once the others are parked; only where it enters if that leaves no target),
+/// or where it stands when its target is unreachable. `grid` has the dead robots' cells blocked.
+/// Prioritized planning with restarts, else LaCAM (mrp/lacam.hpp) within `iterations`.
+/// Collision-free by the validator, or nullopt.
 std::optional<std::vector<RepairPath>> solveRepair(const Grid& grid,
                                                    const std::vector<RepairAgent>& agents,
                                                    std::int64_t iterations,
