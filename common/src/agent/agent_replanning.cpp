@@ -43,6 +43,11 @@ bool AgentCore::conflictsWithNewsOfOthers(const OwnPlan& ref, int from) {
   // Only what changed since the last look needs checking (a plan found conflict-free stays so
   // for later ticks); a new plan of ours is checked against everyone.
   const bool all = ref.version != checked_version_ || conflict_unresolved_;
+  // Before its first tick a plan stands where it starts, and no new plan can start earlier:
+  // a robot above planned into our cell then waits for us by precedence. Counted as a
+  // conflict, it made the robot replan the same plan on every sample of the tick (548 plans in
+  // one tick of berlin-1000 with 300 robots and 15 kills).
+  from = std::max(from, ref.path.first_tick);
   const bool executing = plans_.executing() && &ref == &*plans_.executing();
   const bool held = jointHeld();
   const auto conflicts = [&](const PeerView& p) {
