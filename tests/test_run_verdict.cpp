@@ -152,6 +152,33 @@ TEST(JudgeRun, ASurvivorCutOffByADeadRobotIsExcusedAtTheTickLimit) {
   EXPECT_FALSE(open.success);
 }
 
+TEST(JudgeRun, ALateRobotWhoseStartADeadRobotHoldsIsExcused) {
+  // Robot 2 dies entering (3, 0), robot 1's start: robot 1, launched late, can never enter.
+  const auto s = corridorWithPocket(
+      "  - {id: 1, start: [3, 0], goal: [0, 0], launch_tick: 2}\n"
+      "  - {id: 2, start: [2, 0], goal: [5, 0]}\n");
+  RunEvidence e;
+  e.executed = {{mrp::kNoCell, mrp::kNoCell, mrp::kNoCell, mrp::kNoCell}, {2, 3, 3, 3}};
+  e.killed[2].tick = 2;
+  e.failure = "tick limit 3 reached before every robot arrived";
+  e.tick_limit_reached = true;
+  EXPECT_EQ(judgeRun(s, e).robots[0].outcome, RobotOutcome::GoalUnreachable);
+  EXPECT_TRUE(judgeRun(s, e).success);
+  // Robot 2 alive and gone on: robot 1 could have entered.
+  e.killed.clear();
+  e.executed[1] = {2, 3, 4, 5};
+  EXPECT_EQ(judgeRun(s, e).robots[0].outcome, RobotOutcome::NotArrived);
+  EXPECT_FALSE(judgeRun(s, e).success);
+  // Entering at (1, 1), in the pocket, robot 1 bound for (6, 0) is cut off by robot 2 dead at
+  // (3, 0).
+  const auto pocket = corridorWithPocket(
+      "  - {id: 1, start: [1, 1], goal: [6, 0], launch_tick: 2}\n"
+      "  - {id: 2, start: [2, 0], goal: [5, 0]}\n");
+  e.executed[1] = {2, 3, 3, 3};
+  e.killed[2].tick = 2;
+  EXPECT_EQ(judgeRun(pocket, e).robots[0].outcome, RobotOutcome::GoalUnreachable);
+}
+
 TEST(JudgeRun, ASurvivorsOwnBeliefExcusesItOnlyWhereTheDeadRobotCouldBe) {
   // Robot 2 dies in the pocket; it had published a plan through (4, 0). Robot 1 waits at
   // (3, 0) for ever, believing robot 2 may be at (4, 0).

@@ -94,9 +94,13 @@ RobotVerdict judgeRobot(const Grid& grid, const RobotSpec& r, const Path& path, 
   const bool at_goal = !path.empty() && path.back() == goal;
   if (killed) return {r.id, RobotOutcome::Killed, -1};
   if (at_goal) return {r.id, RobotOutcome::Arrived, pathCost(path)};
-  // Excused: a survivor whose goal a dead robot holds for ever, or cut off by dead robots.
-  if (!path.empty() && path.back() != kNoCell &&
-      cutOffByDead(grid, std::move(blocked), goal, path.back()))
+  // Excused: a survivor whose goal a dead robot holds for ever, or cut off by dead robots; one
+  // not on the map yet whose start a dead robot may hold (it can never enter), or cut off there.
+  const bool entered = !path.empty() && path.back() != kNoCell;
+  const Cell start = grid.cellOf(r.start);
+  const bool start_held = std::find(blocked.begin(), blocked.end(), start) != blocked.end();
+  if (entered ? cutOffByDead(grid, std::move(blocked), goal, path.back())
+              : start_held || cutOffByDead(grid, std::move(blocked), goal, start))
     return {r.id, RobotOutcome::GoalUnreachable, -1};
   return {r.id, RobotOutcome::NotArrived, -1};
 }

@@ -131,6 +131,7 @@ bool AgentCore::repairStep(int now, Time t) {
 }
 
 void AgentCore::startRepairIfDeadlocked(int now, Time t) {
+  if (startHeldByDead()) return;  // the dead are obstacles to a repair too
   WaitInfo own = waiting_;
   if (now < 0) {
     if (!preStartStuck(t)) return;

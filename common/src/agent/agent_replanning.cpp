@@ -139,6 +139,7 @@ void AgentCore::replanIfNeeded(int now, Time t) {
   // A late robot plans only once it knows the clock (its plan must start in the present) and
   // the fleet: the others did not wait for it, and a quorum heard says nothing of the rest.
   if (options_.join_late && (!clock_ || (!progress_.entered && !knowsTheFleet()))) return;
+  if (startHeldByDead()) return;  // no plan and no repair gets us in
   if (followCoordinator(now, t)) return;
   behaviour_->poll(now, t, outbox_);
   if (!plans_.hasPlan() && !behaviour_->readyToPlan(t)) return;  // e.g. the market first
@@ -183,6 +184,12 @@ bool AgentCore::knowsTheFleet() const {
     if (p->executesUnknownPlan()) return false;
   }
   return true;
+}
+
+bool AgentCore::startHeldByDead() const {
+  if (progress_.entered) return false;
+  const std::vector<Cell> dead = peers_.deadCells(kNoCell);
+  return std::find(dead.begin(), dead.end(), self_.start) != dead.end();
 }
 
 bool AgentCore::cutOffFromGoal(const Grid& without_dead, Cell from) const {

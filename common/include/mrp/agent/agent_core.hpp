@@ -150,6 +150,8 @@ class AgentCore {
   /// holds the state and executing plan, or a report of the death, of each robot launched no
   /// later than itself and of each one it heard.
   bool knowsTheFleet() const;
+  /// Not on the map yet, and a dead robot may hold our start: we can never enter.
+  bool startHeldByDead() const;
   /// A peer that has waited `patience` / 2 ticks to enter the cell where we stay for good.
   std::optional<RobotId> peerWaitingForOurCell(int now);
   Deadline planDeadline(double seconds) const;
