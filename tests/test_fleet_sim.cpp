@@ -329,6 +329,25 @@ TEST(FleetSim, ALateRobotWhoseStartIsTakenEntersAfterTheRepair) {
   EXPECT_TRUE(r.success()) << r.verdict.failure;
 }
 
+TEST(FleetSim, AFleetOfTwoGoesOnAfterTheDeathOfTheRobotWithoutTheSmallestId) {
+  // Two robots on the corpus's dead-ends-5. Alone, a robot is half the fleet: a quorum only
+  // with the smallest id (mrp/quorum.hpp). Robot 1 goes on when robot 2 dies; robot 2, when
+  // robot 1 dies, cannot tell that from a partition and holds still, safely.
+  const Scenario s = corpus::generateHard(corpus::CorpusFamily::DeadEnds, 5);
+  ASSERT_EQ(s.robots.size(), 2u);
+  SimOptions o = networkOptions(5);
+  o.kills[2] = 2;
+  const SimResult second_dies = sim::simulateFleet(s, o);
+  expectSafe(second_dies, s, 5);
+  EXPECT_TRUE(second_dies.success()) << second_dies.verdict.failure;
+  o.kills = {{1, 2}};
+  const SimResult first_dies = sim::simulateFleet(s, o);
+  expectSafe(first_dies, s, 5);
+  EXPECT_FALSE(first_dies.success());
+  EXPECT_NE(first_dies.verdict.failure.find("robot 2 did not arrive"), std::string::npos)
+      << first_dies.verdict.failure;
+}
+
 TEST(FleetSim, ASeedReplaysExactly) {
   const Scenario s = randomScenario(77, 10);
   SimOptions o = networkOptions(77, 0.2);

@@ -1,6 +1,7 @@
 // The execution rule (docs/design.md section 4): who may enter a cell, from what a robot knows.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <random>
 
 #include "mrp/fleet_view.hpp"
@@ -229,16 +230,45 @@ TEST(TimedPath, ConflictsIncludeWaitingBeforeStartAndStayingAtTheEnd) {
 TEST(Fencing, MoveNeedsEveryLivePeersConfirmationOfOurStep) {
   const OwnPlan me{2, {0, 2}, 3, {0, {0, 1, 2, 3, 4}}};
   PeerView other = peer(1, {0, {9, 9}}, 0, 9);
-  EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, 2));  // it has never seen our state
-  other.setSeen({{2, {3, 2, 0}}});                       // saw our plan 3, but not us executing it
-  EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, 2));
+  EXPECT_TRUE(progressUnconfirmed(me, 1, {&other},
+                                  Quorum{2, std::nullopt}));  // it has never seen our state
+  other.setSeen({{2, {3, 2, 0}}});  // saw our plan 3, but not us executing it
+  EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, Quorum{2, std::nullopt}));
   other.setSeen({{2, {3, 3, 0}}});  // saw us at step 0 of plan 3
-  EXPECT_FALSE(progressUnconfirmed(me, 1, {&other}, 2));
-  EXPECT_FALSE(progressUnconfirmed(me, 2, {&other}, 2));  // one step beyond what it saw
-  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other}, 2));   // two: wait for its confirmation
-  other.alive = false;                                    // declared dead: not waited for...
-  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other}, 2));   // ...but 1 of 2 is no majority
-  EXPECT_FALSE(progressUnconfirmed(me, 3, {&other, &other}, 1));
+  EXPECT_FALSE(progressUnconfirmed(me, 1, {&other}, Quorum{2, std::nullopt}));
+  EXPECT_FALSE(progressUnconfirmed(me, 2, {&other},
+                                   Quorum{2, std::nullopt}));  // one step beyond what it saw
+  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other},
+                                  Quorum{2, std::nullopt}));  // two: wait for its confirmation
+  other.alive = false;                                        // declared dead: not waited for...
+  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other},
+                                  Quorum{2, std::nullopt}));  // ...but 1 of 2 is no majority
+  EXPECT_FALSE(progressUnconfirmed(me, 3, {&other, &other}, Quorum{1, std::nullopt}));
+  // Half of the fleet goes on when it holds the fleet's smallest id: here, us (robot 2).
+  EXPECT_FALSE(progressUnconfirmed(me, 3, {&other}, Quorum{2, 2}));
+  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other}, Quorum{2, 1}));
+}
+
+TEST(Quorum, TwoDisjointSetsOfRobotsAreNeverBothAQuorum) {
+  // Every pair of disjoint subsets of fleets of 1 to 8 robots (ids 1..n): the two sides of a
+  // partition never both move on. A robot alone in a fleet of two is one only with id 1.
+  for (std::size_t n = 1; n <= 8; ++n) {
+    const Quorum q{n, 1};
+    const auto holds = [&](unsigned set) {
+      return q.heldBy(static_cast<std::size_t>(std::popcount(set)), (set & 1u) != 0);
+    };
+    for (unsigned a = 1; a < (1u << n); ++a) {
+      for (unsigned b = 1; b < (1u << n); ++b) {
+        if ((a & b) == 0) {
+          EXPECT_FALSE(holds(a) && holds(b)) << n << " " << a << " " << b;
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(Quorum({2, 1}).heldBy(1, true));
+  EXPECT_FALSE(Quorum({2, 1}).heldBy(1, false));
+  EXPECT_FALSE(Quorum({2, std::nullopt}).heldBy(1, true));
+  EXPECT_TRUE(Quorum({5, 1}).heldBy(3, false));
 }
 
 TEST(Fencing, MinorityDoesNotMove) {
@@ -247,9 +277,9 @@ TEST(Fencing, MinorityDoesNotMove) {
   a.setSeen({{1, {1, 1, 0}}});
   PeerView b = a;
   b.id = 3;
-  EXPECT_FALSE(progressUnconfirmed(me, 1, {&a, &b}, 5));  // 3 of 5 heard
+  EXPECT_FALSE(progressUnconfirmed(me, 1, {&a, &b}, Quorum{5, std::nullopt}));  // 3 of 5 heard
   b.alive = false;
-  const auto block = progressUnconfirmed(me, 1, {&a, &b}, 5);  // 2 of 5
+  const auto block = progressUnconfirmed(me, 1, {&a, &b}, Quorum{5, std::nullopt});  // 2 of 5
   ASSERT_TRUE(block);
   EXPECT_EQ(block->reason(), "no quorum");
 }

@@ -162,18 +162,20 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
 
 std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
                                              const std::vector<const PeerView*>& peers,
-                                             std::size_t fleet_size) {
+                                             const Quorum& quorum) {
   std::size_t heard = 1;  // us
+  bool with_smallest = quorum.isSmallest(own.id);
   for (const PeerView* peer : peers) {
     if (!peer->alive || !peer->has_state) continue;
     ++heard;
+    with_smallest = with_smallest || quorum.isSmallest(peer->id);
     const SeenOf* seen = peer->seenOf(own.id);
     if (seen == nullptr || seen->executing_version != own.version ||
         seen->step_index < step - 1 - kUnconfirmedSteps) {
       return MoveBlock{peer->id, WaitReason::Unconfirmed};
     }
   }
-  if (2 * heard <= fleet_size) return MoveBlock{0, WaitReason::NoQuorum};
+  if (!quorum.heldBy(heard, with_smallest)) return MoveBlock{0, WaitReason::NoQuorum};
   return std::nullopt;
 }
 

@@ -14,6 +14,7 @@
 
 #include "mrp/death_reports.hpp"
 #include "mrp/instance.hpp"
+#include "mrp/quorum.hpp"
 #include "mrp/seen_of.hpp"
 #include "mrp/tick_clock.hpp"
 #include "mrp/timed_path.hpp"
@@ -207,11 +208,11 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
 
 /// Fencing, so that a robot that others may declare dead (killed, or cut off by a partition)
 /// is where they think it is: we may take step `step` of our plan (a move, or entering the map
-/// at step 0) only while we hear a strict majority of the `fleet_size` robots (counting us),
+/// at step 0) only while the robots we hear (counting us) are a quorum (mrp/quorum.hpp),
 /// and every peer we hear has confirmed, from our state, our plan version and a step no more
 /// than kUnconfirmedSteps before the one we are leaving. See docs/reliability.md.
 std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
                                              const std::vector<const PeerView*>& peers,
-                                             std::size_t fleet_size);
+                                             const Quorum& quorum);
 
 }  // namespace mrp

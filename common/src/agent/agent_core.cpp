@@ -46,7 +46,7 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
         return ids;
       }())),
       peers_(self, fleet_, priority_),
-      detector_(self, scenario.robots.size(), options.liveliness_lease),
+      detector_(self, fleet_.quorum(), options.liveliness_lease),
       created_at_(now),
       repair_(self, repairTimeouts()) {
   limits_ = {&grid_, &fleet_, std::max(10000, 4 * grid_.size()), 1000};
@@ -281,7 +281,7 @@ bool AgentCore::executeTick(int tick, Time now) {
     const PeerView* behind = block_memo_.peer() ? peers_.find(block_memo_.peer()) : nullptr;
     if (!late && behind) block = block_memo_.recall(tick, plan, progress_, *behind);
     if (!block) {
-      moved = tryAdvance(progress_, plan, tick, peers_.view(), fleet_.size(), late, block);
+      moved = tryAdvance(progress_, plan, tick, peers_.view(), fleet_.quorum(), late, block);
       block_memo_.remember(tick, plan, progress_, block,
                            block ? peers_.find(block->peer) : nullptr);
     }

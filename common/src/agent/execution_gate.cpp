@@ -3,7 +3,7 @@
 namespace mrp::agent {
 
 bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
-                const std::vector<const PeerView*>& peers, std::size_t fleet_size, bool late,
+                const std::vector<const PeerView*>& peers, const Quorum& quorum, bool late,
                 std::optional<MoveBlock>& block) {
   block.reset();
   const TimedPath& path = plan.path;
@@ -14,7 +14,7 @@ bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
       block = MoveBlock{0, WaitReason::Late};
     } else {
       block = moveBlockedBy(plan, step, peers);
-      if (!block) block = progressUnconfirmed(plan, step, peers, fleet_size);
+      if (!block) block = progressUnconfirmed(plan, step, peers, quorum);
     }
     return block.has_value();
   };

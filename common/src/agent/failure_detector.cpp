@@ -4,15 +4,15 @@
 
 namespace mrp::agent {
 
-FailureDetector::FailureDetector(RobotId self, std::size_t fleet_size,
+FailureDetector::FailureDetector(RobotId self, Quorum quorum,
                                  std::chrono::milliseconds liveliness_lease)
-    : self_(self), fleet_size_(fleet_size), liveliness_lease_(liveliness_lease) {}
+    : self_(self), quorum_(quorum), liveliness_lease_(liveliness_lease) {}
 
 Duration FailureDetector::silenceLease(bool started) const {
   if (started) return liveliness_lease_;
   // Before the start: three leases, and at least 100 ms per robot beyond 2 s (discovery and
   // the first plans of 50 processes starve some of them for seconds on 2 cores).
-  const auto fleet = static_cast<std::int64_t>(fleet_size_);
+  const auto fleet = static_cast<std::int64_t>(quorum_.fleet_size);
   return std::max<Duration>(3 * liveliness_lease_, std::chrono::milliseconds(2000 + 100 * fleet));
 }
 
@@ -22,10 +22,14 @@ bool FailureDetector::hearsMajority(const PeerTable& peers, Time now, bool start
   // a lease the others have been silent for longer than that too.
   const auto recent = silenceLease(started) / 2;
   std::size_t heard = 1;  // us
+  bool with_smallest = quorum_.isSmallest(self_);
   for (const PeerView& p : peers.all()) {
-    if (p.alive && p.has_state && now - p.last_heard <= recent) ++heard;
+    if (p.alive && p.has_state && now - p.last_heard <= recent) {
+      ++heard;
+      with_smallest = with_smallest || quorum_.isSmallest(p.id);
+    }
   }
-  return 2 * heard > fleet_size_;
+  return quorum_.heldBy(heard, with_smallest);
 }
 
 void FailureDetector::declareDead(PeerTable& peers, PeerView& p) {

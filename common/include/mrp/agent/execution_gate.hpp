@@ -36,7 +36,7 @@ struct Progress {
 /// and none is made. Planned waits that are due cost no time. True if the robot moved (or
 /// entered the map).
 bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
-                const std::vector<const PeerView*>& peers, std::size_t fleet_size, bool late,
+                const std::vector<const PeerView*>& peers, const Quorum& quorum, bool late,
                 std::optional<MoveBlock>& block);
 
 /// What the gate's answer about one peer depends on. While a peer that blocked our move looks the

@@ -1,7 +1,7 @@
 // Failure detection with quorum and dead reports (docs/architecture.md, "Fencing"). A peer silent
-// for a lease is declared dead, but only while we hear a strict majority of the fleet (a robot
-// cut off by a partition cannot tell the far side from the dead), and only once every peer that
-// holds more news of it than we do has reported where it believes the silent robot may be.
+// for a lease is declared dead, but only while we hear a quorum of the fleet (mrp/quorum.hpp; a
+// robot cut off by a partition cannot tell the far side from the dead), and only once every peer
+// that holds more news of it than we do has reported where it believes the silent robot may be.
 // Silent peers are reported after half a lease already, so two robots never wait for each
 // other's report. Clock-free: the caller passes the time.
 #pragma once
@@ -15,18 +15,19 @@
 
 #include "mrp/agent/messages.hpp"
 #include "mrp/agent/peer_table.hpp"
+#include "mrp/quorum.hpp"
 
 namespace mrp::agent {
 
 class FailureDetector {
  public:
   /// `liveliness_lease`: the transport's lease on state samples (mrp/agent/leases.hpp).
-  FailureDetector(RobotId self, std::size_t fleet_size, std::chrono::milliseconds liveliness_lease);
+  FailureDetector(RobotId self, Quorum quorum, std::chrono::milliseconds liveliness_lease);
 
   /// How long a peer may stay silent before it counts as dead. Before the start (`started`
   /// false) a false death costs much and a real one little (nobody moves): longer then.
   Duration silenceLease(bool started) const;
-  /// True while we have heard from a strict majority of the fleet (us included) recently.
+  /// True while the robots we heard from recently (us included) are a quorum (mrp/quorum.hpp).
   bool hearsMajority(const PeerTable& peers, Time now, bool started) const;
 
   /// Declares dead the peers silent for a lease, when the quorum and report rules allow it.
@@ -58,7 +59,7 @@ class FailureDetector {
   void declareDead(PeerTable& peers, PeerView& p);
 
   RobotId self_;
-  std::size_t fleet_size_;
+  Quorum quorum_;
   std::chrono::milliseconds liveliness_lease_;
   bool heard_majority_ = false;
   Time majority_since_{};

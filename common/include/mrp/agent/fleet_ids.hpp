@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mrp/instance.hpp"
+#include "mrp/quorum.hpp"
 
 namespace mrp::agent {
 
@@ -24,6 +25,10 @@ class FleetIds {
   }
 
   std::size_t size() const { return ids_.size(); }
+  /// Who may go on when the fleet is split: the tie broken by the smallest id.
+  Quorum quorum() const {
+    return {ids_.size(), ids_.empty() ? std::nullopt : std::optional<RobotId>(ids_.front())};
+  }
   const std::vector<RobotId>& ids() const { return ids_; }
   /// The position of `id` among the sorted ids, or -1 for a stranger.
   int indexOf(RobotId id) const {
