@@ -23,7 +23,9 @@ JointRepair::Timeouts AgentCore::repairTimeouts() const {
 }
 
 WaitBounds AgentCore::waitBounds() const {
-  return {options_.patience_ticks, 3 * options_.patience_ticks};
+  // A cycle is repaired (the whole fleet stops) only once its robots' escapes, after patience
+  // ticks, had time to end it (docs/design.md section 10).
+  return {2 * options_.patience_ticks, 3 * options_.patience_ticks};
 }
 
 Cell AgentCore::legTarget() const {
