@@ -10,6 +10,7 @@
 
 #include "mrp/corpus/hard_instances.hpp"
 #include "mrp/prioritized_planner.hpp"
+#include "mrp/scenario.hpp"
 #include "mrp/sim/fleet_sim.hpp"
 #include "mrp/sim/sim_network.hpp"
 #include "random_instances.hpp"
@@ -346,6 +347,40 @@ TEST(FleetSim, AFleetOfTwoGoesOnAfterTheDeathOfTheRobotWithoutTheSmallestId) {
   EXPECT_FALSE(first_dies.success());
   EXPECT_NE(first_dies.verdict.failure.find("robot 2 did not arrive"), std::string::npos)
       << first_dies.verdict.failure;
+}
+
+TEST(FleetSim, AMarketRobotCutOffFromItsTasksSellsThemToOneThatReachesThem) {
+  // Robot 3 dies in the only passage between the two halves of the map. Tasks 10 and 13 are
+  // robot 1's from the start (owners go round the fleet), released at tick 12 on the right,
+  // which robot 1 on the left can no longer reach; robot 2 can. Robot 1 must offer both: with
+  // its route priced "infeasible" as a whole, losing one of them saved nothing and both were
+  // lost.
+  const Scenario s = parseScenario(R"(
+map:
+  rows:
+    - ".....#....."
+    - "..........."
+    - ".....#....."
+robots:
+  - {id: 1, start: [1, 1]}
+  - {id: 2, start: [9, 1]}
+  - {id: 3, start: [5, 1]}
+tasks:
+  - {id: 10, goal: [9, 0], release_tick: 12}
+  - {id: 11, goal: [8, 2]}
+  - {id: 12, goal: [7, 1]}
+  - {id: 13, goal: [8, 0], release_tick: 12}
+step_ms: 200
+)",
+                                   "cut-off-market.yaml");
+  SimOptions o = networkOptions(3);
+  o.kills[3] = 2;
+  const SimResult r = sim::simulateFleet(s, o);
+  expectSafe(r, s, 3);
+  EXPECT_TRUE(r.success()) << r.verdict.failure;
+  // Task 12 was robot 3's, on the way it walked when it died: its cell may hold the dead robot.
+  EXPECT_EQ(r.verdict.tasks_done, 3);
+  EXPECT_EQ(r.verdict.tasks_impossible, std::vector<std::uint32_t>{12});
 }
 
 TEST(FleetSim, ASeedReplaysExactly) {

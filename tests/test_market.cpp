@@ -120,6 +120,29 @@ TEST(TaskRoute, UnreachableTaskIsInfeasible) {
   EXPECT_EQ(model.routeCost(grid.cellOf({0, 0}), std::vector<Task>{far}), kInfeasibleTaskCost);
 }
 
+TEST(TaskRoute, EachUnreachableTaskSavesItsCostWhenItGoes) {
+  // Column 2 is blocked: a robot at (0, 0) reaches (1, 3) in 4 moves, not (4, 4) nor (3, 1).
+  // Each task it cannot reach is worth selling, even beside another one: a route infeasible as
+  // a whole saved nothing by losing one of two, and the robot kept both for good.
+  std::vector<std::uint8_t> cells(25, 1);
+  for (int y = 0; y < 5; ++y)
+    cells[static_cast<std::size_t>(y * 5 + 2)] = 0;
+  const Grid grid(5, 5, cells);
+  DistanceCache distances(grid);
+  const TaskCostModel model(distances);
+  const Cell start = grid.cellOf({0, 0});
+  const std::vector<Task> route{{1, kNoCell, grid.cellOf({4, 4}), 0},
+                                {2, kNoCell, grid.cellOf({1, 3}), 0},
+                                {3, kNoCell, grid.cellOf({3, 1}), 0}};
+  EXPECT_EQ(model.routeCost(start, route), 2 * kInfeasibleTaskCost + 4);
+  EXPECT_GE(removalSaving(model, start, route, 0), kInfeasibleTaskCost);
+  EXPECT_GE(removalSaving(model, start, route, 2), kInfeasibleTaskCost);
+  EXPECT_EQ(removalSaving(model, start, route, 1), 4) << "the reachable one saves its moves";
+  // Nobody who cannot reach it bids for it.
+  EXPECT_GE(bestInsertion(model, start, std::vector<Task>{route[1]}, route[0]).added_cost,
+            kInfeasibleTaskCost);
+}
+
 std::vector<Cell> freeCells(const Grid& grid) {
   std::vector<Cell> cells;
   for (Cell c = 0; c < grid.size(); ++c) {

@@ -1,6 +1,7 @@
 #include "mrp/task_sequence.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace mrp {
 
@@ -10,22 +11,27 @@ TaskCost TaskCostModel::legCost(Cell from, Cell to) const {
 }
 
 TaskCost TaskCostModel::routeCost(Cell start, std::span<const Task> tasks) const {
+  // A task the robot cannot reach costs kInfeasibleTaskCost and is skipped, as its plan skips
+  // it. Each such task then saves that much when it goes: a robot cut off from several tasks
+  // sells every one to a robot that reaches it (when the whole route cost "infeasible", losing
+  // one of two unreachable tasks saved nothing, and the robot kept both for good).
+  constexpr TaskCost kMost = std::numeric_limits<TaskCost>::max() / 2;
   TaskCost t = 0;
+  TaskCost skipped = 0;
   Cell at = start;
   for (const Task& task : tasks) {
-    const Cell first = task.firstCell();
-    const TaskCost to_first = legCost(at, first);
-    if (to_first >= kInfeasibleTaskCost) return kInfeasibleTaskCost;
+    const TaskCost to_first = legCost(at, task.firstCell());
+    const TaskCost carry = task.hasPickup() ? legCost(task.pickup, task.delivery) : 0;
+    if (to_first >= kInfeasibleTaskCost || carry >= kInfeasibleTaskCost) {
+      skipped = std::min(kMost, skipped + kInfeasibleTaskCost);
+      continue;
+    }
     t += to_first;
     if (objective_ == TaskObjective::FinishTime) t = std::max<TaskCost>(t, task.release_tick);
-    if (task.hasPickup()) {
-      const TaskCost carry = legCost(task.pickup, task.delivery);
-      if (carry >= kInfeasibleTaskCost) return kInfeasibleTaskCost;
-      t += carry;
-    }
+    t += carry;
     at = task.delivery;
   }
-  return t;
+  return std::min(kMost, t + skipped);
 }
 
 TaskInsertion bestInsertion(const TaskCostModel& model, Cell start, std::span<const Task> route,

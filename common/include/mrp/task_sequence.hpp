@@ -39,7 +39,8 @@ class TaskCostModel {
   TaskObjective objective() const { return objective_; }
   /// Moves from `from` to `to`; kInfeasibleTaskCost when `to` cannot be reached.
   TaskCost legCost(Cell from, Cell to) const;
-  /// Cost of the robot at `start` doing `tasks` in this order (0 for no task).
+  /// Cost of the robot at `start` doing `tasks` in this order (0 for no task); each task it
+  /// cannot reach adds kInfeasibleTaskCost and is skipped.
   TaskCost routeCost(Cell start, std::span<const Task> tasks) const;
 
  private:
