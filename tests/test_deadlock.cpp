@@ -285,6 +285,26 @@ TEST(Rotation, RobotsFollowingEachOtherRoundACycleRotate) {
   EXPECT_EQ(firstRotation({{0, 1}, {1, 2}}), -1);
 }
 
+TEST(Rotation, TheRobotsOfEveryCycleAreNamedAndMayWaitInstead) {
+  // Cells of a 3 x 2 room: 0 1 2 / 3 4 5. Robots 0 to 3 go round the square 0 1 4 3, and
+  // robots 4 and 5 swap cells 2 and 5 (a cycle of two).
+  const std::vector<Cell> from{0, 1, 4, 3, 2, 5};
+  const std::vector<Cell> to{1, 4, 3, 0, 5, 2};
+  EXPECT_EQ(rotatingRobots(from, to), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_TRUE(rotatingRobots(from, from).empty());
+  // Robot 4 moves on into the free cell 5: a chain, not a cycle.
+  const std::vector<Cell> five_from{0, 1, 4, 3, 2};
+  const std::vector<Cell> five_to{1, 4, 3, 0, 5};
+  const std::vector<std::size_t> rotating = rotatingRobots(five_from, five_to);
+  EXPECT_EQ(rotating, (std::vector<std::size_t>{0, 1, 2, 3}));
+  // The rotating robots wait instead: no robot enters a cell one of them keeps.
+  std::vector<Cell> waiting = five_to;
+  for (const std::size_t i : rotating)
+    waiting[i] = five_from[i];
+  EXPECT_EQ(waiting, (std::vector<Cell>{0, 1, 4, 3, 5}));
+  EXPECT_FALSE(hasRotation(five_from, waiting));
+}
+
 TEST(SolveRepair, TheJointPlanNeverMakesRobotsRotate) {
   // Four robots on a square of a 3 x 2 room, each bound for the next corner clockwise: in one
   // tick as a rotation, which precedence-based execution never starts (each waits for the

@@ -12,6 +12,7 @@
 #include "mrp/lacam.hpp"
 #include "mrp/movingai.hpp"
 #include "mrp/pibt.hpp"
+#include "mrp/rotation.hpp"
 #include "mrp/space_utilization.hpp"
 #include "mrp/validator.hpp"
 #include "plan_check.hpp"
@@ -149,6 +150,28 @@ TEST(Lacam, FirstSolutionsAreValidOnDenseInstances) {
     EXPECT_LE(r.stats.sum_of_loss, r.plan.sum_of_costs);
   }
   EXPECT_EQ(solved, runs);  // these maps are well connected: LaCAM must find a solution
+}
+
+TEST(Lacam, RotationFreePlansForFiveHundredRobotsOnBerlin) {
+  // Joint repairs need plans without rotations (mrp/rotation.hpp). A successor that rotates
+  // now has its rotating robots wait; skipping such successors found no plan for these 500
+  // robots within 20000 iterations (with rotations allowed it takes 442).
+  const std::string maps = std::string(MRP_SOURCE_DIR) + "/scenarios/maps/";
+  const Grid grid = loadMovingAiMap(maps + "Berlin_1_256.map");
+  const auto scen = loadMovingAiScen(maps + "Berlin_1_256-random-1.scen", 500, grid);
+  Instance instance{grid, {}};
+  for (std::size_t i = 0; i < scen.size(); ++i)
+    instance.agents.push_back(
+        {static_cast<RobotId>(i + 1), grid.cellOf(scen[i].start), grid.cellOf(scen[i].goal)});
+  DistanceCache d(grid);
+  LacamOptions options;
+  options.anytime = false;
+  options.rotations = false;
+  options.max_iterations = 2000;
+  const LacamResult r = solveLacam(instance, d, options);
+  ASSERT_TRUE(r.plan.solved()) << toString(r.plan.status);
+  EXPECT_EQ(check(instance, r.plan), "");
+  EXPECT_EQ(firstRotation(r.plan.paths), -1);
 }
 
 TEST(LacamStar, ExhaustedSearchIsOptimalForTheSumOfLoss) {

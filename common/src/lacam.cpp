@@ -109,6 +109,8 @@ class Search {
   HighNode* create(const Config& q, HighNode* parent);
   std::shared_ptr<const LowNode> nextConstraints(HighNode& n);
   bool successor(const HighNode& n, const LowNode& constraints, Config& out);
+  /// Makes the robots of every rotation from `from` to `q` wait; false if a constraint moves one.
+  bool stopRotations(const Config& from, const LowNode& constraints, Config& q) const;
   void rewire(HighNode* from, HighNode* to);
   void extract(const HighNode* goal, MultiAgentResult& plan) const;
   bool chance(double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < p; }
@@ -187,6 +189,21 @@ std::shared_ptr<const LowNode> Search::nextConstraints(HighNode& n) {
   return l;
 }
 
+bool Search::stopRotations(const Config& from, const LowNode& constraints, Config& q) const {
+  // The robots of a rotation wait instead, unless a constraint moves one of them. Skipping
+  // every rotating successor left LaCAM without a plan for 1000 robots on Berlin_1_256 after
+  // 20000 iterations (442 with rotations allowed), and a repair of such a fleet stalled it.
+  const std::vector<std::size_t> rotating = rotatingRobots(from, q);
+  if (rotating.empty()) return true;
+  for (const LowNode* l = &constraints; l != nullptr && l->depth > 0; l = l->parent.get()) {
+    if (std::binary_search(rotating.begin(), rotating.end(), static_cast<std::size_t>(l->agent)))
+      return false;
+  }
+  for (const std::size_t i : rotating)
+    q[i] = from[i];
+  return true;
+}
+
 bool Search::successor(const HighNode& n, const LowNode& constraints, Config& out) {
   std::int64_t best = -1;
   Config q(goals_.size());
@@ -195,7 +212,7 @@ bool Search::successor(const HighNode& n, const LowNode& constraints, Config& ou
     for (const LowNode* l = &constraints; l != nullptr && l->depth > 0; l = l->parent.get())
       q[static_cast<std::size_t>(l->agent)] = l->where;
     if (!pibt.next(n.config, q, n.order)) continue;
-    if (!options_.rotations && hasRotation(n.config, q)) continue;
+    if (!options_.rotations && !stopRotations(n.config, constraints, q)) continue;
     const std::int64_t f = edgeCost(n.config, q) + heuristic(q);
     if (best < 0 || f < best) {
       best = f;

@@ -5,32 +5,65 @@
 
 namespace mrp {
 
-bool hasRotation(const std::vector<Cell>& from, const std::vector<Cell>& to) {
+namespace {
+
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+/// Each robot follows at most one other (the one in the cell it enters): a functional graph.
+std::vector<std::size_t> followers(const std::vector<Cell>& from, const std::vector<Cell>& to) {
   const std::size_t n = from.size();
   std::unordered_map<Cell, std::size_t> at;
   at.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
     if (from[i] != kNoCell) at[from[i]] = i;
-  // Each robot follows at most one other (the one in the cell it enters): a functional graph,
-  // where a cycle is found by walking from each robot not yet visited.
-  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   std::vector<std::size_t> follows(n, kNone);
   for (std::size_t i = 0; i < n; ++i) {
     if (to[i] == from[i] || to[i] == kNoCell) continue;
     if (const auto it = at.find(to[i]); it != at.end() && it->second != i) follows[i] = it->second;
   }
-  std::vector<int> mark(n, 0);  // 0 unvisited, 1 on the current walk, 2 done
-  for (std::size_t s = 0; s < n; ++s) {
+  return follows;
+}
+
+/// Calls `cycle(i)` for the first robot found on each cycle (walking from each robot not yet
+/// visited); stops when it returns false.
+template <class OnCycle>
+void forEachCycle(const std::vector<std::size_t>& follows, OnCycle cycle) {
+  std::vector<int> mark(follows.size(), 0);  // 0 unvisited, 1 on the current walk, 2 done
+  for (std::size_t s = 0; s < follows.size(); ++s) {
     std::size_t i = s;
     while (i != kNone && mark[i] == 0) {
       mark[i] = 1;
       i = follows[i];
     }
-    if (i != kNone && mark[i] == 1) return true;
-    for (i = s; i != kNone && mark[i] == 1; i = follows[i])
-      mark[i] = 2;
+    const bool found = i != kNone && mark[i] == 1;
+    for (std::size_t k = s; k != kNone && mark[k] == 1; k = follows[k])
+      mark[k] = 2;
+    if (found && !cycle(i)) return;
   }
-  return false;
+}
+
+}  // namespace
+
+bool hasRotation(const std::vector<Cell>& from, const std::vector<Cell>& to) {
+  bool found = false;
+  forEachCycle(followers(from, to), [&](std::size_t) { return !(found = true); });
+  return found;
+}
+
+std::vector<std::size_t> rotatingRobots(const std::vector<Cell>& from,
+                                        const std::vector<Cell>& to) {
+  const std::vector<std::size_t> follows = followers(from, to);
+  std::vector<std::size_t> out;
+  forEachCycle(follows, [&](std::size_t first) {
+    std::size_t i = first;
+    do {
+      out.push_back(i);
+      i = follows[i];
+    } while (i != first);
+    return true;
+  });
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 int firstRotation(const std::vector<Path>& paths) {
