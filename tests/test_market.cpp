@@ -108,12 +108,16 @@ TEST(TaskRoute, CostsOfGoalAndPickupDeliveryTasks) {
   EXPECT_EQ(finish.routeCost(start, std::vector<Task>{carry, goal}), 20 + 3 + 7);
 }
 
-TEST(TaskRoute, UnreachableTaskIsInfeasible) {
-  // A wall splits the map: column 2 is blocked.
+/// 5 x 5, split by a wall: column 2 is blocked.
+Grid splitGrid() {
   std::vector<std::uint8_t> cells(25, 1);
   for (int y = 0; y < 5; ++y)
     cells[static_cast<std::size_t>(y * 5 + 2)] = 0;
-  const Grid grid(5, 5, cells);
+  return Grid(5, 5, cells);
+}
+
+TEST(TaskRoute, UnreachableTaskIsInfeasible) {
+  const Grid grid = splitGrid();
   DistanceCache distances(grid);
   const TaskCostModel model(distances);
   const Task far{1, kNoCell, grid.cellOf({4, 4}), 0};
@@ -124,10 +128,7 @@ TEST(TaskRoute, EachUnreachableTaskSavesItsCostWhenItGoes) {
   // Column 2 is blocked: a robot at (0, 0) reaches (1, 3) in 4 moves, not (4, 4) nor (3, 1).
   // Each task it cannot reach is worth selling, even beside another one: a route infeasible as
   // a whole saved nothing by losing one of two, and the robot kept both for good.
-  std::vector<std::uint8_t> cells(25, 1);
-  for (int y = 0; y < 5; ++y)
-    cells[static_cast<std::size_t>(y * 5 + 2)] = 0;
-  const Grid grid(5, 5, cells);
+  const Grid grid = splitGrid();
   DistanceCache distances(grid);
   const TaskCostModel model(distances);
   const Cell start = grid.cellOf({0, 0});
