@@ -46,7 +46,10 @@ void forEachCycle(const std::vector<std::size_t>& follows, OnCycle cycle) {
 
 bool hasRotation(const std::vector<Cell>& from, const std::vector<Cell>& to) {
   bool found = false;
-  forEachCycle(followers(from, to), [&](std::size_t) { return !(found = true); });
+  forEachCycle(followers(from, to), [&](std::size_t) {
+    found = true;
+    return false;  // one is enough
+  });
   return found;
 }
 

@@ -97,10 +97,10 @@ RobotVerdict judgeRobot(const Grid& grid, const RobotSpec& r, const Path& path, 
   // Excused: a survivor whose goal a dead robot holds for ever, or cut off by dead robots; one
   // not on the map yet whose start a dead robot may hold (it can never enter), or cut off there.
   const bool entered = !path.empty() && path.back() != kNoCell;
-  const Cell start = grid.cellOf(r.start);
-  const bool start_held = std::find(blocked.begin(), blocked.end(), start) != blocked.end();
-  if (entered ? cutOffByDead(grid, std::move(blocked), goal, path.back())
-              : start_held || cutOffByDead(grid, std::move(blocked), goal, start))
+  const Cell from = entered ? path.back() : grid.cellOf(r.start);
+  const bool start_held =
+      !entered && std::find(blocked.begin(), blocked.end(), from) != blocked.end();
+  if (start_held || cutOffByDead(grid, std::move(blocked), goal, from))
     return {r.id, RobotOutcome::GoalUnreachable, -1};
   return {r.id, RobotOutcome::NotArrived, -1};
 }

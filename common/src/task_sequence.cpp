@@ -21,7 +21,9 @@ TaskCost TaskCostModel::routeCost(Cell start, std::span<const Task> tasks) const
   Cell at = start;
   for (const Task& task : tasks) {
     const TaskCost to_first = legCost(at, task.firstCell());
-    const TaskCost carry = task.hasPickup() ? legCost(task.pickup, task.delivery) : 0;
+    const TaskCost carry = to_first < kInfeasibleTaskCost && task.hasPickup()
+                               ? legCost(task.pickup, task.delivery)
+                               : 0;
     if (to_first >= kInfeasibleTaskCost || carry >= kInfeasibleTaskCost) {
       skipped = std::min(kMost, skipped + kInfeasibleTaskCost);
       continue;

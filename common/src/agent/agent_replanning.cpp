@@ -54,9 +54,8 @@ bool AgentCore::conflictsWithNewsOfOthers(const OwnPlan& ref, int from) {
     if (p.alive && repairStale(p)) return false;  // replaced by the repair's joint plan
     // While we hold a repair's path, another joint plan is that repair's (conflict-free with
     // ours by the validator) or an entry planned around its paths, which waits off the map
-    // until its start is free: its plan's first cell before its first tick is not a conflict
-    // (corpus corridor-ring-16: the robot on the late robot's start replanned away from the
-    // repair at once, and the two were in the same deadlock again 11 ticks later).
+    // until its start is free: neither is a reason to leave the repair (its first cell before
+    // its first tick is where a robot off the map is not).
     if (held && p.alive && p.latest_joint) return false;
     if (p.alive && p.priority < priority_) {
       // A plan made through parked robots conflicts with them on purpose: they will yield.
@@ -187,9 +186,11 @@ bool AgentCore::knowsTheFleet() const {
 }
 
 bool AgentCore::startHeldByDead() const {
+  // Asked every step before we enter: look the cell up instead of building every dead cell.
   if (progress_.entered) return false;
-  const std::vector<Cell> dead = peers_.deadCells(kNoCell);
-  return std::find(dead.begin(), dead.end(), self_.start) != dead.end();
+  const auto& all = peers_.all();
+  return std::any_of(all.begin(), all.end(),
+                     [&](const PeerView& p) { return !p.alive && p.mayBeDeadAt(self_.start); });
 }
 
 bool AgentCore::cutOffFromGoal(const Grid& without_dead, Cell from) const {
