@@ -15,6 +15,11 @@
 namespace mrp::agent {
 namespace {
 
+/// A fleet of `n` whose quorum is a strict majority (no tie broken by id).
+Quorum majorityOf(std::size_t n) {
+  return {n, std::nullopt};
+}
+
 using std::chrono::milliseconds;
 
 const Time t0 = Time(std::chrono::seconds(1767225600));
@@ -40,7 +45,7 @@ class Detector : public ::testing::Test {
   // Robot 1 of a fleet of 5; the lease on states is 1 s (three before the start).
   FleetIds fleet_{{1, 2, 3, 4, 5}};
   PeerTable peers_{1, fleet_, {0, 1}};
-  FailureDetector detector_{1, Quorum{5, std::nullopt}, milliseconds(1000)};
+  FailureDetector detector_{1, majorityOf(5), milliseconds(1000)};
 
   void hear(RobotId id, Time at, std::vector<std::pair<RobotId, SeenOf>> seen = {}) {
     recordState(peers_.peer(id), state(id, 3, static_cast<Cell>(id), std::move(seen)), at);
@@ -160,22 +165,21 @@ TEST(ExecutionGateTest, AMoveWaitsForPrecedenceAndPlannedWaitsCostNoTime) {
   Progress progress;
   progress.cell = 0;
   std::optional<MoveBlock> block;
-  EXPECT_TRUE(
-      tryAdvance(progress, own, 1, {&leader}, Quorum{2, std::nullopt}, false, block));  // to cell 1
+  EXPECT_TRUE(tryAdvance(progress, own, 1, {&leader}, majorityOf(2), false, block));  // to cell 1
   EXPECT_EQ(progress.cell, 1);
   // At tick 3 the planned wait at 1 (step 2) is due already: the move to 2 is considered, and
   // blocked while the leader is reported in 2.
-  EXPECT_FALSE(tryAdvance(progress, own, 3, {&leader}, Quorum{2, std::nullopt}, false, block));
+  EXPECT_FALSE(tryAdvance(progress, own, 3, {&leader}, majorityOf(2), false, block));
   ASSERT_TRUE(block);
   EXPECT_EQ(block->reason(), "occupied");
   EXPECT_EQ(progress.step, 2);
   leader.step_index = 2;
   leader.cell = 3;
   leader.setSeen({{1, SeenOf{1, 1, 2}}});
-  EXPECT_FALSE(tryAdvance(progress, own, 3, {&leader}, Quorum{2, std::nullopt}, true,
-                          block));  // the tick is over
+  EXPECT_FALSE(
+      tryAdvance(progress, own, 3, {&leader}, majorityOf(2), true, block));  // the tick is over
   EXPECT_EQ(block->reason(), "late: the tick was over");
-  EXPECT_TRUE(tryAdvance(progress, own, 3, {&leader}, Quorum{2, std::nullopt}, false, block));
+  EXPECT_TRUE(tryAdvance(progress, own, 3, {&leader}, majorityOf(2), false, block));
   EXPECT_EQ(progress.cell, 2);
 }
 
@@ -186,12 +190,12 @@ TEST(ExecutionGateTest, ALateRobotEntersItsStartOnlyWhenNobodyIsThere) {
   progress.entered = false;
   progress.cell = kNoCell;
   std::optional<MoveBlock> block;
-  EXPECT_FALSE(tryAdvance(progress, own, 3, {&other}, Quorum{2, std::nullopt}, false,
-                          block));  // before its tick
-  EXPECT_FALSE(tryAdvance(progress, own, 4, {&other}, Quorum{2, std::nullopt}, false, block));
+  EXPECT_FALSE(
+      tryAdvance(progress, own, 3, {&other}, majorityOf(2), false, block));  // before its tick
+  EXPECT_FALSE(tryAdvance(progress, own, 4, {&other}, majorityOf(2), false, block));
   EXPECT_EQ(block->reason(), "occupied");
   other.cell = 7;
-  EXPECT_TRUE(tryAdvance(progress, own, 4, {&other}, Quorum{2, std::nullopt}, false, block));
+  EXPECT_TRUE(tryAdvance(progress, own, 4, {&other}, majorityOf(2), false, block));
   EXPECT_TRUE(progress.entered);
   EXPECT_EQ(progress.cell, 5);
 }
@@ -206,12 +210,12 @@ TEST(ExecutionGateTest, NoMoveWhileAPeerExecutesAPlanWeHaveNotReceived) {
   Progress progress;
   progress.cell = 0;
   std::optional<MoveBlock> block;
-  EXPECT_FALSE(tryAdvance(progress, own, 1, {&other}, Quorum{2, std::nullopt}, false, block));
+  EXPECT_FALSE(tryAdvance(progress, own, 1, {&other}, majorityOf(2), false, block));
   ASSERT_TRUE(block);
   EXPECT_EQ(block->kind, WaitReason::PlanUnknown);
   EXPECT_EQ(block->peer, 2u);
   other.plans[2] = TimedPath{0, {3, 4}};  // it arrives: it goes the other way
-  EXPECT_TRUE(tryAdvance(progress, own, 1, {&other}, Quorum{2, std::nullopt}, false, block));
+  EXPECT_TRUE(tryAdvance(progress, own, 1, {&other}, majorityOf(2), false, block));
   EXPECT_EQ(progress.cell, 1);
 }
 
@@ -222,7 +226,7 @@ TEST(ExecutionGateTest, ABlockIsRecalledOnlyWhileTheRobotBehindItLooksTheSame) {
   progress.step = 1;
   progress.cell = 1;
   std::optional<MoveBlock> block;
-  ASSERT_FALSE(tryAdvance(progress, own, 2, {&leader}, Quorum{2, std::nullopt}, false, block));
+  ASSERT_FALSE(tryAdvance(progress, own, 2, {&leader}, majorityOf(2), false, block));
   BlockMemo memo;
   memo.remember(2, own, progress, block, &leader);
   EXPECT_EQ(memo.peer(), 2u);
@@ -289,8 +293,7 @@ TEST(ExecutionGateTest, ARecalledBlockIsOneTheFullCheckFindsToo) {
         const int tick = step;
         Progress fresh = progress;
         std::optional<MoveBlock> block;
-        const bool moved =
-            tryAdvance(fresh, own, tick, {&peer}, Quorum{2, std::nullopt}, false, block);
+        const bool moved = tryAdvance(fresh, own, tick, {&peer}, majorityOf(2), false, block);
         if (const auto kept = memo.recall(tick, own, progress, peer)) {
           ++recalled;
           EXPECT_FALSE(moved) << "trial " << trial << " round " << round << " step " << step;

@@ -9,6 +9,11 @@
 namespace mrp {
 namespace {
 
+/// A fleet of `n` whose quorum is a strict majority (no tie broken by id).
+Quorum majorityOf(std::size_t n) {
+  return {n, std::nullopt};
+}
+
 PeerView peer(RobotId id, TimedPath plan, int step, Cell cell, std::uint32_t version = 1) {
   PeerView p;
   p.id = id;
@@ -230,20 +235,17 @@ TEST(TimedPath, ConflictsIncludeWaitingBeforeStartAndStayingAtTheEnd) {
 TEST(Fencing, MoveNeedsEveryLivePeersConfirmationOfOurStep) {
   const OwnPlan me{2, {0, 2}, 3, {0, {0, 1, 2, 3, 4}}};
   PeerView other = peer(1, {0, {9, 9}}, 0, 9);
-  EXPECT_TRUE(progressUnconfirmed(me, 1, {&other},
-                                  Quorum{2, std::nullopt}));  // it has never seen our state
+  EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, majorityOf(2)));  // it has never seen our state
   other.setSeen({{2, {3, 2, 0}}});  // saw our plan 3, but not us executing it
-  EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, Quorum{2, std::nullopt}));
+  EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, majorityOf(2)));
   other.setSeen({{2, {3, 3, 0}}});  // saw us at step 0 of plan 3
-  EXPECT_FALSE(progressUnconfirmed(me, 1, {&other}, Quorum{2, std::nullopt}));
-  EXPECT_FALSE(progressUnconfirmed(me, 2, {&other},
-                                   Quorum{2, std::nullopt}));  // one step beyond what it saw
-  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other},
-                                  Quorum{2, std::nullopt}));  // two: wait for its confirmation
-  other.alive = false;                                        // declared dead: not waited for...
-  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other},
-                                  Quorum{2, std::nullopt}));  // ...but 1 of 2 is no majority
-  EXPECT_FALSE(progressUnconfirmed(me, 3, {&other, &other}, Quorum{1, std::nullopt}));
+  EXPECT_FALSE(progressUnconfirmed(me, 1, {&other}, majorityOf(2)));
+  EXPECT_FALSE(progressUnconfirmed(me, 2, {&other}, majorityOf(2)));  // one step beyond what it saw
+  EXPECT_TRUE(
+      progressUnconfirmed(me, 3, {&other}, majorityOf(2)));  // two: wait for its confirmation
+  other.alive = false;                                       // declared dead: not waited for...
+  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other}, majorityOf(2)));  // ...but 1 of 2 is no majority
+  EXPECT_FALSE(progressUnconfirmed(me, 3, {&other, &other}, majorityOf(1)));
   // Half of the fleet goes on when it holds the fleet's smallest id: here, us (robot 2).
   EXPECT_FALSE(progressUnconfirmed(me, 3, {&other}, Quorum{2, 2}));
   EXPECT_TRUE(progressUnconfirmed(me, 3, {&other}, Quorum{2, 1}));
@@ -277,9 +279,9 @@ TEST(Fencing, MinorityDoesNotMove) {
   a.setSeen({{1, {1, 1, 0}}});
   PeerView b = a;
   b.id = 3;
-  EXPECT_FALSE(progressUnconfirmed(me, 1, {&a, &b}, Quorum{5, std::nullopt}));  // 3 of 5 heard
+  EXPECT_FALSE(progressUnconfirmed(me, 1, {&a, &b}, majorityOf(5)));  // 3 of 5 heard
   b.alive = false;
-  const auto block = progressUnconfirmed(me, 1, {&a, &b}, Quorum{5, std::nullopt});  // 2 of 5
+  const auto block = progressUnconfirmed(me, 1, {&a, &b}, majorityOf(5));  // 2 of 5
   ASSERT_TRUE(block);
   EXPECT_EQ(block->reason(), "no quorum");
 }
