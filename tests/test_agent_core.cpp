@@ -98,7 +98,7 @@ TEST_F(Detector, ADeathWaitsForTheReportOfAPeerWithMoreNewsOfIt) {
   EXPECT_TRUE(detector_.detect(peers_, later, true).empty());
   EXPECT_TRUE(detector_.deathsAwaitingReports().count(5));
   // Its report comes: robot 5 may be in cells 7 or 8.
-  peers_.peer(5).reported_dead.record(2, {SeenOf{1, 1, 4}, {7, 8}});
+  peers_.peer(5).reported_dead.record(2, SeenOf{1, 1, 4}, {7, 8});
   EXPECT_EQ(detector_.detect(peers_, later, true), std::vector<RobotId>{5});
   const std::vector<Cell> dead = peers_.find(5)->deadCells();
   EXPECT_NE(std::find(dead.begin(), dead.end(), 8), dead.end());
@@ -243,7 +243,7 @@ TEST(ExecutionGateTest, ABlockIsRecalledOnlyWhileTheRobotBehindItLooksTheSame) {
   EXPECT_TRUE(changed([](PeerView& p) { p.alive = false; }));
   EXPECT_TRUE(changed([](PeerView& p) { p.plans[2] = TimedPath{3, {3}}; }));
   EXPECT_TRUE(changed([](PeerView& p) { p.setSeen({{1, SeenOf{1, 1, 1}}}); }));
-  EXPECT_TRUE(changed([](PeerView& p) { p.reported_dead.record(3, {{}, {9}}); }));
+  EXPECT_TRUE(changed([](PeerView& p) { p.reported_dead.record(3, SeenOf{}, {9}); }));
   EXPECT_TRUE(changed([](PeerView& p) { p.priority = {5, 2}; }));
   // No quorum rests on every peer, not one: never kept.
   memo.remember(2, own, progress, MoveBlock{0, WaitReason::NoQuorum}, nullptr);

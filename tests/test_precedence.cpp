@@ -91,7 +91,7 @@ TEST(Precedence, DeadRobotBlocksWhereOthersReportItMayBe) {
   PeerView dead = peer(1, {0, {2, 3, 4, 5, 6}}, 0, 2);
   dead.state_tick = 4;
   dead.alive = false;
-  dead.reported_dead.record(3, {{1, 1, 2}, {4, 5, 6}});
+  dead.reported_dead.record(3, SeenOf{1, 1, 2}, {4, 5, 6});
   EXPECT_EQ(dead.deadCellsFromOurNews(), (std::vector<Cell>{2, 3, 4}));
   EXPECT_EQ(dead.deadCells(), (std::vector<Cell>{2, 3, 4, 5, 6}));
   EXPECT_TRUE(moveBlockedBy(me, 1, {&dead}));  // cell 6: only in robot 3's report
@@ -104,13 +104,18 @@ TEST(Precedence, DeadRobotBlocksWhereOthersReportItMayBe) {
 
 TEST(DeathReports, TheUnionOfCellsFollowsEachReportersLatestReport) {
   DeathReports reports;
-  reports.record(3, {{1, 1, 2}, {4, 5, 6}});
-  reports.record(7, {{1, 1, 3}, {6, 8, 8}});
+  reports.record(3, SeenOf{1, 1, 2}, {4, 5, 6});
+  reports.record(7, SeenOf{1, 1, 3}, {6, 8, 8});
   EXPECT_EQ(reports.cells(), (std::vector<Cell>{4, 5, 6, 8}));
-  reports.record(3, {{1, 1, 3}, {5}});  // replaces robot 3's first report
+  EXPECT_TRUE(reports.record(3, SeenOf{1, 1, 3}, {5}));  // replaces robot 3's first report
   EXPECT_EQ(reports.cells(), (std::vector<Cell>{5, 6, 8}));
+  EXPECT_FALSE(reports.record(3, SeenOf{1, 1, 3}, {5}));  // the same again: nothing new
+  EXPECT_TRUE(reports.record(3, SeenOf{1, 1, 4}, {5}));   // knows more, same cells
+  EXPECT_EQ(reports.find(3)->knowledge, (SeenOf{1, 1, 4}));
+  EXPECT_TRUE(reports.record(3, SeenOf{1, 1, 3}, {5}));
   EXPECT_TRUE(reports.names(6));  // still in robot 7's
-  reports.erase(7);
+  EXPECT_TRUE(reports.erase(7));
+  EXPECT_FALSE(reports.erase(7));
   EXPECT_EQ(reports.cells(), (std::vector<Cell>{5}));
   EXPECT_FALSE(reports.names(8));
   ASSERT_NE(reports.find(3), nullptr);
@@ -125,7 +130,7 @@ TEST(Precedence, MayBeDeadAtIsMembershipOfTheDeadCells) {
   PeerView dead = peer(1, {0, {2, 3, 4, 5, 6}}, 0, 2);
   dead.plans[2] = TimedPath{3, {9, 10, 11, 12}};
   dead.alive = false;
-  dead.reported_dead.record(3, {{1, 1, 2}, {20, 21}});
+  dead.reported_dead.record(3, SeenOf{1, 1, 2}, {20, 21});
   const std::vector<Cell> cells = dead.deadCells();
   for (Cell c = 0; c < 30; ++c)
     EXPECT_EQ(dead.mayBeDeadAt(c), std::find(cells.begin(), cells.end(), c) != cells.end()) << c;

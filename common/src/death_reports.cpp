@@ -4,20 +4,26 @@
 
 namespace mrp {
 
-void DeathReports::record(RobotId reporter, ReportedDeath report) {
+bool DeathReports::record(RobotId reporter, const SeenOf& knowledge,
+                          const std::vector<Cell>& cells) {
   auto [it, added] = by_reporter_.try_emplace(reporter);
-  if (added || it->second.cells != report.cells) {
-    if (!added) count(it->second.cells, -1);
-    count(report.cells, +1);
+  ReportedDeath& held = it->second;
+  if (!added && held.knowledge == knowledge && held.cells == cells) return false;
+  if (added || held.cells != cells) {
+    if (!added) count(held.cells, -1);
+    count(cells, +1);
+    held.cells = cells;
   }
-  it->second = std::move(report);
+  held.knowledge = knowledge;
+  return true;
 }
 
-void DeathReports::erase(RobotId reporter) {
+bool DeathReports::erase(RobotId reporter) {
   const auto it = by_reporter_.find(reporter);
-  if (it == by_reporter_.end()) return;
+  if (it == by_reporter_.end()) return false;
   count(it->second.cells, -1);
   by_reporter_.erase(it);
+  return true;
 }
 
 const ReportedDeath* DeathReports::find(RobotId reporter) const {

@@ -21,9 +21,11 @@ struct ReportedDeath {
 /// (a count per cell) instead of merged on each read, which cost reporters x cells per read.
 class DeathReports {
  public:
-  /// Replaces the reporter's previous report.
-  void record(RobotId reporter, ReportedDeath report);
-  void erase(RobotId reporter);
+  /// Replaces the reporter's previous report. False if it said the same already (no copy made:
+  /// a fleet resends its whole list on each death, so most entries are repeats).
+  bool record(RobotId reporter, const SeenOf& knowledge, const std::vector<Cell>& cells);
+  /// True if the reporter had a report.
+  bool erase(RobotId reporter);
   const ReportedDeath* find(RobotId reporter) const;
   bool empty() const { return by_reporter_.empty(); }
   /// Every cell some report names, once each, in increasing order.

@@ -152,12 +152,16 @@ void AgentCore::onDeadReport(const DeadReportMsg& r, const Sender& from, Time no
   if (auto why = checkDeadReport(r, limits_, tickAt(now), kMaxReportedDeadCells))
     return reject(*why);
   // Each report replaces the reporter's previous one: a robot it no longer lists reported again.
+  // A robot resends its whole list on each death it sees: an entry it repeats is no news (a
+  // fleet of 1000 with 50 deaths receives 10^9 such entries).
   std::set<RobotId> listed;
+  bool changed = false;
   for (const DeadRobotEntry& d : r.dead) {
     if (d.robot == self_.id) continue;  // we know better
     listed.insert(d.robot);
     PeerView& p = peers_.peer(d.robot);
-    p.reported_dead.record(r.reporter, {d.knowledge, d.cells});
+    if (!p.reported_dead.record(r.reporter, d.knowledge, d.cells)) continue;
+    changed = true;
     // Dead before we ever heard it (we joined late): the reports are all we will learn of it.
     if (!p.has_state && p.alive) {
       p.alive = false;
@@ -171,9 +175,10 @@ void AgentCore::onDeadReport(const DeadReportMsg& r, const Sender& from, Time no
   std::set<RobotId>& before = listed_dead_by_[r.reporter];
   for (const RobotId id : before) {
     PeerView* p = peers_.find(id);
-    if (!listed.count(id) && p != nullptr) p->reported_dead.erase(r.reporter);
+    if (!listed.count(id) && p != nullptr) changed |= p->reported_dead.erase(r.reporter);
   }
   before = std::move(listed);
+  if (!changed) return;
   detector_.noteChange();
   news_ = true;
 }
