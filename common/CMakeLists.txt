@@ -68,6 +68,10 @@ add_library(mrp_common
   src/corpus/sketch.cpp
   src/corpus/hard_instances.cpp
   src/corpus/solvability.cpp
+  src/explore/line_of_sight.cpp
+  src/explore/belief_map.cpp
+  src/explore/greedy_mapping.cpp
+  src/explore/team_exploration.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
