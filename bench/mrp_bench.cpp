@@ -15,6 +15,7 @@
 #include <random>
 #include <sstream>
 
+#include "explore_command.hpp"
 #include "mrp/auction.hpp"
 #include "mrp/cbs.hpp"
 #include "mrp/guarded_main.hpp"
@@ -615,7 +616,10 @@ int run(int argc, char** argv) {
   auto* lacam = addLacamCommand(app, lacam_args);
   ValidateArgs validate_args;
   auto* validate = addValidateCommand(app, validate_args);
+  mrp::bench::ExploreArgs explore_args;
+  auto* explore = mrp::bench::addExploreCommand(app, explore_args);
   if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
+  if (*explore) return mrp::bench::runExplore(explore_args);
   if (*mapf) {
     return runMapf(map_file, scen_file, agents, solver, order, rpp, restarts, time_limit_s,
                    paths_out);

@@ -1,4 +1,4 @@
-// What a robot believes of a map it explores (docs/design.md section 13): each cell unknown,
+// What a robot believes of a map it explores (docs/design.md section 11): each cell unknown,
 // free or blocked. Beliefs only grow and merging is a join (unknown < free, unknown < blocked;
 // free and blocked, which a true static map never gives, join to blocked, the safe side), so
 // the same observations give the same belief in any order and any number of times. It also

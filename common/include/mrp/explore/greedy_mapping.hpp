@@ -1,5 +1,5 @@
 // Greedy Mapping and its distributed form (the lecture's exploration technique; Butzke and
-// Likhachev 2011; docs/design.md section 13). One robot always moves on a shortest path to the
+// Likhachev 2011; docs/design.md section 11). One robot always moves on a shortest path to the
 // closest cell from which an unobserved cell becomes visible: every move gains information, so
 // it maps everything reachable. In Distributed Greedy Mapping, robot R_i chooses after
 // R_1..R_{i-1} and leaves out what their paths will see, so robots spread over the unknown.

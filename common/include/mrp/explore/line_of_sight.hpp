@@ -1,4 +1,4 @@
-// The exploration sensor (docs/design.md section 13): a robot sees the cells within a range, in
+// The exploration sensor (docs/design.md section 11): a robot sees the cells within a range, in
 // cells of Euclidean distance, to which a straight line from its own cell passes no opaque cell.
 #pragma once
 
