@@ -51,6 +51,7 @@ add_library(mrp_common
   src/agent/coordinator_client.cpp
   src/agent/go_to_goal.cpp
   src/agent/market_behaviour.cpp
+  src/agent/explore_behaviour.cpp
   src/agent/agent_core.cpp
   src/agent/agent_replanning.cpp
   src/agent/agent_repair.cpp
@@ -72,6 +73,7 @@ add_library(mrp_common
   src/explore/belief_map.cpp
   src/explore/greedy_mapping.cpp
   src/explore/team_exploration.cpp
+  src/explore/belief_check.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

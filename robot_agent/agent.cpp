@@ -6,6 +6,7 @@
 
 #include "mrp/agent/leases.hpp"
 #include "mrp/dds/wire.hpp"
+#include "mrp/explore/line_of_sight.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/partition.hpp"
 
@@ -24,6 +25,11 @@ AgentOptions optionsOf(const AgentConfig& c) {
   o.coordinator_wait = std::chrono::milliseconds(c.coordinator_wait_ms);
   o.max_ticks = c.max_ticks;
   if (c.epoch_ms) o.epoch = fromUnixMs(*c.epoch_ms);
+  if (c.scenario.explore.enabled) {
+    // The process's simulated sensor is all it reads of the true map.
+    o.sensor = explore::simulatedSensor(c.scenario.grid,
+                                        explore::SensorModel{c.scenario.explore.sensor_range});
+  }
   return o;
 }
 
@@ -41,6 +47,7 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
   pc.step_ms = scenario.step_ms;
   pc.max_robots = static_cast<int>(scenario.robots.size()) + 8;
   pc.max_tasks = std::max(1, static_cast<int>(scenario.tasks.size()));
+  pc.max_observations = 2 * scenario.grid.size();
   pc.loss = config_.loss;
   pc.link_loss = std::max(config_.loss, config_.link_loss);
   // Fixed, distinct ports per robot: index in the fleet + 1 (0 is the runner's).
@@ -72,10 +79,13 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
     plan_request_writer_ = participant_->createWriter<mrp::msg::PlanRequest>();
   if (!scenario.tasks.empty())
     market_writer_ = participant_->createWriter<mrp::msg::MarketMessage>();
+  if (scenario.explore.enabled)
+    observation_writer_ = participant_->createWriter<mrp::msg::Observation>();
   own_writers_ = {reservation_writer_.handle(), state_writer_.handle(),
                   dead_report_writer_.handle(), repair_writer_.handle()};
   if (plan_request_writer_) own_writers_.insert(plan_request_writer_.handle());
   if (market_writer_) own_writers_.insert(market_writer_.handle());
+  if (observation_writer_) own_writers_.insert(observation_writer_.handle());
   const auto lost = [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); };
   reservation_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
       *participant_, [this](const auto& r, const auto& w) { onSample(r, w); }, lost);
@@ -94,6 +104,10 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
     market_sub_ = std::make_unique<dds::Subscription<mrp::msg::MarketMessage>>(
         *participant_, [this](const auto& m, const auto& w) { onSample(m, w); },
         dds::Subscription<mrp::msg::MarketMessage>::LostCallback{}, config_.robot);
+  }
+  if (scenario.explore.enabled) {
+    observation_sub_ = std::make_unique<dds::Subscription<mrp::msg::Observation>>(
+        *participant_, [this](const auto& o, const auto& w) { onSample(o, w); });
   }
   control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
       *participant_, [this](const auto& c, const auto& w) { onSample(c, w); });
@@ -168,6 +182,7 @@ void RobotAgent::publish(const Message& m) {
         if constexpr (std::is_same_v<T, PlanRequestMsg>) send(plan_request_writer_);
         if constexpr (std::is_same_v<T, MarketMessage>) send(market_writer_);
         if constexpr (std::is_same_v<T, RepairMsg>) send(repair_writer_);
+        if constexpr (std::is_same_v<T, ObservationMsg>) send(observation_writer_);
       },
       m);
 }

@@ -78,6 +78,7 @@ class RobotAgent {
   dds::Writer<mrp::msg::PlanRequest> plan_request_writer_;
   dds::Writer<mrp::msg::MarketMessage> market_writer_;
   dds::Writer<mrp::msg::Repair> repair_writer_;
+  dds::Writer<mrp::msg::Observation> observation_writer_;
   std::unique_ptr<dds::Subscription<mrp::msg::Reservation>> reservation_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::RobotState>> state_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::DeadReport>> dead_report_sub_;
@@ -85,6 +86,7 @@ class RobotAgent {
   std::unique_ptr<dds::Subscription<mrp::msg::CoordinatedPlan>> coordinated_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::MarketMessage>> market_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::Repair>> repair_sub_;
+  std::unique_ptr<dds::Subscription<mrp::msg::Observation>> observation_sub_;
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;

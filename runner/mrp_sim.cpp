@@ -101,6 +101,18 @@ int run(const Options& opt) {
               << " done, lost " << r.verdict.tasks_lost << ", done twice "
               << r.verdict.tasks_doubled << ", made impossible by dead robots "
               << r.verdict.tasks_impossible.size() << "\n";
+  if (!r.exploration.is_null()) {
+    const auto& e = r.exploration;
+    int wrong = 0;
+    int short_of = 0;
+    for (const auto& s : e["survivors"]) {
+      wrong += s["wrongly_free"].get<int>() + s["wrongly_blocked"].get<int>();
+      short_of += s["reachable_known"].get<int>() < e["reachable_cells"].get<int>() ? 1 : 0;
+    }
+    std::cout << "explore  " << e["reachable_cells"] << " reachable cells, all known at tick "
+              << e["explored_tick"] << "; survivors' beliefs: " << wrong << " wrong cells, "
+              << short_of << " incomplete" << (r.exploration_ok ? "" : " (FAILED)") << "\n";
+  }
   if (!r.verdict.failure.empty()) std::cout << "failure  " << r.verdict.failure << "\n";
   return r.success() ? 0 : 1;
 }

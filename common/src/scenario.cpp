@@ -292,8 +292,9 @@ struct RobotOrigin {
   std::string goal;
 };
 
-/// `with_tasks`: a robot may leave out its goal; it then parks at its start after its tasks.
-void readRobots(const Reader& r, const Value& robots_value, const Grid& grid, bool with_tasks,
+/// `goal_optional` (tasks or exploration): a robot may leave out its goal; it then parks at its
+/// start after its tasks, or goes back to it after exploring.
+void readRobots(const Reader& r, const Value& robots_value, const Grid& grid, bool goal_optional,
                 std::vector<RobotSpec>& robots, std::vector<RobotOrigin>& origins) {
   const auto items = r.list(robots_value);
   if (items.empty()) r.fail(robots_value, "the scenario needs at least one robot");
@@ -303,7 +304,7 @@ void readRobots(const Reader& r, const Value& robots_value, const Grid& grid, bo
     const Value& id_value = r.required(entries, item, "id");
     const Value& start_value = r.required(entries, item, "start");
     const Value* goal_value =
-        with_tasks ? find(entries, "goal") : &r.required(entries, item, "goal");
+        goal_optional ? find(entries, "goal") : &r.required(entries, item, "goal");
     RobotSpec robot;
     robot.id = static_cast<RobotId>(r.integer(id_value, 0, kRobotIdMax));
     if (const auto it = first_line.find(robot.id); it != first_line.end()) {
@@ -536,6 +537,17 @@ FaultSpec readFaults(const Reader& r, const Value& faults_value,
   return faults;
 }
 
+ExploreSpec readExplore(const Reader& r, const Value& v) {
+  ExploreSpec spec;
+  spec.enabled = true;
+  if (v.node.IsNull()) return spec;
+  const auto entries = r.fields(v, {"sensor_range"});
+  if (const Value* e = find(entries, "sensor_range")) {
+    spec.sensor_range = static_cast<int>(r.integer(*e, 1, 64));
+  }
+  return spec;
+}
+
 CoordinatorSpec readCoordinator(const Reader& r, const Value& v) {
   CoordinatorSpec spec;
   if (v.node.IsNull()) return spec;
@@ -576,7 +588,8 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   const Value top{root, lineOf(root), ""};
   if (!root.IsMap()) r.fail(top.line, "expected a mapping of scenario keys at the top level");
   const auto entries = r.fields(top, {"name", "map", "robots", "scen", "step_ms", "seed",
-                                      "max_ticks", "planner", "tasks", "faults", "coordinator"});
+                                      "max_ticks", "planner", "tasks", "faults", "coordinator",
+                                      "explore"});
 
   Scenario s;
   s.file = origin;
@@ -596,7 +609,9 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   if (robots == nullptr && scen == nullptr) r.fail(0, "missing key 'robots' (or 'scen')");
   std::vector<RobotOrigin> robot_origins;
   if (robots != nullptr) {
-    readRobots(r, *robots, s.grid, find(entries, "tasks") != nullptr, s.robots, robot_origins);
+    const bool goal_optional =
+        find(entries, "tasks") != nullptr || find(entries, "explore") != nullptr;
+    readRobots(r, *robots, s.grid, goal_optional, s.robots, robot_origins);
   } else {
     readScen(r, *scen, origin, s.grid, s.robots, robot_origins);
   }
@@ -619,6 +634,11 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   }
   if (const Value* v = find(entries, "faults")) s.faults = readFaults(r, *v, s.robots);
   if (const Value* v = find(entries, "coordinator")) s.coordinator = readCoordinator(r, *v);
+  if (const Value* v = find(entries, "explore")) {
+    if (find(entries, "tasks") != nullptr) r.fail(*v, "give either 'explore' or 'tasks', not both");
+    if (s.coordinator.enabled) r.fail(*v, "an exploration run has no coordinator");
+    s.explore = readExplore(r, *v);
+  }
   return s;
 }
 

@@ -10,9 +10,12 @@ namespace mrp {
 
 namespace {
 
-/// The ticks of work the plans at GO do not show: late robots and tasks.
+/// The ticks of work the plans at GO do not show: late robots, tasks, exploration.
 int unplannedWork(const Scenario& s) {
   int work = 0;
+  // One greedy robot walks each free cell a few times at most (docs/benchmarks.md,
+  // "Exploration": 0.5 of the free cells on room-32-32-4); the team may lose all but one.
+  if (s.explore.enabled) work = 2 * s.grid.passableCount();
   for (const RobotSpec& r : s.robots) {
     if (r.launch_tick == 0) continue;
     const DistanceTable to_goal(s.grid, s.grid.cellOf(r.goal));

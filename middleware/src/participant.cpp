@@ -130,6 +130,11 @@ void Participant::applyCommonQos(Qos& qos, const TopicInfo& info) const {
     qos.resource_limits().max_instances = instances;
     qos.resource_limits().max_samples = instances;
   }
+  if (info.per_sequence) {
+    const int instances = config_.max_robots * std::max(1, config_.max_observations);
+    qos.resource_limits().max_instances = instances;
+    qos.resource_limits().max_samples = instances;
+  }
   // Robots write their state every tick, so each state writer asserts its own liveliness.
   // AUTOMATIC liveliness is not usable for this in Fast DDS 2.9: any live writer of the same
   // kind keeps every remote writer alive (eProsima/Fast-DDS#4373, fixed in 2.10.4 and 2.13), so

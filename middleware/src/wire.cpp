@@ -246,4 +246,24 @@ mrp::msg::Repair toWire(const agent::RepairMsg& m) {
   return w;
 }
 
+agent::ObservationMsg fromWire(const mrp::msg::Observation& w) {
+  agent::ObservationMsg m;
+  m.robot = w.robot_id();
+  m.seq = w.seq();
+  m.from = w.from_cell();
+  m.free = cellsOf(w.free_cells());
+  m.blocked = cellsOf(w.blocked_cells());
+  return m;
+}
+
+mrp::msg::Observation toWire(const agent::ObservationMsg& m) {
+  mrp::msg::Observation w;
+  w.robot_id(m.robot);
+  w.seq(m.seq);
+  w.from_cell(m.from);
+  w.free_cells(wireCells(m.free));
+  w.blocked_cells(wireCells(m.blocked));
+  return w;
+}
+
 }  // namespace mrp::dds

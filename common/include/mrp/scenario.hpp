@@ -70,6 +70,14 @@ struct CoordinatorSpec {
   int deadline_ms = 5000;  // solver deadline
 };
 
+/// An exploration run (docs/design.md section 11): the map is the true one, which only the
+/// robots' simulated sensors read; the robots explore it and go back to their goals (by
+/// default their starts) once they see nothing left to explore.
+struct ExploreSpec {
+  bool enabled = false;
+  int sensor_range = 4;  // cells, line of sight
+};
+
 struct PlannerSpec {
   PriorityOrder order = PriorityOrder::ById;
   bool avoid_lower_priority_starts = false;  // RPP
@@ -88,6 +96,7 @@ struct Scenario {
   std::vector<TaskSpec> tasks;
   FaultSpec faults;
   CoordinatorSpec coordinator;
+  ExploreSpec explore;
 
   Instance instance() const;
   /// Keeps only the first n robots (n = 0 keeps all).

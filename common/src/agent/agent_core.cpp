@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "mrp/agent/explore_behaviour.hpp"
 #include "mrp/agent/go_to_goal.hpp"
 #include "mrp/agent/market_behaviour.hpp"
 #include "mrp/agent/peer_updates.hpp"
@@ -34,10 +35,15 @@ PriorityKey priorityOf(const Scenario& scenario, const Agent& self, const Distan
 
 AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions options, Time now)
     : scenario_(scenario),
-      grid_(scenario.grid),
+      map_outline_(scenario.explore.enabled
+                       ? Grid(scenario.grid.width(), scenario.grid.height(),
+                              std::vector<std::uint8_t>(
+                                  static_cast<std::size_t>(scenario.grid.size()), 1))
+                       : Grid()),
+      grid_(scenario.explore.enabled ? map_outline_ : scenario.grid),
       self_(agentOf(scenario, self)),
       options_(options),
-      distances_(scenario.grid, self_.goal),
+      distances_(grid_, self_.goal),
       priority_(priorityOf(scenario, self_, distances_)),
       fleet_(FleetIds::of([&] {
         std::vector<RobotId> ids;
@@ -59,7 +65,12 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
     outbox_.publish(PlanRequestMsg{self_.id, self_.start, self_.goal});
     ++stats_.messages_sent;
   }
-  if (scenario.tasks.empty()) {
+  if (scenario.explore.enabled) {
+    if (!options_.sensor) throw std::invalid_argument("an exploring robot needs a sensor");
+    behaviour_ = std::make_unique<ExploreBehaviour>(
+        grid_.width(), grid_.height(), self_.id, self_.start, self_.goal,
+        explore::SensorModel{scenario.explore.sensor_range}, options_.sensor, peers_, priority_);
+  } else if (scenario.tasks.empty()) {
     behaviour_ = std::make_unique<GoToGoal>(grid_, self_.goal, distances_);
   } else {
     behaviour_ = std::make_unique<MarketBehaviour>(scenario, self_.id, self_.start, now);
@@ -67,6 +78,11 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
 }
 
 AgentCore::~AgentCore() = default;
+
+const explore::BeliefMap* AgentCore::belief() const {
+  const auto* e = dynamic_cast<const ExploreBehaviour*>(behaviour_.get());
+  return e != nullptr ? &e->belief() : nullptr;
+}
 
 void AgentCore::reject(const std::string& reason) {
   ++stats_.rejected_samples;
@@ -98,6 +114,10 @@ void AgentCore::receive(const Message& m, const Sender& from, Time now) {
           if (behaviour_->receive(m, from, now, outbox_)) news_ = true;
         } else if constexpr (std::is_same_v<T, RepairMsg>) {
           onRepair(msg, from, now);
+        } else if constexpr (std::is_same_v<T, ObservationMsg>) {
+          ++stats_.messages_received;
+          if (auto why = checkObservation(msg, limits_)) return reject(*why);
+          if (behaviour_->receive(m, from, now, outbox_)) news_ = true;
         }
         // Plan requests are for the coordinator.
       },

@@ -250,7 +250,9 @@ void AgentCore::leadRepair(int now, Time t) {
         " " + std::to_string(a.id) + ":" + std::to_string(a.from) + "->" + std::to_string(a.target);
   outbox_.event("joint repair of robot:from->target" + listed, true);
   const Stopwatch watch;
-  auto paths = solveRepair(grid_.withBlocked(dead), agents, repair_budget_, planDeadline(5.0));
+  // An explorer's repair keeps to the cells it knows free.
+  const Grid& map = behaviour_->knownMap() != nullptr ? *behaviour_->knownMap() : grid_;
+  auto paths = solveRepair(map.withBlocked(dead), agents, repair_budget_, planDeadline(5.0));
   stats_.planning_time_s += watch.seconds();
   if (!paths) {
     outbox_.event("joint repair found no plan (budget " + std::to_string(repair_budget_) +

@@ -66,6 +66,19 @@ std::optional<std::string> checkDeadReport(const DeadReportMsg& r, const SampleL
   return std::nullopt;
 }
 
+std::optional<std::string> checkObservation(const ObservationMsg& o, const SampleLimits& limits) {
+  if (!limits.robots->count(o.robot)) return "unknown robot id";
+  if (o.seq == 0) return "observation sequence 0";
+  const Grid& g = *limits.grid;
+  if (!g.inBounds(o.from)) return "cell outside the map";
+  if (o.free.size() + o.blocked.size() > static_cast<std::size_t>(g.size()))
+    return "oversized observation";
+  for (const auto* cells : {&o.free, &o.blocked})
+    for (const Cell c : *cells)
+      if (!g.inBounds(c)) return "cell outside the map";
+  return std::nullopt;
+}
+
 std::optional<std::string> checkPlanRequest(const PlanRequestMsg& r, const SampleLimits& limits) {
   if (!limits.robots->count(r.robot)) return "unknown robot id";
   if (!limits.grid->passable(r.start) || !limits.grid->passable(r.goal))

@@ -34,7 +34,8 @@ void claimSightings(const BeliefMap& belief, const std::vector<Cell>& path,
 std::optional<GreedyTarget> closestInformativeCell(const BeliefMap& belief, Cell from,
                                                    const SensorModel& sensor,
                                                    const std::vector<std::uint8_t>& claimed,
-                                                   const std::vector<std::uint8_t>& avoid) {
+                                                   const std::vector<std::uint8_t>& avoid,
+                                                   const std::vector<std::uint8_t>& impassable) {
   if (!belief.knownFree(from)) return std::nullopt;
   const Grid free = belief.knownFreeGrid();
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(belief.size()), 0);
@@ -51,7 +52,7 @@ std::optional<GreedyTarget> closestInformativeCell(const BeliefMap& belief, Cell
     std::vector<Cell> next;
     for (const Cell c : layer) {
       for (const Cell n : free.neighbours(c)) {
-        if (seen[static_cast<std::size_t>(n)]) continue;
+        if (seen[static_cast<std::size_t>(n)] || marked(impassable, n)) continue;
         seen[static_cast<std::size_t>(n)] = 1;
         next.push_back(n);
       }

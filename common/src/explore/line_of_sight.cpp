@@ -12,4 +12,8 @@ Observation sense(const Grid& truth, Cell from, const SensorModel& sensor) {
   return o;
 }
 
+std::function<Observation(Cell)> simulatedSensor(const Grid& truth, SensorModel sensor) {
+  return [&truth, sensor](Cell from) { return sense(truth, from, sensor); };
+}
+
 }  // namespace mrp::explore

@@ -11,6 +11,9 @@
 #include "mrp/agent/peer_updates.hpp"
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/distance_table.hpp"
+#include "mrp/explore/belief_check.hpp"
+#include "mrp/explore/line_of_sight.hpp"
+#include "mrp/explore/team_exploration.hpp"
 #include "mrp/partition.hpp"
 #include "mrp/run_failure.hpp"
 #include "mrp/run_verdict.hpp"
@@ -55,6 +58,8 @@ class FleetSimulation {
   ProgressWatch progressWatch(int planned_makespan) const;
   bool limitReached(int tick);
   void finish(SimResult& result);
+  void judgeExploration(SimResult& result) const;
+  std::vector<Cell> survivorsReach() const;
 
   const Scenario& scenario_;
   SimOptions options_;
@@ -88,6 +93,11 @@ class FleetSimulation {
   double planned_s_ = -1.0;
   std::map<TaskId, int> completions_;
   std::int64_t core_steps_ = 0;
+  // Exploration: what the live robots know together, tick by tick.
+  void watchExploration(int tick);
+  std::vector<Cell> reachable_;
+  std::vector<int> coverage_;
+  int explored_tick_ = -1;
   Stopwatch wall_;
   double next_progress_s_ = -1.0;  // the first report after progress_every_s
 };
@@ -100,6 +110,12 @@ FleetSimulation::FleetSimulation(const Scenario& scenario, const SimOptions& opt
       rng_(options.network.seed * 7919 + 17) {
   partitions_.insert(partitions_.end(), options.partitions.begin(), options.partitions.end());
   cores_.resize(static_cast<std::size_t>(n()));
+  if (scenario.explore.enabled) {
+    std::vector<Cell> starts;
+    for (const RobotSpec& r : scenario.robots)
+      starts.push_back(scenario.grid.cellOf(r.start));
+    reachable_ = explore::reachableCells(scenario.grid, starts);
+  }
   logs_.resize(static_cast<std::size_t>(n()));
   summaries_.resize(static_cast<std::size_t>(n()));
   plans_before_start_.resize(static_cast<std::size_t>(n()));
@@ -148,6 +164,10 @@ void FleetSimulation::launch(int i, Time now) {
     link_loss = std::max(link_loss, p);
   o.liveliness_lease = agent::livelinessLease(scenario_.step_ms, n() + 8, link_loss);
   o.plan_time_limit_s = 0.0;  // reproducible: no wall-clock limit
+  if (scenario_.explore.enabled) {
+    o.sensor = explore::simulatedSensor(scenario_.grid,
+                                        explore::SensorModel{scenario_.explore.sensor_range});
+  }
   cores_[static_cast<std::size_t>(i)] = std::make_unique<AgentCore>(scenario_, r.id, o, now);
   launched_[static_cast<std::size_t>(i)] = true;
   network_.join(i, now);
@@ -277,8 +297,36 @@ bool FleetSimulation::everyoneDone(int tick) const {
   return scenario_.tasks.empty() || completions_.size() == scenario_.tasks.size();
 }
 
+void FleetSimulation::watchExploration(int tick) {
+  if (!scenario_.explore.enabled || tick < 0) return;
+  if (coverage_.size() > static_cast<std::size_t>(tick)) return;  // this tick is counted
+  explore::BeliefMap fleet(scenario_.grid.width(), scenario_.grid.height());
+  for (const auto& core : cores_)
+    if (core && core->belief()) fleet.merge(*core->belief());
+  while (coverage_.size() <= static_cast<std::size_t>(tick))
+    coverage_.push_back(fleet.knownCount());
+  if (!killed_.empty()) reachable_ = survivorsReach();
+  if (explored_tick_ < 0 && explore::checkBelief(scenario_.grid, reachable_, fleet).complete())
+    explored_tick_ = tick;
+}
+
+std::vector<Cell> FleetSimulation::survivorsReach() const {
+  // What the survivors can reach past the cells where they believe the dead may be: they must
+  // not enter those (the dead may be there), so what lies only behind them is not theirs.
+  std::vector<Cell> dead;
+  std::vector<Cell> from;
+  for (const auto& core : cores_) {
+    if (!core) continue;
+    for (const Cell c : core->peers().deadCells(kNoCell))
+      dead.push_back(c);
+    if (core->cell() != kNoCell) from.push_back(core->cell());
+  }
+  return explore::reachableCells(scenario_.grid.withBlocked(dead), from);
+}
+
 bool FleetSimulation::watchExecution(Time now) {
   const int tick = clock_->tickAt(now);
+  watchExploration(tick);
   for (int i = 0; i < n(); ++i) {
     const RobotSpec& r = scenario_.robots[static_cast<std::size_t>(i)];
     if (!launched_[static_cast<std::size_t>(i)] && r.launch_tick > 0 && tick >= r.launch_tick)
@@ -457,6 +505,31 @@ void FleetSimulation::finish(SimResult& result) {
   }
   result.network = network_.stats();
   result.core_steps = core_steps_;
+  if (scenario_.explore.enabled) judgeExploration(result);
+}
+
+void FleetSimulation::judgeExploration(SimResult& result) const {
+  // Every surviving robot's own belief must be the true map's, on all it can reach.
+  nlohmann::json robots = nlohmann::json::array();
+  bool ok = explored_tick_ >= 0;
+  for (int i = 0; i < n(); ++i) {
+    const auto& core = cores_[static_cast<std::size_t>(i)];
+    if (!core || !core->belief()) continue;
+    const explore::BeliefCheck c =
+        explore::checkBelief(scenario_.grid, reachable_, *core->belief());
+    ok = ok && c.correct() && c.complete();
+    robots.push_back({{"id", core->id()},
+                      {"cells_known", core->belief()->knownCount()},
+                      {"wrongly_free", c.wrongly_free},
+                      {"wrongly_blocked", c.wrongly_blocked},
+                      {"reachable_known", c.reachable_known}});
+  }
+  result.exploration_ok = ok;
+  result.exploration = {{"reachable_cells", reachable_.size()},
+                        {"explored_tick", explored_tick_},
+                        {"complete_and_correct", ok},
+                        {"coverage", coverage_},
+                        {"survivors", robots}};
 }
 
 }  // namespace
@@ -480,39 +553,44 @@ nlohmann::json SimResult::toJson(const Scenario& scenario) const {
   }
   nlohmann::json sent_by_topic = nlohmann::json::object();
   const std::array<const char*, kTopics> topics = {
-      "reservations",      "states", "dead_reports", "control", "plan_requests",
-      "coordinated_plans", "market", "repairs"};
+      "reservations",      "states", "dead_reports", "control",     "plan_requests",
+      "coordinated_plans", "market", "repairs",      "observations"};
   for (std::size_t t = 0; t < kTopics; ++t)
     sent_by_topic[topics[t]] = network.sent_by_topic[t];
   const RunVerdict& v = verdict;
-  return {{"scenario", scenario.name},
-          {"robots_count", scenario.robots.size()},
-          {"success", v.success},
-          {"failure", v.failure},
-          {"planned_s", planned_s},
-          {"final_tick", final_tick},
-          {"arrived", v.arrived},
-          {"killed", v.killed},
-          {"goal_unreachable", v.goal_unreachable},
-          {"collisions", v.conflicts.size()},
-          {"sum_of_costs", v.sum_of_costs},
-          {"planned_sum_of_costs", planned_sum_of_costs},
-          {"makespan", v.makespan},
-          {"tasks", scenario.tasks.size()},
-          {"tasks_done", v.tasks_done},
-          {"tasks_lost", v.tasks_lost},
-          {"tasks_doubled", v.tasks_doubled},
-          {"tasks_impossible", v.tasks_impossible},
-          {"messages_sent", network.sent},
-          {"messages_by_topic", sent_by_topic},
-          {"deliveries", network.deliveries},
-          {"transmissions_lost", network.lost},
-          {"transmissions_cut", network.cut},
-          {"samples_superseded", network.superseded},
-          {"planning_time_s", planning_time_s},
-          {"wall_s", wall_s},
-          {"core_steps", core_steps},
-          {"robots", robots_json}};
+  nlohmann::json out = {{"scenario", scenario.name},
+                        {"robots_count", scenario.robots.size()},
+                        {"success", v.success},
+                        {"failure", v.failure},
+                        {"planned_s", planned_s},
+                        {"final_tick", final_tick},
+                        {"arrived", v.arrived},
+                        {"killed", v.killed},
+                        {"goal_unreachable", v.goal_unreachable},
+                        {"collisions", v.conflicts.size()},
+                        {"sum_of_costs", v.sum_of_costs},
+                        {"planned_sum_of_costs", planned_sum_of_costs},
+                        {"makespan", v.makespan},
+                        {"tasks", scenario.tasks.size()},
+                        {"tasks_done", v.tasks_done},
+                        {"tasks_lost", v.tasks_lost},
+                        {"tasks_doubled", v.tasks_doubled},
+                        {"tasks_impossible", v.tasks_impossible},
+                        {"messages_sent", network.sent},
+                        {"messages_by_topic", sent_by_topic},
+                        {"deliveries", network.deliveries},
+                        {"transmissions_lost", network.lost},
+                        {"transmissions_cut", network.cut},
+                        {"samples_superseded", network.superseded},
+                        {"planning_time_s", planning_time_s},
+                        {"wall_s", wall_s},
+                        {"core_steps", core_steps},
+                        {"robots", robots_json}};
+  if (!exploration.is_null()) {
+    out["exploration"] = exploration;
+    out["success"] = success();
+  }
+  return out;
 }
 
 SimResult simulateFleet(const Scenario& scenario, const SimOptions& options) {

@@ -46,6 +46,7 @@ std::uint64_t SimNetwork::keyOf(const agent::Message& m) const {
     return static_cast<std::uint64_t>(c->command);
   if (const auto* k = std::get_if<MarketMessage>(&m))
     return static_cast<std::uint64_t>(k->task) * 8 + static_cast<std::uint64_t>(k->kind);
+  if (const auto* o = std::get_if<agent::ObservationMsg>(&m)) return o->seq;
   return 0;  // one instance per robot: its own
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -32,6 +33,7 @@
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/agent/wait_for.hpp"
 #include "mrp/distance_table.hpp"
+#include "mrp/explore/belief_map.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/tick_clock.hpp"
 
@@ -53,6 +55,8 @@ struct AgentOptions {
   std::optional<Time> epoch;
   /// Wall-clock limit of one planning call in seconds (0: none, for reproducible simulation).
   double plan_time_limit_s = 1.0;
+  /// An exploring robot's sensor (scenario.explore): what it sees from a cell. Required there.
+  std::function<explore::Observation(Cell)> sensor;
 };
 
 /// Counters for the robot's summary.
@@ -106,6 +110,8 @@ class AgentCore {
   const PeerTable& peers() const { return peers_; }
   const AgentStats& stats() const { return stats_; }
   const Behaviour& behaviour() const { return *behaviour_; }
+  /// An explorer's belief of the map (null for the other behaviours).
+  const explore::BeliefMap* belief() const;
   /// The summary the runner reads (robot-ID.summary.json), less the transport's counters.
   nlohmann::json summary() const;
 
@@ -193,6 +199,9 @@ class AgentCore {
   PlanView planView() const;
 
   const Scenario& scenario_;
+  /// An explorer knows the map's size only: every cell may be free as far as samples go (its
+  /// own moves keep to the cells it knows free, mrp/agent/explore_behaviour.hpp).
+  Grid map_outline_;
   const Grid& grid_;
   Agent self_;
   AgentOptions options_;

@@ -55,6 +55,9 @@ class Behaviour {
   virtual void peerAlive(RobotId id) = 0;
   /// For the robot's summary (null: nothing to add).
   virtual nlohmann::json summary() const = 0;
+  /// The cells the robot knows it may drive on, when that is not the whole scenario map (an
+  /// explorer's known-free cells): a joint repair plans its paths on these. Null: the map.
+  virtual const Grid* knownMap() const { return nullptr; }
 };
 
 }  // namespace mrp::agent

@@ -104,9 +104,20 @@ struct RepairMsg {
   std::vector<RepairPath> paths;
 };
 
+/// What an exploring robot's sensor saw from one cell that it did not know before (topic
+/// mrp/observations, one instance per robot and sequence number, kept for late joiners; see
+/// docs/design.md section 11). Deltas join in any order to the same belief.
+struct ObservationMsg {
+  RobotId robot = 0;
+  std::uint32_t seq = 0;  // 1, 2, ... per robot
+  Cell from = kNoCell;    // the viewpoint
+  std::vector<Cell> free;
+  std::vector<Cell> blocked;
+};
+
 /// Everything a robot may receive or send.
 using Message = std::variant<ReservationMsg, StateMsg, DeadReportMsg, ControlMsg, PlanRequestMsg,
-                             CoordinatedPlanMsg, MarketMessage, RepairMsg>;
+                             CoordinatedPlanMsg, MarketMessage, RepairMsg, ObservationMsg>;
 
 /// Who sent a sample, as far as the transport can tell: an opaque writer identity (a DDS writer
 /// handle, or the simulator's sender and topic) and whether it is one of our own writers. A

@@ -30,6 +30,9 @@ std::optional<std::string> checkDeadReport(const DeadReportMsg& r, const SampleL
 /// member at most, starting at a plausible tick.
 std::optional<std::string> checkRepair(const RepairMsg& m, const SampleLimits& limits,
                                        int now_tick);
+/// An exploration delta: a robot of the fleet, a sequence number, cells on the map (of its
+/// size: the receiver does not know which are free), at most as many as the map has.
+std::optional<std::string> checkObservation(const ObservationMsg& o, const SampleLimits& limits);
 /// A coordinated plan must also lead from `start` to `goal` (the robot's own).
 std::optional<std::string> checkCoordinatedPlan(const CoordinatedPlanMsg& p,
                                                 const SampleLimits& limits, Cell start, Cell goal);

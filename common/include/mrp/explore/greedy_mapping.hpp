@@ -43,10 +43,11 @@ struct GreedyTarget {
 /// see), nor cells marked in `avoid` (another robot ends there). Nullopt if there is none: what
 /// `from` reaches is mapped, or everything left is claimed. Every free cell next to an unknown
 /// one and not a viewpoint qualifies, so a robot that keeps going to these maps all it reaches.
-std::optional<GreedyTarget> closestInformativeCell(const BeliefMap& belief, Cell from,
-                                                   const SensorModel& sensor,
-                                                   const std::vector<std::uint8_t>& claimed,
-                                                   const std::vector<std::uint8_t>& avoid = {});
+/// Cells marked in `impassable` (dead robots' cells) are neither passed nor chosen.
+std::optional<GreedyTarget> closestInformativeCell(
+    const BeliefMap& belief, Cell from, const SensorModel& sensor,
+    const std::vector<std::uint8_t>& claimed, const std::vector<std::uint8_t>& avoid = {},
+    const std::vector<std::uint8_t>& impassable = {});
 
 /// True if some known-free cell that `from` reaches sees an unknown cell: exploration from
 /// `from` is not over.

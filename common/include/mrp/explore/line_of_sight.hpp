@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdlib>
+#include <functional>
 #include <vector>
 
 #include "mrp/grid.hpp"
@@ -62,5 +63,9 @@ struct Observation {
   std::vector<Cell> blocked;
 };
 Observation sense(const Grid& truth, Cell from, const SensorModel& sensor);
+
+/// A robot's simulated sensor: sense() on `truth`, which must outlive it. The processes and the
+/// simulator give one to each exploring robot; nothing else of the robot reads the true map.
+std::function<Observation(Cell)> simulatedSensor(const Grid& truth, SensorModel sensor);
 
 }  // namespace mrp::explore

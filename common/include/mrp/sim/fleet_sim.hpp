@@ -78,8 +78,12 @@ struct SimResult {
   double planning_time_s = 0.0;
   double wall_s = 0.0;
   std::int64_t core_steps = 0;
+  /// Exploration runs: every survivor's belief is correct and complete, and the evidence
+  /// (reachable cells, the tick the fleet knew them all, coverage per tick, each survivor).
+  bool exploration_ok = true;
+  nlohmann::json exploration;
 
-  bool success() const { return verdict.success; }
+  bool success() const { return verdict.success && exploration_ok; }
   nlohmann::json toJson(const Scenario& scenario) const;
 };
 

@@ -35,6 +35,8 @@ struct ParticipantConfig {
   int max_robots = 64;
   /// Tasks of the market: its topic keeps one instance per sender, task and message kind.
   int max_tasks = 64;
+  /// Observation deltas one robot may write in a run (exploration: twice the map's cells).
+  int max_observations = 64;
   /// Participant id, which fixes the UDP ports (7400 + 250 * domain + 10 + 2 * id): processes
   /// started at the same instant could otherwise pick the same id and share ports, and then some
   /// pairs never hear each other. -1: let Fast DDS pick. At most 110 (ports of the next domain).

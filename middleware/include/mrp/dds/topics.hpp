@@ -6,6 +6,7 @@
 #include "CoordinationPubSubTypes.h"
 #include "DeadReportPubSubTypes.h"
 #include "MarketPubSubTypes.h"
+#include "ObservationPubSubTypes.h"
 #include "RepairPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
@@ -20,6 +21,8 @@ struct TopicInfo {
   bool watch_liveliness = false;
   /// One instance per sender, task and message kind (the market), not one per robot.
   bool per_task = false;
+  /// One instance per sender and sequence number (exploration's deltas).
+  bool per_sequence = false;
 };
 
 template <class Msg>
@@ -64,6 +67,12 @@ template <>
 struct Topic<mrp::msg::Repair> {
   using Type = mrp::msg::RepairPubSubType;
   static constexpr TopicInfo info{"mrp/repair"};
+};
+
+template <>
+struct Topic<mrp::msg::Observation> {
+  using Type = mrp::msg::ObservationPubSubType;
+  static constexpr TopicInfo info{"mrp/observations", false, false, true};
 };
 
 }  // namespace mrp::dds

@@ -8,6 +8,7 @@
 #include "Coordination.h"
 #include "DeadReport.h"
 #include "Market.h"
+#include "Observation.h"
 #include "Repair.h"
 #include "Reservation.h"
 #include "RobotState.h"
@@ -23,6 +24,7 @@ agent::PlanRequestMsg fromWire(const mrp::msg::PlanRequest& w);
 agent::CoordinatedPlanMsg fromWire(const mrp::msg::CoordinatedPlan& w);
 MarketMessage fromWire(const mrp::msg::MarketMessage& w);
 agent::RepairMsg fromWire(const mrp::msg::Repair& w);
+agent::ObservationMsg fromWire(const mrp::msg::Observation& w);
 
 mrp::msg::Reservation toWire(const agent::ReservationMsg& m);
 mrp::msg::RobotState toWire(const agent::StateMsg& m);
@@ -32,5 +34,6 @@ mrp::msg::PlanRequest toWire(const agent::PlanRequestMsg& m);
 mrp::msg::CoordinatedPlan toWire(const agent::CoordinatedPlanMsg& m);
 mrp::msg::MarketMessage toWire(const MarketMessage& m);
 mrp::msg::Repair toWire(const agent::RepairMsg& m);
+mrp::msg::Observation toWire(const agent::ObservationMsg& m);
 
 }  // namespace mrp::dds

@@ -1,0 +1,80 @@
+// Exploration as a behaviour of the agent core (docs/design.md section 11): Distributed Greedy
+// Mapping. The robot keeps a belief of the map from its own sensor and the deltas the others
+// publish, goes to the closest cell that shows unknown cells the paths of the robots above it
+// will not see, and drives home (its goal) once it sees nothing left to explore. It moves only
+// through cells it knows free; reservations, precedence and fencing are the core's, as for
+// every behaviour.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "mrp/agent/behaviour.hpp"
+#include "mrp/agent/peer_table.hpp"
+#include "mrp/explore/belief_map.hpp"
+#include "mrp/explore/line_of_sight.hpp"
+
+namespace mrp::agent {
+
+class ExploreBehaviour final : public Behaviour {
+ public:
+  /// What the robot's sensor sees from a cell (a simulated sensor on the true map).
+  using Sensor = std::function<explore::Observation(Cell)>;
+  /// `peers` (the core's) must outlive us; robots of smaller `priority` choose first.
+  ExploreBehaviour(int width, int height, RobotId self, Cell start, Cell home,
+                   explore::SensorModel model, Sensor sensor, const PeerTable& peers,
+                   PriorityKey priority);
+
+  void poll(int tick, Time now, Outbox& out) override;
+  bool receive(const Message& m, const Sender& from, Time now, Outbox& out) override;
+  bool readyToPlan(Time) const override { return sensed_start_; }
+  std::vector<Cell> waypoints() const override;
+  bool replanDue(const PlanView& plans) const override;
+  SingleAgentResult planRoute(const ReservationTable& table, Cell anchor, int anchor_tick,
+                              const std::vector<Cell>& waypoints, Cell target,
+                              const Deadline& deadline) override;
+  void onCell(Cell c, int tick, Outbox& out) override;
+  void peerDead(RobotId id, const std::vector<Cell>& blocked, Time now, Outbox& out) override;
+  void peerAlive(RobotId) override;
+  nlohmann::json summary() const override;
+  const Grid* knownMap() const override { return &known_free_; }
+
+  const explore::BeliefMap& belief() const { return belief_; }
+  /// Nothing left that we see to explore: we are going home.
+  bool done() const { return done_; }
+
+ private:
+  /// Takes in what we sensed from `c`, publishing what was new.
+  void sense(Cell c, Outbox& out);
+  /// Joins cells into the belief; true if it changed.
+  bool join(Cell from, const std::vector<Cell>& free, const std::vector<Cell>& blocked);
+  /// The unknown cells the current paths of the live robots above us will see from `tick` on.
+  std::vector<std::uint8_t> claims(int tick) const;
+  /// Chooses the target again if it shows nothing unclaimed any more; true if it changed.
+  bool retarget(int tick);
+
+  RobotId self_;
+  Cell start_;
+  Cell home_;
+  explore::SensorModel model_;
+  Sensor sensor_;
+  const PeerTable& peers_;
+  PriorityKey priority_;
+  explore::BeliefMap belief_;
+  Grid known_free_;
+  bool belief_changed_ = true;  // since the target was last checked
+  bool sensed_start_ = false;
+  Cell at_ = kNoCell;
+  int tick_ = -1;
+  std::optional<Cell> target_;
+  bool done_ = false;
+  std::uint32_t seq_ = 0;
+  std::set<Cell> unreachable_;  // targets no plan reached since the map last grew
+  std::vector<std::uint8_t> dead_cells_;  // every cell a dead robot may hold for ever
+  int deltas_sent_ = 0;
+  int targets_chosen_ = 0;
+};
+
+}  // namespace mrp::agent

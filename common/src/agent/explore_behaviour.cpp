@@ -1,0 +1,180 @@
+#include "mrp/agent/explore_behaviour.hpp"
+
+#include "mrp/distance_table.hpp"
+#include "mrp/explore/greedy_mapping.hpp"
+#include "mrp/single_agent_planner.hpp"
+
+namespace mrp::agent {
+
+ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell start, Cell home,
+                                   explore::SensorModel model, Sensor sensor,
+                                   const PeerTable& peers, PriorityKey priority)
+    : self_(self),
+      start_(start),
+      home_(home),
+      model_(model),
+      sensor_(std::move(sensor)),
+      peers_(peers),
+      priority_(priority),
+      belief_(width, height),
+      known_free_(belief_.knownFreeGrid()),
+      at_(start) {}
+
+void ExploreBehaviour::poll(int tick, Time, Outbox& out) {
+  if (!sensed_start_) {
+    sense(start_, out);  // what the robot sees where it was put down
+    sensed_start_ = true;
+  }
+  if (tick != tick_ || belief_changed_) {
+    tick_ = tick;
+    retarget(tick);
+  }
+}
+
+bool ExploreBehaviour::receive(const Message& m, const Sender&, Time, Outbox&) {
+  const auto* o = std::get_if<ObservationMsg>(&m);
+  if (o == nullptr || o->robot == self_) return false;
+  if (!join(o->from, o->free, o->blocked)) return false;
+  return retarget(tick_);
+}
+
+std::vector<Cell> ExploreBehaviour::waypoints() const {
+  return target_ ? std::vector<Cell>{*target_} : std::vector<Cell>{};
+}
+
+bool ExploreBehaviour::replanDue(const PlanView& plans) const {
+  return plans.planned_waypoints != nullptr && *plans.planned_waypoints != waypoints();
+}
+
+SingleAgentResult ExploreBehaviour::planRoute(const ReservationTable& table, Cell anchor,
+                                              int anchor_tick, const std::vector<Cell>& waypoints,
+                                              Cell target, const Deadline& deadline) {
+  // Through known-free cells only: the heuristic on them is unreachable elsewhere, and SIPP
+  // never expands a cell it cannot reach the goal from.
+  SingleAgentResult out;
+  out.start_tick = anchor_tick;
+  Cell from = anchor;
+  std::vector<Cell> legs = waypoints;
+  legs.push_back(target);
+  for (const Cell to : legs) {
+    const DistanceTable h(known_free_, to);
+    const int tick = anchor_tick + static_cast<int>(std::max<std::size_t>(out.path.size(), 1)) - 1;
+    SingleAgentResult seg =
+        h.reachable(from) ? planSipp(table, h, {from, to, tick}, deadline) : SingleAgentResult{};
+    out.stats.expansions += seg.stats.expansions;
+    if (!seg.solved()) {
+      out.status = seg.status;
+      if (target_ && to == *target_) unreachable_.insert(to);  // another next time
+      return out;
+    }
+    if (!out.path.empty()) seg.path.erase(seg.path.begin());
+    out.path.insert(out.path.end(), seg.path.begin(), seg.path.end());
+    from = to;
+  }
+  out.status = PlanStatus::Solved;
+  out.arrival_tick = anchor_tick + static_cast<int>(out.path.size()) - 1;
+  return out;
+}
+
+void ExploreBehaviour::peerDead(RobotId, const std::vector<Cell>& blocked, Time, Outbox&) {
+  // The dead are obstacles: targets behind them are not ours to reach (another way may be).
+  dead_cells_.assign(static_cast<std::size_t>(belief_.size()), 0);
+  for (const Cell c : blocked)
+    if (belief_.inBounds(c)) dead_cells_[static_cast<std::size_t>(c)] = 1;
+  belief_changed_ = true;
+}
+
+void ExploreBehaviour::peerAlive(RobotId) {
+  dead_cells_.clear();  // the next death brings the whole set again
+  belief_changed_ = true;
+}
+
+void ExploreBehaviour::onCell(Cell c, int tick, Outbox& out) {
+  at_ = c;
+  tick_ = tick;
+  sense(c, out);
+  if (target_ && c == *target_) belief_changed_ = true;  // there: the next one
+  if (belief_changed_) retarget(tick);
+}
+
+void ExploreBehaviour::sense(Cell c, Outbox& out) {
+  const explore::Observation o = sensor_(c);
+  ObservationMsg m;
+  m.robot = self_;
+  m.from = c;
+  for (const Cell f : o.free)
+    if (!belief_.knownFree(f)) m.free.push_back(f);
+  for (const Cell b : o.blocked)
+    if (belief_.at(b) != explore::Belief::Blocked) m.blocked.push_back(b);
+  if (m.free.empty() && m.blocked.empty() && belief_.viewpoint(c)) return;
+  join(c, m.free, m.blocked);
+  m.seq = ++seq_;
+  ++deltas_sent_;
+  out.publish(std::move(m));
+}
+
+bool ExploreBehaviour::join(Cell from, const std::vector<Cell>& free,
+                            const std::vector<Cell>& blocked) {
+  bool changed = belief_.markViewpoint(from);
+  bool cells = false;
+  for (const Cell c : free)
+    cells |= belief_.observe(c, explore::Belief::Free);
+  for (const Cell c : blocked)
+    cells |= belief_.observe(c, explore::Belief::Blocked);
+  if (cells) known_free_ = belief_.knownFreeGrid();
+  changed |= cells;
+  if (changed) {
+    belief_changed_ = true;
+    unreachable_.clear();  // the map grew: ways may have opened
+  }
+  return changed;
+}
+
+std::vector<std::uint8_t> ExploreBehaviour::claims(int tick) const {
+  std::vector<std::uint8_t> claimed(static_cast<std::size_t>(belief_.size()), 0);
+  for (const PeerView& p : peers_.all()) {
+    if (!p.alive || !(p.priority < priority_)) continue;
+    const TimedPath* plan = p.latestPlan();
+    if (plan == nullptr) continue;
+    std::vector<Cell> ahead;
+    for (int t = std::max(tick, plan->first_tick); t <= plan->lastTick(); ++t)
+      ahead.push_back(plan->at(t));
+    explore::claimSightings(belief_, ahead, model_, claimed);
+  }
+  return claimed;
+}
+
+bool ExploreBehaviour::retarget(int tick) {
+  belief_changed_ = false;
+  const std::vector<std::uint8_t> claimed = claims(tick);
+  std::vector<std::uint8_t> avoid(static_cast<std::size_t>(belief_.size()), 0);
+  for (const Cell c : unreachable_)
+    avoid[static_cast<std::size_t>(c)] = 1;
+  if (target_ && !avoid[static_cast<std::size_t>(*target_)] && !belief_.viewpoint(*target_)) {
+    int gain = 0;
+    explore::forEachPredictedUnknown(belief_, *target_, model_, [&](Cell u) {
+      gain += claimed[static_cast<std::size_t>(u)] ? 0 : 1;
+    });
+    if (gain > 0) return false;  // still worth going to
+  }
+  auto next = explore::closestInformativeCell(belief_, at_, model_, claimed, avoid, dead_cells_);
+  // Everything left is claimed: help where the others go rather than stand idle.
+  if (!next) next = explore::closestInformativeCell(belief_, at_, model_, {}, avoid, dead_cells_);
+  const std::optional<Cell> before = target_;
+  target_.reset();
+  if (next) {
+    target_ = next->cell;
+    ++targets_chosen_;
+  }
+  done_ = !next && unreachable_.empty();
+  return target_ != before;
+}
+
+nlohmann::json ExploreBehaviour::summary() const {
+  return {{"cells_known", belief_.knownCount()},
+          {"observations_sent", deltas_sent_},
+          {"targets_chosen", targets_chosen_},
+          {"done_exploring", done_}};
+}
+
+}  // namespace mrp::agent
