@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "mrp/dds/validation.hpp"
+#include "mrp/dds/wire.hpp"
 
 namespace mrp::dds {
 namespace {
@@ -114,6 +115,26 @@ TEST_F(SampleValidation, RejectsBadDeadReports) {
   auto many = report(1, 2, {0});
   many.dead().resize(4);
   EXPECT_EQ(checkDeadReport(many, limits_, 10, 4), "oversized dead list");
+}
+
+TEST_F(SampleValidation, ObservationsNameCellsOfTheMapFromAFleetRobot) {
+  // An explorer does not know which cells are free: any cell of the map's size will do, even
+  // one the true map blocks (cell 5), but nothing outside it.
+  agent::ObservationMsg o{2, 1, 5, {0, 1}, {5}};
+  const agent::ObservationMsg back = fromWire(toWire(o));
+  EXPECT_EQ(back.robot, 2u);
+  EXPECT_EQ(back.seq, 1u);
+  EXPECT_EQ(back.from, 5);
+  EXPECT_EQ(back.free, (std::vector<Cell>{0, 1}));
+  EXPECT_EQ(back.blocked, (std::vector<Cell>{5}));
+  EXPECT_FALSE(agent::checkObservation(back, limits_));
+  EXPECT_EQ(agent::checkObservation({9, 1, 0, {}, {}}, limits_), "unknown robot id");
+  EXPECT_EQ(agent::checkObservation({2, 0, 0, {}, {}}, limits_), "observation sequence 0");
+  EXPECT_EQ(agent::checkObservation({2, 1, 8, {}, {}}, limits_), "cell outside the map");
+  EXPECT_EQ(agent::checkObservation({2, 1, 0, {0, -1}, {}}, limits_), "cell outside the map");
+  EXPECT_EQ(agent::checkObservation({2, 1, 0, {}, {8}}, limits_), "cell outside the map");
+  EXPECT_EQ(agent::checkObservation({2, 1, 0, std::vector<Cell>(9, 0), {}}, limits_),
+            "oversized observation");
 }
 
 }  // namespace

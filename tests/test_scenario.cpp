@@ -715,5 +715,24 @@ TEST_F(ScenarioTest, WithTasksARobotMayLeaveOutItsGoalAndParksAtItsStart) {
                         {"same goal", "[0, 2]"}));
 }
 
+TEST_F(ScenarioTest, AnExplorationRunHasASensorRangeAndRobotsGoBackToTheirStarts) {
+  const Scenario s = loadScenario(
+      write("s.yaml", withRobots("  - {id: 1, start: [0, 2]}\n") + "explore: {sensor_range: 2}\n"));
+  EXPECT_TRUE(s.explore.enabled);
+  EXPECT_EQ(s.explore.sensor_range, 2);
+  EXPECT_EQ(s.robots[0].goal, s.robots[0].start);
+  EXPECT_EQ(loadScenario(write("t.yaml", withRobots("  - {id: 1, start: [0, 2]}\n") + "explore:\n"))
+                .explore.sensor_range,
+            4);
+  EXPECT_FALSE(loadScenario(write("u.yaml", kBase)).explore.enabled);
+  EXPECT_TRUE(yamlFails(withRobots("  - {id: 1, start: [0, 2]}\n") + "explore: {range: 2}\n",
+                        {"s.yaml:8:", "unknown key", "sensor_range"}));
+  EXPECT_TRUE(yamlFails(withRobots("  - {id: 1, start: [0, 2]}\n") + "explore: {sensor_range: 0}\n",
+                        {"s.yaml:8:", "sensor_range"}));
+  EXPECT_TRUE(yamlFails(
+      withRobots("  - {id: 1, start: [0, 2]}\n") + "tasks:\n  - {id: 1, goal: [2, 2]}\nexplore:\n",
+      {"'explore' or 'tasks'"}));
+}
+
 }  // namespace
 }  // namespace mrp

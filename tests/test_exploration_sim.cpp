@@ -1,0 +1,101 @@
+// Exploration by the agent cores over the simulated network (mrp/sim/fleet_sim.hpp): every
+// fleet maps its world, every survivor's belief is the true map on all it can reach, and no two
+// robots collide, under loss, kills and partitions. A failing seed is named and replays.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "mrp/scenario.hpp"
+#include "mrp/sim/fleet_sim.hpp"
+#include "random_instances.hpp"
+
+namespace mrp {
+namespace {
+
+/// A seeded world to explore: one of three kinds of map, `k` robots with ids 1..k put down on
+/// distinct free cells, each going back to its start once done.
+Scenario explorationScenario(std::uint64_t seed, std::size_t k) {
+  std::mt19937_64 rng(seed);
+  Scenario s;
+  switch (seed % 3) {
+    case 0:
+      s.grid = test::randomGrid(14, 11, 0.25, rng);
+      break;
+    case 1:
+      s.grid = test::warehouseGrid(3, 2, 4);
+      break;
+    default:
+      s.grid = test::roomsGrid(3, 2, 4, rng);
+      break;
+  }
+  std::vector<Cell> free;
+  for (Cell c = 0; c < s.grid.size(); ++c)
+    if (s.grid.passable(c)) free.push_back(c);
+  std::shuffle(free.begin(), free.end(), rng);
+  s.name = "explore-" + std::to_string(seed);
+  for (std::size_t i = 0; i < k; ++i) {
+    const Point p = s.grid.pointOf(free[i]);
+    s.robots.push_back({static_cast<RobotId>(i + 1), p, p});
+  }
+  s.explore.enabled = true;
+  s.explore.sensor_range = 1 + static_cast<int>(seed % 4);
+  s.step_ms = 200;
+  s.seed = seed;
+  return s;
+}
+
+sim::SimOptions options(std::uint64_t seed, double loss) {
+  sim::SimOptions o;
+  o.network.seed = seed;
+  o.network.loss = loss;
+  o.network.max_delay = std::chrono::milliseconds(1 + seed % 20);
+  o.network.discovery = std::chrono::milliseconds(seed % 7 * 200);
+  return o;
+}
+
+void expectExplored(const sim::SimResult& r, const Scenario& s, std::uint64_t seed) {
+  EXPECT_EQ(r.verdict.conflicts.size(), 0u) << "seed " << seed;
+  for (const auto& robot : r.exploration["survivors"]) {
+    EXPECT_EQ(robot["wrongly_free"], 0) << "seed " << seed;
+    EXPECT_EQ(robot["wrongly_blocked"], 0) << "seed " << seed;
+  }
+  EXPECT_TRUE(r.success()) << "seed " << seed << ": " << r.verdict.failure << " "
+                           << r.toJson(s).dump();
+  EXPECT_GE(r.exploration["explored_tick"].get<int>(), 0) << "seed " << seed;
+}
+
+TEST(ExplorationSim, EveryFleetMapsItsWorldCorrectlyUnderLoss) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Scenario s = explorationScenario(seed, 1 + seed % 5);
+    const sim::SimResult r = sim::simulateFleet(s, options(seed, 0.1 * (seed % 3)));
+    expectExplored(r, s, seed);
+    EXPECT_EQ(r.exploration["reachable_cells"].get<int>(), s.grid.passableCount());
+  }
+}
+
+TEST(ExplorationSim, SurvivorsOfAKillMapWhatTheyCanReach) {
+  // Three robots at least: of two, the one without the smallest id holds no quorum alone
+  // (docs/reliability.md).
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Scenario s = explorationScenario(100 + seed, 3 + seed % 3);
+    sim::SimOptions o = options(seed, 0.1 * (seed % 2));
+    o.kills[static_cast<RobotId>(1 + seed % s.robots.size())] = static_cast<int>(seed % 15);
+    const sim::SimResult r = sim::simulateFleet(s, o);
+    expectExplored(r, s, seed);
+    EXPECT_EQ(r.verdict.killed, 1) << "seed " << seed;
+  }
+}
+
+TEST(ExplorationSim, APartitionedFleetMergesItsMapsAfterTheHeal) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Scenario s = explorationScenario(200 + seed, 4);
+    sim::SimOptions o = options(seed, 0.0);
+    o.partitions.push_back({{{1, 2}, {3, 4}}, 3, 3 + static_cast<int>(seed % 20)});
+    const sim::SimResult r = sim::simulateFleet(s, o);
+    expectExplored(r, s, seed);
+  }
+}
+
+}  // namespace
+}  // namespace mrp
