@@ -74,6 +74,7 @@ add_library(mrp_common
   src/explore/greedy_mapping.cpp
   src/explore/team_exploration.cpp
   src/explore/belief_check.cpp
+  src/explore/exploration_verdict.cpp
 )
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

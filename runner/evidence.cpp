@@ -64,4 +64,38 @@ RunEvidence gatherEvidence(const fs::path& log_dir, std::vector<Path> executed,
   return e;
 }
 
+explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
+                                                       const Summaries& summaries,
+                                                       const std::vector<Path>& executed,
+                                                       const ExecutionOutcome& execution) {
+  explore::ExplorationEvidence e;
+  std::vector<std::vector<int>> known_since;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    const RobotId id = scenario.robots[i].id;
+    if (execution.killed.count(id)) continue;
+    if (!executed[i].empty() && executed[i].back() != kNoCell)
+      e.survivor_cells.push_back(executed[i].back());
+    const nlohmann::json& summary = summaries.at(id);
+    const nlohmann::json explore = summary.is_object()
+                                       ? summary.value("explore", nlohmann::json::object())
+                                       : nlohmann::json::object();
+    explore::BeliefMap belief(scenario.grid.width(), scenario.grid.height());
+    try {
+      belief = explore::beliefFromRows(explore.value("belief", std::vector<std::string>{}),
+                                       scenario.grid.width(), scenario.grid.height());
+      known_since.push_back(explore.value("known_since", std::vector<int>{}));
+    } catch (const std::exception&) {
+      // Unreadable: it knows nothing, and the verdict says so.
+    }
+    e.beliefs.emplace(id, belief);
+    for (const auto& c : summary.is_object() ? summary.value("dead_cells", nlohmann::json::array())
+                                             : nlohmann::json::array())
+      if (c.is_number_integer()) e.believed_dead.push_back(c.get<Cell>());
+  }
+  e.known_since = explore::earliestKnown(known_since);
+  e.known_since.resize(static_cast<std::size_t>(scenario.grid.size()), -1);
+  e.final_tick = execution.final_tick;
+  return e;
+}
+
 }  // namespace mrp::runner

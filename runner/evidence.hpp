@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "mrp/explore/exploration_verdict.hpp"
 #include "mrp/run_verdict.hpp"
 #include "mrp/start_gate.hpp"
 #include "watch.hpp"
@@ -25,5 +26,13 @@ Summaries readSummaries(const Scenario& scenario, const std::filesystem::path& l
 RunEvidence gatherEvidence(const std::filesystem::path& log_dir, std::vector<Path> executed,
                            const FleetPeers& peers, const Summaries& summaries,
                            const StartOutcome& start, const ExecutionOutcome& execution);
+
+/// An exploration run's evidence: each survivor's belief and the ticks it first knew each cell
+/// (its summary), where it ended, where any survivor believes the dead may be. A survivor whose
+/// summary holds no readable belief counts as knowing nothing.
+explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
+                                                       const Summaries& summaries,
+                                                       const std::vector<Path>& executed,
+                                                       const ExecutionOutcome& execution);
 
 }  // namespace mrp::runner

@@ -60,10 +60,21 @@ int run(const RunOptions& opt) {
                    {},
                    monitor.rejected(),
                    launcher.coordinatorKilled(),
-                   launcher.coordinatorOutput()};
+                   launcher.coordinatorOutput(),
+                   std::nullopt};
   record.verdict =
       mrp::judgeRun(run.scenario, gatherEvidence(run.settings.log_dir, record.executed,
                                                  record.peers, record.summaries, start, execution));
+  if (run.scenario.explore.enabled) {
+    record.exploration = mrp::explore::judgeExploration(
+        run.scenario.grid,
+        gatherExplorationEvidence(run.scenario, record.summaries, record.executed, execution));
+    if (!record.exploration->ok) {
+      record.verdict.success = false;
+      if (record.verdict.failure.empty())
+        record.verdict.failure = "a survivor's map is wrong or incomplete";
+    }
+  }
   const nlohmann::json report = reportJson(record);
   if (!opt.report_file.empty()) {
     std::ofstream out(opt.report_file);

@@ -157,6 +157,7 @@ json reportJson(const RunRecord& rec) {
   report.update(agentTotals(rec));
   if (!scenario.tasks.empty()) report["market"] = marketFigures(scenario, rec.run.settings.log_dir);
   if (rec.run.settings.coordinator.enabled) report["coordinator"] = coordinatorJson(rec);
+  if (rec.exploration) report["exploration"] = rec.exploration->toJson();
   return report;
 }
 
@@ -216,6 +217,18 @@ void printSummary(std::ostream& out, const RunRecord& rec, const json& report,
     if (m.contains("optimum")) out << ", one-task-per-robot optimum " << m["optimum"];
     out << "), trades " << m["trades"] << ", market messages " << m["messages"]
         << ", slowest robot quiet after " << m["slowest_quiet_s"] << " s\n";
+  }
+  if (rec.exploration) {
+    const explore::ExplorationVerdict& e = *rec.exploration;
+    int wrong = 0;
+    int incomplete = 0;
+    for (const auto& s : e.survivors) {
+      wrong += s.check.wrongly_free + s.check.wrongly_blocked;
+      incomplete += s.check.complete() ? 0 : 1;
+    }
+    out << "explore  " << e.reachable.size() << " reachable cells, all known at tick "
+        << e.explored_tick << "; survivors' beliefs: " << wrong << " wrong cells, " << incomplete
+        << " incomplete" << (e.ok ? "" : " (FAILED)") << "\n";
   }
   if (!v.failure.empty()) out << "failure  " << v.failure << "\n";
   for (const auto& line : report["conflicts"])

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 
 #include "evidence.hpp"
@@ -26,6 +27,8 @@ struct RunRecord {
   std::int64_t runner_rejected_samples = 0;
   bool coordinator_killed = false;
   std::filesystem::path coordinator_output;
+  /// Exploration runs: the survivors' beliefs against the true map.
+  std::optional<explore::ExplorationVerdict> exploration;
 };
 
 nlohmann::json reportJson(const RunRecord& record);

@@ -512,7 +512,8 @@ nlohmann::json AgentCore::summary() const {
       {"last_tick", last_tick_done_},
       {"peers_with_plans", std::count_if(peers_.all().begin(), peers_.all().end(),
                                          [](const PeerView& p) { return !p.plans.empty(); })}};
-  if (nlohmann::json b = behaviour_->summary(); !b.is_null()) out["market"] = std::move(b);
+  if (nlohmann::json b = behaviour_->summary(); !b.is_null())
+    out[scenario_.explore.enabled ? "explore" : "market"] = std::move(b);
   return out;
 }
 

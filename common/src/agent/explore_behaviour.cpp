@@ -1,6 +1,7 @@
 #include "mrp/agent/explore_behaviour.hpp"
 
 #include "mrp/distance_table.hpp"
+#include "mrp/explore/exploration_verdict.hpp"
 #include "mrp/explore/greedy_mapping.hpp"
 #include "mrp/single_agent_planner.hpp"
 
@@ -18,7 +19,8 @@ ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell sta
       priority_(priority),
       belief_(width, height),
       known_free_(belief_.knownFreeGrid()),
-      at_(start) {}
+      at_(start),
+      known_since_(static_cast<std::size_t>(width * height), -1) {}
 
 void ExploreBehaviour::poll(int tick, Time, Outbox& out) {
   if (!sensed_start_) {
@@ -117,10 +119,16 @@ bool ExploreBehaviour::join(Cell from, const std::vector<Cell>& free,
                             const std::vector<Cell>& blocked) {
   bool changed = belief_.markViewpoint(from);
   bool cells = false;
+  const auto learn = [&](Cell c, explore::Belief b) {
+    const bool was_known = belief_.known(c);
+    if (!belief_.observe(c, b)) return;
+    cells = true;
+    if (!was_known) known_since_[static_cast<std::size_t>(c)] = std::max(tick_, 0);
+  };
   for (const Cell c : free)
-    cells |= belief_.observe(c, explore::Belief::Free);
+    learn(c, explore::Belief::Free);
   for (const Cell c : blocked)
-    cells |= belief_.observe(c, explore::Belief::Blocked);
+    learn(c, explore::Belief::Blocked);
   if (cells) known_free_ = belief_.knownFreeGrid();
   changed |= cells;
   if (changed) {
@@ -171,10 +179,9 @@ bool ExploreBehaviour::retarget(int tick) {
 }
 
 nlohmann::json ExploreBehaviour::summary() const {
-  return {{"cells_known", belief_.knownCount()},
-          {"observations_sent", deltas_sent_},
-          {"targets_chosen", targets_chosen_},
-          {"done_exploring", done_}};
+  return {{"cells_known", belief_.knownCount()},    {"observations_sent", deltas_sent_},
+          {"targets_chosen", targets_chosen_},      {"done_exploring", done_},
+          {"belief", explore::beliefRows(belief_)}, {"known_since", known_since_}};
 }
 
 }  // namespace mrp::agent

@@ -12,6 +12,7 @@
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/explore/belief_check.hpp"
+#include "mrp/explore/exploration_verdict.hpp"
 #include "mrp/explore/line_of_sight.hpp"
 #include "mrp/explore/team_exploration.hpp"
 #include "mrp/partition.hpp"
@@ -509,27 +510,19 @@ void FleetSimulation::finish(SimResult& result) {
 }
 
 void FleetSimulation::judgeExploration(SimResult& result) const {
-  // Every surviving robot's own belief must be the true map's, on all it can reach.
-  nlohmann::json robots = nlohmann::json::array();
-  bool ok = explored_tick_ >= 0;
-  for (int i = 0; i < n(); ++i) {
-    const auto& core = cores_[static_cast<std::size_t>(i)];
+  explore::ExplorationEvidence e;
+  for (const auto& core : cores_) {
     if (!core || !core->belief()) continue;
-    const explore::BeliefCheck c =
-        explore::checkBelief(scenario_.grid, reachable_, *core->belief());
-    ok = ok && c.correct() && c.complete();
-    robots.push_back({{"id", core->id()},
-                      {"cells_known", core->belief()->knownCount()},
-                      {"wrongly_free", c.wrongly_free},
-                      {"wrongly_blocked", c.wrongly_blocked},
-                      {"reachable_known", c.reachable_known}});
+    e.beliefs.emplace(core->id(), *core->belief());
+    if (core->cell() != kNoCell) e.survivor_cells.push_back(core->cell());
+    for (const Cell c : core->peers().deadCells(kNoCell))
+      e.believed_dead.push_back(c);
   }
-  result.exploration_ok = ok;
-  result.exploration = {{"reachable_cells", reachable_.size()},
-                        {"explored_tick", explored_tick_},
-                        {"complete_and_correct", ok},
-                        {"coverage", coverage_},
-                        {"survivors", robots}};
+  e.explored_tick = explored_tick_;
+  e.coverage = coverage_;
+  const explore::ExplorationVerdict v = explore::judgeExploration(scenario_.grid, e);
+  result.exploration_ok = v.ok && explored_tick_ >= 0;
+  result.exploration = v.toJson();
 }
 
 }  // namespace

@@ -71,8 +71,9 @@ class ExploreBehaviour final : public Behaviour {
   std::optional<Cell> target_;
   bool done_ = false;
   std::uint32_t seq_ = 0;
-  std::set<Cell> unreachable_;  // targets no plan reached since the map last grew
+  std::set<Cell> unreachable_;            // targets no plan reached since the map last grew
   std::vector<std::uint8_t> dead_cells_;  // every cell a dead robot may hold for ever
+  std::vector<int> known_since_;          // per cell the tick we first knew it (-1: not yet)
   int deltas_sent_ = 0;
   int targets_chosen_ = 0;
 };

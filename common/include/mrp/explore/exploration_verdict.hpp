@@ -1,0 +1,58 @@
+// The verdict of an exploration run (docs/design.md section 11), the same in mrp-run and in the
+// simulator: every surviving robot's own belief must be the true map on every cell it knows,
+// and know every free cell the survivors can reach past the cells where they believe dead
+// robots may be (they must not enter those, so what lies only behind them is not theirs).
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mrp/explore/belief_check.hpp"
+#include "mrp/explore/belief_map.hpp"
+#include "mrp/grid.hpp"
+#include "mrp/instance.hpp"
+
+namespace mrp::explore {
+
+struct ExplorationEvidence {
+  std::map<RobotId, BeliefMap> beliefs;  // the survivors', at the end
+  std::vector<Cell> survivor_cells;      // where they ended
+  std::vector<Cell> believed_dead;       // any survivor's dead cells
+  /// The fleet's known cells per tick (as an observer of the deltas saw them; may be empty),
+  /// and the first tick at which the fleet knew every reachable free cell (-1: never, unknown).
+  std::vector<int> coverage;
+  int explored_tick = -1;
+  /// Or, instead of the two above: per cell the first tick any survivor knew it (-1: never);
+  /// the verdict then derives both.
+  std::vector<int> known_since;
+  int final_tick = 0;
+};
+
+struct SurvivorBelief {
+  RobotId id = 0;
+  int cells_known = 0;
+  BeliefCheck check;
+};
+
+struct ExplorationVerdict {
+  std::vector<Cell> reachable;
+  std::vector<SurvivorBelief> survivors;
+  int explored_tick = -1;
+  std::vector<int> coverage;  // the fleet's known cells per tick from 0
+  bool ok = false;            // every survivor's belief correct and complete
+  nlohmann::json toJson() const;
+};
+
+ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence& evidence);
+
+/// Per cell the earliest of the robots' first ticks of knowing it (-1 where none knew it).
+std::vector<int> earliestKnown(const std::vector<std::vector<int>>& per_robot);
+
+/// A belief as text rows, top row first: '?' unknown, '.' free, '@' blocked (robots' summaries).
+std::vector<std::string> beliefRows(const BeliefMap& belief);
+/// The belief of `rows`; throws InputError for rows of the wrong size or characters.
+BeliefMap beliefFromRows(const std::vector<std::string>& rows, int width, int height);
+
+}  // namespace mrp::explore

@@ -1,0 +1,97 @@
+#include "mrp/explore/exploration_verdict.hpp"
+
+#include <algorithm>
+
+#include "mrp/explore/team_exploration.hpp"
+#include "mrp/input_error.hpp"
+
+namespace mrp::explore {
+
+ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence& evidence) {
+  ExplorationVerdict v;
+  v.reachable = reachableCells(truth.withBlocked(evidence.believed_dead), evidence.survivor_cells);
+  v.ok = !evidence.beliefs.empty();
+  for (const auto& [id, belief] : evidence.beliefs) {
+    SurvivorBelief s{id, belief.knownCount(), checkBelief(truth, v.reachable, belief)};
+    v.ok = v.ok && s.check.correct() && s.check.complete();
+    v.survivors.push_back(s);
+  }
+  v.explored_tick = evidence.explored_tick;
+  v.coverage = evidence.coverage;
+  if (!evidence.known_since.empty()) {
+    const std::vector<int>& since = evidence.known_since;
+    v.explored_tick = 0;
+    for (const Cell c : v.reachable) {
+      const int t = since[static_cast<std::size_t>(c)];
+      v.explored_tick = t < 0 || v.explored_tick < 0 ? -1 : std::max(v.explored_tick, t);
+    }
+    v.coverage.assign(static_cast<std::size_t>(std::max(evidence.final_tick, 0) + 1), 0);
+    for (const int t : since)
+      if (t >= 0 && t < static_cast<int>(v.coverage.size()))
+        ++v.coverage[static_cast<std::size_t>(t)];
+    for (std::size_t t = 1; t < v.coverage.size(); ++t)
+      v.coverage[t] += v.coverage[t - 1];
+  }
+  return v;
+}
+
+std::vector<int> earliestKnown(const std::vector<std::vector<int>>& per_robot) {
+  std::vector<int> out;
+  for (const auto& since : per_robot) {
+    if (out.size() < since.size()) out.resize(since.size(), -1);
+    for (std::size_t c = 0; c < since.size(); ++c)
+      if (since[c] >= 0 && (out[c] < 0 || since[c] < out[c])) out[c] = since[c];
+  }
+  return out;
+}
+
+nlohmann::json ExplorationVerdict::toJson() const {
+  nlohmann::json robots = nlohmann::json::array();
+  for (const SurvivorBelief& s : survivors) {
+    robots.push_back({{"id", s.id},
+                      {"cells_known", s.cells_known},
+                      {"wrongly_free", s.check.wrongly_free},
+                      {"wrongly_blocked", s.check.wrongly_blocked},
+                      {"reachable_known", s.check.reachable_known}});
+  }
+  return {{"reachable_cells", reachable.size()},
+          {"explored_tick", explored_tick},
+          {"complete_and_correct", ok},
+          {"coverage", coverage},
+          {"survivors", robots}};
+}
+
+std::vector<std::string> beliefRows(const BeliefMap& belief) {
+  std::vector<std::string> rows;
+  for (int y = 0; y < belief.height(); ++y) {
+    std::string row;
+    for (int x = 0; x < belief.width(); ++x) {
+      const Belief b = belief.at(y * belief.width() + x);
+      row += b == Belief::Free ? '.' : b == Belief::Blocked ? '@' : '?';
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+BeliefMap beliefFromRows(const std::vector<std::string>& rows, int width, int height) {
+  if (static_cast<int>(rows.size()) != height)
+    throw InputError("belief of " + std::to_string(rows.size()) + " rows, the map has " +
+                     std::to_string(height));
+  BeliefMap belief(width, height);
+  for (int y = 0; y < height; ++y) {
+    const std::string& row = rows[static_cast<std::size_t>(y)];
+    if (static_cast<int>(row.size()) != width)
+      throw InputError("belief row " + std::to_string(y) + " is not " + std::to_string(width) +
+                       " cells wide");
+    for (int x = 0; x < width; ++x) {
+      const char ch = row[static_cast<std::size_t>(x)];
+      if (ch != '?' && ch != '.' && ch != '@')
+        throw InputError(std::string("belief cell '") + ch + "' is not one of ? . @");
+      if (ch != '?') belief.observe(y * width + x, ch == '.' ? Belief::Free : Belief::Blocked);
+    }
+  }
+  return belief;
+}
+
+}  // namespace mrp::explore
