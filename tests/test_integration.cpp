@@ -111,8 +111,64 @@ class MultiProcess : public ::testing::Test {
     return s;
   }
 
+  /// An exploration run's maps, checked here against the true map from the robots' own
+  /// summaries: no survivor believes a cell wrongly, and each knows at least `known` free cells.
+  static void expectTrueMaps(const mrp::Scenario& s, const RunResult& r, int known) {
+    ASSERT_TRUE(r.report.contains("exploration")) << r.report.dump(2);
+    EXPECT_TRUE(r.report["exploration"]["complete_and_correct"].get<bool>());
+    EXPECT_GE(r.report["exploration"]["explored_tick"].get<int>(), 0);
+    int survivors = 0;
+    for (const auto& robot : s.robots) {
+      std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot.id) + ".summary.json"));
+      if (!in) continue;  // killed
+      ++survivors;
+      const auto rows = nlohmann::json::parse(in)["explore"]["belief"];
+      ASSERT_EQ(rows.size(), static_cast<std::size_t>(s.grid.height()));
+      int free_known = 0;
+      for (int y = 0; y < s.grid.height(); ++y) {
+        const std::string row = rows[static_cast<std::size_t>(y)];
+        for (int x = 0; x < s.grid.width(); ++x) {
+          const char ch = row[static_cast<std::size_t>(x)];
+          const bool free = s.grid.passable(mrp::Point{x, y});
+          if (ch != '?') {
+            EXPECT_EQ(ch == '.', free) << "robot " << robot.id << " at " << x << "," << y;
+          }
+          free_known += ch == '.' ? 1 : 0;
+        }
+      }
+      EXPECT_GE(free_known, known) << "robot " << robot.id;
+    }
+    EXPECT_GT(survivors, 0);
+  }
+
   fs::path dir_;
 };
+
+TEST_F(MultiProcess, ExplorersMapTheirWorldAndGoBack) {
+  const auto r = run("explore-rooms.yaml", 120);
+  const auto s = scenario("explore-rooms.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);  // and every robot back at its start
+  expectTrueMaps(s, r, s.grid.passableCount());
+}
+
+TEST_F(MultiProcess, ExplorersKilledHalfwayLeaveTheirPartToTheSurvivors) {
+  const auto r = run("explore-rooms.yaml", 121, "--kill 2:15");
+  const auto s = scenario("explore-rooms.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["killed"], 1);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, /*all_arrive=*/false), 0u);
+  // What the survivors reach past the dead robot's cells, every cell of it.
+  expectTrueMaps(s, r, r.report["exploration"]["reachable_cells"].get<int>());
+}
+
+TEST_F(MultiProcess, ExplorersMapTheirWorldUnderLoss) {
+  const auto r = run("explore-rooms.yaml", 122, "--loss 0.2");
+  const auto s = scenario("explore-rooms.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  expectTrueMaps(s, r, s.grid.passableCount());
+}
 
 TEST_F(MultiProcess, LectureExampleTwoRobots) {
   const auto r = run("lecture-example.yaml", 61);
