@@ -541,9 +541,15 @@ ExploreSpec readExplore(const Reader& r, const Value& v) {
   ExploreSpec spec;
   spec.enabled = true;
   if (v.node.IsNull()) return spec;
-  const auto entries = r.fields(v, {"sensor_range"});
+  const auto entries = r.fields(v, {"sensor_range", "coordination"});
   if (const Value* e = find(entries, "sensor_range")) {
     spec.sensor_range = static_cast<int>(r.integer(*e, 1, 64));
+  }
+  if (const Value* e = find(entries, "coordination")) {
+    const std::string c = r.string(*e);
+    if (c != "dgm" && c != "uncoordinated")
+      r.fail(*e, "coordination must be 'dgm' or 'uncoordinated', not '" + c + "'");
+    spec.distributed = c == "dgm";
   }
   return spec;
 }

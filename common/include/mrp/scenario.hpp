@@ -76,6 +76,9 @@ struct CoordinatorSpec {
 struct ExploreSpec {
   bool enabled = false;
   int sensor_range = 4;  // cells, line of sight
+  /// Distributed Greedy Mapping (true), or robots that share the map but not their targets
+  /// (the baseline it is measured against).
+  bool distributed = true;
 };
 
 struct PlannerSpec {

@@ -35,11 +35,11 @@ PriorityKey priorityOf(const Scenario& scenario, const Agent& self, const Distan
 
 AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions options, Time now)
     : scenario_(scenario),
-      map_outline_(scenario.explore.enabled
-                       ? Grid(scenario.grid.width(), scenario.grid.height(),
-                              std::vector<std::uint8_t>(
-                                  static_cast<std::size_t>(scenario.grid.size()), 1))
-                       : Grid()),
+      map_outline_(
+          scenario.explore.enabled
+              ? Grid(scenario.grid.width(), scenario.grid.height(),
+                     std::vector<std::uint8_t>(static_cast<std::size_t>(scenario.grid.size()), 1))
+              : Grid()),
       grid_(scenario.explore.enabled ? map_outline_ : scenario.grid),
       self_(agentOf(scenario, self)),
       options_(options),
@@ -69,7 +69,8 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
     if (!options_.sensor) throw std::invalid_argument("an exploring robot needs a sensor");
     behaviour_ = std::make_unique<ExploreBehaviour>(
         grid_.width(), grid_.height(), self_.id, self_.start, self_.goal,
-        explore::SensorModel{scenario.explore.sensor_range}, options_.sensor, peers_, priority_);
+        explore::SensorModel{scenario.explore.sensor_range}, options_.sensor, peers_, priority_,
+        scenario.explore.distributed);
   } else if (scenario.tasks.empty()) {
     behaviour_ = std::make_unique<GoToGoal>(grid_, self_.goal, distances_);
   } else {

@@ -9,7 +9,7 @@ namespace mrp::agent {
 
 ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell start, Cell home,
                                    explore::SensorModel model, Sensor sensor,
-                                   const PeerTable& peers, PriorityKey priority)
+                                   const PeerTable& peers, PriorityKey priority, bool distributed)
     : self_(self),
       start_(start),
       home_(home),
@@ -17,6 +17,7 @@ ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell sta
       sensor_(std::move(sensor)),
       peers_(peers),
       priority_(priority),
+      distributed_(distributed),
       belief_(width, height),
       known_free_(belief_.knownFreeGrid()),
       at_(start),
@@ -140,6 +141,7 @@ bool ExploreBehaviour::join(Cell from, const std::vector<Cell>& free,
 
 std::vector<std::uint8_t> ExploreBehaviour::claims(int tick) const {
   std::vector<std::uint8_t> claimed(static_cast<std::size_t>(belief_.size()), 0);
+  if (!distributed_) return claimed;
   for (const PeerView& p : peers_.all()) {
     if (!p.alive || !(p.priority < priority_)) continue;
     const TimedPath* plan = p.latestPlan();

@@ -23,9 +23,10 @@ class ExploreBehaviour final : public Behaviour {
   /// What the robot's sensor sees from a cell (a simulated sensor on the true map).
   using Sensor = std::function<explore::Observation(Cell)>;
   /// `peers` (the core's) must outlive us; robots of smaller `priority` choose first.
+  /// `distributed` false: the robot shares its map but claims nothing (the baseline).
   ExploreBehaviour(int width, int height, RobotId self, Cell start, Cell home,
                    explore::SensorModel model, Sensor sensor, const PeerTable& peers,
-                   PriorityKey priority);
+                   PriorityKey priority, bool distributed = true);
 
   void poll(int tick, Time now, Outbox& out) override;
   bool receive(const Message& m, const Sender& from, Time now, Outbox& out) override;
@@ -62,6 +63,7 @@ class ExploreBehaviour final : public Behaviour {
   Sensor sensor_;
   const PeerTable& peers_;
   PriorityKey priority_;
+  bool distributed_;
   explore::BeliefMap belief_;
   Grid known_free_;
   bool belief_changed_ = true;  // since the target was last checked
