@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "mrp/explore/exploration_verdict.hpp"
 #include "mrp/guarded_main.hpp"
 #include "mrp/input_error.hpp"
 #include "mrp/log_level_option.hpp"
@@ -76,6 +77,12 @@ int run(const Options& opt) {
     svg.title = scenario.name + " (simulated): " + std::to_string(scenario.robots.size()) +
                 " robots, collisions " + std::to_string(r.verdict.conflicts.size());
     const mrp::Instance instance = scenario.instance();
+    if (scenario.explore.enabled) {
+      std::vector<nlohmann::json> summaries;
+      for (const auto& robot : r.robots)
+        summaries.push_back(robot.summary);
+      svg.revealed_at = mrp::explore::revealedAt(summaries, scenario.grid.size());
+    }
     std::vector<mrp::Path> drawn = r.executed;
     for (std::size_t i = 0; i < drawn.size(); ++i)
       for (auto& c : drawn[i])

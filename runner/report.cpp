@@ -168,6 +168,12 @@ void writeSvg(const RunRecord& rec, const fs::path& file) {
               " agents, executed, collisions " + std::to_string(rec.verdict.conflicts.size()) +
               ", sum of costs " + std::to_string(rec.verdict.sum_of_costs);
   svg.tick_ms = std::min(400, rec.run.scenario.step_ms);
+  if (rec.run.scenario.explore.enabled) {
+    std::vector<nlohmann::json> summaries;
+    for (const auto& [id, summary] : rec.summaries)
+      summaries.push_back(summary);
+    svg.revealed_at = explore::revealedAt(summaries, rec.run.scenario.grid.size());
+  }
   std::vector<Path> drawn;
   for (const auto& p : rec.executed) {
     Path d = p;

@@ -38,6 +38,27 @@ std::string escape(const std::string& text) {
   return out;
 }
 
+void drawFog(std::ostringstream& svg, const Grid& grid, const SvgOptions& options, double cell,
+             double header, double duration_s) {
+  svg << "<g fill=\"#9aa7b8\">";
+  for (Cell c = 0; c < grid.size() && c < static_cast<Cell>(options.revealed_at.size()); ++c) {
+    const int t = options.revealed_at[static_cast<std::size_t>(c)];
+    if (t >= 0 && !options.animate) continue;  // a still picture shows the end
+    const Point p = grid.pointOf(c);
+    svg << "<rect x=\"" << p.x * cell << "\" y=\"" << p.y * cell + header << "\" width=\"" << cell
+        << "\" height=\"" << cell << "\" opacity=\"0.8\">";
+    if (t >= 0) {
+      const double at = std::min(
+          1.0, static_cast<double>(t) * options.tick_ms / 1000.0 / std::max(duration_s, 1e-9));
+      svg << "<animate attributeName=\"opacity\" dur=\"" << duration_s
+          << "s\" repeatCount=\"indefinite\" calcMode=\"discrete\" values=\"0.8;0\" keyTimes=\"0;"
+          << std::max(at, 1e-3) << "\"/>";
+    }
+    svg << "</rect>";
+  }
+  svg << "</g>\n";
+}
+
 }  // namespace
 
 std::string renderSvg(const Instance& instance, const std::vector<Path>& paths,
@@ -87,6 +108,7 @@ std::string renderSvg(const Instance& instance, const std::vector<Path>& paths,
   for (const Path& p : paths)
     horizon = std::max(horizon, p.size());
   const double duration_s = static_cast<double>(horizon) * options.tick_ms / 1000.0 + 1.0;
+  if (!options.revealed_at.empty()) drawFog(svg, grid, options, cell, header, duration_s);
   const double r = cell * 0.35;
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     const Agent& agent = instance.agents[i];

@@ -16,6 +16,9 @@ struct SvgOptions {
   int tick_ms = 400;  // animation speed: wall-clock length of one tick
   bool animate = true;
   int max_width_px = 1600;
+  /// Exploration's fog of war: per cell the tick the fleet first knew it (-1: never). Fogged
+  /// cells clear at that tick (animated), and stay fogged if never known. Empty: no fog.
+  std::vector<int> revealed_at;
 };
 
 /// paths[i] belongs to instance.agents[i]; an empty path draws only the start and goal.

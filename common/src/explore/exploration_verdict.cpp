@@ -61,6 +61,21 @@ nlohmann::json ExplorationVerdict::toJson() const {
           {"survivors", robots}};
 }
 
+std::vector<int> revealedAt(const std::vector<nlohmann::json>& summaries, int cells) {
+  std::vector<std::vector<int>> all;
+  for (const nlohmann::json& s : summaries) {
+    if (!s.is_object() || !s.contains("explore")) continue;
+    const nlohmann::json& since = s["explore"].value("known_since", nlohmann::json::array());
+    std::vector<int> v;
+    for (const auto& t : since)
+      v.push_back(t.is_number_integer() ? t.get<int>() : -1);
+    all.push_back(std::move(v));
+  }
+  std::vector<int> out = earliestKnown(all);
+  out.resize(static_cast<std::size_t>(cells), -1);
+  return out;
+}
+
 std::vector<std::string> beliefRows(const BeliefMap& belief) {
   std::vector<std::string> rows;
   for (int y = 0; y < belief.height(); ++y) {

@@ -50,6 +50,10 @@ ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence
 /// Per cell the earliest of the robots' first ticks of knowing it (-1 where none knew it).
 std::vector<int> earliestKnown(const std::vector<std::vector<int>>& per_robot);
 
+/// The earliest first-known ticks of the robots whose summaries (mrp-run's, mrp-sim's) hold an
+/// explorer's, over a map of `cells` cells (for the fog of war of the picture).
+std::vector<int> revealedAt(const std::vector<nlohmann::json>& summaries, int cells);
+
 /// A belief as text rows, top row first: '?' unknown, '.' free, '@' blocked (robots' summaries).
 std::vector<std::string> beliefRows(const BeliefMap& belief);
 /// The belief of `rows`; throws InputError for rows of the wrong size or characters.
