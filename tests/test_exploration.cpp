@@ -7,9 +7,12 @@
 #include <random>
 
 #include "mrp/explore/belief_map.hpp"
+#include "mrp/explore/exploration_verdict.hpp"
 #include "mrp/explore/greedy_mapping.hpp"
 #include "mrp/explore/line_of_sight.hpp"
 #include "mrp/explore/team_exploration.hpp"
+#include "mrp/input_error.hpp"
+#include "mrp/svg_writer.hpp"
 #include "mrp/validator.hpp"
 #include "random_instances.hpp"
 
@@ -283,6 +286,72 @@ TEST(TeamExploration, AStartCutOffFromTheRestMapsItsOwnPartOnly) {
   ASSERT_TRUE(r.complete);
   EXPECT_EQ(reachableCells(g, {0}), (std::vector<Cell>{0, 1, 7, 8, 14, 15}));
   EXPECT_EQ(reachableCells(g, {0, 6}).size(), 18u);
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+    ++n;
+  return n;
+}
+
+TEST(FogOfWar, EachCellClearsWhenTheFleetFirstKnewItAndTheUnknownStayFogged) {
+  const Instance instance{gridOf({"..."}), {{1, 0, 0}}};
+  SvgOptions o;
+  o.revealed_at = {0, -1, 3};
+  const std::string animated = renderSvg(instance, {{0, 1, 2}}, o);
+  EXPECT_EQ(count(animated, "opacity=\"0.8\""), 3u);            // every cell starts fogged
+  EXPECT_EQ(count(animated, "attributeName=\"opacity\""), 2u);  // two of them clear
+  o.animate = false;
+  const std::string still = renderSvg(instance, {{0, 1, 2}}, o);
+  EXPECT_EQ(count(still, "opacity=\"0.8\""), 1u);  // the end: only the never-known cell
+  o.revealed_at.clear();
+  EXPECT_EQ(count(renderSvg(instance, {{0, 1, 2}}, o), "opacity=\"0.8\""), 0u);
+  EXPECT_EQ(revealedAt({nlohmann::json{{"explore", {{"known_since", {4, -1, 3}}}}},
+                        nlohmann::json{{"explore", {{"known_since", {2, -1, 5}}}}},
+                        nlohmann::json(nullptr)},
+                       3),
+            (std::vector<int>{2, -1, 3}));
+}
+
+TEST(ExplorationVerdict, SurvivorsMustKnowTrulyWhatTheyReachPastTheDead) {
+  // A corridor; a dead robot may be at cell 3, so the survivor at 1 reaches 0 to 2 only.
+  const Grid truth = gridOf({".....", "@@@@."});
+  BeliefMap belief(5, 2);
+  for (const Cell c : {0, 1, 2})
+    belief.observe(c, Belief::Free);
+  ExplorationEvidence e;
+  e.beliefs.emplace(7, belief);
+  e.survivor_cells = {1};
+  e.believed_dead = {3};
+  e.known_since = {0, 0, 2, -1, -1, -1, -1, -1, -1, -1};
+  e.final_tick = 4;
+  ExplorationVerdict v = judgeExploration(truth, e);
+  EXPECT_EQ(v.reachable, (std::vector<Cell>{0, 1, 2}));
+  EXPECT_TRUE(v.ok);
+  EXPECT_EQ(v.explored_tick, 2);
+  EXPECT_EQ(v.coverage, (std::vector<int>{2, 2, 3, 3, 3}));
+  // Without the dead the rest is theirs too; and a wrong cell fails a belief.
+  e.believed_dead.clear();
+  EXPECT_FALSE(judgeExploration(truth, e).ok);
+  e.believed_dead = {3};
+  e.beliefs.at(7).observe(5, Belief::Free);  // a wall believed free
+  v = judgeExploration(truth, e);
+  EXPECT_FALSE(v.ok);
+  EXPECT_EQ(v.survivors.front().check.wrongly_free, 1);
+}
+
+TEST(ExplorationVerdict, BeliefRowsRoundTripAndBadRowsAreInputErrors) {
+  BeliefMap b(3, 2);
+  b.observe(0, Belief::Free);
+  b.observe(4, Belief::Blocked);
+  const auto rows = beliefRows(b);
+  EXPECT_EQ(rows, (std::vector<std::string>{".??", "?@?"}));
+  EXPECT_EQ(beliefFromRows(rows, 3, 2).at(4), Belief::Blocked);
+  EXPECT_EQ(beliefFromRows(rows, 3, 2).knownCount(), 2);
+  EXPECT_THROW(beliefFromRows({".??"}, 3, 2), InputError);
+  EXPECT_THROW(beliefFromRows({".?", "?@?"}, 3, 2), InputError);
+  EXPECT_THROW(beliefFromRows({".x?", "?@?"}, 3, 2), InputError);
 }
 
 }  // namespace
