@@ -152,6 +152,19 @@ add_test(NAME soak_market_1_20 CONFIGURATIONS soak
                  --mrp-run $<TARGET_FILE:mrp-run> --market --seed 1-20 --timeout 400
                  --results ${CMAKE_BINARY_DIR}/soak-market-results.jsonl)
 set_tests_properties(soak_market_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
+# Exploration under loss, a kill and partitions: every survivor's map true and complete of what
+# the survivors reach, 0 collisions.
+foreach(seed RANGE 1 3)
+  add_test(NAME soak_explore_ci_${seed}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
+                   --mrp-run $<TARGET_FILE:mrp-run> --explore --seed ${seed} --timeout 240)
+  set_tests_properties(soak_explore_ci_${seed} PROPERTIES LABELS integration TIMEOUT 300)
+endforeach()
+add_test(NAME soak_explore_1_20 CONFIGURATIONS soak
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
+                 --mrp-run $<TARGET_FILE:mrp-run> --explore --seed 1-20 --timeout 400
+                 --results ${CMAKE_BINARY_DIR}/soak-explore-results.jsonl)
+set_tests_properties(soak_explore_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
 
 # scripts/fetch-benchmarks.sh --from DIR: copies and checks the benchmark files docs use.
 add_test(NAME fetch_benchmarks_from_dir

@@ -25,9 +25,20 @@ SOURCE = pathlib.Path(__file__).resolve().parent.parent
 SCENARIOS = [("scenarios/random-30.yaml", 30), ("scenarios/warehouse-demo.yaml", 20)]
 
 
-def run_parameters(seed, quick, market=False):
+def run_parameters(seed, quick, market=False, explore=False):
     """Everything a run does, drawn from its seed."""
     rng = random.Random(seed)
+    if explore:
+        # Exploration: the 3 robots of scenarios/explore-rooms.yaml, loss, at most one kill,
+        # sometimes a partition.
+        partition = None
+        if rng.random() < 0.3:
+            start = rng.randint(2, 10)
+            partition = ([1], [2, 3], start, start + rng.randint(2, 10))
+        return {"seed": seed, "scenario": "scenarios/explore-rooms.yaml", "agents": 3,
+                "loss": rng.choice([0.0, 0.1, 0.2, 0.3]),
+                "kills": 1 if rng.random() < 0.5 else 0, "kill_window": [4, 30],
+                "partition": partition}
     if market:
         # The task market: all 8 robots of the demo, loss and at most one kill.
         return {"seed": seed, "scenario": "scenarios/tasks-demo.yaml", "agents": 8,
@@ -173,6 +184,14 @@ def check_run(mrp_run, p, out_dir, timeout_s):
         if lost or twice or report["tasks_lost"] or report["tasks_doubled"]:
             result["problems"].append("tasks lost {}, done twice {} (report: {} and {})".format(
                 lost, twice, report["tasks_lost"], report["tasks_doubled"]))
+    if "exploration" in report:
+        e = report["exploration"]
+        result.update(explored_tick=e["explored_tick"], reachable_cells=e["reachable_cells"])
+        wrong = [s["id"] for s in e["survivors"] if s["wrongly_free"] or s["wrongly_blocked"]]
+        short = [s["id"] for s in e["survivors"] if s["reachable_known"] < e["reachable_cells"]]
+        if wrong or short or not e["complete_and_correct"]:
+            result["problems"].append("maps wrong at robots {}, incomplete at robots {}".format(
+                wrong, short))
     if conflicts:
         result["problems"].append("collisions in the logs: " + "; ".join(conflicts[:3]))
     if report["collisions"]:
@@ -214,6 +233,8 @@ def main():
     ap.add_argument("--quick", action="store_true", help="smaller fleets (the CI subset)")
     ap.add_argument("--market", action="store_true",
                     help="task-market runs (scenarios/tasks-demo.yaml): every task done once")
+    ap.add_argument("--explore", action="store_true",
+                    help="exploration runs (scenarios/explore-rooms.yaml): every map true, complete")
     ap.add_argument("--baseline", action="store_true",
                     help="also plan each seed without faults (makespan increase)")
     ap.add_argument("--timeout", type=float, default=400, help="seconds per run before a hang")
@@ -222,7 +243,7 @@ def main():
     args = ap.parse_args()
     failed = []
     for seed in args.seed:
-        p = run_parameters(seed, args.quick, args.market)
+        p = run_parameters(seed, args.quick, args.market, args.explore)
         work = pathlib.Path(tempfile.mkdtemp(prefix="mrp-soak-{}-".format(seed)))
         r = check_run(args.mrp_run, p, work, args.timeout)
         if args.baseline:
