@@ -52,6 +52,7 @@ add_library(mrp_common
   src/agent/go_to_goal.cpp
   src/agent/market_behaviour.cpp
   src/agent/explore_behaviour.cpp
+  src/agent/route_legs.cpp
   src/agent/agent_core.cpp
   src/agent/agent_replanning.cpp
   src/agent/agent_repair.cpp

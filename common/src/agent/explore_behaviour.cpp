@@ -1,5 +1,6 @@
 #include "mrp/agent/explore_behaviour.hpp"
 
+#include "mrp/agent/route_legs.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/explore/exploration_verdict.hpp"
 #include "mrp/explore/greedy_mapping.hpp"
@@ -20,6 +21,7 @@ ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell sta
       distributed_(distributed),
       belief_(width, height),
       known_free_(belief_.knownFreeGrid()),
+      known_distances_(known_free_),
       at_(start),
       known_since_(static_cast<std::size_t>(width * height), -1) {}
 
@@ -52,31 +54,15 @@ bool ExploreBehaviour::replanDue(const PlanView& plans) const {
 SingleAgentResult ExploreBehaviour::planRoute(const ReservationTable& table, Cell anchor,
                                               int anchor_tick, const std::vector<Cell>& waypoints,
                                               Cell target, const Deadline& deadline) {
-  // Through known-free cells only: the heuristic on them is unreachable elsewhere, and SIPP
-  // never expands a cell it cannot reach the goal from.
-  SingleAgentResult out;
-  out.start_tick = anchor_tick;
-  Cell from = anchor;
+  // Through known-free cells only: the distances are the known-free map's.
   std::vector<Cell> legs = waypoints;
   legs.push_back(target);
-  for (const Cell to : legs) {
-    const DistanceTable h(known_free_, to);
-    const int tick = anchor_tick + static_cast<int>(std::max<std::size_t>(out.path.size(), 1)) - 1;
-    SingleAgentResult seg =
-        h.reachable(from) ? planSipp(table, h, {from, to, tick}, deadline) : SingleAgentResult{};
-    out.stats.expansions += seg.stats.expansions;
-    if (!seg.solved()) {
-      out.status = seg.status;
-      if (target_ && to == *target_) unreachable_.insert(to);  // another next time
-      return out;
-    }
-    if (!out.path.empty()) seg.path.erase(seg.path.begin());
-    out.path.insert(out.path.end(), seg.path.begin(), seg.path.end());
-    from = to;
-  }
-  out.status = PlanStatus::Solved;
-  out.arrival_tick = anchor_tick + static_cast<int>(out.path.size()) - 1;
-  return out;
+  std::size_t failed = legs.size();
+  SingleAgentResult r =
+      planLegs(table, anchor, anchor_tick, legs, known_distances_, deadline, &failed);
+  if (!r.solved() && failed < legs.size() && target_ && legs[failed] == *target_)
+    unreachable_.insert(*target_);  // another next time
+  return r;
 }
 
 void ExploreBehaviour::peerDead(RobotId, const std::vector<Cell>& blocked, Time, Outbox&) {
@@ -130,7 +116,10 @@ bool ExploreBehaviour::join(Cell from, const std::vector<Cell>& free,
     learn(c, explore::Belief::Free);
   for (const Cell c : blocked)
     learn(c, explore::Belief::Blocked);
-  if (cells) known_free_ = belief_.knownFreeGrid();
+  if (cells) {
+    known_free_ = belief_.knownFreeGrid();
+    known_distances_.reset(known_free_);
+  }
   changed |= cells;
   if (changed) {
     belief_changed_ = true;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "mrp/agent/route_legs.hpp"
 #include "mrp/single_agent_planner.hpp"
 
 namespace mrp::agent {
@@ -250,29 +251,9 @@ nlohmann::json MarketBehaviour::summary() const {
 SingleAgentResult MarketBehaviour::planRoute(const ReservationTable& table, Cell anchor,
                                              int anchor_tick, const std::vector<Cell>& waypoints,
                                              Cell target, const Deadline& deadline) {
-  // Each segment ends where the robot could stay for ever: stricter than needed for a
-  // waypoint, so a plan may wait longer than it must, but every plan found is safe.
-  SingleAgentResult out;
-  out.start_tick = anchor_tick;
-  Cell from = anchor;
-  std::vector<Cell> targets = waypoints;
-  targets.push_back(target);
-  for (const Cell to : targets) {
-    const DistanceTable& h = distances_->get(to);
-    const int tick = anchor_tick + static_cast<int>(std::max<std::size_t>(out.path.size(), 1)) - 1;
-    SingleAgentResult seg = planSipp(table, h, {from, to, tick}, deadline);
-    out.stats.expansions += seg.stats.expansions;
-    if (!seg.solved()) {
-      out.status = seg.status;
-      return out;
-    }
-    if (!out.path.empty()) seg.path.erase(seg.path.begin());
-    out.path.insert(out.path.end(), seg.path.begin(), seg.path.end());
-    from = to;
-  }
-  out.status = PlanStatus::Solved;
-  out.arrival_tick = anchor_tick + static_cast<int>(out.path.size()) - 1;
-  return out;
+  std::vector<Cell> legs = waypoints;
+  legs.push_back(target);
+  return planLegs(table, anchor, anchor_tick, legs, *distances_, deadline);
 }
 
 }  // namespace mrp::agent

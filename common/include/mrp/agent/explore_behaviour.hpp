@@ -13,6 +13,7 @@
 
 #include "mrp/agent/behaviour.hpp"
 #include "mrp/agent/peer_table.hpp"
+#include "mrp/distance_table.hpp"
 #include "mrp/explore/belief_map.hpp"
 #include "mrp/explore/line_of_sight.hpp"
 
@@ -66,7 +67,8 @@ class ExploreBehaviour final : public Behaviour {
   bool distributed_;
   explore::BeliefMap belief_;
   Grid known_free_;
-  bool belief_changed_ = true;  // since the target was last checked
+  DistanceCache known_distances_;  // on known_free_
+  bool belief_changed_ = true;     // since the target was last checked
   bool sensed_start_ = false;
   Cell at_ = kNoCell;
   int tick_ = -1;
