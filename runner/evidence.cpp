@@ -92,6 +92,8 @@ explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
                                              : nlohmann::json::array())
       if (c.is_number_integer()) e.believed_dead.push_back(c.get<Cell>());
   }
+  for (const auto& [id, summary] : summaries)
+    explore::addSummary(e, summary, scenario.grid.width(), scenario.grid.height());
   e.known_since = explore::earliestKnown(known_since);
   e.known_since.resize(static_cast<std::size_t>(scenario.grid.size()), -1);
   e.final_tick = execution.final_tick;

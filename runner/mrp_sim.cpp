@@ -118,7 +118,10 @@ int run(const Options& opt) {
     }
     std::cout << "explore  " << e["reachable_cells"] << " reachable cells, all known at tick "
               << e["explored_tick"] << "; survivors' beliefs: " << wrong << " wrong cells, "
-              << short_of << " incomplete" << (r.exploration_ok ? "" : " (FAILED)") << "\n";
+              << short_of << " incomplete" << (r.exploration_ok ? "" : " (FAILED)") << "\n"
+              << "         cells seen by several robots " << e["cells_seen_by_several"]
+              << ", repeated visits " << e["repeated_visits"] << ", observations "
+              << e["observations"] << " (" << e["observation_bytes"] << " bytes)\n";
   }
   if (!r.verdict.failure.empty()) std::cout << "failure  " << r.verdict.failure << "\n";
   return r.success() ? 0 : 1;

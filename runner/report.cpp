@@ -234,7 +234,10 @@ void printSummary(std::ostream& out, const RunRecord& rec, const json& report,
     }
     out << "explore  " << e.reachable.size() << " reachable cells, all known at tick "
         << e.explored_tick << "; survivors' beliefs: " << wrong << " wrong cells, " << incomplete
-        << " incomplete" << (e.ok ? "" : " (FAILED)") << "\n";
+        << " incomplete" << (e.ok ? "" : " (FAILED)") << "\n"
+        << "         cells seen by several robots " << e.cells_seen_by_several
+        << ", repeated visits " << e.repeated_visits << ", observations " << e.observations << " ("
+        << e.observation_bytes << " bytes)\n";
   }
   if (!v.failure.empty()) out << "failure  " << v.failure << "\n";
   for (const auto& line : report["conflicts"])

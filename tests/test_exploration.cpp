@@ -339,6 +339,24 @@ TEST(ExplorationVerdict, SurvivorsMustKnowTrulyWhatTheyReachPastTheDead) {
   v = judgeExploration(truth, e);
   EXPECT_FALSE(v.ok);
   EXPECT_EQ(v.survivors.front().check.wrongly_free, 1);
+  // Redundancy and traffic from the robots' summaries: cells 1 and 2 were seen by both.
+  EXPECT_EQ(markRows({1, 1, 1, 0, 0, 0, 0, 0, 0, 0}, 5),
+            (std::vector<std::string>{"11100", "00000"}));
+  addSummary(e,
+             {{"explore",
+               {{"sensed", markRows({1, 1, 1, 0, 0, 0, 0, 0, 0, 0}, 5)},
+                {"repeated_visits", 2},
+                {"observations_sent", 3},
+                {"observation_bytes", 60}}}},
+             5, 2);
+  addSummary(e, {{"explore", {{"sensed", {"01100", "00000"}}, {"repeated_visits", 1}}}}, 5, 2);
+  addSummary(e, {{"explore", {{"sensed", {"0110"}}}}}, 5, 2);  // the wrong size: left out
+  addSummary(e, nlohmann::json(nullptr), 5, 2);                // killed before its summary
+  v = judgeExploration(truth, e);
+  EXPECT_EQ(v.cells_seen_by_several, 2);
+  EXPECT_EQ(v.repeated_visits, 3);
+  EXPECT_EQ(v.observations, 3);
+  EXPECT_EQ(v.observation_bytes, 60);
 }
 
 TEST(ExplorationVerdict, BeliefRowsRoundTripAndBadRowsAreInputErrors) {

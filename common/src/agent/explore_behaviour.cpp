@@ -23,7 +23,9 @@ ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell sta
       known_free_(belief_.knownFreeGrid()),
       known_distances_(known_free_),
       at_(start),
-      known_since_(static_cast<std::size_t>(width * height), -1) {}
+      known_since_(static_cast<std::size_t>(width * height), -1),
+      sensed_(static_cast<std::size_t>(width * height), 0),
+      visited_(static_cast<std::size_t>(width * height), 0) {}
 
 void ExploreBehaviour::poll(int tick, Time, Outbox& out) {
   if (!sensed_start_) {
@@ -80,6 +82,11 @@ void ExploreBehaviour::peerAlive(RobotId) {
 
 void ExploreBehaviour::onCell(Cell c, int tick, Outbox& out) {
   at_ = c;
+  if (belief_.inBounds(c) && c != last_cell_) {
+    repeated_visits_ += visited_[static_cast<std::size_t>(c)] ? 1 : 0;
+    visited_[static_cast<std::size_t>(c)] = 1;
+    last_cell_ = c;
+  }
   tick_ = tick;
   sense(c, out);
   if (target_ && c == *target_) belief_changed_ = true;  // there: the next one
@@ -88,6 +95,13 @@ void ExploreBehaviour::onCell(Cell c, int tick, Outbox& out) {
 
 void ExploreBehaviour::sense(Cell c, Outbox& out) {
   const explore::Observation o = sensor_(c);
+  for (const auto* cells : {&o.free, &o.blocked})
+    for (const Cell x : *cells)
+      if (belief_.inBounds(x)) sensed_[static_cast<std::size_t>(x)] = 1;
+  if (belief_.inBounds(c) && last_cell_ == kNoCell) {
+    visited_[static_cast<std::size_t>(c)] = 1;  // where we were put down
+    last_cell_ = c;
+  }
   ObservationMsg m;
   m.robot = self_;
   m.from = c;
@@ -99,6 +113,7 @@ void ExploreBehaviour::sense(Cell c, Outbox& out) {
   join(c, m.free, m.blocked);
   m.seq = ++seq_;
   ++deltas_sent_;
+  delta_bytes_ += 20 + 4 * static_cast<std::int64_t>(m.free.size() + m.blocked.size());
   out.publish(std::move(m));
 }
 
@@ -170,9 +185,15 @@ bool ExploreBehaviour::retarget(int tick) {
 }
 
 nlohmann::json ExploreBehaviour::summary() const {
-  return {{"cells_known", belief_.knownCount()},    {"observations_sent", deltas_sent_},
-          {"targets_chosen", targets_chosen_},      {"done_exploring", done_},
-          {"belief", explore::beliefRows(belief_)}, {"known_since", known_since_}};
+  return {{"cells_known", belief_.knownCount()},
+          {"observations_sent", deltas_sent_},
+          {"observation_bytes", delta_bytes_},
+          {"targets_chosen", targets_chosen_},
+          {"done_exploring", done_},
+          {"repeated_visits", repeated_visits_},
+          {"belief", explore::beliefRows(belief_)},
+          {"known_since", known_since_},
+          {"sensed", explore::markRows(sensed_, belief_.width())}};
 }
 
 }  // namespace mrp::agent

@@ -18,6 +18,15 @@ ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence
   }
   v.explored_tick = evidence.explored_tick;
   v.coverage = evidence.coverage;
+  std::vector<int> seen_by(static_cast<std::size_t>(truth.size()), 0);
+  for (const auto& marks : evidence.sensed)
+    for (std::size_t c = 0; c < marks.size() && c < seen_by.size(); ++c)
+      seen_by[c] += marks[c] ? 1 : 0;
+  v.cells_seen_by_several =
+      static_cast<int>(std::count_if(seen_by.begin(), seen_by.end(), [](int n) { return n > 1; }));
+  v.repeated_visits = evidence.repeated_visits;
+  v.observations = evidence.observations;
+  v.observation_bytes = evidence.observation_bytes;
   if (!evidence.known_since.empty()) {
     const std::vector<int>& since = evidence.known_since;
     v.explored_tick = 0;
@@ -56,6 +65,10 @@ nlohmann::json ExplorationVerdict::toJson() const {
   }
   return {{"reachable_cells", reachable.size()},
           {"explored_tick", explored_tick},
+          {"cells_seen_by_several", cells_seen_by_several},
+          {"repeated_visits", repeated_visits},
+          {"observations", observations},
+          {"observation_bytes", observation_bytes},
           {"complete_and_correct", ok},
           {"coverage", coverage},
           {"survivors", robots}};
@@ -74,6 +87,35 @@ std::vector<int> revealedAt(const std::vector<nlohmann::json>& summaries, int ce
   std::vector<int> out = earliestKnown(all);
   out.resize(static_cast<std::size_t>(cells), -1);
   return out;
+}
+
+void addSummary(ExplorationEvidence& evidence, const nlohmann::json& summary, int width,
+                int height) {
+  if (!summary.is_object() || !summary.contains("explore")) return;
+  const nlohmann::json& e = summary["explore"];
+  evidence.repeated_visits += e.value("repeated_visits", 0);
+  evidence.observations += e.value("observations_sent", 0);
+  evidence.observation_bytes += e.value("observation_bytes", std::int64_t{0});
+  const auto rows = e.value("sensed", std::vector<std::string>{});
+  if (static_cast<int>(rows.size()) != height) return;
+  std::vector<std::uint8_t> marks;
+  for (const std::string& row : rows) {
+    if (static_cast<int>(row.size()) != width) return;
+    for (const char ch : row)
+      marks.push_back(ch == '1' ? 1 : 0);
+  }
+  evidence.sensed.push_back(std::move(marks));
+}
+
+std::vector<std::string> markRows(const std::vector<std::uint8_t>& marks, int width) {
+  std::vector<std::string> rows;
+  for (std::size_t at = 0; at < marks.size(); at += static_cast<std::size_t>(width)) {
+    std::string row;
+    for (std::size_t c = at; c < std::min(marks.size(), at + static_cast<std::size_t>(width)); ++c)
+      row += marks[c] ? '1' : '0';
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 std::vector<std::string> beliefRows(const BeliefMap& belief) {

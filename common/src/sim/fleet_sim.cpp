@@ -520,6 +520,10 @@ void FleetSimulation::judgeExploration(SimResult& result) const {
   }
   e.explored_tick = explored_tick_;
   e.coverage = coverage_;
+  for (std::size_t i = 0; i < cores_.size(); ++i) {
+    const nlohmann::json summary = cores_[i] ? cores_[i]->summary() : summaries_[i];
+    explore::addSummary(e, summary, scenario_.grid.width(), scenario_.grid.height());
+  }
   const explore::ExplorationVerdict v = explore::judgeExploration(scenario_.grid, e);
   result.exploration_ok = v.ok && explored_tick_ >= 0;
   result.exploration = v.toJson();

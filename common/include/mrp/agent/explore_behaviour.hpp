@@ -6,6 +6,7 @@
 // every behaviour.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <set>
@@ -79,6 +80,11 @@ class ExploreBehaviour final : public Behaviour {
   std::vector<std::uint8_t> dead_cells_;  // every cell a dead robot may hold for ever
   std::vector<int> known_since_;          // per cell the tick we first knew it (-1: not yet)
   int deltas_sent_ = 0;
+  std::int64_t delta_bytes_ = 0;       // their payload, as CDR lays it out (no padding)
+  std::vector<std::uint8_t> sensed_;   // cells our own sensor saw
+  std::vector<std::uint8_t> visited_;  // cells we were in
+  Cell last_cell_ = kNoCell;
+  int repeated_visits_ = 0;  // moves into a cell we had been in
   int targets_chosen_ = 0;
 };
 

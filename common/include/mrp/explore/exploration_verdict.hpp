@@ -4,6 +4,7 @@
 // robots may be (they must not enter those, so what lies only behind them is not theirs).
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -28,6 +29,12 @@ struct ExplorationEvidence {
   /// the verdict then derives both.
   std::vector<int> known_since;
   int final_tick = 0;
+  /// Redundancy and traffic, from the robots' summaries (addSummary): per robot the cells its
+  /// own sensor saw, its moves into cells it had been in, its observation deltas and their bytes.
+  std::vector<std::vector<std::uint8_t>> sensed;
+  int repeated_visits = 0;
+  std::int64_t observations = 0;
+  std::int64_t observation_bytes = 0;
 };
 
 struct SurvivorBelief {
@@ -41,7 +48,11 @@ struct ExplorationVerdict {
   std::vector<SurvivorBelief> survivors;
   int explored_tick = -1;
   std::vector<int> coverage;  // the fleet's known cells per tick from 0
-  bool ok = false;            // every survivor's belief correct and complete
+  int cells_seen_by_several = 0;
+  int repeated_visits = 0;
+  std::int64_t observations = 0;
+  std::int64_t observation_bytes = 0;
+  bool ok = false;  // every survivor's belief correct and complete
   nlohmann::json toJson() const;
 };
 
@@ -53,6 +64,12 @@ std::vector<int> earliestKnown(const std::vector<std::vector<int>>& per_robot);
 /// The earliest first-known ticks of the robots whose summaries (mrp-run's, mrp-sim's) hold an
 /// explorer's, over a map of `cells` cells (for the fog of war of the picture).
 std::vector<int> revealedAt(const std::vector<nlohmann::json>& summaries, int cells);
+
+/// Takes a robot's redundancy and traffic counters from its summary (any robot, dead or not).
+void addSummary(ExplorationEvidence& evidence, const nlohmann::json& summary, int width,
+                int height);
+/// Marks as rows of '0' and '1', `width` cells each (the `sensed` cells of a summary).
+std::vector<std::string> markRows(const std::vector<std::uint8_t>& marks, int width);
 
 /// A belief as text rows, top row first: '?' unknown, '.' free, '@' blocked (robots' summaries).
 std::vector<std::string> beliefRows(const BeliefMap& belief);
