@@ -593,9 +593,9 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   if (!root.IsDefined() || root.IsNull()) r.fail(0, "the scenario is empty");
   const Value top{root, lineOf(root), ""};
   if (!root.IsMap()) r.fail(top.line, "expected a mapping of scenario keys at the top level");
-  const auto entries = r.fields(top, {"name", "map", "robots", "scen", "step_ms", "seed",
-                                      "max_ticks", "planner", "tasks", "faults", "coordinator",
-                                      "explore"});
+  const auto entries =
+      r.fields(top, {"name", "map", "robots", "scen", "step_ms", "seed", "max_ticks", "planner",
+                     "tasks", "faults", "coordinator", "explore"});
 
   Scenario s;
   s.file = origin;
