@@ -69,7 +69,6 @@ explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
                                                        const std::vector<Path>& executed,
                                                        const ExecutionOutcome& execution) {
   explore::ExplorationEvidence e;
-  std::vector<std::vector<int>> known_since;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const RobotId id = scenario.robots[i].id;
     if (execution.killed.count(id)) continue;
@@ -83,7 +82,6 @@ explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
     try {
       belief = explore::beliefFromRows(explore.value("belief", std::vector<std::string>{}),
                                        scenario.grid.width(), scenario.grid.height());
-      known_since.push_back(explore.value("known_since", std::vector<int>{}));
     } catch (const std::exception&) {
       // Unreadable: it knows nothing, and the verdict says so.
     }
@@ -94,7 +92,6 @@ explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
   }
   for (const auto& [id, summary] : summaries)
     explore::addSummary(e, summary, scenario.grid.width(), scenario.grid.height());
-  e.known_since = explore::earliestKnown(known_since);
   e.known_since.resize(static_cast<std::size_t>(scenario.grid.size()), -1);
   e.final_tick = execution.final_tick;
   return e;

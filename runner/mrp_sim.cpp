@@ -81,7 +81,8 @@ int run(const Options& opt) {
       std::vector<nlohmann::json> summaries;
       for (const auto& robot : r.robots)
         summaries.push_back(robot.summary);
-      svg.revealed_at = mrp::explore::revealedAt(summaries, scenario.grid.size());
+      svg.revealed_at =
+          mrp::explore::revealedAt(summaries, scenario.grid.width(), scenario.grid.height());
     }
     std::vector<mrp::Path> drawn = r.executed;
     for (std::size_t i = 0; i < drawn.size(); ++i)

@@ -172,7 +172,8 @@ void writeSvg(const RunRecord& rec, const fs::path& file) {
     std::vector<nlohmann::json> summaries;
     for (const auto& [id, summary] : rec.summaries)
       summaries.push_back(summary);
-    svg.revealed_at = explore::revealedAt(summaries, rec.run.scenario.grid.size());
+    svg.revealed_at = explore::revealedAt(summaries, rec.run.scenario.grid.width(),
+                                          rec.run.scenario.grid.height());
   }
   std::vector<Path> drawn;
   for (const auto& p : rec.executed) {

@@ -310,7 +310,7 @@ TEST(FogOfWar, EachCellClearsWhenTheFleetFirstKnewItAndTheUnknownStayFogged) {
   EXPECT_EQ(revealedAt({nlohmann::json{{"explore", {{"known_since", {4, -1, 3}}}}},
                         nlohmann::json{{"explore", {{"known_since", {2, -1, 5}}}}},
                         nlohmann::json(nullptr)},
-                       3),
+                       3, 1),
             (std::vector<int>{2, -1, 3}));
 }
 

@@ -44,16 +44,6 @@ ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence
   return v;
 }
 
-std::vector<int> earliestKnown(const std::vector<std::vector<int>>& per_robot) {
-  std::vector<int> out;
-  for (const auto& since : per_robot) {
-    if (out.size() < since.size()) out.resize(since.size(), -1);
-    for (std::size_t c = 0; c < since.size(); ++c)
-      if (since[c] >= 0 && (out[c] < 0 || since[c] < out[c])) out[c] = since[c];
-  }
-  return out;
-}
-
 nlohmann::json ExplorationVerdict::toJson() const {
   nlohmann::json robots = nlohmann::json::array();
   for (const SurvivorBelief& s : survivors) {
@@ -74,25 +64,18 @@ nlohmann::json ExplorationVerdict::toJson() const {
           {"survivors", robots}};
 }
 
-std::vector<int> revealedAt(const std::vector<nlohmann::json>& summaries, int cells) {
-  std::vector<std::vector<int>> all;
-  for (const nlohmann::json& s : summaries) {
-    if (!s.is_object() || !s.contains("explore")) continue;
-    const nlohmann::json& since = s["explore"].value("known_since", nlohmann::json::array());
-    std::vector<int> v;
-    for (const auto& t : since)
-      v.push_back(t.is_number_integer() ? t.get<int>() : -1);
-    all.push_back(std::move(v));
-  }
-  std::vector<int> out = earliestKnown(all);
-  out.resize(static_cast<std::size_t>(cells), -1);
-  return out;
-}
-
 void addSummary(ExplorationEvidence& evidence, const nlohmann::json& summary, int width,
                 int height) {
   if (!summary.is_object() || !summary.contains("explore")) return;
   const nlohmann::json& e = summary["explore"];
+  // The earliest tick any robot knew each cell.
+  std::vector<int>& first = evidence.known_since;
+  first.resize(static_cast<std::size_t>(width * height), -1);
+  const nlohmann::json since = e.value("known_since", nlohmann::json::array());
+  for (std::size_t c = 0; c < since.size() && c < first.size(); ++c) {
+    const int t = since[c].is_number_integer() ? since[c].get<int>() : -1;
+    if (t >= 0 && (first[c] < 0 || t < first[c])) first[c] = t;
+  }
   evidence.repeated_visits += e.value("repeated_visits", 0);
   evidence.observations += e.value("observations_sent", 0);
   evidence.observation_bytes += e.value("observation_bytes", std::int64_t{0});
@@ -105,6 +88,14 @@ void addSummary(ExplorationEvidence& evidence, const nlohmann::json& summary, in
       marks.push_back(ch == '1' ? 1 : 0);
   }
   evidence.sensed.push_back(std::move(marks));
+}
+
+std::vector<int> revealedAt(const std::vector<nlohmann::json>& summaries, int width, int height) {
+  ExplorationEvidence e;
+  for (const nlohmann::json& s : summaries)
+    addSummary(e, s, width, height);
+  e.known_since.resize(static_cast<std::size_t>(width * height), -1);
+  return e.known_since;
 }
 
 std::vector<std::string> markRows(const std::vector<std::uint8_t>& marks, int width) {

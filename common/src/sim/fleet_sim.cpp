@@ -11,10 +11,8 @@
 #include "mrp/agent/peer_updates.hpp"
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/distance_table.hpp"
-#include "mrp/explore/belief_check.hpp"
 #include "mrp/explore/exploration_verdict.hpp"
 #include "mrp/explore/line_of_sight.hpp"
-#include "mrp/explore/team_exploration.hpp"
 #include "mrp/partition.hpp"
 #include "mrp/run_failure.hpp"
 #include "mrp/run_verdict.hpp"
@@ -60,7 +58,6 @@ class FleetSimulation {
   bool limitReached(int tick);
   void finish(SimResult& result);
   void judgeExploration(SimResult& result) const;
-  std::vector<Cell> survivorsReach() const;
 
   const Scenario& scenario_;
   SimOptions options_;
@@ -94,11 +91,6 @@ class FleetSimulation {
   double planned_s_ = -1.0;
   std::map<TaskId, int> completions_;
   std::int64_t core_steps_ = 0;
-  // Exploration: what the live robots know together, tick by tick.
-  void watchExploration(int tick);
-  std::vector<Cell> reachable_;
-  std::vector<int> coverage_;
-  int explored_tick_ = -1;
   Stopwatch wall_;
   double next_progress_s_ = -1.0;  // the first report after progress_every_s
 };
@@ -111,12 +103,6 @@ FleetSimulation::FleetSimulation(const Scenario& scenario, const SimOptions& opt
       rng_(options.network.seed * 7919 + 17) {
   partitions_.insert(partitions_.end(), options.partitions.begin(), options.partitions.end());
   cores_.resize(static_cast<std::size_t>(n()));
-  if (scenario.explore.enabled) {
-    std::vector<Cell> starts;
-    for (const RobotSpec& r : scenario.robots)
-      starts.push_back(scenario.grid.cellOf(r.start));
-    reachable_ = explore::reachableCells(scenario.grid, starts);
-  }
   logs_.resize(static_cast<std::size_t>(n()));
   summaries_.resize(static_cast<std::size_t>(n()));
   plans_before_start_.resize(static_cast<std::size_t>(n()));
@@ -298,36 +284,8 @@ bool FleetSimulation::everyoneDone(int tick) const {
   return scenario_.tasks.empty() || completions_.size() == scenario_.tasks.size();
 }
 
-void FleetSimulation::watchExploration(int tick) {
-  if (!scenario_.explore.enabled || tick < 0) return;
-  if (coverage_.size() > static_cast<std::size_t>(tick)) return;  // this tick is counted
-  explore::BeliefMap fleet(scenario_.grid.width(), scenario_.grid.height());
-  for (const auto& core : cores_)
-    if (core && core->belief()) fleet.merge(*core->belief());
-  while (coverage_.size() <= static_cast<std::size_t>(tick))
-    coverage_.push_back(fleet.knownCount());
-  if (!killed_.empty()) reachable_ = survivorsReach();
-  if (explored_tick_ < 0 && explore::checkBelief(scenario_.grid, reachable_, fleet).complete())
-    explored_tick_ = tick;
-}
-
-std::vector<Cell> FleetSimulation::survivorsReach() const {
-  // What the survivors can reach past the cells where they believe the dead may be: they must
-  // not enter those (the dead may be there), so what lies only behind them is not theirs.
-  std::vector<Cell> dead;
-  std::vector<Cell> from;
-  for (const auto& core : cores_) {
-    if (!core) continue;
-    for (const Cell c : core->peers().deadCells(kNoCell))
-      dead.push_back(c);
-    if (core->cell() != kNoCell) from.push_back(core->cell());
-  }
-  return explore::reachableCells(scenario_.grid.withBlocked(dead), from);
-}
-
 bool FleetSimulation::watchExecution(Time now) {
   const int tick = clock_->tickAt(now);
-  watchExploration(tick);
   for (int i = 0; i < n(); ++i) {
     const RobotSpec& r = scenario_.robots[static_cast<std::size_t>(i)];
     if (!launched_[static_cast<std::size_t>(i)] && r.launch_tick > 0 && tick >= r.launch_tick)
@@ -518,14 +476,12 @@ void FleetSimulation::judgeExploration(SimResult& result) const {
     for (const Cell c : core->peers().deadCells(kNoCell))
       e.believed_dead.push_back(c);
   }
-  e.explored_tick = explored_tick_;
-  e.coverage = coverage_;
-  for (std::size_t i = 0; i < cores_.size(); ++i) {
-    const nlohmann::json summary = cores_[i] ? cores_[i]->summary() : summaries_[i];
+  // Every robot's summary, the dead ones' taken at the kill (finish() has them all).
+  for (const nlohmann::json& summary : summaries_)
     explore::addSummary(e, summary, scenario_.grid.width(), scenario_.grid.height());
-  }
+  e.final_tick = final_tick_;
   const explore::ExplorationVerdict v = explore::judgeExploration(scenario_.grid, e);
-  result.exploration_ok = v.ok && explored_tick_ >= 0;
+  result.exploration_ok = v.ok && v.explored_tick >= 0;
   result.exploration = v.toJson();
 }
 

@@ -25,8 +25,8 @@ struct ExplorationEvidence {
   /// and the first tick at which the fleet knew every reachable free cell (-1: never, unknown).
   std::vector<int> coverage;
   int explored_tick = -1;
-  /// Or, instead of the two above: per cell the first tick any survivor knew it (-1: never);
-  /// the verdict then derives both.
+  /// Or, instead of the two above: per cell the first tick any robot knew it (-1: never;
+  /// addSummary() fills it); the verdict then derives both.
   std::vector<int> known_since;
   int final_tick = 0;
   /// Redundancy and traffic, from the robots' summaries (addSummary): per robot the cells its
@@ -58,14 +58,12 @@ struct ExplorationVerdict {
 
 ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence& evidence);
 
-/// Per cell the earliest of the robots' first ticks of knowing it (-1 where none knew it).
-std::vector<int> earliestKnown(const std::vector<std::vector<int>>& per_robot);
+/// Per cell the earliest tick any of these robots' summaries knew it (-1: none did), for the
+/// fog of war of the picture.
+std::vector<int> revealedAt(const std::vector<nlohmann::json>& summaries, int width, int height);
 
-/// The earliest first-known ticks of the robots whose summaries (mrp-run's, mrp-sim's) hold an
-/// explorer's, over a map of `cells` cells (for the fog of war of the picture).
-std::vector<int> revealedAt(const std::vector<nlohmann::json>& summaries, int cells);
-
-/// Takes a robot's redundancy and traffic counters from its summary (any robot, dead or not).
+/// Takes a robot's first-known ticks (the earliest of all robots' per cell), redundancy and
+/// traffic counters from its summary (any robot, dead or not).
 void addSummary(ExplorationEvidence& evidence, const nlohmann::json& summary, int width,
                 int height);
 /// Marks as rows of '0' and '1', `width` cells each (the `sensed` cells of a summary).
