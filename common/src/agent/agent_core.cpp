@@ -68,7 +68,7 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
   if (scenario.explore.enabled) {
     if (!options_.sensor) throw std::invalid_argument("an exploring robot needs a sensor");
     behaviour_ = std::make_unique<ExploreBehaviour>(
-        grid_.width(), grid_.height(), self_.id, self_.start, self_.goal,
+        grid_.width(), grid_.height(), self_.id, self_.start,
         explore::SensorModel{scenario.explore.sensor_range}, options_.sensor, peers_, priority_,
         scenario.explore.distributed);
   } else if (scenario.tasks.empty()) {

@@ -8,12 +8,11 @@
 
 namespace mrp::agent {
 
-ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell start, Cell home,
+ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell start,
                                    explore::SensorModel model, Sensor sensor,
                                    const PeerTable& peers, PriorityKey priority, bool distributed)
     : self_(self),
       start_(start),
-      home_(home),
       model_(model),
       sensor_(std::move(sensor)),
       peers_(peers),
@@ -25,7 +24,10 @@ ExploreBehaviour::ExploreBehaviour(int width, int height, RobotId self, Cell sta
       at_(start),
       known_since_(static_cast<std::size_t>(width * height), -1),
       sensed_(static_cast<std::size_t>(width * height), 0),
-      visited_(static_cast<std::size_t>(width * height), 0) {}
+      visited_(static_cast<std::size_t>(width * height), 0),
+      last_cell_(start) {
+  if (belief_.inBounds(start)) visited_[static_cast<std::size_t>(start)] = 1;  // put down there
+}
 
 void ExploreBehaviour::poll(int tick, Time, Outbox& out) {
   if (!sensed_start_) {
@@ -98,10 +100,6 @@ void ExploreBehaviour::sense(Cell c, Outbox& out) {
   for (const auto* cells : {&o.free, &o.blocked})
     for (const Cell x : *cells)
       if (belief_.inBounds(x)) sensed_[static_cast<std::size_t>(x)] = 1;
-  if (belief_.inBounds(c) && last_cell_ == kNoCell) {
-    visited_[static_cast<std::size_t>(c)] = 1;  // where we were put down
-    last_cell_ = c;
-  }
   ObservationMsg m;
   m.robot = self_;
   m.from = c;

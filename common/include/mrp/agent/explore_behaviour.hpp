@@ -26,9 +26,10 @@ class ExploreBehaviour final : public Behaviour {
   using Sensor = std::function<explore::Observation(Cell)>;
   /// `peers` (the core's) must outlive us; robots of smaller `priority` choose first.
   /// `distributed` false: the robot shares its map but claims nothing (the baseline).
-  ExploreBehaviour(int width, int height, RobotId self, Cell start, Cell home,
-                   explore::SensorModel model, Sensor sensor, const PeerTable& peers,
-                   PriorityKey priority, bool distributed = true);
+  /// The robot's goal (home) is the core's: planRoute() gets it as its last leg.
+  ExploreBehaviour(int width, int height, RobotId self, Cell start, explore::SensorModel model,
+                   Sensor sensor, const PeerTable& peers, PriorityKey priority,
+                   bool distributed = true);
 
   void poll(int tick, Time now, Outbox& out) override;
   bool receive(const Message& m, const Sender& from, Time now, Outbox& out) override;
@@ -60,7 +61,6 @@ class ExploreBehaviour final : public Behaviour {
 
   RobotId self_;
   Cell start_;
-  Cell home_;
   explore::SensorModel model_;
   Sensor sensor_;
   const PeerTable& peers_;
@@ -83,7 +83,7 @@ class ExploreBehaviour final : public Behaviour {
   std::int64_t delta_bytes_ = 0;       // their payload, as CDR lays it out (no padding)
   std::vector<std::uint8_t> sensed_;   // cells our own sensor saw
   std::vector<std::uint8_t> visited_;  // cells we were in
-  Cell last_cell_ = kNoCell;
+  Cell last_cell_;
   int repeated_visits_ = 0;  // moves into a cell we had been in
   int targets_chosen_ = 0;
 };
