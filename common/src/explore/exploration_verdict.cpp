@@ -16,8 +16,6 @@ ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence
     v.ok = v.ok && s.check.correct() && s.check.complete();
     v.survivors.push_back(s);
   }
-  v.explored_tick = evidence.explored_tick;
-  v.coverage = evidence.coverage;
   std::vector<int> seen_by(static_cast<std::size_t>(truth.size()), 0);
   for (const auto& marks : evidence.sensed)
     for (std::size_t c = 0; c < marks.size() && c < seen_by.size(); ++c)

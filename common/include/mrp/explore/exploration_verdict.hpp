@@ -21,12 +21,8 @@ struct ExplorationEvidence {
   std::map<RobotId, BeliefMap> beliefs;  // the survivors', at the end
   std::vector<Cell> survivor_cells;      // where they ended
   std::vector<Cell> believed_dead;       // any survivor's dead cells
-  /// The fleet's known cells per tick (as an observer of the deltas saw them; may be empty),
-  /// and the first tick at which the fleet knew every reachable free cell (-1: never, unknown).
-  std::vector<int> coverage;
-  int explored_tick = -1;
-  /// Or, instead of the two above: per cell the first tick any robot knew it (-1: never;
-  /// addSummary() fills it); the verdict then derives both.
+  /// Per cell the first tick any robot knew it (-1: never; addSummary() fills it): the verdict
+  /// derives the exploration tick and the coverage per tick from it (none if it is empty).
   std::vector<int> known_since;
   int final_tick = 0;
   /// Redundancy and traffic, from the robots' summaries (addSummary): per robot the cells its
