@@ -6,6 +6,7 @@
 #include <iostream>
 #include <thread>
 
+#include "mrp/agent/reservation_builder.hpp"
 #include "mrp/logging.hpp"
 #include "mrp/run_verdict.hpp"
 #include "mrp/tick_limit.hpp"
@@ -107,16 +108,17 @@ ExecutionWatch::Count ExecutionWatch::count(const FleetPeers& peers) {
     n.versions += p.latestVersion();
     if (out_.killed.count(id) || !p.has_state) continue;
     // A survivor whose goal is held for ever by a dead robot, or that dead robots cut off
-    // from it, can never arrive.
+    // from it, can never arrive: it is done once parked (an explorer may still map what it
+    // reaches, a market robot do its tasks).
     const Cell goal = instance_.agents[static_cast<std::size_t>(run_.scenario.indexOf(id))].goal;
-    bool done = p.status == PeerStatus::Arrived || dead_cells_.count(goal) > 0;
-    if (!done && !dead_cells_.empty() && p.cell != kNoCell) {
+    bool done = p.status == PeerStatus::Arrived;
+    if (!done && !dead_cells_.empty() && p.cell != kNoCell && agent::parkedForGood(p)) {
       auto& [at, cut] = cut_off_.try_emplace(id, kNoCell, false).first->second;
       if (at != p.cell) {
         at = p.cell;
         cut = cutOffByDead(instance_.grid, {dead_cells_.begin(), dead_cells_.end()}, goal, p.cell);
       }
-      done = cut;
+      done = dead_cells_.count(goal) > 0 || cut;
     }
     n.done += done;
     n.waiting += p.status == PeerStatus::Waiting || p.status == PeerStatus::Planning;

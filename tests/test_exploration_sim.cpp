@@ -87,6 +87,43 @@ TEST(ExplorationSim, SurvivorsOfAKillMapWhatTheyCanReach) {
   }
 }
 
+TEST(ExplorationSim, ARobotKilledAnywhereInACorridorStrandsNobody) {
+  // Three robots in a corridor with rooms off it: the dead one may close a room off, cut a
+  // survivor off from its home, or stand where another ends. Each robot killed at each tick of
+  // the run: the survivors map all they can reach and park, none behind the dead for ever and
+  // none on another's home (each once happened).
+  const Scenario s = parseScenario(R"(
+name: corridor-rooms
+map:
+  rows:
+    - "....@....@...."
+    - "....@....@...."
+    - ".............."
+    - "....@....@...."
+    - "@.@@@@.@@@@@.@"
+    - ".............."
+    - "@@@.@@@@@.@@@@"
+    - "....@...@....."
+    - ".....@........"
+step_ms: 100
+explore:
+  sensor_range: 3
+robots:
+  - {id: 1, start: [5, 5]}
+  - {id: 2, start: [6, 5]}
+  - {id: 3, start: [7, 5]}
+)",
+                                   "corridor-rooms.yaml");
+  for (RobotId victim = 1; victim <= 3; ++victim) {
+    for (int tick = 5; tick <= 32; ++tick) {
+      sim::SimOptions o = options(1, 0.0);
+      o.kills[victim] = tick;
+      const sim::SimResult r = sim::simulateFleet(s, o);
+      expectExplored(r, s, 100 * victim + static_cast<std::uint64_t>(tick));
+    }
+  }
+}
+
 TEST(ExplorationSim, APartitionedFleetMergesItsMapsAfterTheHeal) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const Scenario s = explorationScenario(200 + seed, 4);

@@ -1,6 +1,7 @@
 // The execution rule (docs/design.md section 4): who may enter a cell, from what a robot knows.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <random>
 
@@ -241,8 +242,14 @@ TEST(Fencing, MoveNeedsEveryLivePeersConfirmationOfOurStep) {
   const OwnPlan me{2, {0, 2}, 3, {0, {0, 1, 2, 3, 4}}};
   PeerView other = peer(1, {0, {9, 9}}, 0, 9);
   EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, majorityOf(2)));  // it has never seen our state
-  other.setSeen({{2, {3, 2, 0}}});  // saw our plan 3, but not us executing it
+  other.setSeen({{2, {2, 2, 4}}});  // saw us executing plan 2, but not our plan 3
   EXPECT_TRUE(progressUnconfirmed(me, 1, {&other}, majorityOf(2)));
+  // Holds our plan 3 but saw us executing plan 2: it takes us to be in plan 3's first steps
+  // (PeerView::deadCells), as if it had seen us at its step 0.
+  other.setSeen({{2, {3, 2, 4}}});
+  EXPECT_FALSE(progressUnconfirmed(me, 1, {&other}, majorityOf(2)));
+  EXPECT_FALSE(progressUnconfirmed(me, 2, {&other}, majorityOf(2)));
+  EXPECT_TRUE(progressUnconfirmed(me, 3, {&other}, majorityOf(2)));
   other.setSeen({{2, {3, 3, 0}}});  // saw us at step 0 of plan 3
   EXPECT_FALSE(progressUnconfirmed(me, 1, {&other}, majorityOf(2)));
   EXPECT_FALSE(progressUnconfirmed(me, 2, {&other}, majorityOf(2)));  // one step beyond what it saw
@@ -254,6 +261,43 @@ TEST(Fencing, MoveNeedsEveryLivePeersConfirmationOfOurStep) {
   // Half of the fleet goes on when it holds the fleet's smallest id: here, us (robot 2).
   EXPECT_FALSE(progressUnconfirmed(me, 3, {&other}, Quorum{2, 2}));
   EXPECT_TRUE(progressUnconfirmed(me, 3, {&other}, Quorum{2, 1}));
+}
+
+TEST(Fencing, EveryStepTakenUnconfirmedIsWhereThePeerWouldBlockUsIfWeDied) {
+  // Robot 1 holds our plans e..h, saw us executing e at step s; we execute v (e <= v <= h, the
+  // plans it holds) or one it does not hold yet. Whatever it confirmed, every cell we may enter
+  // is one that robot 1 blocks for us (PeerView::deadCells) should it declare us dead then.
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 2000; ++trial) {
+    PeerView us;  // robot 1's view of us, robot 2
+    us.id = 2;
+    us.priority = {0, 2};
+    const std::uint32_t e = 1 + rng() % 3;
+    const std::uint32_t h = e + rng() % 3;
+    for (std::uint32_t v = e; v <= h + 1; ++v) {
+      std::vector<Cell> cells(2 + rng() % 6);
+      for (Cell& c : cells)
+        c = static_cast<Cell>(rng() % 40);
+      us.plans[v] = TimedPath{static_cast<int>(rng() % 5), cells};
+    }
+    us.executing_version = e;
+    us.step_index = static_cast<int>(rng() % us.plans[e].cells.size());
+    us.cell = us.plans[e].cells[static_cast<std::size_t>(us.step_index)];
+    const std::uint32_t v = e + rng() % (h - e + 2);  // h + 1: a plan robot 1 has not received
+    const OwnPlan me{2, {0, 2}, v, us.plans[v]};
+    PeerView other = peer(1, {0, {99}}, 0, 99);
+    other.setSeen({{2, SeenOf{h, e, us.step_index}}});
+    us.plans.erase(h + 1);
+    const std::vector<Cell> blocked = us.deadCells();
+    // We are past the step it saw of a plan it saw us execute.
+    const int first = v == e ? us.step_index + 1 : 1;
+    for (int step = first; step < static_cast<int>(me.path.cells.size()); ++step) {
+      if (progressUnconfirmed(me, step, {&other}, majorityOf(2))) continue;
+      const Cell c = me.path.cells[static_cast<std::size_t>(step)];
+      EXPECT_NE(std::find(blocked.begin(), blocked.end(), c), blocked.end())
+          << "trial " << trial << ": plan " << v << " step " << step;
+    }
+  }
 }
 
 TEST(Quorum, TwoDisjointSetsOfRobotsAreNeverBothAQuorum) {

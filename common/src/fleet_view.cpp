@@ -170,10 +170,13 @@ std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
     ++heard;
     with_smallest = with_smallest || quorum.isSmallest(peer->id);
     const SeenOf* seen = peer->seenOf(own.id);
-    if (seen == nullptr || seen->executing_version != own.version ||
-        seen->step_index < step - 1 - kUnconfirmedSteps) {
+    // A peer that holds our plan but has not yet seen us execute it takes us to be in its
+    // first steps (PeerView::deadCells): as if it had confirmed step 0.
+    const bool held = seen != nullptr && seen->executing_version < own.version &&
+                      seen->plan_version >= own.version;
+    const bool executing = seen != nullptr && seen->executing_version == own.version;
+    if (!(held || executing) || (executing ? seen->step_index : 0) < step - 1 - kUnconfirmedSteps)
       return MoveBlock{peer->id, WaitReason::Unconfirmed};
-    }
   }
   if (!quorum.heldBy(heard, with_smallest)) return MoveBlock{0, WaitReason::NoQuorum};
   return std::nullopt;

@@ -210,7 +210,9 @@ std::optional<MoveBlock> moveBlockedBy(const OwnPlan& own, int step,
 /// is where they think it is: we may take step `step` of our plan (a move, or entering the map
 /// at step 0) only while the robots we hear (counting us) are a quorum (mrp/quorum.hpp),
 /// and every peer we hear has confirmed, from our state, our plan version and a step no more
-/// than kUnconfirmedSteps before the one we are leaving. See docs/reliability.md.
+/// than kUnconfirmedSteps before the one we are leaving; a peer that holds our plan but still
+/// reports an older one executing counts as having confirmed its step 0 (it takes us to be in
+/// the first steps of every newer plan it holds). See docs/reliability.md.
 std::optional<MoveBlock> progressUnconfirmed(const OwnPlan& own, int step,
                                              const std::vector<const PeerView*>& peers,
                                              const Quorum& quorum);

@@ -9,12 +9,6 @@
 
 namespace mrp::agent {
 
-namespace {
-
-constexpr int kReplanLeadTicks = 2;  // a new plan starts this many ticks ahead, time for acks
-
-}  // namespace
-
 Deadline AgentCore::planDeadline(double seconds) const {
   if (options_.plan_time_limit_s <= 0.0) return Deadline::never();
   return Deadline::inSeconds(seconds * options_.plan_time_limit_s);
@@ -104,7 +98,7 @@ bool AgentCore::replanDue(int now) {
   if (ref && ref->path.cells.back() != self_.goal && now >= 0) {
     if (revived_since_plan_ || now - last_cut_off_check_tick_ >= options_.patience_ticks) {
       last_cut_off_check_tick_ = now;
-      const Grid without_dead = grid_.withBlocked(peers_.deadCells(progress_.heldCell()));
+      const Grid without_dead = drivableWithoutDead();
       if (!cutOffFromGoal(without_dead, progress_.entered ? progress_.cell : self_.start))
         need = true;
     }
@@ -193,6 +187,13 @@ bool AgentCore::startHeldByDead() const {
                      [&](const PeerView& p) { return !p.alive && p.mayBeDeadAt(self_.start); });
 }
 
+Grid AgentCore::drivableWithoutDead() const {
+  // An explorer drives on the cells it knows free: on the scenario's outline (unknown cells
+  // free) its goal never looks cut off, and it found no plan at all behind a dead robot.
+  const Grid& map = behaviour_->knownMap() != nullptr ? *behaviour_->knownMap() : grid_;
+  return map.withBlocked(peers_.deadCells(progress_.heldCell()));
+}
+
 bool AgentCore::cutOffFromGoal(const Grid& without_dead, Cell from) const {
   return without_dead.passable(from) && !DistanceTable(without_dead, self_.goal).reachable(from);
 }
@@ -205,12 +206,20 @@ SingleAgentResult AgentCore::planTowardsCutOffGoal(const ReservationTable& table
   // market robot first does its tasks (the market left out those the dead cut off): one that
   // kept its old plan waited for ever in front of a dead cell, and in the way of the robots
   // with tasks behind it.
-  const Grid without_dead = grid_.withBlocked(peers_.deadCells(progress_.heldCell()));
+  const Grid without_dead = drivableWithoutDead();
   if (!cutOffFromGoal(without_dead, anchor)) return {};  // only busy: keep trying as usual
   const DistanceTable from_here(without_dead, anchor);
+  // Not where a live robot ends: parked there, we would keep it from its goal for good.
+  std::vector<std::uint8_t> taken(static_cast<std::size_t>(without_dead.size()), 0);
+  for (const RobotSpec& r : scenario_.robots) {
+    const PeerView* p = peers_.find(r.id);
+    if (r.id != self_.id && p != nullptr && p->alive && without_dead.inBounds(r.goal))
+      taken[static_cast<std::size_t>(without_dead.cellOf(r.goal))] = 1;
+  }
   std::vector<Cell> candidates;
   for (Cell c = 0; c < without_dead.size(); ++c) {
-    if (from_here.reachable(c) && distances_.reachable(c)) candidates.push_back(c);
+    if (from_here.reachable(c) && distances_.reachable(c) && !taken[static_cast<std::size_t>(c)])
+      candidates.push_back(c);
   }
   std::sort(candidates.begin(), candidates.end(), [&](Cell a, Cell b) {
     return std::pair(distances_.at(a), from_here.at(a)) <
@@ -267,7 +276,9 @@ bool AgentCore::plan(int now, bool escape, bool through_parked) {
   plans_.setBasis(peers_.higherPriorityVersions());
   const bool fresh = !plans_.executing() || !progress_.entered;
   const Cell anchor = fresh ? self_.start : progress_.cell;
-  const int anchor_tick = now < 0 ? 0 : now + kReplanLeadTicks;
+  // The new plan starts where we stand, now: its first move is the next tick's if every live
+  // peer has acknowledged it by then, later if not (the old plan waits; waiting is safe).
+  const int anchor_tick = std::max(now, 0);
   ReservationRequest request;
   request.self = priority_;
   request.now = now;

@@ -1,4 +1,5 @@
 #include "mrp/sim/fleet_sim.hpp"
+#include "mrp/agent/reservation_builder.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -276,9 +277,11 @@ bool FleetSimulation::everyoneDone(int tick) const {
     const PeerView& p = seen_by_runner_.at(r.id);
     if (!p.has_state) return false;
     const Cell goal = scenario_.grid.cellOf(r.goal);
-    if (p.status == PeerStatus::Arrived || std::binary_search(dead.begin(), dead.end(), goal))
-      continue;
-    if (dead.empty() || p.cell == kNoCell) return false;
+    if (p.status == PeerStatus::Arrived) continue;
+    // Cut off from its goal, it is done once parked (an explorer may still map what it
+    // reaches, a market robot do its tasks).
+    if (dead.empty() || p.cell == kNoCell || !agent::parkedForGood(p)) return false;
+    if (std::binary_search(dead.begin(), dead.end(), goal)) continue;
     if (!cutOff(r.id, p.cell, goal, dead)) return false;
   }
   return scenario_.tasks.empty() || completions_.size() == scenario_.tasks.size();

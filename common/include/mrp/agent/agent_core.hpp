@@ -151,6 +151,8 @@ class AgentCore {
                                           int anchor_tick, const std::vector<Cell>& waypoints);
   /// True if the dead robots' cells (closed in `without_dead`) close every way from `from` to
   /// our goal.
+  /// The cells we may drive on (the behaviour's known map, or the scenario's) minus the dead's.
+  Grid drivableWithoutDead() const;
   bool cutOffFromGoal(const Grid& without_dead, Cell from) const;
   /// A late joiner plans and enters only once it knows where every other robot may be: it
   /// holds the state and executing plan, or a report of the death, of each robot launched no
