@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <random>
 
+#include "mrp/explore/line_of_sight.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/sim/fleet_sim.hpp"
 #include "random_instances.hpp"
@@ -87,12 +88,10 @@ TEST(ExplorationSim, SurvivorsOfAKillMapWhatTheyCanReach) {
   }
 }
 
-TEST(ExplorationSim, ARobotKilledAnywhereInACorridorStrandsNobody) {
-  // Three robots in a corridor with rooms off it: the dead one may close a room off, cut a
-  // survivor off from its home, or stand where another ends. Each robot killed at each tick of
-  // the run: the survivors map all they can reach and park, none behind the dead for ever and
-  // none on another's home (each once happened).
-  const Scenario s = parseScenario(R"(
+/// Three robots in a corridor with rooms off it (robot 3 launched at `late_tick` if positive,
+/// in the top-left room).
+Scenario corridorRooms(int late_tick = 0) {
+  Scenario s = parseScenario(R"(
 name: corridor-rooms
 map:
   rows:
@@ -113,13 +112,62 @@ robots:
   - {id: 2, start: [6, 5]}
   - {id: 3, start: [7, 5]}
 )",
-                                   "corridor-rooms.yaml");
+                             "corridor-rooms.yaml");
+  if (late_tick > 0) {
+    s.robots[2].start = s.robots[2].goal = {0, 0};
+    s.robots[2].launch_tick = late_tick;
+  }
+  return s;
+}
+
+TEST(ExplorationSim, ARobotKilledAnywhereInACorridorStrandsNobody) {
+  // The dead one may close a room off, cut a survivor off from its home, or stand where
+  // another ends. Each robot killed at each tick of the run: the survivors map all they can
+  // reach and park, none behind the dead for ever and none on another's home (each once
+  // happened).
+  const Scenario s = corridorRooms();
   for (RobotId victim = 1; victim <= 3; ++victim) {
     for (int tick = 5; tick <= 32; ++tick) {
       sim::SimOptions o = options(1, 0.0);
       o.kills[victim] = tick;
       const sim::SimResult r = sim::simulateFleet(s, o);
       expectExplored(r, s, 100 * victim + static_cast<std::uint64_t>(tick));
+    }
+  }
+}
+
+/// The cells robot index `dead` saw before `kill_tick` that no other robot's sensor ever saw.
+int seenOnlyByTheDead(const Scenario& s, const sim::SimResult& r, std::size_t dead, int kill_tick) {
+  const explore::SensorModel sensor{s.explore.sensor_range};
+  std::vector<int> seen_by(static_cast<std::size_t>(s.grid.size()), 0);  // 1 the dead, 2 others
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const Path& walked = r.executed[i];
+    for (std::size_t t = 0; t < walked.size(); ++t) {
+      if (walked[t] == kNoCell || (i == dead && static_cast<int>(t) >= kill_tick)) continue;
+      const explore::Observation o = explore::sense(s.grid, walked[t], sensor);
+      for (const auto* cells : {&o.free, &o.blocked})
+        for (const Cell c : *cells)
+          seen_by[static_cast<std::size_t>(c)] |= i == dead ? 1 : 2;
+    }
+  }
+  return static_cast<int>(std::count(seen_by.begin(), seen_by.end(), 1));
+}
+
+TEST(ExplorationSim, ALateJoinerLearnsWhatARobotThatDiedBeforeItHadSeen) {
+  // Robot 2 dies before robot 3 is launched: no live writer holds robot 2's deltas, yet robot
+  // 3 gets them (from robot 1, which greets it with its whole belief) and does not look again
+  // at what robot 2 alone had seen. Without the greeting, robot 3 looked again at all of it,
+  // and with robot 2 killed at tick 4 its map stayed incomplete.
+  const std::vector<std::pair<int, int>> runs{{4, 9}, {6, 11}, {10, 15}, {14, 17}};
+  for (const auto& [kill_tick, launch_tick] : runs) {
+    const Scenario s = corridorRooms(launch_tick);
+    sim::SimOptions o = options(1, 0.0);
+    o.kills[2] = kill_tick;
+    const sim::SimResult r = sim::simulateFleet(s, o);
+    expectExplored(r, s, static_cast<std::uint64_t>(kill_tick));
+    if (kill_tick > 4) {
+      EXPECT_GT(seenOnlyByTheDead(s, r, 1, kill_tick), 0)
+          << "killed at " << kill_tick << ": robot 3 looked again at all robot 2 had seen";
     }
   }
 }

@@ -34,10 +34,35 @@ void ExploreBehaviour::poll(int tick, Time, Outbox& out) {
     sense(start_, out);  // what the robot sees where it was put down
     sensed_start_ = true;
   }
+  greetLateJoiners(tick, out);
   if (tick != tick_ || belief_changed_) {
     tick_ = tick;
     retarget(tick);
   }
+}
+
+void ExploreBehaviour::greetLateJoiners(int tick, Outbox& out) {
+  bool greet = false;
+  for (const PeerView& p : peers_.all()) {
+    if (!p.has_state || !heard_.insert(p.id).second) continue;
+    greet = greet || tick >= 0;
+  }
+  if (!greet || belief_.knownCount() == 0) return;
+  ObservationMsg m;
+  m.robot = self_;
+  m.from = at_;
+  for (Cell c = 0; c < belief_.size(); ++c) {
+    if (belief_.at(c) == explore::Belief::Free) m.free.push_back(c);
+    if (belief_.at(c) == explore::Belief::Blocked) m.blocked.push_back(c);
+  }
+  publish(std::move(m), out);
+}
+
+void ExploreBehaviour::publish(ObservationMsg m, Outbox& out) {
+  m.seq = ++seq_;
+  ++deltas_sent_;
+  delta_bytes_ += 20 + 4 * static_cast<std::int64_t>(m.free.size() + m.blocked.size());
+  out.publish(std::move(m));
 }
 
 bool ExploreBehaviour::receive(const Message& m, const Sender&, Time, Outbox&) {
@@ -109,10 +134,7 @@ void ExploreBehaviour::sense(Cell c, Outbox& out) {
     if (belief_.at(b) != explore::Belief::Blocked) m.blocked.push_back(b);
   if (m.free.empty() && m.blocked.empty() && belief_.viewpoint(c)) return;
   join(c, m.free, m.blocked);
-  m.seq = ++seq_;
-  ++deltas_sent_;
-  delta_bytes_ += 20 + 4 * static_cast<std::int64_t>(m.free.size() + m.blocked.size());
-  out.publish(std::move(m));
+  publish(std::move(m), out);
 }
 
 bool ExploreBehaviour::join(Cell from, const std::vector<Cell>& free,

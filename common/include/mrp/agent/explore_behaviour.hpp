@@ -52,6 +52,10 @@ class ExploreBehaviour final : public Behaviour {
  private:
   /// Takes in what we sensed from `c`, publishing what was new.
   void sense(Cell c, Outbox& out);
+  /// A robot we hear for the first time after the start gets our whole belief in one delta:
+  /// the history of a robot that died before it joined is in no live writer's history.
+  void greetLateJoiners(int tick, Outbox& out);
+  void publish(ObservationMsg m, Outbox& out);
   /// Joins cells into the belief; true if it changed.
   bool join(Cell from, const std::vector<Cell>& free, const std::vector<Cell>& blocked);
   /// The unknown cells the current paths of the live robots above us will see from `tick` on.
@@ -79,6 +83,7 @@ class ExploreBehaviour final : public Behaviour {
   std::set<Cell> unreachable_;            // targets no plan reached since the map last grew
   std::vector<std::uint8_t> dead_cells_;  // every cell a dead robot may hold for ever
   std::vector<int> known_since_;          // per cell the tick we first knew it (-1: not yet)
+  std::set<RobotId> heard_;               // peers whose state we had by the start or greeted since
   int deltas_sent_ = 0;
   std::int64_t delta_bytes_ = 0;       // their payload, as CDR lays it out (no padding)
   std::vector<std::uint8_t> sensed_;   // cells our own sensor saw
