@@ -42,6 +42,7 @@ gtest_discover_tests(test_fleet_sim DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim T
 add_dependencies(mrp_unit_tests test_fleet_sim)
 add_executable(test_exploration_sim test_exploration_sim.cpp random_instances.cpp)
 target_link_libraries(test_exploration_sim PRIVATE mrp::common GTest::gtest_main mrp_warnings)
+target_compile_definitions(test_exploration_sim PRIVATE MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_exploration_sim DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim TIMEOUT 600)
 add_dependencies(mrp_unit_tests test_exploration_sim)
 mrp_unit_test(test_run_verdict test_run_verdict.cpp)

@@ -172,6 +172,17 @@ TEST(ExplorationSim, ALateJoinerLearnsWhatARobotThatDiedBeforeItHadSeen) {
   }
 }
 
+TEST(ExplorationSim, SixteenRobotsPackedInOneRoomStartAndMapIt) {
+  // scenarios/explore-room-32.yaml: robot 8's only way out of its dead end is robot 4's home,
+  // so each target must be a way there and back before robot 4 is home for good. Where there
+  // is none, the robot chooses another at once (down to staying home): before, it planned for
+  // the same target again and again, and the first plans never settled.
+  const Scenario s = loadScenario(MRP_SOURCE_DIR "/scenarios/explore-room-32.yaml");
+  ASSERT_EQ(s.robots.size(), 16u);
+  const sim::SimResult r = sim::simulateFleet(s, options(1, 0.0));
+  expectExplored(r, s, 1);
+}
+
 TEST(ExplorationSim, APartitionedFleetMergesItsMapsAfterTheHeal) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const Scenario s = explorationScenario(200 + seed, 4);

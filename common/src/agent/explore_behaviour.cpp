@@ -89,8 +89,14 @@ SingleAgentResult ExploreBehaviour::planRoute(const ReservationTable& table, Cel
   std::size_t failed = legs.size();
   SingleAgentResult r =
       planLegs(table, anchor, anchor_tick, legs, known_distances_, deadline, &failed);
-  if (!r.solved() && failed < legs.size() && target_ && legs[failed] == *target_)
-    unreachable_.insert(*target_);  // another next time
+  // No way there, or none back home from there in time (a robot whose only way out is the
+  // home of a robot above it must be back before that one is): another target next time.
+  if (!r.solved() && failed < legs.size() && target_ &&
+      (legs[failed] == *target_ ||
+       (failed + 1 == legs.size() && failed > 0 && legs[failed - 1] == *target_))) {
+    unreachable_.insert(*target_);
+    belief_changed_ = true;  // choose again at the next poll
+  }
   return r;
 }
 
