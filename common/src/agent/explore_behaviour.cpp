@@ -89,15 +89,24 @@ SingleAgentResult ExploreBehaviour::planRoute(const ReservationTable& table, Cel
   std::size_t failed = legs.size();
   SingleAgentResult r =
       planLegs(table, anchor, anchor_tick, legs, known_distances_, deadline, &failed);
-  // No way there, or none back home from there in time (a robot whose only way out is the
-  // home of a robot above it must be back before that one is): another target next time.
+  // No way there, or none back from there in time (a robot whose only way out is the home of
+  // a robot above it must be back before that one is): another target next time. Not when
+  // the dead cut the way back off for good: the core then plans for the target and a cell
+  // short of the goal.
   if (!r.solved() && failed < legs.size() && target_ &&
-      (legs[failed] == *target_ ||
-       (failed + 1 == legs.size() && failed > 0 && legs[failed - 1] == *target_))) {
+      (legs[failed] == *target_ || (failed + 1 == legs.size() && failed > 0 &&
+                                    legs[failed - 1] == *target_ && wayOpen(*target_, target)))) {
     unreachable_.insert(*target_);
     belief_changed_ = true;  // choose again at the next poll
   }
   return r;
+}
+
+bool ExploreBehaviour::wayOpen(Cell from, Cell to) const {
+  std::vector<Cell> dead;
+  for (std::size_t c = 0; c < dead_cells_.size(); ++c)
+    if (dead_cells_[c]) dead.push_back(static_cast<Cell>(c));
+  return DistanceTable(known_free_.withBlocked(dead), to).reachable(from);
 }
 
 void ExploreBehaviour::peerDead(RobotId, const std::vector<Cell>& blocked, Time, Outbox&) {

@@ -60,6 +60,8 @@ class ExploreBehaviour final : public Behaviour {
   bool join(Cell from, const std::vector<Cell>& free, const std::vector<Cell>& blocked);
   /// The unknown cells the current paths of the live robots above us will see from `tick` on.
   std::vector<std::uint8_t> claims(int tick) const;
+  /// A way from `from` to `to` through cells we know free and no dead robot may hold.
+  bool wayOpen(Cell from, Cell to) const;
   /// Chooses the target again if it shows nothing unclaimed any more; true if it changed.
   bool retarget(int tick);
 
