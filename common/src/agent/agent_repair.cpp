@@ -105,9 +105,7 @@ bool AgentCore::preStartStuck(Time t) const {
   // trying again gives the same answer (the planner is deterministic). The repair plans
   // everyone we hear: wait until that is the whole fleet, or until a robot not heard by now
   // cannot be but one launched late (after the start).
-  if (!last_plan_failed_ || !peers_.higherPrioritySettled() ||
-      failure_view_stamp_ != peers_.higherVersionsStamp())
-    return false;
+  if (!last_plan_failed_ || !peers_.higherPrioritySettled() || !failureViewCurrent()) return false;
   const bool all_heard = std::all_of(peers_.all().begin(), peers_.all().end(),
                                      [](const PeerView& p) { return p.has_state; });
   return all_heard || t - created_at_ >= 2 * detector_.silenceLease(false);

@@ -143,9 +143,9 @@ void AgentCore::replanIfNeeded(int now, Time t) {
   const std::optional<RobotId> yield_to = joint ? std::nullopt : peerWaitingForOurCell(now);
   conflict_unresolved_ = false;
   // After a failure, try again in the next tick; before the start (the tick stays -1) once the
-  // plans above us changed: a robot that failed once never planned again and held the start.
-  const bool may_retry = now != last_plan_failure_tick_ ||
-                         (now < 0 && peers_.higherVersionsStamp() != failure_view_stamp_);
+  // plans above us or the cells to visit changed: a robot that failed once never planned again
+  // and held the start (an explorer that chose another target, too).
+  const bool may_retry = now != last_plan_failure_tick_ || (now < 0 && !failureViewCurrent());
   if (yield_to && !plans_.pending() && may_retry) {
     yielding_to_ = *yield_to;
     plan(now, false);
@@ -185,6 +185,11 @@ bool AgentCore::startHeldByDead() const {
   const auto& all = peers_.all();
   return std::any_of(all.begin(), all.end(),
                      [&](const PeerView& p) { return !p.alive && p.mayBeDeadAt(self_.start); });
+}
+
+bool AgentCore::failureViewCurrent() const {
+  return failure_view_stamp_ == peers_.higherVersionsStamp() &&
+         behaviour_->waypoints() == failure_waypoints_;
 }
 
 Grid AgentCore::drivableWithoutDead() const {
@@ -302,6 +307,7 @@ bool AgentCore::plan(int now, bool escape, bool through_parked) {
     ++stats_.plan_failures;
     last_plan_failure_tick_ = now;
     failure_view_stamp_ = peers_.higherVersionsStamp();
+    failure_waypoints_ = waypoints;
     last_plan_failed_ = true;
     return false;
   }

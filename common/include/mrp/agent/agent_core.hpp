@@ -154,6 +154,9 @@ class AgentCore {
   /// The cells we may drive on (the behaviour's known map, or the scenario's) minus the dead's.
   Grid drivableWithoutDead() const;
   bool cutOffFromGoal(const Grid& without_dead, Cell from) const;
+  /// Planning again would meet the last failure's view: the same plans above us and the same
+  /// cells to visit (the planner is deterministic).
+  bool failureViewCurrent() const;
   /// A late joiner plans and enters only once it knows where every other robot may be: it
   /// holds the state and executing plan, or a report of the death, of each robot launched no
   /// later than itself and of each one it heard.
@@ -246,6 +249,7 @@ class AgentCore {
   int last_cut_off_check_tick_ = -1;
   int last_plan_failure_tick_ = -1000000;
   std::uint64_t failure_view_stamp_ = 0;  // the plans above us at that failure
+  std::vector<Cell> failure_waypoints_;   // and the cells the behaviour wanted to visit
   bool last_plan_failed_ = false;
   // Yielding: how long each peer has waited for the cell we stay in, and whom we plan for.
   std::map<RobotId, int> waiting_for_us_;
