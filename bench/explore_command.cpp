@@ -4,10 +4,13 @@
 #include <deque>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 
 #include "mrp/explore/team_exploration.hpp"
+#include "mrp/input_error.hpp"
 #include "mrp/movingai.hpp"
+#include "mrp/scenario.hpp"
 #include "mrp/validator.hpp"
 
 namespace mrp::bench {
@@ -79,9 +82,12 @@ CLI::App* addExploreCommand(CLI::App& app, ExploreArgs& a) {
   auto* cmd = app.add_subcommand(
       "explore",
       "Teams exploring a map: one robot, uncoordinated greedy, Distributed Greedy Mapping");
-  cmd->add_option("--map", a.map, "MovingAI .map (the true map)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  auto* map =
+      cmd->add_option("--map", a.map, "MovingAI .map (the true map)")->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", a.scenario,
+                  "Exploration scenario: its map, sensor range and first N robots' starts")
+      ->check(CLI::ExistingFile)
+      ->excludes(map);
   cmd->add_option("--robots", a.robots, "Team sizes N, comma separated")->delimiter(',');
   cmd->add_option("--range", a.range, "Sensor range in cells")
       ->check(CLI::Range(0, 64))
@@ -94,13 +100,30 @@ CLI::App* addExploreCommand(CLI::App& app, ExploreArgs& a) {
   return cmd;
 }
 
-int runExplore(const ExploreArgs& a) {
-  const Grid g = loadMovingAiMap(a.map);
+int runExplore(ExploreArgs a) {
+  if (a.map.empty() == a.scenario.empty())
+    throw InputError("mrp-bench explore: give --map or --scenario");
+  std::optional<Scenario> scenario;
+  if (!a.scenario.empty()) {
+    scenario = loadScenario(a.scenario);
+    if (!scenario->explore.enabled) throw InputError(a.scenario + ": not an exploration scenario");
+    a.range = scenario->explore.sensor_range;
+    a.seeds = 1;
+  }
+  const Grid g = scenario ? scenario->grid : loadMovingAiMap(a.map);
   int failed = 0;
   for (const std::size_t n : a.robots) {
+    if (scenario && n > scenario->robots.size())
+      throw InputError(a.scenario + ": fewer than " + std::to_string(n) + " robots");
     for (std::uint64_t seed = a.first_seed; seed < a.first_seed + a.seeds; ++seed) {
       std::mt19937_64 rng(seed);
-      const std::vector<Cell> starts = clusteredStarts(g, n, rng);
+      std::vector<Cell> starts;
+      if (scenario) {
+        for (std::size_t i = 0; i < n; ++i)
+          starts.push_back(g.cellOf(scenario->robots[i].start));
+      } else {
+        starts = clusteredStarts(g, n, rng);
+      }
       for (const auto& [name, mode] :
            {std::pair{"uncoordinated", explore::Coordination::Uncoordinated},
             std::pair{"dgm", explore::Coordination::Distributed}}) {
@@ -109,7 +132,7 @@ int runExplore(const ExploreArgs& a) {
         if (n == 1 && mode == explore::Coordination::Distributed && a.coordination == "both")
           continue;
         nlohmann::json line = runOne(g, starts, mode, a.range);
-        line["map"] = a.map;
+        line["map"] = scenario ? scenario->name : a.map;
         line["robots"] = n;
         line["seed"] = seed;
         line["range"] = a.range;

@@ -94,6 +94,10 @@ explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
     explore::addSummary(e, summary, scenario.grid.width(), scenario.grid.height());
   e.known_since.resize(static_cast<std::size_t>(scenario.grid.size()), -1);
   e.final_tick = execution.final_tick;
+  std::vector<RobotId> ids;
+  for (const RobotSpec& r : scenario.robots)
+    ids.push_back(r.id);
+  explore::addDistances(e, ids, executed);
   return e;
 }
 

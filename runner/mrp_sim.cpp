@@ -123,6 +123,13 @@ int run(const Options& opt) {
               << "         cells seen by several robots " << e["cells_seen_by_several"]
               << ", repeated visits " << e["repeated_visits"] << ", observations "
               << e["observations"] << " (" << e["observation_bytes"] << " bytes)\n";
+    int total = 0;
+    int longest = 0;
+    for (const auto& [id, moves] : e["distance"].items()) {
+      total += moves.get<int>();
+      longest = std::max(longest, moves.get<int>());
+    }
+    std::cout << "         distance " << total << " moves, longest robot " << longest << "\n";
   }
   if (!r.verdict.failure.empty()) std::cout << "failure  " << r.verdict.failure << "\n";
   return r.success() ? 0 : 1;

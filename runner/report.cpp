@@ -239,6 +239,13 @@ void printSummary(std::ostream& out, const RunRecord& rec, const json& report,
         << "         cells seen by several robots " << e.cells_seen_by_several
         << ", repeated visits " << e.repeated_visits << ", observations " << e.observations << " ("
         << e.observation_bytes << " bytes)\n";
+    int total = 0;
+    int longest = 0;
+    for (const auto& [id, moves] : e.distance) {
+      total += moves;
+      longest = std::max(longest, moves);
+    }
+    out << "         distance " << total << " moves, longest robot " << longest << "\n";
   }
   if (!v.failure.empty()) out << "failure  " << v.failure << "\n";
   for (const auto& line : report["conflicts"])

@@ -256,6 +256,32 @@ TEST_F(Cli, BenchRejectsKLargerThanScen) {
   EXPECT_EQ(lines(r.err), 1u) << r.err;
 }
 
+TEST_F(Cli, BenchExploresAScenariosTeamAndRejectsOtherScenariosInOneLine) {
+  write("e.yaml",
+        "name: e\nmap:\n  rows: [\"....\", \".@..\", \"....\"]\nexplore: {sensor_range: 1}\n"
+        "robots:\n  - {id: 1, start: [0, 0]}\n  - {id: 2, start: [1, 0]}\n");
+  auto r = run(std::string(MRP_BENCH_EXE) + " explore --robots 2 --scenario " +
+               (dir_ / "e.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int runs = 0;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line); ++runs) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["robots"], 2);
+    EXPECT_EQ(j["range"], 1);
+    EXPECT_EQ(j["complete"], true);
+  }
+  EXPECT_EQ(runs, 2);  // uncoordinated and DGM
+  write("g.yaml",
+        "name: g\nmap:\n  rows: [\"..\"]\nrobots:\n  - {id: 1, start: [0, 0], goal: [1, 0]}\n");
+  for (const std::string args :
+       {" explore", " explore --robots 3 --scenario e.yaml", " explore --scenario g.yaml"}) {
+    r = run("cd " + dir_.string() + " && " + MRP_BENCH_EXE + args);
+    EXPECT_EQ(r.exit_code, 2) << args << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << args << r.err;
+  }
+}
+
 TEST_F(Cli, AgentAndCoordinatorRejectABadRunFileInOneLine) {
   const fs::path bad = write("run.json", "{\"step_ms\": 200}");
   for (const std::string exe : {MRP_AGENT_EXE " --robot 1 --run ", MRP_COORDINATOR_EXE " --run "}) {

@@ -357,6 +357,11 @@ TEST(ExplorationVerdict, SurvivorsMustKnowTrulyWhatTheyReachPastTheDead) {
   EXPECT_EQ(v.repeated_visits, 3);
   EXPECT_EQ(v.observations, 3);
   EXPECT_EQ(v.observation_bytes, 60);
+  // Distances: moves between cells, not waits; a robot off the map (kNoCell) has none then.
+  addDistances(e, {7, 9}, {Path{1, 1, 2, 1, 0}, Path{kNoCell, kNoCell, 4, 4}});
+  v = judgeExploration(truth, e);
+  EXPECT_EQ(v.distance, (std::map<RobotId, int>{{7, 3}, {9, 0}}));
+  EXPECT_EQ(v.toJson()["distance"]["7"], 3);
 }
 
 TEST(ExplorationVerdict, BeliefRowsRoundTripAndBadRowsAreInputErrors) {

@@ -25,6 +25,7 @@ ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence
   v.repeated_visits = evidence.repeated_visits;
   v.observations = evidence.observations;
   v.observation_bytes = evidence.observation_bytes;
+  v.distance = evidence.distance;
   if (!evidence.known_since.empty()) {
     const std::vector<int>& since = evidence.known_since;
     v.explored_tick = 0;
@@ -51,7 +52,11 @@ nlohmann::json ExplorationVerdict::toJson() const {
                       {"wrongly_blocked", s.check.wrongly_blocked},
                       {"reachable_known", s.check.reachable_known}});
   }
+  nlohmann::json moves = nlohmann::json::object();
+  for (const auto& [id, n] : distance)
+    moves[std::to_string(id)] = n;
   return {{"reachable_cells", reachable.size()},
+          {"distance", moves},
           {"explored_tick", explored_tick},
           {"cells_seen_by_several", cells_seen_by_several},
           {"repeated_visits", repeated_visits},
@@ -60,6 +65,19 @@ nlohmann::json ExplorationVerdict::toJson() const {
           {"complete_and_correct", ok},
           {"coverage", coverage},
           {"survivors", robots}};
+}
+
+void addDistances(ExplorationEvidence& evidence, const std::vector<RobotId>& ids,
+                  const std::vector<Path>& executed) {
+  for (std::size_t i = 0; i < ids.size() && i < executed.size(); ++i) {
+    int moves = 0;
+    for (std::size_t t = 1; t < executed[i].size(); ++t) {
+      const Cell a = executed[i][t - 1];
+      const Cell b = executed[i][t];
+      moves += a != kNoCell && b != kNoCell && a != b ? 1 : 0;
+    }
+    evidence.distance[ids[i]] = moves;
+  }
 }
 
 void addSummary(ExplorationEvidence& evidence, const nlohmann::json& summary, int width,

@@ -483,6 +483,10 @@ void FleetSimulation::judgeExploration(SimResult& result) const {
   for (const nlohmann::json& summary : summaries_)
     explore::addSummary(e, summary, scenario_.grid.width(), scenario_.grid.height());
   e.final_tick = final_tick_;
+  std::vector<RobotId> ids;
+  for (const RobotSpec& r : scenario_.robots)
+    ids.push_back(r.id);
+  explore::addDistances(e, ids, result.executed);
   const explore::ExplorationVerdict v = explore::judgeExploration(scenario_.grid, e);
   result.exploration_ok = v.ok && v.explored_tick >= 0;
   result.exploration = v.toJson();

@@ -14,6 +14,7 @@
 #include "mrp/explore/belief_map.hpp"
 #include "mrp/grid.hpp"
 #include "mrp/instance.hpp"
+#include "mrp/path.hpp"
 
 namespace mrp::explore {
 
@@ -31,6 +32,8 @@ struct ExplorationEvidence {
   int repeated_visits = 0;
   std::int64_t observations = 0;
   std::int64_t observation_bytes = 0;
+  /// Per robot the moves it made (addDistances).
+  std::map<RobotId, int> distance;
 };
 
 struct SurvivorBelief {
@@ -48,11 +51,17 @@ struct ExplorationVerdict {
   int repeated_visits = 0;
   std::int64_t observations = 0;
   std::int64_t observation_bytes = 0;
-  bool ok = false;  // every survivor's belief correct and complete
+  std::map<RobotId, int> distance;  // moves per robot
+  bool ok = false;                  // every survivor's belief correct and complete
   nlohmann::json toJson() const;
 };
 
 ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence& evidence);
+
+/// Each robot's moves from its executed cells per tick (`ids[i]` walked `executed[i]`; kNoCell
+/// off the map).
+void addDistances(ExplorationEvidence& evidence, const std::vector<RobotId>& ids,
+                  const std::vector<Path>& executed);
 
 /// Per cell the earliest tick any of these robots' summaries knew it (-1: none did), for the
 /// fog of war of the picture.
