@@ -140,32 +140,27 @@ target_compile_definitions(test_market_integration PRIVATE
 add_dependencies(test_market_integration mrp-run robot_agent)
 gtest_discover_tests(test_market_integration DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration TIMEOUT 300)
+# A behaviour's soak (tests/soak.py --KIND): seeds 1 to 3 in the default suite, 1 to 20 in the
+# soak configuration, results in soak-KIND-results.jsonl.
+function(mrp_behaviour_soak kind)
+  foreach(seed RANGE 1 3)
+    add_test(NAME soak_${kind}_ci_${seed}
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
+                     --mrp-run $<TARGET_FILE:mrp-run> --${kind} --seed ${seed} --timeout 240)
+    set_tests_properties(soak_${kind}_ci_${seed} PROPERTIES LABELS integration TIMEOUT 300)
+  endforeach()
+  add_test(NAME soak_${kind}_1_20 CONFIGURATIONS soak
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
+                   --mrp-run $<TARGET_FILE:mrp-run> --${kind} --seed 1-20 --timeout 400
+                   --results ${CMAKE_BINARY_DIR}/soak-${kind}-results.jsonl)
+  set_tests_properties(soak_${kind}_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
+endfunction()
 # The task market under loss and kills: every task done exactly once (checked from the agents'
 # task logs), 0 collisions.
-foreach(seed RANGE 1 3)
-  add_test(NAME soak_market_ci_${seed}
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
-                   --mrp-run $<TARGET_FILE:mrp-run> --market --seed ${seed} --timeout 240)
-  set_tests_properties(soak_market_ci_${seed} PROPERTIES LABELS integration TIMEOUT 300)
-endforeach()
-add_test(NAME soak_market_1_20 CONFIGURATIONS soak
-         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
-                 --mrp-run $<TARGET_FILE:mrp-run> --market --seed 1-20 --timeout 400
-                 --results ${CMAKE_BINARY_DIR}/soak-market-results.jsonl)
-set_tests_properties(soak_market_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
+mrp_behaviour_soak(market)
 # Exploration under loss, a kill and partitions: every survivor's map true and complete of what
 # the survivors reach, 0 collisions.
-foreach(seed RANGE 1 3)
-  add_test(NAME soak_explore_ci_${seed}
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
-                   --mrp-run $<TARGET_FILE:mrp-run> --explore --seed ${seed} --timeout 240)
-  set_tests_properties(soak_explore_ci_${seed} PROPERTIES LABELS integration TIMEOUT 300)
-endforeach()
-add_test(NAME soak_explore_1_20 CONFIGURATIONS soak
-         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak.py
-                 --mrp-run $<TARGET_FILE:mrp-run> --explore --seed 1-20 --timeout 400
-                 --results ${CMAKE_BINARY_DIR}/soak-explore-results.jsonl)
-set_tests_properties(soak_explore_1_20 PROPERTIES LABELS soak TIMEOUT 9000)
+mrp_behaviour_soak(explore)
 
 # scripts/fetch-benchmarks.sh --from DIR: copies and checks the benchmark files docs use.
 add_test(NAME fetch_benchmarks_from_dir
