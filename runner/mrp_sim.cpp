@@ -109,28 +109,8 @@ int run(const Options& opt) {
               << " done, lost " << r.verdict.tasks_lost << ", done twice "
               << r.verdict.tasks_doubled << ", made impossible by dead robots "
               << r.verdict.tasks_impossible.size() << "\n";
-  if (!r.exploration.is_null()) {
-    const auto& e = r.exploration;
-    int wrong = 0;
-    int short_of = 0;
-    for (const auto& s : e["survivors"]) {
-      wrong += s["wrongly_free"].get<int>() + s["wrongly_blocked"].get<int>();
-      short_of += s["reachable_known"].get<int>() < e["reachable_cells"].get<int>() ? 1 : 0;
-    }
-    std::cout << "explore  " << e["reachable_cells"] << " reachable cells, all known at tick "
-              << e["explored_tick"] << "; survivors' beliefs: " << wrong << " wrong cells, "
-              << short_of << " incomplete" << (r.exploration_ok ? "" : " (FAILED)") << "\n"
-              << "         cells seen by several robots " << e["cells_seen_by_several"]
-              << ", repeated visits " << e["repeated_visits"] << ", observations "
-              << e["observations"] << " (" << e["observation_bytes"] << " bytes)\n";
-    int total = 0;
-    int longest = 0;
-    for (const auto& [id, moves] : e["distance"].items()) {
-      total += moves.get<int>();
-      longest = std::max(longest, moves.get<int>());
-    }
-    std::cout << "         distance " << total << " moves, longest robot " << longest << "\n";
-  }
+  if (!r.exploration.is_null())
+    std::cout << mrp::explore::explorationConsoleLines(r.exploration, r.exploration_ok);
   if (!r.verdict.failure.empty()) std::cout << "failure  " << r.verdict.failure << "\n";
   return r.success() ? 0 : 1;
 }

@@ -225,28 +225,8 @@ void printSummary(std::ostream& out, const RunRecord& rec, const json& report,
     out << "), trades " << m["trades"] << ", market messages " << m["messages"]
         << ", slowest robot quiet after " << m["slowest_quiet_s"] << " s\n";
   }
-  if (rec.exploration) {
-    const explore::ExplorationVerdict& e = *rec.exploration;
-    int wrong = 0;
-    int incomplete = 0;
-    for (const auto& s : e.survivors) {
-      wrong += s.check.wrongly_free + s.check.wrongly_blocked;
-      incomplete += s.check.complete() ? 0 : 1;
-    }
-    out << "explore  " << e.reachable.size() << " reachable cells, all known at tick "
-        << e.explored_tick << "; survivors' beliefs: " << wrong << " wrong cells, " << incomplete
-        << " incomplete" << (e.ok ? "" : " (FAILED)") << "\n"
-        << "         cells seen by several robots " << e.cells_seen_by_several
-        << ", repeated visits " << e.repeated_visits << ", observations " << e.observations << " ("
-        << e.observation_bytes << " bytes)\n";
-    int total = 0;
-    int longest = 0;
-    for (const auto& [id, moves] : e.distance) {
-      total += moves;
-      longest = std::max(longest, moves);
-    }
-    out << "         distance " << total << " moves, longest robot " << longest << "\n";
-  }
+  if (rec.exploration)
+    out << explore::explorationConsoleLines(rec.exploration->toJson(), rec.exploration->ok);
   if (!v.failure.empty()) out << "failure  " << v.failure << "\n";
   for (const auto& line : report["conflicts"])
     out << "  " << line.get<std::string>() << "\n";

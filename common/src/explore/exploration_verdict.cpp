@@ -1,6 +1,7 @@
 #include "mrp/explore/exploration_verdict.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 #include "mrp/explore/team_exploration.hpp"
 #include "mrp/input_error.hpp"
@@ -65,6 +66,30 @@ nlohmann::json ExplorationVerdict::toJson() const {
           {"complete_and_correct", ok},
           {"coverage", coverage},
           {"survivors", robots}};
+}
+
+std::string explorationConsoleLines(const nlohmann::json& e, bool ok) {
+  int wrong = 0;
+  int incomplete = 0;
+  for (const auto& s : e["survivors"]) {
+    wrong += s["wrongly_free"].get<int>() + s["wrongly_blocked"].get<int>();
+    incomplete += s["reachable_known"].get<int>() < e["reachable_cells"].get<int>() ? 1 : 0;
+  }
+  int total = 0;
+  int longest = 0;
+  for (const auto& [id, moves] : e["distance"].items()) {
+    total += moves.get<int>();
+    longest = std::max(longest, moves.get<int>());
+  }
+  std::ostringstream out;
+  out << "explore  " << e["reachable_cells"] << " reachable cells, all known at tick "
+      << e["explored_tick"] << "; survivors' beliefs: " << wrong << " wrong cells, " << incomplete
+      << " incomplete" << (ok ? "" : " (FAILED)") << "\n"
+      << "         cells seen by several robots " << e["cells_seen_by_several"]
+      << ", repeated visits " << e["repeated_visits"] << ", observations " << e["observations"]
+      << " (" << e["observation_bytes"] << " bytes)\n"
+      << "         distance " << total << " moves, longest robot " << longest << "\n";
+  return out.str();
 }
 
 void addDistances(ExplorationEvidence& evidence, const std::vector<RobotId>& ids,

@@ -58,6 +58,10 @@ struct ExplorationVerdict {
 
 ExplorationVerdict judgeExploration(const Grid& truth, const ExplorationEvidence& evidence);
 
+/// The console lines of a verdict (its toJson()) that mrp-run and mrp-sim print: reach,
+/// beliefs (`ok`: the run's judgement), redundancy, traffic and distance.
+std::string explorationConsoleLines(const nlohmann::json& verdict, bool ok);
+
 /// Each robot's moves from its executed cells per tick (`ids[i]` walked `executed[i]`; kNoCell
 /// off the map).
 void addDistances(ExplorationEvidence& evidence, const std::vector<RobotId>& ids,
