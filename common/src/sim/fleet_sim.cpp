@@ -1,5 +1,4 @@
 #include "mrp/sim/fleet_sim.hpp"
-#include "mrp/agent/reservation_builder.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -10,6 +9,7 @@
 
 #include "mrp/agent/leases.hpp"
 #include "mrp/agent/peer_updates.hpp"
+#include "mrp/agent/reservation_builder.hpp"
 #include "mrp/agent/sample_checks.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/explore/exploration_verdict.hpp"

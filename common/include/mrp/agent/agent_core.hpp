@@ -149,10 +149,10 @@ class AgentCore {
   bool plan(int now, bool escape, bool through_parked = false);
   SingleAgentResult planTowardsCutOffGoal(const ReservationTable& table, Cell anchor,
                                           int anchor_tick, const std::vector<Cell>& waypoints);
-  /// True if the dead robots' cells (closed in `without_dead`) close every way from `from` to
-  /// our goal.
   /// The cells we may drive on (the behaviour's known map, or the scenario's) minus the dead's.
   Grid drivableWithoutDead() const;
+  /// True if the dead robots' cells (closed in `without_dead`) close every way from `from` to
+  /// our goal.
   bool cutOffFromGoal(const Grid& without_dead, Cell from) const;
   /// Planning again would meet the last failure's view: the same plans above us and the same
   /// cells to visit (the planner is deterministic).
