@@ -42,6 +42,7 @@ void ExploreBehaviour::poll(int tick, Time, Outbox& out) {
 }
 
 void ExploreBehaviour::greetLateJoiners(int tick, Outbox& out) {
+  if (heard_.size() == peers_.all().size()) return;  // every peer heard: nobody new (each poll)
   bool greet = false;
   for (const PeerView& p : peers_.all()) {
     if (!p.has_state || !heard_.insert(p.id).second) continue;
