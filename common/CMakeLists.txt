@@ -44,6 +44,7 @@ add_library(mrp_common
   src/agent/sample_checks.cpp
   src/agent/leases.cpp
   src/agent/peer_table.cpp
+  src/agent/delivery_watch.cpp
   src/agent/failure_detector.cpp
   src/agent/plan_switch.cpp
   src/agent/execution_gate.cpp

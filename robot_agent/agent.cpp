@@ -87,28 +87,9 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
   if (market_writer_) own_writers_.insert(market_writer_.handle());
   if (observation_writer_) own_writers_.insert(observation_writer_.handle());
   const auto lost = [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); };
-  reservation_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
-      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); }, lost);
   state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
       *participant_, [this](const auto& s, const auto& w) { onSample(s, w); }, lost);
-  dead_report_sub_ = std::make_unique<dds::Subscription<mrp::msg::DeadReport>>(
-      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
-  repair_sub_ = std::make_unique<dds::Subscription<mrp::msg::Repair>>(
-      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
-  if (config_.coordinated) {
-    coordinated_sub_ = std::make_unique<dds::Subscription<mrp::msg::CoordinatedPlan>>(
-        *participant_, [this](const auto& p, const auto& w) { onSample(p, w); });
-  }
-  if (!scenario.tasks.empty()) {
-    // Bids and declines reach us only when addressed to us (mrp/dds/market_inbox_filter.hpp).
-    market_sub_ = std::make_unique<dds::Subscription<mrp::msg::MarketMessage>>(
-        *participant_, [this](const auto& m, const auto& w) { onSample(m, w); },
-        dds::Subscription<mrp::msg::MarketMessage>::LostCallback{}, config_.robot);
-  }
-  if (scenario.explore.enabled) {
-    observation_sub_ = std::make_unique<dds::Subscription<mrp::msg::Observation>>(
-        *participant_, [this](const auto& o, const auto& w) { onSample(o, w); });
-  }
+  subscribe();
   control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
       *participant_, [this](const auto& c, const auto& w) { onSample(c, w); });
 }
@@ -123,6 +104,52 @@ RobotAgent::~RobotAgent() {
   state_sub_.reset();
   reservation_sub_.reset();
   participant_.reset();
+}
+
+void RobotAgent::subscribe() {
+  // The new readers first: samples that reach both are taken twice, which the core ignores.
+  const Scenario& scenario = config_.scenario;
+  const auto lost = [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); };
+  auto reservations = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
+      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); }, lost);
+  auto dead_reports = std::make_unique<dds::Subscription<mrp::msg::DeadReport>>(
+      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
+  auto repairs = std::make_unique<dds::Subscription<mrp::msg::Repair>>(
+      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
+  std::unique_ptr<dds::Subscription<mrp::msg::CoordinatedPlan>> coordinated;
+  if (config_.coordinated) {
+    coordinated = std::make_unique<dds::Subscription<mrp::msg::CoordinatedPlan>>(
+        *participant_, [this](const auto& p, const auto& w) { onSample(p, w); });
+  }
+  std::unique_ptr<dds::Subscription<mrp::msg::MarketMessage>> market;
+  if (!scenario.tasks.empty()) {
+    // Bids and declines reach us only when addressed to us (mrp/dds/market_inbox_filter.hpp).
+    market = std::make_unique<dds::Subscription<mrp::msg::MarketMessage>>(
+        *participant_, [this](const auto& m, const auto& w) { onSample(m, w); },
+        dds::Subscription<mrp::msg::MarketMessage>::LostCallback{}, config_.robot);
+  }
+  std::unique_ptr<dds::Subscription<mrp::msg::Observation>> observations;
+  if (scenario.explore.enabled) {
+    observations = std::make_unique<dds::Subscription<mrp::msg::Observation>>(
+        *participant_, [this](const auto& o, const auto& w) { onSample(o, w); });
+  }
+  ++subscriptions_made_;
+  reservation_sub_ = std::move(reservations);
+  dead_report_sub_ = std::move(dead_reports);
+  repair_sub_ = std::move(repairs);
+  coordinated_sub_ = std::move(coordinated);
+  market_sub_ = std::move(market);
+  observation_sub_ = std::move(observations);
+}
+
+bool RobotAgent::stuck(RobotId from) const {
+  if (subscriptions_made_.load() > 1) return false;  // renewed: the link is fresh
+  const std::uint64_t epoch = shared_epoch_ms_.load();
+  if (epoch == 0) return false;
+  const TickClock clock(fromUnixMs(epoch), std::chrono::milliseconds(config_.scenario.step_ms));
+  const int tick = clock.tickAt(wallClock());
+  return std::any_of(config_.stuck_links.begin(), config_.stuck_links.end(),
+                     [&](const auto& l) { return l.from == from && tick >= l.tick; });
 }
 
 void RobotAgent::openLogs() {
@@ -150,6 +177,9 @@ Sender RobotAgent::senderOf(const dds::Handle& writer) {
 
 template <class Wire>
 void RobotAgent::onSample(const Wire& w, const dds::Handle& writer) {
+  if constexpr (std::is_same_v<Wire, mrp::msg::Reservation>) {
+    if (!config_.stuck_links.empty() && stuck(w.robot_id())) return;
+  }
   std::lock_guard lock(mutex_);
   core_->receive(dds::fromWire(w), senderOf(writer), wallClock());
   if (const auto clock = core_->clock()) shared_epoch_ms_ = unixMs(clock->epoch());
@@ -198,6 +228,8 @@ void RobotAgent::carryOut(std::vector<Output> outputs) {
       tasks_ << (e->kind == TaskEvent::Kind::Pickup ? "pickup " : "done ") << e->task << ' '
              << e->tick << '\n'
              << std::flush;
+    } else if (std::holds_alternative<RenewSubscriptions>(o)) {
+      renew_due_ = true;  // by the run loop, without our lock: DDS calls listeners under its own
     } else if (const auto* n = std::get_if<LogNote>(&o)) {
       if (n->log == LogNote::Log::Event) {
         spdlog::log(n->detail ? spdlog::level::debug : spdlog::level::info, n->text);
@@ -225,6 +257,12 @@ int RobotAgent::run() {
     const Time wake_at = core_->step(wallClock());
     carryOut(core_->takeOutput());
     if (core_->finished()) break;
+    if (std::exchange(renew_due_, false)) {
+      lock.unlock();
+      subscribe();
+      lock.lock();
+      continue;
+    }
     wake_.wait_until(lock, std::chrono::system_clock::time_point(wake_at.time_since_epoch()), [&] {
       return core_->hasNews() || core_->finished() || stop_requested_.load();
     });

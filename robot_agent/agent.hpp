@@ -22,6 +22,7 @@
 #include "RobotState.h"
 #include "mrp/agent/agent_core.hpp"
 #include "mrp/dds/participant.hpp"
+#include "mrp/run_settings.hpp"
 #include "mrp/scenario.hpp"
 
 namespace mrp::agent {
@@ -47,6 +48,8 @@ struct AgentConfig {
   /// Ask the coordinator for a plan and wait this long for it before planning by ourselves.
   bool coordinated = false;
   int coordinator_wait_ms = 10000;
+  /// Links from other robots that stick (fault injection, mrp::RobotSettings::StuckLink).
+  std::vector<RobotSettings::StuckLink> stuck_links;
 };
 
 class RobotAgent {
@@ -68,6 +71,11 @@ class RobotAgent {
   void carryOut(std::vector<Output> outputs);
   void publish(const Message& m);
   void openLogs();
+  /// The readers of every topic but the state's and the runner's control, made anew
+  /// (AgentCore's RenewSubscriptions); called without mutex_, from the run loop only.
+  void subscribe();
+  /// A sample the stuck-link fault keeps from us.
+  bool stuck(RobotId from) const;
   void writeSummary();
 
   AgentConfig config_;
@@ -92,6 +100,8 @@ class RobotAgent {
   std::condition_variable wake_;
   std::unique_ptr<AgentCore> core_;
   std::atomic<bool> stop_requested_{false};
+  bool renew_due_ = false;
+  std::atomic<int> subscriptions_made_{0};
   std::set<dds::Handle> own_writers_;
   std::map<dds::Handle, std::uint64_t> writer_ids_;
   // For the partition filter, which runs on Fast DDS threads without our lock (0: no epoch).

@@ -36,6 +36,7 @@ mrp::agent::AgentConfig configFor(const mrp::Run& run, mrp::RobotId robot) {
   config.link_loss = s.link_loss;
   config.coordinated = s.coordinator.enabled;
   config.coordinator_wait_ms = s.coordinator.wait_ms;
+  config.stuck_links = own.stuck_links;
   return config;
 }
 

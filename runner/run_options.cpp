@@ -35,6 +35,9 @@ void addRunOptions(CLI::App& app, RunOptions& opt) {
   app.add_option("--partition", opt.partitions,
                  "Robots in different groups cannot hear each other from tick FROM to TO "
                  "(GROUP/GROUP[/...]:FROM:TO, GROUP = id,id,...; repeatable)");
+  app.add_option("--stuck-link", opt.stuck_links,
+                 "From tick TICK, robot TO's reservation reader delivers nothing from robot FROM "
+                 "until TO renews its subscriptions (FROM:TO:TICK, repeatable)");
   app.add_option("--seed", opt.seed, "Seed of random kills and loss (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--coordinator", opt.coordinator,
@@ -101,6 +104,7 @@ ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem:
   if (opt.seed >= 0) overrides.seed = static_cast<std::uint64_t>(opt.seed);
   if (opt.loss >= 0.0) overrides.loss = opt.loss;
   overrides.partitions = opt.partitions;
+  overrides.stuck_links = opt.stuck_links;
   overrides.coordinator = opt.coordinator;
   overrides.coordinator_stall_ms = opt.coordinator_stall_ms;
   overrides.domain = domain;

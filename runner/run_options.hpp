@@ -25,13 +25,14 @@ struct RunOptions {
   int max_ticks = 0;
   bool quiet = false;
   bool watch_only = false;
-  std::vector<std::string> kills;       // "ID:TICK"
-  std::string kill_random;              // "COUNT:FROM:TO"
-  double loss = -1.0;                   // < 0: the scenario's faults.loss
-  std::vector<std::string> partitions;  // "GROUP/GROUP:FROM:TO"
-  std::int64_t seed = -1;               // < 0: the scenario's
-  bool coordinator = false;             // also from the scenario's coordinator.enabled
-  std::string kill_coordinator;         // "launch" or "solving"
+  std::vector<std::string> kills;        // "ID:TICK"
+  std::string kill_random;               // "COUNT:FROM:TO"
+  double loss = -1.0;                    // < 0: the scenario's faults.loss
+  std::vector<std::string> partitions;   // "GROUP/GROUP:FROM:TO"
+  std::vector<std::string> stuck_links;  // "FROM:TO:TICK"
+  std::int64_t seed = -1;                // < 0: the scenario's
+  bool coordinator = false;              // also from the scenario's coordinator.enabled
+  std::string kill_coordinator;          // "launch" or "solving"
   int coordinator_stall_ms = 0;
 };
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mrp/agent/agent_core.hpp"
+#include "mrp/agent/delivery_watch.hpp"
 #include "mrp/agent/execution_gate.hpp"
 #include "mrp/agent/failure_detector.hpp"
 #include "mrp/agent/peer_updates.hpp"
@@ -135,6 +136,68 @@ TEST(PlanSwitchTest, ANewPlanIsExecutedOnlyOnceEveryLivePeerHoldsIt) {
   ASSERT_TRUE(plans.executing());
   EXPECT_EQ(plans.executing()->version, 1u);
   EXPECT_FALSE(plans.pending());
+}
+
+TEST(PlanSwitchTest, TheFirstPeerNotHoldingOurPendingPlanIsNamed) {
+  const FleetIds fleet({1, 2, 3, 4});
+  PeerTable peers(1, fleet, {0, 1});
+  PlanSwitch plans;
+  EXPECT_EQ(plans.firstUnacknowledging(peers, 1), 0u);  // nothing pending
+  plans.propose(OwnPlan{1, {0, 1}, 0, TimedPath{0, {0, 1}}});
+  recordState(peers.peer(4), state(4, -1, 6), t0);
+  recordState(peers.peer(3), state(3, -1, 5), t0);
+  recordState(peers.peer(2), state(2, -1, 7, {{1, SeenOf{1, 0, -1}}}), t0);
+  EXPECT_EQ(plans.firstUnacknowledging(peers, 1), 3u);
+  peers.peer(3).alive = false;
+  EXPECT_EQ(plans.firstUnacknowledging(peers, 1), 4u);
+  recordState(peers.peer(4), state(4, -1, 6, {{1, SeenOf{1, 0, -1}}}), t0);
+  EXPECT_EQ(plans.firstUnacknowledging(peers, 1), 0u);
+}
+
+/// Robot 2 reports (in its state at `at`) that its latest plan is `version`.
+void reportsPlan(PeerTable& peers, std::uint32_t version, Time at) {
+  StateMsg s = state(2, 5, 7);
+  s.latest_plan_version = version;
+  recordState(peers.peer(2), s, at);
+}
+
+TEST(DeliveryWatchTest, APlanReportedButNeverReceivedRenewsTheSubscriptionsWithBackoff) {
+  const FleetIds fleet({1, 2});
+  PeerTable peers(1, fleet, {0, 1});
+  DeliveryWatch watch(milliseconds(2000));
+  const Duration recent = milliseconds(1000);
+  Time now = t0;
+  const auto advance = [&](int ms) {
+    now += milliseconds(ms);
+    reportsPlan(peers, 3, now);  // its states keep coming
+    return watch.renewDue(peers, now, recent);
+  };
+  reportsPlan(peers, 3, now);
+  EXPECT_FALSE(watch.renewDue(peers, now, recent));
+  EXPECT_FALSE(advance(1999));
+  EXPECT_TRUE(advance(1));
+  EXPECT_EQ(watch.renewals(), 1);
+  // Still missing: the next renewal waits twice as long.
+  EXPECT_FALSE(advance(3999));
+  EXPECT_TRUE(advance(1));
+  EXPECT_EQ(watch.renewals(), 2);
+}
+
+TEST(DeliveryWatchTest, APlanThatArrivesOrAPeerGoneSilentRenewsNothing) {
+  const FleetIds fleet({1, 2});
+  PeerTable peers(1, fleet, {0, 1});
+  DeliveryWatch watch(milliseconds(2000));
+  const Duration recent = milliseconds(1000);
+  reportsPlan(peers, 3, t0);
+  EXPECT_FALSE(watch.renewDue(peers, t0, recent));
+  // Its plan 3 arrives late but within the patience: the clock starts again at the next miss.
+  peers.peer(2).plans[3] = TimedPath{0, {7, 8}};
+  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(1500), recent));
+  reportsPlan(peers, 4, t0 + milliseconds(1500));
+  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(3000), recent));
+  // Silent (a partition, or dead): its plans cannot come, and nothing is stuck.
+  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(9000), recent));
+  EXPECT_EQ(watch.renewals(), 0);
 }
 
 /// Robot 2 as robot 1 sees it: heard, reported in `cell`, having seen robot 1's plan 1 executed

@@ -294,6 +294,23 @@ TEST_F(MultiProcess, RobotKilledBehindAPartitionIsPlacedWhereItsSideSawIt) {
   }
 }
 
+TEST_F(MultiProcess, ARobotWhoseLinkToAPeerSticksRenewsItsReadersAndEveryoneArrives) {
+  // The partition outlasts the participant lease, so the sides rediscover each other after it.
+  // Once in some 150 runs Fast DDS 2.9 then matched robot 8's state writer but delivered none
+  // of its reservations to robot 3 again; --stuck-link injects exactly that. Robot 3 sees robot
+  // 8 report plans that never come, renews its readers, and the fleet finishes (without the
+  // renewal, robots 2 and 8 stood head-on until the tick limit).
+  const auto r = run("random-30.yaml", 78,
+                     "--agents 10 --partition 1,2,3/4,5,6,7,8,9,10:3:15 --stuck-link 8:3:0");
+  const auto s = scenario("random-30.yaml", 10);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["arrived"], 10);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  std::ifstream in(r.log_dir / "robot-3.summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_GE(summary["subscriptions_renewed"].get<int>(), 1);
+}
+
 TEST_F(MultiProcess, LossyLinksStillDeliverEveryPlan) {
   // 20 % of every agent's RTPS messages are dropped below DDS reliability.
   const auto r = run("random-30.yaml", 70, "--agents 10 --loss 0.2");

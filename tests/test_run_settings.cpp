@@ -108,6 +108,7 @@ TEST(RunSettings, JsonRoundTripKeepsEveryField) {
   mrp::RunOverrides o;
   o.loss = 0.25;
   o.partitions = {"1,2/3:1:4"};
+  o.stuck_links = {"3:1:6"};
   o.coordinator = true;
   o.domain = 5;
   o.log_dir = "/tmp/x";
@@ -119,6 +120,26 @@ TEST(RunSettings, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(back.coordinator, s.coordinator);
   EXPECT_EQ(back.patience_ticks, 3);
   EXPECT_EQ(back.partitions[0].groups, s.partitions[0].groups);
+}
+
+TEST(RunSettings, AStuckLinkIsTheReceiversAndNamesTwoRobotsOfTheRun) {
+  mrp::RunOverrides o;
+  o.fleet = 2;
+  o.stuck_links = {"2:1:5"};
+  const auto s = mrp::resolveRunSettings(threeRobots(), o);
+  ASSERT_EQ(s.robots[0].stuck_links.size(), 1u);
+  EXPECT_EQ(s.robots[0].stuck_links[0], (mrp::RobotSettings::StuckLink{2, 5}));
+  EXPECT_TRUE(s.robots[1].stuck_links.empty());
+  // Robot 3 is not in a fleet of 2; a robot cannot stick to itself; the tick is required.
+  for (const std::string bad : {"3:1:5", "1:1:5", "1:2", "1:2:-1", "1:2:5x", "a:2:5"}) {
+    o.stuck_links = {bad};
+    try {
+      mrp::resolveRunSettings(threeRobots(), o);
+      ADD_FAILURE() << bad;
+    } catch (const mrp::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--stuck-link"), std::string::npos) << e.what();
+    }
+  }
 }
 
 /// The message of the InputError reading `json` throws ("" if none).

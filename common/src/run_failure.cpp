@@ -90,6 +90,8 @@ RobotWaits robotWaits(const nlohmann::json& summary) {
     w.waiting_for = names_robot
                         ? "robot " + std::to_string(f->value("robot", 0)) + " (" + reason + ")"
                         : "'" + reason + "'";
+    if (reason == "new plan not yet acknowledged" && f->value("robot", 0) != 0)
+      w.waiting_for += " by robot " + std::to_string(f->value("robot", 0));
     w.waiting_for += " for " + std::to_string(f->value("ticks", 0)) + " ticks";
   }
   return w;

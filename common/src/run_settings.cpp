@@ -1,6 +1,7 @@
 #include "mrp/run_settings.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <initializer_list>
 #include <limits>
@@ -98,9 +99,19 @@ class ObjectReader {
 constexpr std::int64_t kMaxInt = std::numeric_limits<int>::max();
 
 RobotSettings robotFromJson(const json& j, const std::string& where, const std::string& origin) {
-  const ObjectReader r(j, where, origin, {"id", "loss", "loss_seed", "join_late"});
-  return {static_cast<RobotId>(r.integer("id", 0, std::numeric_limits<RobotId>::max())),
-          r.probability("loss"), r.unsignedInteger("loss_seed"), r.boolean("join_late")};
+  const ObjectReader r(j, where, origin, {"id", "loss", "loss_seed", "join_late", "stuck_links"});
+  RobotSettings s{static_cast<RobotId>(r.integer("id", 0, std::numeric_limits<RobotId>::max())),
+                  r.probability("loss"),
+                  r.unsignedInteger("loss_seed"),
+                  r.boolean("join_late"),
+                  {}};
+  for (const json& link : r.array("stuck_links")) {
+    const ObjectReader l(link, where + " stuck link", origin, {"from", "tick"});
+    s.stuck_links.push_back(
+        {static_cast<RobotId>(l.integer("from", 0, std::numeric_limits<RobotId>::max())),
+         static_cast<int>(l.integer("tick", 0, kMaxInt))});
+  }
+  return s;
 }
 
 PartitionFault partitionFromJson(const json& j, const std::string& where,
@@ -138,6 +149,20 @@ const RobotSettings& RunSettings::robot(RobotId id) const {
   return *it;
 }
 
+std::pair<RobotId, RobotSettings::StuckLink> parseStuckLink(const std::string& text,
+                                                            const Scenario& scenario) {
+  unsigned from = 0;
+  unsigned to = 0;
+  int tick = 0;
+  char end = 0;
+  if (std::sscanf(text.c_str(), "%u:%u:%d%c", &from, &to, &tick, &end) != 3 || tick < 0 ||
+      from == to || scenario.indexOf(from) < 0 || scenario.indexOf(to) < 0) {
+    throw InputError("--stuck-link: expected FROM:TO:TICK with two robots of the run, got '" +
+                     text + "'");
+  }
+  return {static_cast<RobotId>(to), {static_cast<RobotId>(from), tick}};
+}
+
 RunSettings resolveRunSettings(const Scenario& full, const RunOverrides& overrides) {
   Scenario scenario = full;
   scenario.keepFirstRobots(overrides.fleet);
@@ -151,8 +176,13 @@ RunSettings resolveRunSettings(const Scenario& full, const RunOverrides& overrid
   const std::map<RobotId, double> loss = lossPlan(scenario, overrides.loss);
   for (const RobotSpec& r : scenario.robots) {
     // Each robot drops messages on its own seeded draw, so a run reproduces.
-    s.robots.push_back({r.id, loss.at(r.id), s.seed * 1000003ull + r.id, r.launch_tick > 0});
+    s.robots.push_back({r.id, loss.at(r.id), s.seed * 1000003ull + r.id, r.launch_tick > 0, {}});
     s.link_loss = std::max(s.link_loss, loss.at(r.id));
+  }
+  for (const std::string& text : overrides.stuck_links) {
+    const auto [to, link] = parseStuckLink(text, scenario);
+    for (RobotSettings& r : s.robots)
+      if (r.id == to) r.stuck_links.push_back(link);
   }
   s.partitions = scenario.faults.partitions;
   for (const std::string& text : overrides.partitions)
@@ -201,9 +231,16 @@ Run loadRun(const fs::path& run_file, const fs::path& scenario_file,
 
 json toJson(const RunSettings& s) {
   json robots = json::array();
-  for (const RobotSettings& r : s.robots)
-    robots.push_back(
-        {{"id", r.id}, {"loss", r.loss}, {"loss_seed", r.loss_seed}, {"join_late", r.join_late}});
+  for (const RobotSettings& r : s.robots) {
+    json stuck = json::array();
+    for (const RobotSettings::StuckLink& l : r.stuck_links)
+      stuck.push_back({{"from", l.from}, {"tick", l.tick}});
+    robots.push_back({{"id", r.id},
+                      {"loss", r.loss},
+                      {"loss_seed", r.loss_seed},
+                      {"join_late", r.join_late},
+                      {"stuck_links", stuck}});
+  }
   json partitions = json::array();
   for (const PartitionFault& p : s.partitions)
     partitions.push_back(
@@ -251,6 +288,11 @@ RunSettings runSettingsFromJson(const json& j, const std::string& origin) {
     if (s.robots.back().loss > s.link_loss) r.fail("'link_loss' is below a robot's loss");
   }
   if (s.robots.empty()) r.fail("'robots' is empty");
+  for (const RobotSettings& robot : s.robots) {
+    for (const RobotSettings::StuckLink& l : robot.stuck_links)
+      if (!ids.count(l.from) || l.from == robot.id)
+        r.fail("a stuck link names robot " + std::to_string(l.from) + ", not another robot");
+  }
   for (const PartitionFault& p : s.partitions) {
     for (const auto& group : p.groups) {
       for (const RobotId id : group)

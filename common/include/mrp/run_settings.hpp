@@ -22,6 +22,14 @@ struct RobotSettings {
   std::uint64_t loss_seed = 1;
   /// Started after the others (the scenario's launch_tick > 0): it enters the map when safe.
   bool join_late = false;
+  /// Fault injection (docs/reliability.md, "Stuck links"): from tick `tick` on, this robot's
+  /// reservation reader hands it nothing from robot `from` until it renews its subscriptions.
+  struct StuckLink {
+    RobotId from = 0;
+    int tick = 0;
+    bool operator==(const StuckLink&) const = default;
+  };
+  std::vector<StuckLink> stuck_links;
   bool operator==(const RobotSettings&) const = default;
 };
 
@@ -65,12 +73,18 @@ struct RunOverrides {
   std::optional<double> loss;  // for every robot, instead of the scenario's faults.loss
   /// "GROUP/GROUP[/...]:FROM:TO" (mrp::parsePartition), added to the scenario's.
   std::vector<std::string> partitions;
+  /// "FROM:TO:TICK" (mrp::parseStuckLink): robot TO's link from robot FROM sticks at TICK.
+  std::vector<std::string> stuck_links;
   bool coordinator = false;  // also when the scenario's coordinator.enabled
   int coordinator_stall_ms = 0;
   int domain = 0;
   std::filesystem::path log_dir;
   int max_ticks = 0;  // 0: the scenario's max_ticks
 };
+
+/// "FROM:TO:TICK", robots of `scenario`; throws InputError naming --stuck-link.
+std::pair<RobotId, RobotSettings::StuckLink> parseStuckLink(const std::string& text,
+                                                            const Scenario& scenario);
 
 /// The settings of a run of `scenario` (as loaded, all its robots) with `overrides`. Loss per
 /// robot: the scenario's faults.loss entries (the last one naming a robot wins; one without

@@ -31,6 +31,12 @@ PriorityKey priorityOf(const Scenario& scenario, const Agent& self, const Distan
           self.id};
 }
 
+Duration deliveryPatience(const AgentOptions& options, const Scenario& scenario) {
+  // DDS repairs a lost sample within a heartbeat or two (one tick); two leases cover heavy loss.
+  return std::max<Duration>(2 * options.liveliness_lease,
+                            10 * std::chrono::milliseconds(scenario.step_ms));
+}
+
 }  // namespace
 
 AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions options, Time now)
@@ -53,6 +59,7 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
       }())),
       peers_(self, fleet_, priority_),
       detector_(self, fleet_.quorum(), options.liveliness_lease),
+      delivery_(deliveryPatience(options, scenario)),
       created_at_(now),
       repair_(self, repairTimeouts()) {
   limits_ = {&grid_, &fleet_, std::max(10000, 4 * grid_.size()), 1000};
@@ -267,11 +274,23 @@ void AgentCore::detectSilentPeers(Time now) {
   }
 }
 
+void AgentCore::watchDelivery(Time now) {
+  // Once a tick is often enough for a remedy that waits seconds.
+  const Duration step = std::chrono::milliseconds(scenario_.step_ms);
+  if (now - delivery_checked_at_ < step) return;
+  delivery_checked_at_ = now;
+  if (!delivery_.renewDue(peers_, now, detector_.silenceLease(started(now)))) return;
+  ++stats_.subscriptions_renewed;
+  outbox_.event("a live robot's plans stopped reaching us: renewing our subscriptions");
+  outbox_.renewSubscriptions();
+}
+
 Time AgentCore::step(Time now) {
   const int tick = tickAt(now);
   if (options_.max_ticks > 0 && tick > options_.max_ticks) finished_ = true;
   if (finished_) return now;
   detectSilentPeers(now);
+  watchDelivery(now);
   if (tick >= 0 && tick > last_tick_done_) {
     if (!executeTick(tick, now)) return clock_->within(tick, 0.6);
     detectSilentPeers(now);
@@ -501,6 +520,7 @@ nlohmann::json AgentCore::summary() const {
       {"deaths_awaiting_reports", detector_.deathsAwaitingReports()},
       {"repairs_led", stats_.repairs_led},
       {"repairs_adopted", stats_.repairs_adopted},
+      {"subscriptions_renewed", stats_.subscriptions_renewed},
       {"waiting_for", waiting_.reason == WaitReason::None
                           ? nlohmann::json(nullptr)
                           : nlohmann::json{{"robot", waiting_.robot},

@@ -71,6 +71,7 @@ void AgentCore::noteWait(int tick, const std::optional<MoveBlock>& block, bool m
     w = {block->peer, nextCell(), block->kind, 0};
   } else if (plans_.pending()) {
     w.reason = WaitReason::Acknowledging;
+    w.robot = plans_.firstUnacknowledging(peers_, self_.id);
   } else if (!plans_.hasPlan() && tick >= 0) {
     w.reason = WaitReason::NoPlan;
   }

@@ -23,6 +23,7 @@
 
 #include "mrp/agent/behaviour.hpp"
 #include "mrp/agent/coordinator_client.hpp"
+#include "mrp/agent/delivery_watch.hpp"
 #include "mrp/agent/execution_gate.hpp"
 #include "mrp/agent/failure_detector.hpp"
 #include "mrp/agent/joint_repair.hpp"
@@ -74,6 +75,8 @@ struct AgentStats {
   /// Joint repairs of deadlocks we led, and repaired paths we adopted.
   int repairs_led = 0;
   int repairs_adopted = 0;
+  /// Times we renewed our subscriptions because a live peer's plans stopped reaching us.
+  int subscriptions_renewed = 0;
   /// Deaths we declared: (robot, tick).
   std::vector<std::pair<RobotId, int>> dead_detected;
 };
@@ -132,6 +135,7 @@ class AgentCore {
   int tickAt(Time now) const { return clock_ ? clock_->tickAt(now) : -1; }
   bool started(Time now) const { return tickAt(now) >= 0; }
   void detectSilentPeers(Time now);
+  void watchDelivery(Time now);
   /// One pass of the tick in progress: true once the tick is finished.
   bool executeTick(int tick, Time now);
   void finishTick(int tick, const std::optional<MoveBlock>& block, Time now);
@@ -219,6 +223,8 @@ class AgentCore {
   std::optional<TickClock> clock_;
   PeerTable peers_;
   FailureDetector detector_;
+  DeliveryWatch delivery_;
+  Time delivery_checked_at_{};
   PlanSwitch plans_;
   Progress progress_;
   CoordinatorClient coordinator_;

@@ -35,7 +35,11 @@ struct LogNote {
   bool detail = false;
 };
 
-using Output = std::variant<Message, ExecutedTick, TaskEvent, LogNote>;
+/// Our links to some peer are stuck (mrp/agent/delivery_watch.hpp): recreate every reader but
+/// the state's, so that the transport matches them afresh.
+struct RenewSubscriptions {};
+
+using Output = std::variant<Message, ExecutedTick, TaskEvent, LogNote, RenewSubscriptions>;
 
 class Outbox {
  public:
@@ -48,6 +52,7 @@ class Outbox {
   void event(std::string text, bool detail = false) {
     items_.emplace_back(LogNote{LogNote::Log::Event, std::move(text), detail});
   }
+  void renewSubscriptions() { items_.emplace_back(RenewSubscriptions{}); }
   bool empty() const { return items_.empty(); }
   /// Everything since the last take, in order.
   std::vector<Output> take() { return std::exchange(items_, {}); }

@@ -44,6 +44,8 @@ class PlanSwitch {
 
   /// True if every live peer we have heard reports holding `version` of our plans.
   bool acknowledgedByAll(const PeerTable& peers, RobotId self, std::uint32_t version) const;
+  /// The smallest live peer id that does not acknowledge our pending plan yet (0: none).
+  RobotId firstUnacknowledging(const PeerTable& peers, RobotId self) const;
   /// Executes the pending plan once acknowledged by all; true if it switched.
   bool switchIfAcknowledged(const PeerTable& peers, RobotId self);
 
