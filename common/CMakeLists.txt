@@ -40,6 +40,9 @@ add_library(mrp_common
   src/lacam.cpp
   src/rotation.cpp
   src/central_planner.cpp
+  src/team/formation.cpp
+  src/team/local_rule.cpp
+  src/team/succession.cpp
   src/agent/peer_updates.cpp
   src/agent/sample_checks.cpp
   src/agent/leases.cpp
@@ -81,5 +84,5 @@ add_library(mrp_common
 add_library(mrp::common ALIAS mrp_common)
 target_include_directories(mrp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mrp_common
-  PUBLIC nlohmann_json::nlohmann_json spdlog::spdlog
+  PUBLIC nlohmann_json::nlohmann_json spdlog::spdlog Eigen3::Eigen
   PRIVATE yaml-cpp mrp_warnings)

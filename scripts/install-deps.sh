@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ ninja-build
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
-  libyaml-cpp-dev libspdlog-dev libgtest-dev
+  libyaml-cpp-dev libspdlog-dev libgtest-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev
   docker-compose librsvg2-bin python3
 )
