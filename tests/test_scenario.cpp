@@ -734,5 +734,77 @@ TEST_F(ScenarioTest, AnExplorationRunHasASensorRangeAndRobotsGoBackToTheirStarts
       {"'explore' or 'tasks'"}));
 }
 
+namespace team_scenarios {
+
+// 9 x 5, open: a leader and three members.
+const std::string kOpen =
+    "map:\n  rows: [\".........\", \".........\", \".........\", \".........\", "
+    "\".........\"]\n"
+    "robots:\n"
+    "  - {id: 1, start: [1, 2], goal: [7, 2]}\n"
+    "  - {id: 2, start: [0, 1]}\n"
+    "  - {id: 3, start: [0, 3]}\n"
+    "  - {id: 4, start: [0, 2], goal: [2, 4]}\n";
+
+TEST(TeamScenario, MembersWithoutGoalsEndInTheirSlotsAroundTheLeadersGoal) {
+  const Scenario s = parseScenario(
+      kOpen + "teams:\n  - {leader: 1, members: [2, 3, 4], route: [[4, 2]], sensor_range: 3}\n",
+      "t.yaml");
+  ASSERT_EQ(s.teams.size(), 1u);
+  const TeamSpec& t = s.teams[0];
+  EXPECT_EQ(t.leader, 1u);
+  EXPECT_EQ(t.members, (std::vector<RobotId>{2, 3, 4}));
+  EXPECT_EQ(t.formation, "wedge");
+  EXPECT_EQ(t.offsets, (std::vector<std::pair<int, int>>{{-1, 1}, {-1, -1}, {-2, 2}}));
+  EXPECT_EQ(t.sensor_range, 3);
+  EXPECT_FALSE(t.follow_neighbours);
+  // Arriving eastwards at (7, 2): one back and to the left (north) is (6, 1), to the right
+  // (6, 3). Robot 4 keeps the goal it was given.
+  EXPECT_EQ(s.robots[1].goal, (Point{6, 1}));
+  EXPECT_EQ(s.robots[2].goal, (Point{6, 3}));
+  EXPECT_EQ(s.robots[3].goal, (Point{2, 4}));
+  EXPECT_EQ(s.teamOf(3), &s.teams[0]);
+  EXPECT_EQ(s.teamOf(9), nullptr);
+}
+
+TEST(TeamScenario, CustomSlotsAndFollowingNeighbours) {
+  const Scenario s = parseScenario(kOpen +
+                                       "teams:\n  - leader: 1\n    members: [2, 3]\n"
+                                       "    follow: neighbours\n    spacing: 2\n"
+                                       "    formation: [[-2, 0], [-4, 0]]\n",
+                                   "t.yaml");
+  EXPECT_TRUE(s.teams[0].follow_neighbours);
+  EXPECT_EQ(s.teams[0].formation, "custom");
+  EXPECT_EQ(s.robots[1].goal, (Point{5, 2}));
+  EXPECT_EQ(s.robots[2].goal, (Point{3, 2}));
+}
+
+TEST(TeamScenario, BadTeamsAreOneLineErrors) {
+  const auto bad = [&](const std::string& teams, std::initializer_list<std::string> parts) {
+    return failsWith([&] { parseScenario(kOpen + "teams:\n" + teams, "t.yaml"); }, parts);
+  };
+  EXPECT_TRUE(bad("  - {leader: 9}\n", {"t.yaml:9", "no robot 9"}));
+  EXPECT_TRUE(bad("  - {leader: 1, members: [2, 2]}\n", {"robot 2 is in two teams"}));
+  EXPECT_TRUE(bad("  - {leader: 1, members: [1]}\n", {"robot 1 is in two teams"}));
+  EXPECT_TRUE(bad("  - {leader: 2, members: [3]}\n", {"the leader, robot 2, needs a goal"}));
+  EXPECT_TRUE(bad("  - {leader: 1, sensor_range: 1}\n", {"sensor_range", "[2, 64]"}));
+  EXPECT_TRUE(
+      bad("  - {leader: 1, members: [2], formation: diamond}\n", {"unknown formation 'diamond'"}));
+  EXPECT_TRUE(bad("  - {leader: 1, members: [2, 3], formation: [[-1, 0]]}\n",
+                  {"gives 1 slots for 2 members"}));
+  EXPECT_TRUE(bad("  - {leader: 1, members: [2], formation: [[0, 0]]}\n", {"leader's own cell"}));
+  EXPECT_TRUE(bad("  - {leader: 1, follow: boids}\n", {"'leader' or 'neighbours'"}));
+  EXPECT_TRUE(bad("  - {leader: 1, route: [[20, 1]]}\n", {"outside the 9x5 map"}));
+  EXPECT_TRUE(bad("  - {leader: 1, colour: red}\n", {"unknown key 'teams[0].colour'"}));
+  EXPECT_TRUE(failsWith(
+      [&] {
+        parseScenario(kOpen + "teams:\n  - {leader: 1}\ntasks:\n  - {id: 1, goal: [3, 3]}\n",
+                      "t.yaml");
+      },
+      {"teams do not mix with 'tasks'"}));
+}
+
+}  // namespace team_scenarios
+
 }  // namespace
 }  // namespace mrp

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -20,198 +21,13 @@
 
 #include "mrp/input_error.hpp"
 #include "mrp/movingai.hpp"
+#include "scenario_reader.hpp"
+#include "scenario_teams.hpp"
 
 namespace mrp {
 namespace {
 
-constexpr long long kIntMax = std::numeric_limits<int>::max();
-constexpr long long kRobotIdMax = std::numeric_limits<RobotId>::max();
-constexpr long long kMaxScenAgents = 1'000'000;
-// Same bound as for .map files: planners keep per-cell arrays per robot.
-constexpr long long kMaxCells = 1LL << 26;
-
-std::string cellText(Point p) {
-  return "[" + std::to_string(p.x) + ", " + std::to_string(p.y) + "]";
-}
-
-// A value in the document, with its 1-based line (0 if unknown) and its key path for messages,
-// e.g. "robots[2].start".
-struct Value {
-  YAML::Node node;
-  int line = 0;
-  std::string path;
-};
-
-int lineOf(const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  return mark.is_null() ? 0 : mark.line + 1;
-}
-
-std::string indexed(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
-
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  std::string where(int line) const {
-    return line > 0 ? file_ + ":" + std::to_string(line) + ": " : file_ + ": ";
-  }
-  [[noreturn]] void fail(int line, const std::string& message) const {
-    throw InputError(where(line) + message);
-  }
-  [[noreturn]] void fail(const Value& v, const std::string& message) const {
-    fail(v.line, v.path + ": " + message);
-  }
-
-  /// The entries of a mapping by key; an unknown or repeated key is an error at that key's line.
-  std::map<std::string, Value> fields(const Value& v,
-                                      std::initializer_list<std::string_view> allowed) const {
-    if (!v.node.IsMap()) fail(v, "expected a mapping with keys " + join(allowed));
-    std::map<std::string, Value> out;
-    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
-      const int key_line = lineOf(it->first);
-      if (!it->first.IsScalar()) fail(key_line, v.path + ": keys must be plain words");
-      const std::string key = it->first.Scalar();
-      const std::string path = v.path.empty() ? key : v.path + "." + key;
-      bool known = false;
-      for (std::string_view a : allowed)
-        known = known || a == key;
-      if (!known) {
-        fail(key_line, "unknown key '" + path + "' (expected one of " + join(allowed) + ")");
-      }
-      // yaml-cpp keeps both entries of a repeated key; the user meant only one of them.
-      if (out.count(key) != 0) {
-        fail(key_line, "key '" + path + "' given twice (first at line " +
-                           std::to_string(out[key].line) + ")");
-      }
-      // A null value's mark points at the next token; the key's line is the useful one.
-      const int value_line = it->second.IsNull() ? key_line : lineOf(it->second);
-      out[key] = Value{it->second, value_line, path};
-    }
-    return out;
-  }
-
-  /// The items of a sequence; a null value (key with nothing after it) is an empty list.
-  std::vector<Value> list(const Value& v) const {
-    std::vector<Value> items;
-    if (v.node.IsNull()) return items;
-    if (!v.node.IsSequence()) fail(v, "expected a list");
-    for (std::size_t i = 0; i < v.node.size(); ++i) {
-      const YAML::Node item = v.node[i];
-      items.push_back(Value{item, item.IsNull() ? v.line : lineOf(item), indexed(v.path, i)});
-    }
-    return items;
-  }
-
-  long long integer(const Value& v, long long min, long long max) const {
-    const std::string text = plainScalar(v, "an integer");
-    long long value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec == std::errc::result_out_of_range) fail(v, "integer " + text + " is out of range");
-    if (ec != std::errc() || end != text.data() + text.size()) {
-      fail(v, "expected an integer, found '" + text + "'");
-    }
-    if (value < min || value > max) {
-      const std::string range =
-          min == 1 && max == kIntMax ? "a positive integer"
-          : min == 0 && max == kIntMax
-              ? "a non-negative integer"
-              : "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
-      fail(v, "must be " + range + ", found " + text);
-    }
-    return value;
-  }
-
-  std::uint64_t unsignedInteger(const Value& v) const {
-    const std::string text = plainScalar(v, "a non-negative integer");
-    std::uint64_t value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size()) {
-      fail(v, "expected a non-negative integer, found '" + text + "'");
-    }
-    return value;
-  }
-
-  double number(const Value& v) const {
-    const std::string text = plainScalar(v, "a number");
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-      fail(v, "expected a number, found '" + text + "'");
-    }
-    return value;
-  }
-
-  bool boolean(const Value& v) const {
-    const std::string text = plainScalar(v, "true or false");
-    if (text == "true" || text == "True" || text == "TRUE") return true;
-    if (text == "false" || text == "False" || text == "FALSE") return false;
-    fail(v, "expected true or false, found '" + text + "'");
-  }
-
-  std::string string(const Value& v) const {
-    if (!v.node.IsScalar()) fail(v, "expected a string");
-    return v.node.Scalar();
-  }
-
-  /// A cell written [x, y]: x is the column, y the row.
-  Point point(const Value& v) const {
-    if (!v.node.IsSequence() || v.node.size() != 2) fail(v, "expected a cell [x, y]");
-    const auto items = list(v);
-    return {static_cast<int>(integer(items[0], 0, kIntMax)),
-            static_cast<int>(integer(items[1], 0, kIntMax))};
-  }
-
-  /// A point that lies on a free cell of the grid.
-  Point freeCell(const Value& v, const Grid& grid) const {
-    const Point p = point(v);
-    if (!grid.inBounds(p)) {
-      fail(v, cellText(p) + " is outside the " + std::to_string(grid.width()) + "x" +
-                  std::to_string(grid.height()) + " map");
-    }
-    if (!grid.passable(p)) fail(v, cellText(p) + " is on an obstacle");
-    return p;
-  }
-
-  /// The value of a key that must be present in `entries`, parsed from the mapping `parent`.
-  const Value& required(const std::map<std::string, Value>& entries, const Value& parent,
-                        const std::string& key) const {
-    const auto it = entries.find(key);
-    if (it == entries.end()) {
-      fail(parent.line,
-           (parent.path.empty() ? "" : parent.path + ": ") + "missing key '" + key + "'");
-    }
-    return it->second;
-  }
-
- private:
-  // Numbers, booleans: quoted scalars are strings in YAML, so "200" is a type error too.
-  std::string plainScalar(const Value& v, const std::string& expected) const {
-    if (!v.node.IsScalar()) fail(v, "expected " + expected);
-    if (v.node.Tag() == "!") {
-      fail(v, "expected " + expected + ", found the string \"" + v.node.Scalar() + "\"");
-    }
-    return v.node.Scalar();
-  }
-
-  static std::string join(std::initializer_list<std::string_view> names) {
-    std::string out;
-    for (std::string_view n : names) {
-      if (!out.empty()) out += ", ";
-      out += n;
-    }
-    return out;
-  }
-
-  std::string file_;
-};
-
-const Value* find(const std::map<std::string, Value>& entries, const std::string& key) {
-  const auto it = entries.find(key);
-  return it == entries.end() ? nullptr : &it->second;
-}
+using namespace scenario_yaml;  // the reader's vocabulary (scenario_reader.hpp)
 
 std::filesystem::path resolve(const std::filesystem::path& origin, const std::string& relative) {
   const std::filesystem::path p(relative);
@@ -290,6 +106,7 @@ Grid readMap(const Reader& r, const Value& map_value, const std::filesystem::pat
 struct RobotOrigin {
   std::string start;
   std::string goal;
+  bool goal_given = true;
 };
 
 /// `goal_optional` (tasks or exploration): a robot may leave out its goal; it then parks at its
@@ -319,9 +136,10 @@ void readRobots(const Reader& r, const Value& robots_value, const Grid& grid, bo
     }
     robots.push_back(robot);
     const std::string start_origin = r.where(start_value.line) + start_value.path;
-    origins.push_back({start_origin, goal_value != nullptr
-                                         ? r.where(goal_value->line) + goal_value->path
-                                         : start_origin + " (no goal: it parks at its start)"});
+    origins.push_back({start_origin,
+                       goal_value != nullptr ? r.where(goal_value->line) + goal_value->path
+                                             : start_origin + " (no goal: it parks at its start)",
+                       goal_value != nullptr});
   }
 }
 
@@ -595,7 +413,7 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   if (!root.IsMap()) r.fail(top.line, "expected a mapping of scenario keys at the top level");
   const auto entries =
       r.fields(top, {"name", "map", "robots", "scen", "step_ms", "seed", "max_ticks", "planner",
-                     "tasks", "faults", "coordinator", "explore"});
+                     "tasks", "faults", "coordinator", "explore", "teams"});
 
   Scenario s;
   s.file = origin;
@@ -615,11 +433,26 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   if (robots == nullptr && scen == nullptr) r.fail(0, "missing key 'robots' (or 'scen')");
   std::vector<RobotOrigin> robot_origins;
   if (robots != nullptr) {
-    const bool goal_optional =
-        find(entries, "tasks") != nullptr || find(entries, "explore") != nullptr;
+    const bool goal_optional = find(entries, "tasks") != nullptr ||
+                               find(entries, "explore") != nullptr ||
+                               find(entries, "teams") != nullptr;
     readRobots(r, *robots, s.grid, goal_optional, s.robots, robot_origins);
   } else {
     readScen(r, *scen, origin, s.grid, s.robots, robot_origins);
+  }
+  if (const Value* v = find(entries, "teams")) {
+    for (const char* other : {"tasks", "explore", "coordinator"})
+      if (find(entries, other) != nullptr)
+        r.fail(*v, std::string("teams do not mix with '") + other + "'");
+    std::vector<bool> has_goal;
+    for (const RobotOrigin& o : robot_origins)
+      has_goal.push_back(o.goal_given);
+    s.teams = readTeams(r, *v, s.grid, s.robots, has_goal);
+    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+      if (!has_goal[i] && s.teamOf(s.robots[i].id) != nullptr)
+        robot_origins[i].goal =
+            robot_origins[i].start + " (no goal: its slot at its leader's goal)";
+    }
   }
   const std::vector<int> component = components(s.grid);
   checkRobots(s.robots, robot_origins, s.grid, component);
@@ -658,6 +491,13 @@ Instance Scenario::instance() const {
     result.agents.push_back({robot.id, grid.cellOf(robot.start), grid.cellOf(robot.goal)});
   }
   return result;
+}
+
+const TeamSpec* Scenario::teamOf(RobotId id) const {
+  for (const TeamSpec& t : teams)
+    if (t.leader == id || std::find(t.members.begin(), t.members.end(), id) != t.members.end())
+      return &t;
+  return nullptr;
 }
 
 int Scenario::indexOf(RobotId id) const {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mrp/grid.hpp"
@@ -81,6 +82,24 @@ struct ExploreSpec {
   bool distributed = true;
 };
 
+/// A team that follows a leader without communication (docs/teams.md): only the leader plans;
+/// the members keep formation slots (follow_leader) or keep close to the members they see
+/// (follow_neighbours), and every robot moves by the local rule on what its sensor sees.
+struct TeamSpec {
+  RobotId leader = 0;
+  /// In slot order: the line of succession after the leader.
+  std::vector<RobotId> members;
+  /// The leader's waypoints before its goal.
+  std::vector<Point> route;
+  bool follow_neighbours = false;
+  std::string formation = "wedge";  // a preset's name, or "custom"
+  /// Each member's slot: (cells forward, cells to the left) of the leader, turned with its
+  /// heading.
+  std::vector<std::pair<int, int>> offsets;
+  int spacing = 1;
+  int sensor_range = 4;  // cells, line of sight; at least 2 (the local rule needs it)
+};
+
 struct PlannerSpec {
   PriorityOrder order = PriorityOrder::ById;
   bool avoid_lower_priority_starts = false;  // RPP
@@ -100,6 +119,10 @@ struct Scenario {
   FaultSpec faults;
   CoordinatorSpec coordinator;
   ExploreSpec explore;
+  /// With teams, every robot moves by perception alone (a robot in no team leads itself).
+  std::vector<TeamSpec> teams;
+  /// The team of robot `id` (nullptr: none).
+  const TeamSpec* teamOf(RobotId id) const;
 
   Instance instance() const;
   /// Keeps only the first n robots (n = 0 keeps all).
