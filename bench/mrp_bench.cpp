@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "explore_command.hpp"
+#include "teams_command.hpp"
 #include "mrp/auction.hpp"
 #include "mrp/cbs.hpp"
 #include "mrp/guarded_main.hpp"
@@ -618,8 +619,11 @@ int run(int argc, char** argv) {
   auto* validate = addValidateCommand(app, validate_args);
   mrp::bench::ExploreArgs explore_args;
   auto* explore = mrp::bench::addExploreCommand(app, explore_args);
+  mrp::bench::TeamsArgs teams_args;
+  auto* teams = mrp::bench::addTeamsCommand(app, teams_args);
   if (const auto code = mrp::parseCommandLine(app, argc, argv)) return *code;
   if (*explore) return mrp::bench::runExplore(explore_args);
+  if (*teams) return mrp::bench::runTeams(teams_args);
   if (*mapf) {
     return runMapf(map_file, scen_file, agents, solver, order, rpp, restarts, time_limit_s,
                    paths_out);

@@ -43,6 +43,9 @@ add_library(mrp_common
   src/central_planner.cpp
   src/team/formation.cpp
   src/team/local_rule.cpp
+  src/team/member.cpp
+  src/team/team_sim.cpp
+  src/team/world_model.cpp
   src/team/succession.cpp
   src/agent/peer_updates.cpp
   src/agent/sample_checks.cpp

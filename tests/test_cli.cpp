@@ -282,6 +282,27 @@ TEST_F(Cli, BenchExploresAScenariosTeamAndRejectsOtherScenariosInOneLine) {
   }
 }
 
+TEST_F(Cli, BenchRunsATeamScenarioAndRunnersRejectItInOneLine) {
+  write("t.yaml",
+        "name: t\nmap:\n  rows: [\"........\", \"........\", \"........\"]\n"
+        "robots:\n  - {id: 1, start: [1, 1], goal: [6, 1]}\n  - {id: 2, start: [0, 0]}\n"
+        "teams:\n  - {leader: 1, members: [2], sensor_range: 2}\n");
+  auto r = run("cd " + dir_.string() + " && " + MRP_BENCH_EXE + " teams --scenario t.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["collisions"], 0);
+  EXPECT_EQ(j["arrived"], 2);
+  EXPECT_GT(j["arrival_tick"].get<int>(), 0);
+  for (const std::string& args :
+       {std::string(MRP_BENCH_EXE) + " teams --scenario t.yaml --kill 7:3",
+        std::string(MRP_BENCH_EXE) + " teams --scenario t.yaml --kill 1",
+        std::string(MRP_RUN_EXE) + " t.yaml", std::string(MRP_SIM_EXE) + " t.yaml"}) {
+    r = run("cd " + dir_.string() + " && " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << args << r.err;
+  }
+}
+
 TEST_F(Cli, AgentAndCoordinatorRejectABadRunFileInOneLine) {
   const fs::path bad = write("run.json", "{\"step_ms\": 200}");
   for (const std::string exe : {MRP_AGENT_EXE " --robot 1 --run ", MRP_COORDINATOR_EXE " --run "}) {

@@ -197,6 +197,12 @@ RunSettings resolveRunSettings(const Scenario& full, const RunOverrides& overrid
 }
 
 void applyRunSettings(const RunSettings& settings, Scenario& scenario) {
+  // Team robots move by perception alone, which only the one-process simulation plays so far:
+  // run as processes, they would silently be ordinary robots.
+  if (!scenario.teams.empty())
+    throw InputError(settings.scenario_file.string() +
+                     ": teams run in one process only so far (mrp-bench teams --scenario " +
+                     settings.scenario_file.string() + "; docs/teams.md)");
   const bool first_robots =
       settings.robots.size() <= scenario.robots.size() &&
       std::equal(settings.robots.begin(), settings.robots.end(), scenario.robots.begin(),

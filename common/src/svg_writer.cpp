@@ -112,7 +112,8 @@ std::string renderSvg(const Instance& instance, const std::vector<Path>& paths,
   const double r = cell * 0.35;
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     const Agent& agent = instance.agents[i];
-    const std::string col = colour(i);
+    const std::string col = colour(i < options.colour_group.size() ? options.colour_group[i] : i);
+    const bool ring = i < options.ringed.size() && options.ringed[i];
     const Path empty;
     const Path& path = i < paths.size() ? paths[i] : empty;
     svg << "<g><title>robot " << agent.id << "</title>\n";
@@ -131,7 +132,9 @@ std::string renderSvg(const Instance& instance, const std::vector<Path>& paths,
     }
     const Cell first = path.empty() ? agent.start : path.front();
     svg << "<circle cx=\"" << cx(first) << "\" cy=\"" << cy(first) << "\" r=\"" << r << "\" fill=\""
-        << col << "\">";
+        << col << '"';
+    if (ring) svg << " stroke=\"#111\" stroke-width=\"" << std::max(1.0, cell * 0.12) << '"';
+    svg << '>';
     if (options.animate && path.size() > 1) {
       // One keyframe per tick, holding at the end: robots stay at their last cell.
       for (const char* attr : {"cx", "cy"}) {

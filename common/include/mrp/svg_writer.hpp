@@ -19,6 +19,11 @@ struct SvgOptions {
   /// Exploration's fog of war: per cell the tick the fleet first knew it (-1: never). Fogged
   /// cells clear at that tick (animated), and stay fogged if never known. Empty: no fog.
   std::vector<int> revealed_at;
+  /// Per robot (index into the instance's agents): its colour's group, so that a team shares
+  /// one colour. Empty: a colour per robot.
+  std::vector<std::size_t> colour_group;
+  /// Per robot: drawn with a dark ring (a team's leader). Empty: none.
+  std::vector<bool> ringed;
 };
 
 /// paths[i] belongs to instance.agents[i]; an empty path draws only the start and goal.

@@ -1,0 +1,130 @@
+#include "teams_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "mrp/input_error.hpp"
+#include "mrp/scenario.hpp"
+#include "mrp/svg_writer.hpp"
+#include "mrp/team/team_sim.hpp"
+
+namespace mrp::bench {
+
+CLI::App* addTeamsCommand(CLI::App& app, TeamsArgs& a) {
+  auto* cmd = app.add_subcommand(
+      "teams", "Teams following their leaders without communication, in one process");
+  cmd->add_option("--scenario", a.scenario, "Scenario with a teams section")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--kill", a.kills, "Robot ID dies when tick TICK starts (ID:TICK, repeatable)");
+  cmd->add_flag("--kill-leaders-halfway", a.kill_leaders_halfway,
+                "Every team's leader dies halfway through its arrival time alone");
+  cmd->add_option("--perception-loss", a.perception_loss,
+                  "Each perception sample is lost with this probability (the robot stays)")
+      ->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--seed", a.seed, "Seed of the perception loss")->capture_default_str();
+  cmd->add_option("--svg", a.svg, "Write an animated SVG of the executed paths here");
+  cmd->add_option("--paths", a.paths, "Write the executed paths here (JSON: robot id -> cells)");
+  return cmd;
+}
+
+namespace {
+
+void writePictures(const Scenario& s, const team::TeamSimResult& r, const TeamsArgs& a) {
+  if (!a.paths.empty()) {
+    nlohmann::json paths = nlohmann::json::object();
+    for (std::size_t i = 0; i < r.robots.size(); ++i)
+      paths[std::to_string(r.robots[i])] = r.paths[i];
+    std::ofstream(a.paths) << paths.dump() << "\n";
+  }
+  if (a.svg.empty()) return;
+  Instance instance{s.grid, {}};
+  for (std::size_t i = 0; i < r.robots.size(); ++i) {
+    const RobotSpec& robot = s.robots[static_cast<std::size_t>(s.indexOf(r.robots[i]))];
+    instance.agents.push_back({robot.id, s.grid.cellOf(robot.start), s.grid.cellOf(robot.goal)});
+  }
+  SvgOptions options;
+  options.title =
+      s.name + ": teams without communication (leaders ringed, squares: where each ends)";
+  for (const RobotId id : r.robots) {
+    const TeamSpec* team = s.teamOf(id);
+    const auto t = team == nullptr ? s.teams.size() + static_cast<std::size_t>(s.indexOf(id))
+                                   : static_cast<std::size_t>(team - s.teams.data());
+    options.colour_group.push_back(t);
+    options.ringed.push_back(team == nullptr || team->leader == id);
+  }
+  std::ofstream(a.svg) << renderSvg(instance, r.paths, options);
+}
+
+}  // namespace
+
+int runTeams(const TeamsArgs& a) {
+  const Scenario s = loadScenario(a.scenario);
+  if (s.teams.empty()) throw InputError(a.scenario + ": no teams section");
+  team::TeamSimOptions options;
+  options.perception_loss = a.perception_loss;
+  options.seed = a.seed;
+  for (const std::string& k : a.kills) {
+    unsigned id = 0;
+    int tick = 0;
+    char end = 0;
+    if (std::sscanf(k.c_str(), "%u:%d%c", &id, &tick, &end) != 2 || tick < 1 || s.indexOf(id) < 0)
+      throw InputError("--kill: expected ROBOT_ID:TICK with a robot of the scenario, got '" + k +
+                       "'");
+    options.kills[id] = tick;
+  }
+  // Each leader alone: the reference for the team's arrival, and the halfway of its kill.
+  std::vector<int> alone;
+  for (const TeamSpec& t : s.teams) {
+    team::TeamSimOptions solo;
+    solo.only = {t.leader};
+    alone.push_back(team::simulateTeams(s, solo).teams[alone.size()].arrival_tick);
+    if (a.kill_leaders_halfway) options.kills[t.leader] = std::max(1, alone.back() / 2);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const team::TeamSimResult r = team::simulateTeams(s, options);
+  const double runtime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  bool ok = r.collisions == 0 && r.errors.empty();
+  for (std::size_t t = 0; t < s.teams.size(); ++t) {
+    const team::TeamFigures& f = r.teams[t];
+    ok = ok && f.arrived + f.cut_off == f.alive;
+    const auto killed = options.kills.find(f.leader);
+    nlohmann::json line{
+        {"scenario", s.name},
+        {"team", t + 1},
+        {"leader", f.leader},
+        {"members", f.members},
+        {"follow", s.teams[t].follow_neighbours ? "neighbours" : "leader"},
+        {"formation", s.teams[t].formation},
+        {"arrival_tick", f.arrival_tick},
+        {"leader_alone_tick", alone[t]},
+        {"arrival_ratio", alone[t] > 0 && f.arrival_tick >= 0
+                              ? nlohmann::json(static_cast<double>(f.arrival_tick) / alone[t])
+                              : nlohmann::json(nullptr)},
+        {"arrived", f.arrived},
+        {"alive", f.alive},
+        {"cut_off", f.cut_off},
+        {"final_leader", f.final_leader},
+        {"leader_killed_at",
+         killed == options.kills.end() ? nlohmann::json(nullptr) : nlohmann::json(killed->second)},
+        {"slot_error_mean", f.slot_error_mean},
+        {"slot_error_max", f.slot_error_max},
+        {"lost_sight", f.lost_sight},
+        {"paced_ticks", f.paced_ticks},
+        {"perception_loss", a.perception_loss},
+        {"collisions", r.collisions},
+        {"ticks", r.ticks},
+        {"runtime_s", runtime}};
+    std::cout << line.dump() << std::endl;
+  }
+  if (!a.svg.empty() || !a.paths.empty()) writePictures(s, r, a);
+  for (const std::string& e : r.errors)
+    std::cerr << "mrp-bench teams: " << e << "\n";
+  return ok ? 0 : 1;
+}
+
+}  // namespace mrp::bench

@@ -1,0 +1,86 @@
+// One robot of a team, as a pure state machine (docs/teams.md): each tick it takes what its
+// sensor saw of the tick before and makes one move by the local rule. It knows the map, its
+// team from the scenario, and nothing of the others but what it sees. Leading (the scenario's
+// leader, or a member the succession rule makes one), it goes along the team's route to the
+// goal and waits for members that fall out of its view; following, it keeps its formation
+// slot (follow_leader) or keeps close to the members it sees (follow_neighbours).
+#pragma once
+
+#include <deque>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "mrp/grid.hpp"
+#include "mrp/team/formation.hpp"
+#include "mrp/team/local_rule.hpp"
+#include "mrp/team/succession.hpp"
+
+namespace mrp::team {
+
+struct MemberSetup {
+  RobotId self = 0;
+  std::vector<RobotId> line;     // the leader, then the members in slot order
+  std::vector<Cell> line_goals;  // where each of them ends (the scenario tells every robot)
+  std::vector<Cell> route;       // the team's waypoints, the team's goal (the leader's) last
+  Cell goal = kNoCell;           // where this robot ends (a member: its slot at the team's goal)
+  Offset offset{0, 0};           // its slot (members)
+  std::size_t rank = 0;          // 0 for the leader, k for the k-th member
+  bool follow_neighbours = false;
+  int spacing = 1;
+  int sensor_range = 4;
+  int lost_after = 24;     // ticks out of view before a robot of the line counts as lost
+  int pace_patience = 12;  // ticks a leader waits for a member that fell out of its view
+};
+
+class TeamMember {
+ public:
+  /// `grid` must outlive the member.
+  TeamMember(const Grid& grid, MemberSetup setup, Cell start);
+
+  /// Decides the move of `tick` on `seen` (what the sensor saw at tick - 1), makes it, and
+  /// returns the cell it is in at `tick`.
+  Cell step(int tick, const Perception& seen);
+
+  Cell cell() const { return cell_; }
+  /// The robot it follows now (itself when it leads).
+  RobotId following() const { return following_; }
+  bool leading() const { return following_ == setup_.self; }
+  /// Where it ends: at its goal (the leader's is the team's; a member's is its slot there);
+  /// following its neighbours, within `spacing` + 1 of the leader once the leader arrived.
+  bool done() const;
+  /// Ticks it led and waited for a member out of view.
+  int pacedTicks() const { return paced_ticks_; }
+  const MemberSetup& setup() const { return setup_; }
+
+ private:
+  void observe(const Perception& seen);
+  Cell goalOf(RobotId id) const;
+  Cell leaderTarget(const Perception& seen);
+  Cell followerTarget(const SeenRobot* leader, const Perception& seen) const;
+  /// The moves that bring it closer to `target` (best first), then staying; robots seen dead
+  /// or standing still are obstacles on the way.
+  std::vector<Cell> wishes(Cell target, const Perception& seen) const;
+
+  const Grid& grid_;
+  MemberSetup setup_;
+  Cell cell_;
+  Succession succession_;
+  RobotId following_;
+  std::size_t next_waypoint_ = 0;
+  // Of the robot it follows, as seen: its trail (newest last) and heading.
+  std::deque<Cell> trail_;
+  Direction heading_ = Direction::East;
+  bool leader_arrived_ = false;
+  Cell leader_cell_ = kNoCell;  // where the robot it follows was last seen
+  // Where each robot was last seen standing, and since which tick (obstacles when long).
+  std::map<RobotId, std::pair<Cell, int>> standing_;
+  std::set<RobotId> in_view_;
+  std::set<RobotId> fell_out_;  // robots behind it in the line that left its view this tick
+  std::set<RobotId> waiting_for_;
+  int waited_ = 0;
+  int paced_ticks_ = 0;
+  int tick_ = 0;
+};
+
+}  // namespace mrp::team

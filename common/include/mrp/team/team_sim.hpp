@@ -1,0 +1,57 @@
+// Teams in one process (docs/teams.md, "Figures"): every robot of a team scenario is a
+// TeamMember (a robot in no team leads itself), a world model plays their sensors from the true
+// positions, and each tick every live robot makes its move at once. Nothing is communicated.
+// The executed paths are checked with the validator; the figures are the issue's: arrival,
+// formation error, members that lost sight of their team.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mrp/path.hpp"
+#include "mrp/scenario.hpp"
+
+namespace mrp::team {
+
+struct TeamSimOptions {
+  std::map<RobotId, int> kills;  // robot -> tick at whose start it dies (it stays where it is)
+  /// Each perception sample is lost with this probability (the robot then stays that tick).
+  double perception_loss = 0.0;
+  std::uint64_t seed = 1;
+  int max_ticks = 0;  // 0: derived from the routes
+  /// Robots to run (the others are left out of the world); empty: all.
+  std::vector<RobotId> only;
+};
+
+struct TeamFigures {
+  RobotId leader = 0;  // the scenario's
+  std::size_t members = 0;
+  int arrival_tick = -1;    // every live robot of the team where it ends; -1: not (or cut off)
+  std::size_t arrived = 0;  // live robots of the team where they end, at the end
+  std::size_t alive = 0;
+  /// Live robots whose goal the dead cut off for good (a dead robot in a corridor one wide).
+  std::size_t cut_off = 0;
+  RobotId final_leader = 0;  // the first live robot of the line at the end
+  /// follow_leader members with a live leader: distance from the slot, in cells (Euclidean).
+  double slot_error_mean = 0.0;
+  double slot_error_max = 0.0;
+  /// Members that at some tick saw no robot of their team.
+  std::size_t lost_sight = 0;
+  int paced_ticks = 0;  // ticks its leaders waited for members out of view
+};
+
+struct TeamSimResult {
+  std::vector<RobotId> robots;     // in the scenario's order (those run)
+  std::vector<Path> paths;         // executed, one cell per tick from tick 0
+  std::vector<TeamFigures> teams;  // the scenario's teams, then one per robot in no team
+  int ticks = 0;
+  std::vector<std::string> errors;  // the validator's: illegal moves, collisions (must be none)
+  std::size_t collisions = 0;
+  bool all_arrived = false;
+};
+
+TeamSimResult simulateTeams(const Scenario& scenario, const TeamSimOptions& options);
+
+}  // namespace mrp::team

@@ -1,0 +1,187 @@
+#include "mrp/team/member.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "mrp/distance_table.hpp"
+#include "mrp/team/world_model.hpp"
+
+namespace mrp::team {
+
+namespace {
+
+constexpr std::size_t kTrailLength = 64;
+constexpr int kStandingTicks = 3;  // a robot seen in one cell this long is planned around
+
+int chebyshev(const Grid& g, Cell a, Cell b) {
+  const Point p = g.pointOf(a);
+  const Point q = g.pointOf(b);
+  return std::max(std::abs(p.x - q.x), std::abs(p.y - q.y));
+}
+
+const SeenRobot* known(const Perception& seen, RobotId id) {
+  for (const SeenRobot& r : seen.robots)
+    if (r.id == id && r.cells.size() == 1) return &r;
+  return nullptr;
+}
+
+}  // namespace
+
+TeamMember::TeamMember(const Grid& grid, MemberSetup setup, Cell start)
+    : grid_(grid),
+      setup_(std::move(setup)),
+      cell_(start),
+      succession_(setup_.line, setup_.self, setup_.lost_after),
+      following_(setup_.line.front()) {}
+
+Cell TeamMember::goalOf(RobotId id) const {
+  const auto it = std::find(setup_.line.begin(), setup_.line.end(), id);
+  return it == setup_.line.end()
+             ? kNoCell
+             : setup_.line_goals[static_cast<std::size_t>(it - setup_.line.begin())];
+}
+
+bool TeamMember::done() const {
+  if (leading() || !setup_.follow_neighbours) return cell_ == setup_.goal;
+  return leader_arrived_ && leader_cell_ != kNoCell &&
+         chebyshev(grid_, cell_, leader_cell_) <= setup_.spacing + 1;
+}
+
+Cell TeamMember::step(int tick, const Perception& seen) {
+  if (seen.tick != tick - 1) return cell_;  // a late sensor: staying is safe
+  observe(seen);
+  const SeenRobot* leader = leading() ? nullptr : known(seen, following_);
+  if (leader != nullptr && !leader->alive) leader = nullptr;
+  const Cell target = leading() ? leaderTarget(seen) : followerTarget(leader, seen);
+  if (target == kNoCell || target == cell_) return cell_;
+  const std::vector<Cell> view = visibleCells(grid_, cell_, setup_.sensor_range);
+  cell_ = localMove(grid_, setup_.self, cell_, wishes(target, seen), tick, seen,
+                    [&](Cell c) { return std::binary_search(view.begin(), view.end(), c); });
+  return cell_;
+}
+
+void TeamMember::observe(const Perception& seen) {
+  succession_.observe(seen);
+  const RobotId before = following_;
+  following_ = succession_.leader(seen.tick + 1);
+  if (following_ != before) {
+    trail_.clear();
+    leader_arrived_ = false;
+  }
+  std::set<RobotId> in_view;
+  for (const SeenRobot& r : seen.robots) {
+    if (r.cells.size() != 1) continue;
+    const Cell c = r.cells.front();
+    auto [it, fresh] = standing_.try_emplace(r.id, c, seen.tick);
+    if (!fresh && it->second.first != c) it->second = {c, seen.tick};
+    if (r.alive) in_view.insert(r.id);
+    if (r.id != following_ || !r.alive || leading()) continue;
+    // The robot we follow: its trail, heading, and progress along the route.
+    if (!trail_.empty() && trail_.back() != c && chebyshev(grid_, trail_.back(), c) == 1 &&
+        std::abs(grid_.pointOf(c).x - grid_.pointOf(trail_.back()).x) +
+                std::abs(grid_.pointOf(c).y - grid_.pointOf(trail_.back()).y) ==
+            1) {
+      heading_ = directionOf(grid_, trail_.back(), c);
+    }
+    if (trail_.empty() || trail_.back() != c) trail_.push_back(c);
+    if (trail_.size() > kTrailLength) trail_.pop_front();
+    leader_cell_ = c;
+    while (next_waypoint_ + 1 < setup_.route.size() && c == setup_.route[next_waypoint_])
+      ++next_waypoint_;
+    leader_arrived_ = c == goalOf(following_);
+  }
+  // Robots behind us in the line that were in view and are not any more.
+  fell_out_.clear();
+  const auto self = std::find(setup_.line.begin(), setup_.line.end(), setup_.self);
+  for (auto it = std::next(self); it != setup_.line.end(); ++it)
+    if (in_view_.count(*it) && !in_view.count(*it) && !succession_.seenDead(*it))
+      fell_out_.insert(*it);
+  in_view_ = std::move(in_view);
+}
+
+Cell TeamMember::leaderTarget(const Perception& seen) {
+  (void)seen;
+  while (next_waypoint_ + 1 < setup_.route.size() && cell_ == setup_.route[next_waypoint_])
+    ++next_waypoint_;
+  // Pacing: wait for members that fell out of view, a while, not for ever.
+  waiting_for_.insert(fell_out_.begin(), fell_out_.end());
+  std::erase_if(waiting_for_,
+                [&](RobotId id) { return in_view_.count(id) || succession_.seenDead(id); });
+  if (waiting_for_.empty()) {
+    waited_ = 0;
+  } else if (waited_ < setup_.pace_patience) {
+    ++waited_;
+    ++paced_ticks_;
+    return cell_;
+  } else {
+    waiting_for_.clear();
+    waited_ = 0;
+  }
+  // A member leading (the leader lost) goes along what is left of the route to its own goal,
+  // its slot at the team's: the team's goal may be held by the leader it lost sight of.
+  if (next_waypoint_ + 1 == setup_.route.size()) return setup_.goal;
+  return setup_.route[next_waypoint_];
+}
+
+Cell TeamMember::followerTarget(const SeenRobot* leader, const Perception& seen) const {
+  // Once seen at the team's goal, the leader stays there: go to where we end.
+  if (leader_arrived_) {
+    if (!setup_.follow_neighbours) return setup_.goal;
+    return chebyshev(grid_, cell_, leader_cell_) <= setup_.spacing ? cell_ : leader_cell_;
+  }
+  if (!setup_.follow_neighbours) {
+    if (leader != nullptr) {
+      const Cell slot = slotTarget(grid_, leader->cells.front(), heading_, setup_.offset, trail_,
+                                   setup_.rank, setup_.spacing);
+      return slot == kNoCell ? leader->cells.front() : slot;
+    }
+    return trail_.empty() ? kNoCell : trail_.back();
+  }
+  // Neighbours: towards the centroid of the team members in view (the leader counts twice),
+  // stopping within the spacing of it.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weight = 0.0;
+  for (const SeenRobot& r : seen.robots) {
+    if (!r.alive || r.cells.size() != 1) continue;
+    if (std::find(setup_.line.begin(), setup_.line.end(), r.id) == setup_.line.end()) continue;
+    const Point p = grid_.pointOf(r.cells.front());
+    const double w = r.id == following_ ? 2.0 : 1.0;
+    sum += w * Eigen::Vector2d(p.x, p.y);
+    weight += w;
+  }
+  if (weight == 0.0) return trail_.empty() ? kNoCell : trail_.back();
+  const Eigen::Vector2d centre = sum / weight;
+  const Point here = grid_.pointOf(cell_);
+  if ((centre - Eigen::Vector2d(here.x, here.y)).lpNorm<Eigen::Infinity>() <= setup_.spacing)
+    return cell_;
+  const Point c{static_cast<int>(std::lround(centre.x())),
+                static_cast<int>(std::lround(centre.y()))};
+  if (grid_.passable(c)) return grid_.cellOf(c);
+  return leader != nullptr ? leader->cells.front() : (trail_.empty() ? kNoCell : trail_.back());
+}
+
+std::vector<Cell> TeamMember::wishes(Cell target, const Perception& seen) const {
+  std::vector<Cell> blocked;
+  for (const SeenRobot& r : seen.robots) {
+    for (const Cell c : r.cells) {
+      if (c == target || c == cell_) continue;
+      const auto it = standing_.find(r.id);
+      const bool standing = it != standing_.end() && it->second.first == c &&
+                            seen.tick - it->second.second >= kStandingTicks;
+      if (!r.alive || standing) blocked.push_back(c);
+    }
+  }
+  DistanceTable dist(grid_.withBlocked(blocked), target);
+  if (!dist.reachable(cell_)) dist = DistanceTable(grid_, target);
+  std::vector<Cell> out;
+  for (const Cell n : grid_.neighbours(cell_))
+    if (dist.at(n) < dist.at(cell_)) out.push_back(n);
+  std::sort(out.begin(), out.end(), [&](Cell a, Cell b) {
+    return dist.at(a) != dist.at(b) ? dist.at(a) < dist.at(b) : a < b;
+  });
+  out.push_back(cell_);
+  return out;
+}
+
+}  // namespace mrp::team
