@@ -21,7 +21,7 @@ CLI::App* addTeamsCommand(CLI::App& app, TeamsArgs& a) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--kill", a.kills, "Robot ID dies when tick TICK starts (ID:TICK, repeatable)");
   cmd->add_flag("--kill-leaders-halfway", a.kill_leaders_halfway,
-                "Every team's leader dies halfway through its arrival time alone");
+                "Every team's leader dies halfway through the team's fault-free arrival time");
   cmd->add_option("--perception-loss", a.perception_loss,
                   "Each perception sample is lost with this probability (the robot stays)")
       ->check(CLI::Range(0.0, 0.9));
@@ -76,13 +76,21 @@ int runTeams(const TeamsArgs& a) {
                        "'");
     options.kills[id] = tick;
   }
-  // Each leader alone: the reference for the team's arrival, and the halfway of its kill.
+  // Each leader alone: the reference for the team's arrival.
   std::vector<int> alone;
   for (const TeamSpec& t : s.teams) {
     team::TeamSimOptions solo;
     solo.only = {t.leader};
     alone.push_back(team::simulateTeams(s, solo).teams[alone.size()].arrival_tick);
-    if (a.kill_leaders_halfway) options.kills[t.leader] = std::max(1, alone.back() / 2);
+  }
+  if (a.kill_leaders_halfway) {
+    // Halfway through the team's own way there, fault-free (all of it if it does not arrive).
+    team::TeamSimOptions fault_free = options;
+    const team::TeamSimResult whole = team::simulateTeams(s, fault_free);
+    for (std::size_t t = 0; t < s.teams.size(); ++t) {
+      const int arrival = whole.teams[t].arrival_tick >= 0 ? whole.teams[t].arrival_tick : whole.ticks;
+      options.kills[s.teams[t].leader] = std::max(1, arrival / 2);
+    }
   }
   const auto t0 = std::chrono::steady_clock::now();
   const team::TeamSimResult r = team::simulateTeams(s, options);
@@ -108,6 +116,7 @@ int runTeams(const TeamsArgs& a) {
         {"arrived", f.arrived},
         {"alive", f.alive},
         {"cut_off", f.cut_off},
+        {"settled", f.settled},
         {"final_leader", f.final_leader},
         {"leader_killed_at",
          killed == options.kills.end() ? nlohmann::json(nullptr) : nlohmann::json(killed->second)},

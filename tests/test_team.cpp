@@ -301,11 +301,15 @@ TEST(Succession, TheFirstRobotOfTheLineNotSeenDeadOrLostLeads) {
   EXPECT_TRUE(s.seenDead(1));
   s.observe(sees(8, {{1, {10}, true}}));  // a dead robot stays dead
   EXPECT_EQ(s.leader(8), 2u);
-  // Robot 2 out of view for more than 5 ticks counts as lost, robot 3 too: 4 leads.
+  // Robot 2 out of view for more than 5 ticks is lost: robot 4 goes on by itself, and does not
+  // follow robot 3 (seen later than 2, but further down the line: it may be behind us).
+  s.observe(sees(9, {{3, {12}, true}}));
   EXPECT_EQ(s.leader(9), 2u);
   EXPECT_EQ(s.leader(10), 4u);
-  s.observe(sees(11, {{3, {12}, true}}));
-  EXPECT_EQ(s.leader(11), 3u);  // in view again: it leads robot 4
+  s.observe(sees(11, {{2, {11}, true}}));
+  EXPECT_EQ(s.leader(11), 2u);  // in view again: it leads robot 4
+  s.observe(sees(12, {{2, {11}, false}, {3, {12}, true}}));
+  EXPECT_EQ(s.leader(12), 3u);  // 2 seen dead: the next in line
   EXPECT_THROW(Succession({1, 2}, 3, 5), std::invalid_argument);
   Succession first({1, 2, 3, 4}, 1, 5);
   EXPECT_EQ(first.leader(100), 1u);  // the leader leads whatever it sees

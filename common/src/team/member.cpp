@@ -43,7 +43,7 @@ Cell TeamMember::goalOf(RobotId id) const {
 }
 
 bool TeamMember::done() const {
-  if (leading() || !setup_.follow_neighbours) return cell_ == setup_.goal;
+  if (leading() || !setup_.follow_neighbours) return cell_ == setup_.goal || settled_;
   return leader_arrived_ && leader_cell_ != kNoCell &&
          chebyshev(grid_, cell_, leader_cell_) <= setup_.spacing + 1;
 }
@@ -53,10 +53,16 @@ Cell TeamMember::step(int tick, const Perception& seen) {
   observe(seen);
   const SeenRobot* leader = leading() ? nullptr : known(seen, following_);
   if (leader != nullptr && !leader->alive) leader = nullptr;
-  const Cell target = leading() ? leaderTarget(seen) : followerTarget(leader, seen);
+  Cell target = leading() ? leaderTarget(seen) : followerTarget(leader, seen);
+  const std::vector<Cell> blocked = standingCells(seen);
+  settled_ = false;
+  if (target == setup_.goal && target != cell_) {
+    target = settleTarget(blocked);
+    settled_ = target == cell_;
+  }
   if (target == kNoCell || target == cell_) return cell_;
   const std::vector<Cell> view = visibleCells(grid_, cell_, setup_.sensor_range);
-  cell_ = localMove(grid_, setup_.self, cell_, wishes(target, seen), tick, seen,
+  cell_ = localMove(grid_, setup_.self, cell_, wishes(target, blocked), tick, seen,
                     [&](Cell c) { return std::binary_search(view.begin(), view.end(), c); });
   return cell_;
 }
@@ -94,9 +100,13 @@ void TeamMember::observe(const Perception& seen) {
   // Robots behind us in the line that were in view and are not any more.
   fell_out_.clear();
   const auto self = std::find(setup_.line.begin(), setup_.line.end(), setup_.self);
-  for (auto it = std::next(self); it != setup_.line.end(); ++it)
-    if (in_view_.count(*it) && !in_view.count(*it) && !succession_.seenDead(*it))
+  // Only members whose slots lie well within our view are watched: the others' may not be.
+  for (auto it = std::next(self); it != setup_.line.end(); ++it) {
+    const Offset& o = setup_.line_offsets[static_cast<std::size_t>(it - setup_.line.begin())];
+    const bool watched = o.cast<double>().norm() <= setup_.sensor_range - 1;
+    if (watched && in_view_.count(*it) && !in_view.count(*it) && !succession_.seenDead(*it))
       fell_out_.insert(*it);
+  }
   in_view_ = std::move(in_view);
 }
 
@@ -161,17 +171,39 @@ Cell TeamMember::followerTarget(const SeenRobot* leader, const Perception& seen)
   return leader != nullptr ? leader->cells.front() : (trail_.empty() ? kNoCell : trail_.back());
 }
 
-std::vector<Cell> TeamMember::wishes(Cell target, const Perception& seen) const {
+std::vector<Cell> TeamMember::standingCells(const Perception& seen) const {
   std::vector<Cell> blocked;
   for (const SeenRobot& r : seen.robots) {
     for (const Cell c : r.cells) {
-      if (c == target || c == cell_) continue;
+      if (c == cell_) continue;
       const auto it = standing_.find(r.id);
       const bool standing = it != standing_.end() && it->second.first == c &&
                             seen.tick - it->second.second >= kStandingTicks;
       if (!r.alive || standing) blocked.push_back(c);
     }
   }
+  return blocked;
+}
+
+Cell TeamMember::settleTarget(const std::vector<Cell>& blocked) const {
+  // Our goal held, or walled in, by robots parked for good (teammates that filled the slots
+  // around it first): the free cell nearest to it that we can still reach.
+  const Grid open = grid_.withBlocked(blocked);
+  if (open.passable(setup_.goal) && DistanceTable(open, setup_.goal).reachable(cell_))
+    return setup_.goal;
+  const DistanceTable to_goal(grid_, setup_.goal);
+  const DistanceTable from_here(open, cell_);
+  Cell best = cell_;
+  for (Cell c = 0; c < grid_.size(); ++c) {
+    if (!from_here.reachable(c) || !to_goal.reachable(c)) continue;
+    if (to_goal.at(c) < to_goal.at(best) || (to_goal.at(c) == to_goal.at(best) && c < best))
+      best = c;
+  }
+  return best;
+}
+
+std::vector<Cell> TeamMember::wishes(Cell target, std::vector<Cell> blocked) const {
+  std::erase(blocked, target);
   DistanceTable dist(grid_.withBlocked(blocked), target);
   if (!dist.reachable(cell_)) dist = DistanceTable(grid_, target);
   std::vector<Cell> out;

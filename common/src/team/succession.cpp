@@ -27,9 +27,11 @@ RobotId Succession::leader(int tick) const {
   for (const RobotId id : line_) {
     if (id == self_) return self_;
     if (dead_.count(id)) continue;
+    // The first robot ahead not seen dead leads; lost from view, we go on by ourselves rather
+    // than follow one further down the line, which may be behind us.
     const auto it = last_seen_.find(id);
     const int seen = it == last_seen_.end() ? first_tick_ : it->second;
-    if (first_tick_ < 0 || tick - seen <= lost_after_) return id;
+    return first_tick_ < 0 || tick - seen <= lost_after_ ? id : self_;
   }
   return self_;
 }

@@ -35,6 +35,9 @@ MemberSetup setupOf(const Scenario& s, const TeamSpec& team, RobotId id) {
   m.line.insert(m.line.end(), team.members.begin(), team.members.end());
   for (const RobotId r : m.line)
     m.line_goals.push_back(g.cellOf(s.robots[static_cast<std::size_t>(s.indexOf(r))].goal));
+  m.line_offsets.push_back(Offset(0, 0));
+  for (const auto& [forward, left] : team.offsets)
+    m.line_offsets.push_back(Offset(forward, left));
   for (const Point p : team.route)
     m.route.push_back(g.cellOf(p));
   m.route.push_back(g.cellOf(s.robots[static_cast<std::size_t>(s.indexOf(team.leader))].goal));
@@ -198,6 +201,7 @@ TeamSimResult simulateTeams(const Scenario& s, const TeamSimOptions& options) {
     if (!bodies[i].alive) continue;
     ++f.alive;
     if (run[i].member->done()) ++f.arrived;
+    if (run[i].member->settled()) ++f.settled;
     if (f.final_leader == 0 || run[i].member->leading()) {
       // The first live robot of the line.
       for (const RobotId id : run[i].member->setup().line) {

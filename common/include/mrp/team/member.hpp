@@ -22,6 +22,7 @@ struct MemberSetup {
   RobotId self = 0;
   std::vector<RobotId> line;     // the leader, then the members in slot order
   std::vector<Cell> line_goals;  // where each of them ends (the scenario tells every robot)
+  std::vector<Offset> line_offsets;  // and each one's slot (the leader's: none, 0)
   std::vector<Cell> route;       // the team's waypoints, the team's goal (the leader's) last
   Cell goal = kNoCell;           // where this robot ends (a member: its slot at the team's goal)
   Offset offset{0, 0};           // its slot (members)
@@ -49,6 +50,8 @@ class TeamMember {
   /// Where it ends: at its goal (the leader's is the team's; a member's is its slot there);
   /// following its neighbours, within `spacing` + 1 of the leader once the leader arrived.
   bool done() const;
+  /// It ended beside its goal, which robots parked for good keep it out of.
+  bool settled() const { return settled_; }
   /// Ticks it led and waited for a member out of view.
   int pacedTicks() const { return paced_ticks_; }
   const MemberSetup& setup() const { return setup_; }
@@ -58,9 +61,12 @@ class TeamMember {
   Cell goalOf(RobotId id) const;
   Cell leaderTarget(const Perception& seen);
   Cell followerTarget(const SeenRobot* leader, const Perception& seen) const;
-  /// The moves that bring it closer to `target` (best first), then staying; robots seen dead
-  /// or standing still are obstacles on the way.
-  std::vector<Cell> wishes(Cell target, const Perception& seen) const;
+  /// Cells of robots seen dead or standing still: obstacles on the way.
+  std::vector<Cell> standingCells(const Perception& seen) const;
+  /// Its goal, or the reachable cell nearest to it when robots parked for good hold or wall it.
+  Cell settleTarget(const std::vector<Cell>& blocked) const;
+  /// The moves that bring it closer to `target` around `blocked` (best first), then staying.
+  std::vector<Cell> wishes(Cell target, std::vector<Cell> blocked) const;
 
   const Grid& grid_;
   MemberSetup setup_;
@@ -80,6 +86,7 @@ class TeamMember {
   std::set<RobotId> waiting_for_;
   int waited_ = 0;
   int paced_ticks_ = 0;
+  bool settled_ = false;  // beside its goal, which robots parked for good keep it out of
   int tick_ = 0;
 };
 

@@ -1,9 +1,9 @@
 // Who leads a team, as one member sees it, without communication (docs/teams.md, "Losing the
 // leader"). Every member knows the team's line of succession from the scenario: the leader,
 // then the members in slot order. A member follows the first robot of the line ahead of it
-// that it has neither seen dead nor lost from view for `lost_after` ticks; with none left, it
-// leads itself (the scenario gives every member the route). Members that see the same robots
-// agree; a member cut off from those ahead leads the ones behind it to the same goal.
+// that it has not seen dead; if that one has been out of its view for `lost_after` ticks, or
+// none is left, it leads itself (the scenario gives every member the route and every goal).
+// Members that see the same robots agree; a member cut off from the team goes on alone.
 #pragma once
 
 #include <map>

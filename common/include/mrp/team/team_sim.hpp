@@ -33,6 +33,8 @@ struct TeamFigures {
   std::size_t alive = 0;
   /// Live robots whose goal the dead cut off for good (a dead robot in a corridor one wide).
   std::size_t cut_off = 0;
+  /// Live robots that ended beside their slot: robots parked for good held or walled it in.
+  std::size_t settled = 0;
   RobotId final_leader = 0;  // the first live robot of the line at the end
   /// follow_leader members with a live leader: distance from the slot, in cells (Euclidean).
   double slot_error_mean = 0.0;
