@@ -20,6 +20,12 @@ int chebyshev(const Grid& g, Cell a, Cell b) {
   return std::max(std::abs(p.x - q.x), std::abs(p.y - q.y));
 }
 
+bool adjacent(const Grid& g, Cell a, Cell b) {
+  const Point p = g.pointOf(a);
+  const Point q = g.pointOf(b);
+  return std::abs(p.x - q.x) + std::abs(p.y - q.y) == 1;
+}
+
 const SeenRobot* known(const Perception& seen, RobotId id) {
   for (const SeenRobot& r : seen.robots)
     if (r.id == id && r.cells.size() == 1) return &r;
@@ -53,7 +59,7 @@ Cell TeamMember::step(int tick, const Perception& seen) {
   observe(seen);
   const SeenRobot* leader = leading() ? nullptr : known(seen, following_);
   if (leader != nullptr && !leader->alive) leader = nullptr;
-  Cell target = leading() ? leaderTarget(seen) : followerTarget(leader, seen);
+  Cell target = leading() ? leaderTarget() : followerTarget(leader, seen);
   const std::vector<Cell> blocked = standingCells(seen);
   settled_ = false;
   if (target == setup_.goal && target != cell_) {
@@ -84,12 +90,8 @@ void TeamMember::observe(const Perception& seen) {
     if (r.alive) in_view.insert(r.id);
     if (r.id != following_ || !r.alive || leading()) continue;
     // The robot we follow: its trail, heading, and progress along the route.
-    if (!trail_.empty() && trail_.back() != c && chebyshev(grid_, trail_.back(), c) == 1 &&
-        std::abs(grid_.pointOf(c).x - grid_.pointOf(trail_.back()).x) +
-                std::abs(grid_.pointOf(c).y - grid_.pointOf(trail_.back()).y) ==
-            1) {
+    if (!trail_.empty() && adjacent(grid_, trail_.back(), c))
       heading_ = directionOf(grid_, trail_.back(), c);
-    }
     if (trail_.empty() || trail_.back() != c) trail_.push_back(c);
     if (trail_.size() > kTrailLength) trail_.pop_front();
     leader_cell_ = c;
@@ -110,8 +112,7 @@ void TeamMember::observe(const Perception& seen) {
   in_view_ = std::move(in_view);
 }
 
-Cell TeamMember::leaderTarget(const Perception& seen) {
-  (void)seen;
+Cell TeamMember::leaderTarget() {
   while (next_waypoint_ + 1 < setup_.route.size() && cell_ == setup_.route[next_waypoint_])
     ++next_waypoint_;
   // Pacing: wait for members that fell out of view, a while, not for ever.

@@ -20,13 +20,13 @@ namespace mrp::team {
 
 struct MemberSetup {
   RobotId self = 0;
-  std::vector<RobotId> line;     // the leader, then the members in slot order
-  std::vector<Cell> line_goals;  // where each of them ends (the scenario tells every robot)
+  std::vector<RobotId> line;         // the leader, then the members in slot order
+  std::vector<Cell> line_goals;      // where each of them ends (the scenario tells every robot)
   std::vector<Offset> line_offsets;  // and each one's slot (the leader's: none, 0)
-  std::vector<Cell> route;       // the team's waypoints, the team's goal (the leader's) last
-  Cell goal = kNoCell;           // where this robot ends (a member: its slot at the team's goal)
-  Offset offset{0, 0};           // its slot (members)
-  std::size_t rank = 0;          // 0 for the leader, k for the k-th member
+  std::vector<Cell> route;           // the team's waypoints, the team's goal (the leader's) last
+  Cell goal = kNoCell;   // where this robot ends (a member: its slot at the team's goal)
+  Offset offset{0, 0};   // its slot (members)
+  std::size_t rank = 0;  // 0 for the leader, k for the k-th member
   bool follow_neighbours = false;
   int spacing = 1;
   int sensor_range = 4;
@@ -59,7 +59,7 @@ class TeamMember {
  private:
   void observe(const Perception& seen);
   Cell goalOf(RobotId id) const;
-  Cell leaderTarget(const Perception& seen);
+  Cell leaderTarget();
   Cell followerTarget(const SeenRobot* leader, const Perception& seen) const;
   /// Cells of robots seen dead or standing still: obstacles on the way.
   std::vector<Cell> standingCells(const Perception& seen) const;
