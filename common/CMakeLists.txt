@@ -44,8 +44,12 @@ add_library(mrp_common
   src/team/formation.cpp
   src/team/local_rule.cpp
   src/team/member.cpp
+  src/team/perception_check.cpp
+  src/team/team_setup.cpp
+  src/team/team_node.cpp
   src/team/team_sim.cpp
   src/team/world_model.cpp
+  src/team/world_view.cpp
   src/team/succession.cpp
   src/agent/peer_updates.cpp
   src/agent/sample_checks.cpp

@@ -137,5 +137,32 @@ TEST_F(SampleValidation, ObservationsNameCellsOfTheMapFromAFleetRobot) {
             "oversized observation");
 }
 
+TEST_F(SampleValidation, APerceptionSeesFleetRobotsInFreeCellsOnly) {
+  // Robot 1's view: robot 2 in cell 0, robot 3 dead in cell 6 or 7 (its report was late).
+  team::PerceptionSample p{1, {4, {{2, {0}, true}, {3, {6, 7}, false}}}};
+  const team::PerceptionSample back = fromWire(toWire(p));
+  EXPECT_EQ(back.observer, 1u);
+  EXPECT_EQ(back.seen.tick, 4);
+  ASSERT_EQ(back.seen.robots.size(), 2u);
+  EXPECT_EQ(back.seen.robots[1].cells, (std::vector<Cell>{6, 7}));
+  EXPECT_FALSE(back.seen.robots[1].alive);
+  EXPECT_FALSE(team::checkPerception(back, grid_, fleet_));
+  const auto bad = [&](team::PerceptionSample q) {
+    return team::checkPerception(q, grid_, fleet_).value_or("");
+  };
+  EXPECT_EQ(bad({9, {4, {}}}), "perception for a robot not in the fleet");
+  EXPECT_EQ(bad({1, {-2, {}}}), "perception of a tick before -1");
+  EXPECT_EQ(bad({1, {4, {{9, {0}, true}}}}), "perception of a robot not in the fleet");
+  EXPECT_EQ(bad({1, {4, {{1, {0}, true}}}}), "perception that sees the observer itself");
+  EXPECT_EQ(bad({1, {4, {{2, {0}, true}, {2, {1}, true}}}}), "perception that sees a robot twice");
+  EXPECT_EQ(bad({1, {4, {{2, {}, true}}}}), "perception with no cell, or too many, for a robot");
+  EXPECT_EQ(bad({1, {4, {{2, {5}, true}}}}),
+            "perception with a cell off the map or on an obstacle");
+  EXPECT_EQ(bad({1, {4, {{2, {8}, true}}}}),
+            "perception with a cell off the map or on an obstacle");
+  EXPECT_EQ(team::checkPerception({1, {4, {{2, {0, 1, 2}, true}}}}, grid_, fleet_, 2),
+            "perception with no cell, or too many, for a robot");
+}
+
 }  // namespace
 }  // namespace mrp::dds

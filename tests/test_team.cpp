@@ -5,14 +5,18 @@
 #include <Eigen/LU>
 
 #include <functional>
+#include <map>
+#include <random>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "mrp/explore/line_of_sight.hpp"
 #include "mrp/team/formation.hpp"
 #include "mrp/team/local_rule.hpp"
 #include "mrp/team/succession.hpp"
+#include "mrp/team/world_view.hpp"
 
 namespace mrp::team {
 namespace {
@@ -313,6 +317,84 @@ TEST(Succession, TheFirstRobotOfTheLineNotSeenDeadOrLostLeads) {
   EXPECT_THROW(Succession({1, 2}, 3, 5), std::invalid_argument);
   Succession first({1, 2, 3, 4}, 1, 5);
   EXPECT_EQ(first.leader(100), 1u);  // the leader leads whatever it sees
+}
+
+TEST(WorldView, EveryRobotIsWhereTheViewSaysItMayBe) {
+  // Robots wander at random (the view does not care whether they collide); each report of a
+  // robot's cell reaches the world model 0 to 3 ticks late, or never (20 %). At every tick the
+  // view of the tick before must cover every robot's true cell, every robot whose true cell is
+  // in an observer's view must be in its perception with that cell, and a dead robot stays.
+  const Grid g = gridOf({"........", ".##..#..", "........", "..#.....", "........"});
+  std::mt19937_64 rng(7);
+  std::vector<Cell> free;
+  for (Cell c = 0; c < g.size(); ++c)
+    if (g.passable(c)) free.push_back(c);
+  std::shuffle(free.begin(), free.end(), rng);
+  std::map<RobotId, Cell> starts;
+  std::vector<std::vector<Cell>> truth(5);
+  for (RobotId id = 1; id <= 5; ++id) {
+    starts[id] = free[id];
+    truth[id - 1].push_back(free[id]);
+  }
+  WorldView view(g, starts);
+  std::multimap<int, std::tuple<RobotId, int, Cell>> in_flight;  // arrival tick -> report
+  std::size_t checked = 0;
+  for (int t = 1; t <= 400; ++t) {
+    for (RobotId id = 1; id <= 5; ++id) {
+      std::vector<Cell>& path = truth[id - 1];
+      Cell c = path.back();
+      if (id == 5 && t > 200) {
+        if (t == 201) view.died(5, c);  // killed: it stays where it was last
+      } else {
+        const auto near = g.neighbours(c);
+        const std::size_t pick = rng() % (near.size() + 1);
+        if (pick < near.size()) c = near[pick];
+      }
+      path.push_back(c);
+      if (rng() % 5 != 0) in_flight.emplace(t + static_cast<int>(rng() % 4), std::tuple{id, t, c});
+    }
+    for (auto it = in_flight.begin(); it != in_flight.end() && it->first <= t;) {
+      const auto [id, tick, cell] = it->second;
+      view.report(id, tick, cell);
+      it = in_flight.erase(it);
+    }
+    for (RobotId id = 1; id <= 5; ++id) {
+      const std::vector<Cell> cells = view.cellsAt(id, t - 1);
+      ASSERT_NE(std::find(cells.begin(), cells.end(), truth[id - 1][t - 1]), cells.end())
+          << "robot " << id << " tick " << t - 1;
+      const auto seen = view.perceptionOf(id, t - 1, 3);
+      if (!seen) continue;
+      const std::vector<Cell> sight = visibleCells(g, truth[id - 1][t - 1], 3);
+      for (RobotId other = 1; other <= 5; ++other) {
+        const Cell at = truth[other - 1][t - 1];
+        if (other == id || !std::binary_search(sight.begin(), sight.end(), at)) continue;
+        const auto r = std::find_if(seen->robots.begin(), seen->robots.end(),
+                                    [&](const SeenRobot& s) { return s.id == other; });
+        ASSERT_NE(r, seen->robots.end()) << "robot " << other << " unseen by " << id;
+        EXPECT_NE(std::find(r->cells.begin(), r->cells.end(), at), r->cells.end());
+        // Killed when tick 201 starts, it is dead in the view of tick 200 sent then: it will not
+        // move again, which is what the rule needs to know.
+        EXPECT_EQ(r->alive, other != 5 || t <= 200);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(view.cellsAt(5, 390), (std::vector<Cell>{truth[4].back()}));
+  EXPECT_GT(checked, 300u);
+}
+
+TEST(WorldView, AMissingReportWidensWhereARobotMayBeAndALaterOneNarrowsIt) {
+  const Grid g = gridOf({".....", ".....", "....."});
+  WorldView view(g, {{1, g.cellOf({2, 1})}});
+  EXPECT_EQ(view.cellsAt(1, 0), (std::vector<Cell>{g.cellOf({2, 1})}));
+  EXPECT_EQ(view.cellsAt(1, 1).size(), 5u);  // it may have moved one cell
+  view.report(1, 2, g.cellOf({4, 1}));
+  // Two cells east in two ticks: at tick 1 it was in the middle.
+  EXPECT_EQ(view.cellsAt(1, 1), (std::vector<Cell>{g.cellOf({3, 1})}));
+  EXPECT_TRUE(view.perceptionOf(1, 1, 2).has_value());
+  EXPECT_FALSE(view.perceptionOf(1, 3, 2).has_value());  // its own cell at tick 3 is not known
+  view.report(9, 3, 0);                                  // not a robot of the world: ignored
+  EXPECT_TRUE(view.cellsAt(9, 3).empty());
 }
 
 }  // namespace

@@ -9,7 +9,10 @@
 
 #include "mrp/input_error.hpp"
 #include "mrp/scenario.hpp"
+#include "mrp/team/team_node.hpp"
 #include "mrp/team/team_sim.hpp"
+#include "mrp/team/world_view.hpp"
+#include "mrp/validator.hpp"
 
 namespace mrp::team {
 namespace {
@@ -170,6 +173,100 @@ TEST(TeamSim, RandomTeamsOnRandomMapsNeverCollideWhateverDiesOrIsLost) {
   }
   EXPECT_GT(runs, 150);
   EXPECT_GT(arrived, runs / 2);
+}
+
+/// Team robots as the processes will run them, on a virtual clock: each a TeamNode, and a world
+/// view that hears only their state reports, sends each its perception at every tick's start,
+/// and is late with one robot's view at one tick in `late_every`.
+struct NodeRun {
+  std::vector<Path> paths;
+  std::vector<bool> done;
+  int late = 0;
+  std::size_t rejected = 0;
+};
+NodeRun runNodes(const Scenario& s, int ticks, int late_every) {
+  const Time epoch = Time(std::chrono::seconds(1767225600));
+  const TickClock clock(epoch, std::chrono::milliseconds(s.step_ms));
+  std::vector<std::unique_ptr<TeamNode>> nodes;
+  std::map<RobotId, Cell> starts;
+  for (const RobotSpec& r : s.robots) {
+    nodes.push_back(std::make_unique<TeamNode>(s, r.id));
+    starts[r.id] = s.grid.cellOf(r.start);
+  }
+  WorldView world(s.grid, starts);
+  NodeRun out;
+  out.paths.resize(nodes.size());
+  const auto drain = [&](std::size_t i) {
+    for (agent::Output& o : nodes[i]->takeOutput()) {
+      if (const auto* t = std::get_if<agent::ExecutedTick>(&o)) out.paths[i].push_back(t->cell);
+      if (const auto* m = std::get_if<agent::Message>(&o))
+        if (const auto* st = std::get_if<agent::StateMsg>(m); st && st->tick >= 0)
+          world.report(st->robot, st->tick, st->cell);
+    }
+  };
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    nodes[i]->step(epoch - std::chrono::seconds(1));  // before GO: a state says it is ready
+    nodes[i]->go(epoch);
+  }
+  for (int t = 0; t <= ticks; ++t) {
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const RobotId id = s.robots[i].id;
+      const bool late = late_every > 0 && (t + static_cast<int>(i)) % late_every == 0;
+      if (t > 0 && !late) {
+        if (auto p = world.perceptionOf(id, t - 1, s.teams.empty() ? 4 : s.teams[0].sensor_range))
+          nodes[i]->receive({id, *p});
+      }
+      // Without its view the node waits until 60 % of the tick, then stays.
+      Time wake = nodes[i]->step(clock.startOf(t));
+      if (wake < clock.startOf(t + 1)) {
+        ++out.late;
+        nodes[i]->step(wake);
+      }
+      drain(i);
+    }
+  }
+  for (const auto& n : nodes) {
+    out.done.push_back(n->done());
+    out.rejected += n->summary()["rejected_by_reason"].size();
+  }
+  return out;
+}
+
+TEST(TeamNode, NodesFedOnlyByAWorldViewOfTheirReportsMoveAsTheSimulationDoes) {
+  // The protocol of the processes, in one test: the nodes hear nothing of each other; the view
+  // knows only what they report. With every view on time, the executed paths are those of the
+  // one-process simulation, tick for tick; with late views, the robots still never collide.
+  const Scenario s = parseScenario(kOpenTeam, "open.yaml");
+  const TeamSimResult sim = simulateTeams(s, {});
+  const NodeRun on_time = runNodes(s, sim.ticks, 0);
+  EXPECT_EQ(on_time.late, 0);
+  for (std::size_t i = 0; i < sim.paths.size(); ++i) {
+    const Path& a = sim.paths[i];
+    const Path& b = on_time.paths[i];
+    ASSERT_GE(b.size(), a.size());
+    EXPECT_EQ(Path(b.begin(), b.begin() + static_cast<long>(a.size())), a) << "robot " << i + 1;
+    EXPECT_TRUE(on_time.done[i]);
+  }
+  const NodeRun late = runNodes(s, 3 * sim.ticks, 5);
+  EXPECT_GT(late.late, 10);
+  Instance instance{s.grid, {}};
+  for (std::size_t i = 0; i < late.paths.size(); ++i)
+    instance.agents.push_back({s.robots[i].id, late.paths[i].front(), late.paths[i].back()});
+  const ValidationReport v = validateSolution(instance, late.paths);
+  EXPECT_TRUE(v.valid()) << (v.errors.empty() ? "" : v.errors.front());
+  for (const bool d : late.done)
+    EXPECT_TRUE(d);
+  EXPECT_EQ(late.rejected, 0u);
+}
+
+TEST(TeamNode, APerceptionForAnotherRobotOrABadOneIsNotUsed) {
+  const Scenario s = parseScenario(kOpenTeam, "open.yaml");
+  TeamNode node(s, 2);
+  node.receive({3, {0, {}}});                            // robot 3's: not ours, ignored
+  node.receive({2, {0, {{9, {0}, true}}}});              // a stranger
+  node.receive({2, {0, {{1, {s.grid.size()}, true}}}});  // off the map
+  const auto rejected = node.summary()["rejected_by_reason"];
+  EXPECT_EQ(rejected.size(), 2u) << rejected.dump();
 }
 
 }  // namespace

@@ -266,4 +266,27 @@ mrp::msg::Observation toWire(const agent::ObservationMsg& m) {
   return w;
 }
 
+team::PerceptionSample fromWire(const mrp::msg::Perception& w) {
+  team::PerceptionSample m;
+  m.observer = w.observer();
+  m.seen.tick = w.tick();
+  for (const mrp::msg::SeenRobot& r : w.robots())
+    m.seen.robots.push_back({r.robot_id(), cellsOf(r.cells()), r.alive()});
+  return m;
+}
+
+mrp::msg::Perception toWire(const team::PerceptionSample& m) {
+  mrp::msg::Perception w;
+  w.observer(m.observer);
+  w.tick(m.seen.tick);
+  for (const team::SeenRobot& r : m.seen.robots) {
+    mrp::msg::SeenRobot s;
+    s.robot_id(r.id);
+    s.cells(wireCells(r.cells));
+    s.alive(r.alive);
+    w.robots().push_back(std::move(s));
+  }
+  return w;
+}
+
 }  // namespace mrp::dds

@@ -8,51 +8,13 @@
 
 #include "mrp/distance_table.hpp"
 #include "mrp/team/member.hpp"
+#include "mrp/team/team_setup.hpp"
 #include "mrp/team/world_model.hpp"
 #include "mrp/validator.hpp"
 
 namespace mrp::team {
 
 namespace {
-
-/// The scenario's teams, then a team of one for each robot in none.
-std::vector<TeamSpec> allTeams(const Scenario& s) {
-  std::vector<TeamSpec> teams = s.teams;
-  for (const RobotSpec& r : s.robots) {
-    if (s.teamOf(r.id) != nullptr) continue;
-    TeamSpec solo;
-    solo.leader = r.id;
-    teams.push_back(solo);
-  }
-  return teams;
-}
-
-MemberSetup setupOf(const Scenario& s, const TeamSpec& team, RobotId id) {
-  const Grid& g = s.grid;
-  MemberSetup m;
-  m.self = id;
-  m.line.push_back(team.leader);
-  m.line.insert(m.line.end(), team.members.begin(), team.members.end());
-  for (const RobotId r : m.line)
-    m.line_goals.push_back(g.cellOf(s.robots[static_cast<std::size_t>(s.indexOf(r))].goal));
-  m.line_offsets.push_back(Offset(0, 0));
-  for (const auto& [forward, left] : team.offsets)
-    m.line_offsets.push_back(Offset(forward, left));
-  for (const Point p : team.route)
-    m.route.push_back(g.cellOf(p));
-  m.route.push_back(g.cellOf(s.robots[static_cast<std::size_t>(s.indexOf(team.leader))].goal));
-  m.goal = g.cellOf(s.robots[static_cast<std::size_t>(s.indexOf(id))].goal);
-  const auto k = std::find(team.members.begin(), team.members.end(), id);
-  if (k != team.members.end()) {
-    const auto i = static_cast<std::size_t>(k - team.members.begin());
-    m.offset = Offset(team.offsets[i].first, team.offsets[i].second);
-    m.rank = i + 1;
-  }
-  m.follow_neighbours = team.follow_neighbours;
-  m.spacing = team.spacing;
-  m.sensor_range = team.sensor_range;
-  return m;
-}
 
 int derivedTickLimit(const Scenario& s) {
   int longest = 0;
@@ -131,14 +93,12 @@ class TeamRun {
     const RobotSpec& r = s_.robots[i];
     const auto& only = options_.only;
     if (!only.empty() && std::find(only.begin(), only.end(), r.id) == only.end()) return;
-    std::size_t t = 0;
-    while (teams_[t].leader != r.id && std::find(teams_[t].members.begin(), teams_[t].members.end(),
-                                                 r.id) == teams_[t].members.end())
-      ++t;
+    const auto t = static_cast<std::size_t>(&teamOf(teams_, r.id) - teams_.data());
     Running x;
     x.index = i;
     x.team = t;
-    x.member = std::make_unique<TeamMember>(g_, setupOf(s_, teams_[t], r.id), g_.cellOf(r.start));
+    x.member =
+        std::make_unique<TeamMember>(g_, memberSetupOf(s_, teams_[t], r.id), g_.cellOf(r.start));
     run_.push_back(std::move(x));
     bodies_.push_back({r.id, {g_.cellOf(r.start)}, true});
     out_.robots.push_back(r.id);

@@ -7,6 +7,7 @@
 #include "DeadReportPubSubTypes.h"
 #include "MarketPubSubTypes.h"
 #include "ObservationPubSubTypes.h"
+#include "PerceptionPubSubTypes.h"
 #include "RepairPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
@@ -73,6 +74,12 @@ template <>
 struct Topic<mrp::msg::Observation> {
   using Type = mrp::msg::ObservationPubSubType;
   static constexpr TopicInfo info{"mrp/observations", false, false, true};
+};
+
+template <>
+struct Topic<mrp::msg::Perception> {
+  using Type = mrp::msg::PerceptionPubSubType;
+  static constexpr TopicInfo info{"mrp/perception"};
 };
 
 }  // namespace mrp::dds

@@ -9,10 +9,12 @@
 #include "DeadReport.h"
 #include "Market.h"
 #include "Observation.h"
+#include "Perception.h"
 #include "Repair.h"
 #include "Reservation.h"
 #include "RobotState.h"
 #include "mrp/agent/messages.hpp"
+#include "mrp/team/perception_check.hpp"
 
 namespace mrp::dds {
 
@@ -25,6 +27,7 @@ agent::CoordinatedPlanMsg fromWire(const mrp::msg::CoordinatedPlan& w);
 MarketMessage fromWire(const mrp::msg::MarketMessage& w);
 agent::RepairMsg fromWire(const mrp::msg::Repair& w);
 agent::ObservationMsg fromWire(const mrp::msg::Observation& w);
+team::PerceptionSample fromWire(const mrp::msg::Perception& w);
 
 mrp::msg::Reservation toWire(const agent::ReservationMsg& m);
 mrp::msg::RobotState toWire(const agent::StateMsg& m);
@@ -35,5 +38,6 @@ mrp::msg::CoordinatedPlan toWire(const agent::CoordinatedPlanMsg& m);
 mrp::msg::MarketMessage toWire(const MarketMessage& m);
 mrp::msg::Repair toWire(const agent::RepairMsg& m);
 mrp::msg::Observation toWire(const agent::ObservationMsg& m);
+mrp::msg::Perception toWire(const team::PerceptionSample& m);
 
 }  // namespace mrp::dds

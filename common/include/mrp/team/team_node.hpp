@@ -1,0 +1,62 @@
+// A team robot's life on the shared tick clock, as a pure state machine (docs/teams.md): the
+// runner's GO and STOP and the world model's perceptions in, the robot's moves, its log and its
+// state reports out. The robot_agent process is a thin adapter around it. Each tick t it waits
+// for the view of tick t - 1 until 60 % of the tick, then moves by the local rule (or stays, if
+// the view is late: waiting is safe), logs the cell and reports it. It hears no other robot.
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "mrp/agent/fleet_ids.hpp"
+#include "mrp/agent/outbox.hpp"
+#include "mrp/scenario.hpp"
+#include "mrp/team/member.hpp"
+#include "mrp/team/perception_check.hpp"
+#include "mrp/tick_clock.hpp"
+
+namespace mrp::team {
+
+class TeamNode {
+ public:
+  /// `scenario` must outlive the node; `self` must be one of its robots.
+  TeamNode(const Scenario& scenario, RobotId self);
+
+  /// The runner's GO: tick 0 starts at `epoch`.
+  void go(Time epoch);
+  /// The runner's STOP: the node is finished.
+  void stop() { finished_ = true; }
+  /// A perception sample (checked: a bad or foreign one is counted and dropped).
+  void receive(const PerceptionSample& p);
+
+  /// Time passes; returns when to step again (earlier if a perception arrives).
+  Time step(Time now);
+  std::vector<agent::Output> takeOutput() { return outbox_.take(); }
+  bool finished() const { return finished_; }
+  /// Where it is, and whether it is where it ends.
+  Cell cell() const { return member_->cell(); }
+  bool done() const { return member_->done(); }
+  /// For the robot's summary file.
+  nlohmann::json summary() const;
+
+ private:
+  void decide(int tick, Time now);
+  void publishState(int tick);
+
+  const Scenario& scenario_;
+  RobotId self_;
+  agent::FleetIds fleet_;
+  std::unique_ptr<TeamMember> member_;
+  std::optional<TickClock> clock_;
+  std::optional<Perception> view_;  // the newest received
+  agent::Outbox outbox_;
+  int last_tick_done_ = -1;
+  Time last_state_{};
+  bool finished_ = false;
+  int late_views_ = 0;  // ticks decided without the view of the tick before
+  std::map<std::string, int> rejected_;
+};
+
+}  // namespace mrp::team

@@ -1,0 +1,93 @@
+#include "mrp/team/team_node.hpp"
+
+#include "mrp/team/team_setup.hpp"
+
+namespace mrp::team {
+
+TeamNode::TeamNode(const Scenario& scenario, RobotId self)
+    : scenario_(scenario), self_(self), fleet_([&] {
+        std::vector<RobotId> ids;
+        for (const RobotSpec& r : scenario.robots)
+          ids.push_back(r.id);
+        return agent::FleetIds(std::move(ids));
+      }()) {
+  const std::vector<TeamSpec> teams = allTeams(scenario);
+  const RobotSpec& r = scenario.robots.at(static_cast<std::size_t>(scenario.indexOf(self)));
+  member_ = std::make_unique<TeamMember>(scenario.grid,
+                                         memberSetupOf(scenario, teamOf(teams, self), self),
+                                         scenario.grid.cellOf(r.start));
+}
+
+void TeamNode::go(Time epoch) {
+  if (!clock_) clock_ = TickClock(epoch, std::chrono::milliseconds(scenario_.step_ms));
+}
+
+void TeamNode::receive(const PerceptionSample& p) {
+  if (p.observer != self_) return;  // another robot's view
+  if (auto why = checkPerception(p, scenario_.grid, fleet_)) {
+    ++rejected_[*why];
+    return;
+  }
+  if (!view_ || p.seen.tick > view_->tick) view_ = p.seen;
+}
+
+Time TeamNode::step(Time now) {
+  const Duration step = std::chrono::milliseconds(scenario_.step_ms);
+  if (finished_) return now + step;
+  const int tick = clock_ ? clock_->tickAt(now) : -1;
+  if (tick < 0) {
+    // Before GO: a report now and then says we are here and ready.
+    if (now - last_state_ >= step) {
+      publishState(-1);
+      last_state_ = now;
+    }
+    return clock_ ? std::min(now + step, clock_->startOf(0)) : now + step;
+  }
+  if (tick > last_tick_done_) {
+    const bool have_view = view_ && view_->tick == tick - 1;
+    const Time deadline = clock_->within(tick, 0.6);
+    if (tick > 0 && !have_view && now < deadline) return deadline;  // the view may come
+    decide(tick, now);
+  }
+  return clock_->startOf(last_tick_done_ + 1);
+}
+
+void TeamNode::decide(int tick, Time now) {
+  (void)now;
+  // Tick 0 is where the robot starts. A view of another tick than the one before is stale, and
+  // the member stays on it.
+  if (tick > 0) {
+    const Perception none{-2, {}};
+    const Perception& seen = view_ ? *view_ : none;
+    if (seen.tick != tick - 1) ++late_views_;
+    member_->step(tick, seen);
+  }
+  outbox_.executed({tick, member_->cell(), 0, 0});
+  publishState(tick);
+  last_tick_done_ = tick;
+}
+
+void TeamNode::publishState(int tick) {
+  agent::StateMsg s;
+  s.robot = self_;
+  s.tick = tick;
+  s.cell = member_->cell();
+  s.status = tick < 0 ? PeerStatus::Starting : done() ? PeerStatus::Arrived : PeerStatus::Moving;
+  s.target = member_->setup().goal;
+  s.seen = std::make_shared<SeenList>();
+  outbox_.publish(std::move(s));
+}
+
+nlohmann::json TeamNode::summary() const {
+  return {{"robot", self_},
+          {"arrived", done()},
+          {"settled_beside_goal", member_->settled()},
+          {"following", member_->following()},
+          {"leading", member_->leading()},
+          {"paced_ticks", member_->pacedTicks()},
+          {"late_views", late_views_},
+          {"last_tick", last_tick_done_},
+          {"rejected_by_reason", rejected_}};
+}
+
+}  // namespace mrp::team
