@@ -22,7 +22,7 @@ import sys
 RUNS = [("fault-free", []), ("20 % perception loss", ["--perception-loss", "0.2"]),
         ("leader killed halfway", ["--kill-leaders-halfway"])]
 # Where halfway falls in a corridor, also a kill past it: the team goes on through the corridor.
-EXTRA = {"team-corridor-6": [("leader killed past the corridor (tick 70)", ["--kill", "1:70"])]}
+EXTRA = {"team-corridor-6": [("leader killed at tick 70", ["--kill", "1:70"])]}
 
 
 def main():

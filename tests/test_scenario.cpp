@@ -757,6 +757,7 @@ TEST(TeamScenario, MembersWithoutGoalsEndInTheirSlotsAroundTheLeadersGoal) {
   EXPECT_EQ(t.formation, "wedge");
   EXPECT_EQ(t.offsets, (std::vector<std::pair<int, int>>{{-1, 1}, {-1, -1}, {-2, 2}}));
   EXPECT_EQ(t.sensor_range, 3);
+  EXPECT_EQ(t.pace_ticks, 8);
   EXPECT_FALSE(t.follow_neighbours);
   // Arriving eastwards at (7, 2): one back and to the left (north) is (6, 1), to the right
   // (6, 3). Robot 4 keeps the goal it was given.
@@ -770,10 +771,11 @@ TEST(TeamScenario, MembersWithoutGoalsEndInTheirSlotsAroundTheLeadersGoal) {
 TEST(TeamScenario, CustomSlotsAndFollowingNeighbours) {
   const Scenario s = parseScenario(kOpen +
                                        "teams:\n  - leader: 1\n    members: [2, 3]\n"
-                                       "    follow: neighbours\n    spacing: 2\n"
+                                       "    follow: neighbours\n    spacing: 2\n    pace_ticks: 0\n"
                                        "    formation: [[-2, 0], [-4, 0]]\n",
                                    "t.yaml");
   EXPECT_TRUE(s.teams[0].follow_neighbours);
+  EXPECT_EQ(s.teams[0].pace_ticks, 0);
   EXPECT_EQ(s.teams[0].formation, "custom");
   EXPECT_EQ(s.robots[1].goal, (Point{5, 2}));
   EXPECT_EQ(s.robots[2].goal, (Point{3, 2}));

@@ -73,8 +73,8 @@ Point freeGoalNear(const Grid& grid, Point want, Point leader_goal, const std::s
 
 TeamSpec readTeam(const Reader& r, const Value& item, const Grid& grid,
                   const std::map<RobotId, std::size_t>& index, std::set<RobotId>& used) {
-  const auto entries = r.fields(
-      item, {"leader", "members", "route", "follow", "formation", "spacing", "sensor_range"});
+  const auto entries = r.fields(item, {"leader", "members", "route", "follow", "formation",
+                                       "spacing", "sensor_range", "pace_ticks"});
   TeamSpec team;
   const auto robotId = [&](const Value& v) {
     const auto id = static_cast<RobotId>(r.integer(v, 0, std::numeric_limits<RobotId>::max()));
@@ -97,6 +97,8 @@ TeamSpec readTeam(const Reader& r, const Value& item, const Grid& grid,
   }
   if (const Value* v = find(entries, "spacing"))
     team.spacing = static_cast<int>(r.integer(*v, 1, 8));
+  if (const Value* v = find(entries, "pace_ticks"))
+    team.pace_ticks = static_cast<int>(r.integer(*v, 0, 1000));
   if (const Value* v = find(entries, "sensor_range")) {
     team.sensor_range = static_cast<int>(r.integer(*v, 2, 64));
   }

@@ -98,6 +98,8 @@ struct TeamSpec {
   std::vector<std::pair<int, int>> offsets;
   int spacing = 1;
   int sensor_range = 4;  // cells, line of sight; at least 2 (the local rule needs it)
+  /// Ticks a leader waits for a member that fell out of its view (0: it never waits).
+  int pace_ticks = 8;
 };
 
 struct PlannerSpec {

@@ -82,11 +82,23 @@ void TeamMember::observe(const Perception& seen) {
     leader_arrived_ = false;
   }
   std::set<RobotId> in_view;
+  // A remembered robot whose cell we see empty has moved on.
+  const std::vector<Cell> view = visibleCells(grid_, cell_, setup_.sensor_range);
+  std::erase_if(standing_, [&](const auto& entry) {
+    const Cell c = entry.second.cell;
+    return std::binary_search(view.begin(), view.end(), c) &&
+           std::none_of(seen.robots.begin(), seen.robots.end(), [&](const SeenRobot& r) {
+             return r.id == entry.first &&
+                    std::find(r.cells.begin(), r.cells.end(), c) != r.cells.end();
+           });
+  });
   for (const SeenRobot& r : seen.robots) {
     if (r.cells.size() != 1) continue;
     const Cell c = r.cells.front();
-    auto [it, fresh] = standing_.try_emplace(r.id, c, seen.tick);
-    if (!fresh && it->second.first != c) it->second = {c, seen.tick};
+    auto [it, fresh] = standing_.try_emplace(r.id, Sighting{c, seen.tick, seen.tick});
+    if (!fresh)
+      it->second = it->second.cell == c ? Sighting{c, it->second.since, seen.tick}
+                                        : Sighting{c, seen.tick, seen.tick};
     if (r.alive) in_view.insert(r.id);
     if (r.id != following_ || !r.alive || leading()) continue;
     // The robot we follow: its trail, heading, and progress along the route.
@@ -177,12 +189,17 @@ std::vector<Cell> TeamMember::standingCells(const Perception& seen) const {
   for (const SeenRobot& r : seen.robots) {
     for (const Cell c : r.cells) {
       if (c == cell_) continue;
-      const auto it = standing_.find(r.id);
-      const bool standing = it != standing_.end() && it->second.first == c &&
-                            seen.tick - it->second.second >= kStandingTicks;
-      if (!r.alive || standing) blocked.push_back(c);
+      if (!r.alive) blocked.push_back(c);
     }
   }
+  // Robots seen standing a while, in view or remembered: our picture of a filled formation does
+  // not change with what we happen to see.
+  for (const auto& [id, at] : standing_) {
+    if (id == setup_.self || at.cell == cell_) continue;
+    if (at.last - at.since >= kStandingTicks) blocked.push_back(at.cell);
+  }
+  std::sort(blocked.begin(), blocked.end());
+  blocked.erase(std::unique(blocked.begin(), blocked.end()), blocked.end());
   return blocked;
 }
 

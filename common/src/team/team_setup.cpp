@@ -40,6 +40,7 @@ MemberSetup memberSetupOf(const Scenario& s, const TeamSpec& team, RobotId id) {
   m.follow_neighbours = team.follow_neighbours;
   m.spacing = team.spacing;
   m.sensor_range = team.sensor_range;
+  m.pace_patience = team.pace_ticks;
   return m;
 }
 

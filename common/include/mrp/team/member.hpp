@@ -30,8 +30,8 @@ struct MemberSetup {
   bool follow_neighbours = false;
   int spacing = 1;
   int sensor_range = 4;
-  int lost_after = 24;     // ticks out of view before a robot of the line counts as lost
-  int pace_patience = 12;  // ticks a leader waits for a member that fell out of its view
+  int lost_after = 24;    // ticks out of view before a robot of the line counts as lost
+  int pace_patience = 8;  // ticks a leader waits for a member that fell out of its view
 };
 
 class TeamMember {
@@ -79,8 +79,15 @@ class TeamMember {
   Direction heading_ = Direction::East;
   bool leader_arrived_ = false;
   Cell leader_cell_ = kNoCell;  // where the robot it follows was last seen
-  // Where each robot was last seen standing, and since which tick (obstacles when long).
-  std::map<RobotId, std::pair<Cell, int>> standing_;
+  // Where each robot was last seen, since which tick it was seen there, and until which: a
+  // robot seen standing a while is an obstacle on our way, and stays one out of view until we
+  // see its cell empty.
+  struct Sighting {
+    Cell cell = kNoCell;
+    int since = 0;
+    int last = 0;
+  };
+  std::map<RobotId, Sighting> standing_;
   std::set<RobotId> in_view_;
   std::set<RobotId> fell_out_;  // robots behind it in the line that left its view this tick
   std::set<RobotId> waiting_for_;
