@@ -1,12 +1,12 @@
 #include "teams_command.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "mrp/input_error.hpp"
+#include "mrp/run_settings.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/svg_writer.hpp"
 #include "mrp/team/team_sim.hpp"
@@ -67,14 +67,9 @@ int runTeams(const TeamsArgs& a) {
   team::TeamSimOptions options;
   options.perception_loss = a.perception_loss;
   options.seed = a.seed;
-  for (const std::string& k : a.kills) {
-    unsigned id = 0;
-    int tick = 0;
-    char end = 0;
-    if (std::sscanf(k.c_str(), "%u:%d%c", &id, &tick, &end) != 2 || tick < 1 || s.indexOf(id) < 0)
-      throw InputError("--kill: expected ROBOT_ID:TICK with a robot of the scenario, got '" + k +
-                       "'");
-    options.kills[id] = tick;
+  for (const std::string& text : a.kills) {
+    const KillFault k = parseKill(text, s);
+    options.kills[k.robot] = k.tick;
   }
   // Each leader alone: the reference for the team's arrival.
   std::vector<int> alone;
@@ -84,11 +79,12 @@ int runTeams(const TeamsArgs& a) {
     alone.push_back(team::simulateTeams(s, solo).teams[alone.size()].arrival_tick);
   }
   if (a.kill_leaders_halfway) {
-    // Halfway through the team's own way there, fault-free (all of it if it does not arrive).
-    team::TeamSimOptions fault_free = options;
-    const team::TeamSimResult whole = team::simulateTeams(s, fault_free);
+    // Halfway through the team's own way there with the other faults (all of it if it does not
+    // arrive).
+    const team::TeamSimResult whole = team::simulateTeams(s, options);
     for (std::size_t t = 0; t < s.teams.size(); ++t) {
-      const int arrival = whole.teams[t].arrival_tick >= 0 ? whole.teams[t].arrival_tick : whole.ticks;
+      const int arrival =
+          whole.teams[t].arrival_tick >= 0 ? whole.teams[t].arrival_tick : whole.ticks;
       options.kills[s.teams[t].leader] = std::max(1, arrival / 2);
     }
   }

@@ -60,10 +60,7 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
     pc.link_down = [this](int participant_id) {
       const int index = participant_id - 1;
       if (index < 0 || index >= static_cast<int>(robot_by_participant_.size())) return false;
-      const std::uint64_t epoch = shared_epoch_ms_.load();
-      if (epoch == 0) return false;
-      const TickClock clock(fromUnixMs(epoch), std::chrono::milliseconds(config_.scenario.step_ms));
-      const int tick = clock.tickAt(wallClock());
+      const int tick = tickNow();
       return tick >= 0 && partitioned(config_.scenario.faults.partitions, config_.robot,
                                       robot_by_participant_[static_cast<std::size_t>(index)], tick);
     };
@@ -142,12 +139,17 @@ void RobotAgent::subscribe() {
   observation_sub_ = std::move(observations);
 }
 
+int RobotAgent::tickNow() const {
+  const std::uint64_t epoch = shared_epoch_ms_.load();
+  if (epoch == 0) return -1;
+  const TickClock clock(fromUnixMs(epoch), std::chrono::milliseconds(config_.scenario.step_ms));
+  return clock.tickAt(wallClock());
+}
+
 bool RobotAgent::stuck(RobotId from) const {
   if (subscriptions_made_.load() > 1) return false;  // renewed: the link is fresh
-  const std::uint64_t epoch = shared_epoch_ms_.load();
-  if (epoch == 0) return false;
-  const TickClock clock(fromUnixMs(epoch), std::chrono::milliseconds(config_.scenario.step_ms));
-  const int tick = clock.tickAt(wallClock());
+  const int tick = tickNow();
+  if (tick < 0) return false;
   return std::any_of(config_.stuck_links.begin(), config_.stuck_links.end(),
                      [&](const auto& l) { return l.from == from && tick >= l.tick; });
 }

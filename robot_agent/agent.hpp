@@ -74,6 +74,8 @@ class RobotAgent {
   /// The readers of every topic but the state's and the runner's control, made anew
   /// (AgentCore's RenewSubscriptions); called without mutex_, from the run loop only.
   void subscribe();
+  /// The tick in progress, from the epoch the Fast DDS threads may read (-1: none yet).
+  int tickNow() const;
   /// A sample the stuck-link fault keeps from us.
   bool stuck(RobotId from) const;
   void writeSummary();

@@ -70,14 +70,8 @@ KillSchedule killSchedule(const Scenario& scenario, const RunOptions& opt) {
     random.push_back(f);
   }
   for (const auto& text : opt.kills) {
-    unsigned id = 0;
-    int tick = 0;
-    if (std::sscanf(text.c_str(), "%u:%d", &id, &tick) != 2 || tick < 0 ||
-        scenario.indexOf(id) < 0) {
-      throw InputError("--kill: expected ROBOT_ID:TICK with a robot of the scenario, got '" + text +
-                       "'");
-    }
-    kills[id] = tick;
+    const KillFault k = parseKill(text, scenario);
+    kills[k.robot] = k.tick;
   }
   // Random victims are drawn with the scenario seed, so a run reproduces.
   std::mt19937_64 rng(scenario.seed);

@@ -24,6 +24,13 @@ std::string rowsYaml(const std::vector<std::string>& rows) {
   return out;
 }
 
+/// No collision, no illegal move (the validator), and every live robot where it ends.
+void expectSafeAndArrived(const TeamSimResult& r) {
+  EXPECT_EQ(r.collisions, 0u);
+  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
+  EXPECT_TRUE(r.all_arrived);
+}
+
 // Two rooms joined by a corridor one cell wide (x 8 to 15 on row 3).
 const std::vector<std::string> kCorridor = {"........########........", "........########........",
                                             "........########........", "........................",
@@ -41,9 +48,7 @@ TEST(TeamSim, ACorridorSqueezesTheFormationIntoAColumnAndItReformsAfter) {
                                        "box}\n",
                                    "corridor.yaml");
   const TeamSimResult r = simulateTeams(s, {});
-  EXPECT_EQ(r.collisions, 0u);
-  EXPECT_TRUE(r.errors.empty()) << r.errors.front();
-  EXPECT_TRUE(r.all_arrived);
+  expectSafeAndArrived(r);
   EXPECT_GT(r.teams[0].arrival_tick, 0);
   // At some tick every robot was in the corridor's row, one behind the other.
   bool column = false;
@@ -74,8 +79,7 @@ TEST(TeamSim, ALeaderKilledHalfwayIsSucceededAndTheTeamArrives) {
   TeamSimOptions o;
   o.kills[1] = 8;
   const TeamSimResult r = simulateTeams(s, o);
-  EXPECT_EQ(r.collisions, 0u);
-  EXPECT_TRUE(r.all_arrived);
+  expectSafeAndArrived(r);
   EXPECT_EQ(r.teams[0].alive, 3u);
   EXPECT_EQ(r.teams[0].arrived, 3u);
   EXPECT_EQ(r.teams[0].final_leader, 2u);  // the first member: next in the line
@@ -95,9 +99,7 @@ TEST(TeamSim, TwoTeamsCrossInOppositeDirectionsWithoutACollision) {
           "teams:\n  - {leader: 1, members: [2, 3]}\n  - {leader: 4, members: [5, 6]}\n",
       "cross.yaml");
   const TeamSimResult r = simulateTeams(s, {});
-  EXPECT_EQ(r.collisions, 0u);
-  EXPECT_TRUE(r.errors.empty());
-  EXPECT_TRUE(r.all_arrived);
+  expectSafeAndArrived(r);
   ASSERT_EQ(r.teams.size(), 2u);
   EXPECT_GT(r.teams[0].arrival_tick, 0);
   EXPECT_GT(r.teams[1].arrival_tick, 0);
@@ -261,12 +263,17 @@ TEST(TeamNode, NodesFedOnlyByAWorldViewOfTheirReportsMoveAsTheSimulationDoes) {
 
 TEST(TeamNode, APerceptionForAnotherRobotOrABadOneIsNotUsed) {
   const Scenario s = parseScenario(kOpenTeam, "open.yaml");
+  const TickClock clock(Time(std::chrono::seconds(1767225600)), std::chrono::milliseconds(200));
   TeamNode node(s, 2);
+  node.go(clock.epoch());
   node.receive({3, {0, {}}});                            // robot 3's: not ours, ignored
   node.receive({2, {0, {{9, {0}, true}}}});              // a stranger
   node.receive({2, {0, {{1, {s.grid.size()}, true}}}});  // off the map
   const auto rejected = node.summary()["rejected_by_reason"];
   EXPECT_EQ(rejected.size(), 2u) << rejected.dump();
+  // None of them is a view of tick 0 for robot 2: at tick 1 it waits for one until 60 %.
+  node.step(clock.startOf(0));
+  EXPECT_EQ(node.step(clock.startOf(1)), clock.within(1, 0.6));
 }
 
 }  // namespace

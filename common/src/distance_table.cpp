@@ -2,6 +2,19 @@
 
 namespace mrp {
 
+std::unordered_map<Cell, int> cellsWithin(const Grid& grid, Cell from, int steps) {
+  std::unordered_map<Cell, int> dist{{from, 0}};
+  std::vector<Cell> queue{from};
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Cell c = queue[head];
+    const int d = dist[c];
+    if (d >= steps) continue;
+    for (const Cell n : grid.neighbours(c))
+      if (dist.try_emplace(n, d + 1).second) queue.push_back(n);
+  }
+  return dist;
+}
+
 DistanceTable::DistanceTable(const Grid& grid, Cell goal)
     : goal_(goal), dist_(static_cast<std::size_t>(grid.size()), kUnreachable) {
   if (!grid.passable(goal)) return;

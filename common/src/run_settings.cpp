@@ -149,6 +149,18 @@ const RobotSettings& RunSettings::robot(RobotId id) const {
   return *it;
 }
 
+KillFault parseKill(const std::string& text, const Scenario& scenario) {
+  unsigned id = 0;
+  int tick = 0;
+  char end = 0;
+  if (std::sscanf(text.c_str(), "%u:%d%c", &id, &tick, &end) != 2 || tick < 0 ||
+      scenario.indexOf(id) < 0) {
+    throw InputError("--kill: expected ROBOT_ID:TICK with a robot of the scenario, got '" + text +
+                     "'");
+  }
+  return {static_cast<RobotId>(id), tick};
+}
+
 std::pair<RobotId, RobotSettings::StuckLink> parseStuckLink(const std::string& text,
                                                             const Scenario& scenario) {
   unsigned from = 0;

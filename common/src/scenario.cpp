@@ -500,6 +500,13 @@ const TeamSpec* Scenario::teamOf(RobotId id) const {
   return nullptr;
 }
 
+std::vector<RobotId> Scenario::robotIds() const {
+  std::vector<RobotId> ids;
+  for (const RobotSpec& r : robots)
+    ids.push_back(r.id);
+  return ids;
+}
+
 int Scenario::indexOf(RobotId id) const {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     if (robots[i].id == id) return static_cast<int>(i);

@@ -29,6 +29,10 @@ class DistanceTable {
   std::vector<int> dist_;
 };
 
+/// The free cells within `steps` moves of `from` (itself included), with their move counts: a
+/// breadth-first search that stops at that depth.
+std::unordered_map<Cell, int> cellsWithin(const Grid& grid, Cell from, int steps);
+
 /// Distance tables computed once per goal and shared; safe to use from several threads.
 class DistanceCache {
  public:

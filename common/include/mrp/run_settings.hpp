@@ -82,6 +82,10 @@ struct RunOverrides {
   int max_ticks = 0;  // 0: the scenario's max_ticks
 };
 
+/// "ROBOT_ID:TICK", a robot of `scenario` killed when tick TICK (>= 0) starts; throws
+/// InputError naming --kill.
+KillFault parseKill(const std::string& text, const Scenario& scenario);
+
 /// "FROM:TO:TICK", robots of `scenario`; throws InputError naming --stuck-link.
 std::pair<RobotId, RobotSettings::StuckLink> parseStuckLink(const std::string& text,
                                                             const Scenario& scenario);

@@ -131,6 +131,8 @@ struct Scenario {
   void keepFirstRobots(std::size_t n) {
     if (n > 0 && n < robots.size()) robots.resize(n);
   }
+  /// The robots' ids, in the scenario's order.
+  std::vector<RobotId> robotIds() const;
   /// Index into robots of the robot with this id, or -1.
   int indexOf(RobotId id) const;
 };

@@ -51,12 +51,7 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
       options_(options),
       distances_(grid_, self_.goal),
       priority_(priorityOf(scenario, self_, distances_)),
-      fleet_(FleetIds::of([&] {
-        std::vector<RobotId> ids;
-        for (const RobotSpec& r : scenario.robots)
-          ids.push_back(r.id);
-        return ids;
-      }())),
+      fleet_(FleetIds(scenario.robotIds())),
       peers_(self, fleet_, priority_),
       detector_(self, fleet_.quorum(), options.liveliness_lease),
       delivery_(deliveryPatience(options, scenario)),
@@ -280,7 +275,6 @@ void AgentCore::watchDelivery(Time now) {
   if (now - delivery_checked_at_ < step) return;
   delivery_checked_at_ = now;
   if (!delivery_.renewDue(peers_, now, detector_.silenceLease(started(now)))) return;
-  ++stats_.subscriptions_renewed;
   outbox_.event("a live robot's plans stopped reaching us: renewing our subscriptions");
   outbox_.renewSubscriptions();
 }
@@ -520,7 +514,7 @@ nlohmann::json AgentCore::summary() const {
       {"deaths_awaiting_reports", detector_.deathsAwaitingReports()},
       {"repairs_led", stats_.repairs_led},
       {"repairs_adopted", stats_.repairs_adopted},
-      {"subscriptions_renewed", stats_.subscriptions_renewed},
+      {"subscriptions_renewed", delivery_.renewals()},
       {"waiting_for", waiting_.reason == WaitReason::None
                           ? nlohmann::json(nullptr)
                           : nlohmann::json{{"robot", waiting_.robot},

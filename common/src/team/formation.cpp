@@ -1,8 +1,8 @@
 #include "mrp/team/formation.hpp"
 
-#include <queue>
 #include <stdexcept>
-#include <unordered_map>
+
+#include "mrp/distance_table.hpp"
 
 namespace mrp::team {
 
@@ -94,36 +94,12 @@ Point slotPoint(Point leader, Direction heading, const Offset& offset) {
   return {leader.x + v.x(), leader.y + v.y()};
 }
 
-namespace {
-
-/// Steps from `from` to `to` on free cells, searching at most `limit` steps (-1: farther).
-int stepsWithin(const Grid& grid, Cell from, Cell to, int limit) {
-  if (from == to) return 0;
-  std::unordered_map<Cell, int> dist{{from, 0}};
-  std::queue<Cell> open;
-  open.push(from);
-  while (!open.empty()) {
-    const Cell c = open.front();
-    open.pop();
-    const int d = dist[c];
-    if (d >= limit) continue;
-    for (const Cell n : grid.neighbours(c)) {
-      if (!dist.try_emplace(n, d + 1).second) continue;
-      if (n == to) return d + 1;
-      open.push(n);
-    }
-  }
-  return -1;
-}
-
-}  // namespace
-
 Cell slotTarget(const Grid& grid, Cell leader, Direction heading, const Offset& offset,
                 const std::deque<Cell>& trail, std::size_t rank, int spacing) {
   const Point slot = slotPoint(grid.pointOf(leader), heading, offset);
   if (grid.passable(slot)) {
     const int direct = std::abs(offset.x()) + std::abs(offset.y());
-    if (stepsWithin(grid, leader, grid.cellOf(slot), direct + 2) >= 0) return grid.cellOf(slot);
+    if (cellsWithin(grid, leader, direct + 2).count(grid.cellOf(slot))) return grid.cellOf(slot);
   }
   if (trail.empty()) return kNoCell;
   const std::size_t back = rank * static_cast<std::size_t>(std::max(1, spacing));

@@ -39,7 +39,13 @@ TeamMember::TeamMember(const Grid& grid, MemberSetup setup, Cell start)
       setup_(std::move(setup)),
       cell_(start),
       succession_(setup_.line, setup_.self, setup_.lost_after),
-      following_(setup_.line.front()) {}
+      following_(setup_.line.front()),
+      to_goal_(grid, setup_.goal) {}
+
+void TeamMember::passWaypointsAt(Cell at) {
+  while (next_waypoint_ + 1 < setup_.route.size() && at == setup_.route[next_waypoint_])
+    ++next_waypoint_;
+}
 
 Cell TeamMember::goalOf(RobotId id) const {
   const auto it = std::find(setup_.line.begin(), setup_.line.end(), id);
@@ -56,7 +62,8 @@ bool TeamMember::done() const {
 
 Cell TeamMember::step(int tick, const Perception& seen) {
   if (seen.tick != tick - 1) return cell_;  // a late sensor: staying is safe
-  observe(seen);
+  const std::vector<Cell> view = visibleCells(grid_, cell_, setup_.sensor_range);
+  observe(seen, view);
   const SeenRobot* leader = leading() ? nullptr : known(seen, following_);
   if (leader != nullptr && !leader->alive) leader = nullptr;
   Cell target = leading() ? leaderTarget() : followerTarget(leader, seen);
@@ -67,13 +74,12 @@ Cell TeamMember::step(int tick, const Perception& seen) {
     settled_ = target == cell_;
   }
   if (target == kNoCell || target == cell_) return cell_;
-  const std::vector<Cell> view = visibleCells(grid_, cell_, setup_.sensor_range);
   cell_ = localMove(grid_, setup_.self, cell_, wishes(target, blocked), tick, seen,
                     [&](Cell c) { return std::binary_search(view.begin(), view.end(), c); });
   return cell_;
 }
 
-void TeamMember::observe(const Perception& seen) {
+void TeamMember::observe(const Perception& seen, const std::vector<Cell>& view) {
   succession_.observe(seen);
   const RobotId before = following_;
   following_ = succession_.leader(seen.tick + 1);
@@ -83,7 +89,6 @@ void TeamMember::observe(const Perception& seen) {
   }
   std::set<RobotId> in_view;
   // A remembered robot whose cell we see empty has moved on.
-  const std::vector<Cell> view = visibleCells(grid_, cell_, setup_.sensor_range);
   std::erase_if(standing_, [&](const auto& entry) {
     const Cell c = entry.second.cell;
     return std::binary_search(view.begin(), view.end(), c) &&
@@ -107,8 +112,7 @@ void TeamMember::observe(const Perception& seen) {
     if (trail_.empty() || trail_.back() != c) trail_.push_back(c);
     if (trail_.size() > kTrailLength) trail_.pop_front();
     leader_cell_ = c;
-    while (next_waypoint_ + 1 < setup_.route.size() && c == setup_.route[next_waypoint_])
-      ++next_waypoint_;
+    passWaypointsAt(c);
     leader_arrived_ = c == goalOf(following_);
   }
   // Robots behind us in the line that were in view and are not any more.
@@ -125,8 +129,7 @@ void TeamMember::observe(const Perception& seen) {
 }
 
 Cell TeamMember::leaderTarget() {
-  while (next_waypoint_ + 1 < setup_.route.size() && cell_ == setup_.route[next_waypoint_])
-    ++next_waypoint_;
+  passWaypointsAt(cell_);
   // Pacing: wait for members that fell out of view, a while, not for ever.
   waiting_for_.insert(fell_out_.begin(), fell_out_.end());
   std::erase_if(waiting_for_,
@@ -209,12 +212,11 @@ Cell TeamMember::settleTarget(const std::vector<Cell>& blocked) const {
   const Grid open = grid_.withBlocked(blocked);
   if (open.passable(setup_.goal) && DistanceTable(open, setup_.goal).reachable(cell_))
     return setup_.goal;
-  const DistanceTable to_goal(grid_, setup_.goal);
   const DistanceTable from_here(open, cell_);
   Cell best = cell_;
   for (Cell c = 0; c < grid_.size(); ++c) {
-    if (!from_here.reachable(c) || !to_goal.reachable(c)) continue;
-    if (to_goal.at(c) < to_goal.at(best) || (to_goal.at(c) == to_goal.at(best) && c < best))
+    if (!from_here.reachable(c) || !to_goal_.reachable(c)) continue;
+    if (to_goal_.at(c) < to_goal_.at(best) || (to_goal_.at(c) == to_goal_.at(best) && c < best))
       best = c;
   }
   return best;

@@ -5,12 +5,7 @@
 namespace mrp::team {
 
 TeamNode::TeamNode(const Scenario& scenario, RobotId self)
-    : scenario_(scenario), self_(self), fleet_([&] {
-        std::vector<RobotId> ids;
-        for (const RobotSpec& r : scenario.robots)
-          ids.push_back(r.id);
-        return agent::FleetIds(std::move(ids));
-      }()) {
+    : scenario_(scenario), self_(self), fleet_(scenario.robotIds()) {
   const std::vector<TeamSpec> teams = allTeams(scenario);
   const RobotSpec& r = scenario.robots.at(static_cast<std::size_t>(scenario.indexOf(self)));
   member_ = std::make_unique<TeamMember>(scenario.grid,
@@ -47,13 +42,12 @@ Time TeamNode::step(Time now) {
     const bool have_view = view_ && view_->tick == tick - 1;
     const Time deadline = clock_->within(tick, 0.6);
     if (tick > 0 && !have_view && now < deadline) return deadline;  // the view may come
-    decide(tick, now);
+    decide(tick);
   }
   return clock_->startOf(last_tick_done_ + 1);
 }
 
-void TeamNode::decide(int tick, Time now) {
-  (void)now;
+void TeamNode::decide(int tick) {
   // Tick 0 is where the robot starts. A view of another tick than the one before is stale, and
   // the member stays on it.
   if (tick > 0) {

@@ -33,7 +33,6 @@ int derivedTickLimit(const Scenario& s) {
 }
 
 struct Running {
-  std::size_t index = 0;  // into the scenario's robots
   std::unique_ptr<TeamMember> member;
   std::size_t team = 0;
   Direction heading = Direction::East;
@@ -95,7 +94,6 @@ class TeamRun {
     if (!only.empty() && std::find(only.begin(), only.end(), r.id) == only.end()) return;
     const auto t = static_cast<std::size_t>(&teamOf(teams_, r.id) - teams_.data());
     Running x;
-    x.index = i;
     x.team = t;
     x.member =
         std::make_unique<TeamMember>(g_, memberSetupOf(s_, teams_[t], r.id), g_.cellOf(r.start));
@@ -110,7 +108,7 @@ class TeamRun {
   bool step(int tick) {
     for (Body& b : bodies_) {
       const auto k = options_.kills.find(b.id);
-      if (k != options_.kills.end() && k->second == tick) b.alive = false;
+      if (k != options_.kills.end() && k->second <= tick) b.alive = false;
     }
     std::vector<Cell> next(run_.size());
     for (std::size_t i = 0; i < run_.size(); ++i) {

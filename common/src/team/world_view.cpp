@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <iterator>
-#include <queue>
+
+#include "mrp/distance_table.hpp"
 
 namespace mrp::team {
 
@@ -30,20 +31,9 @@ void WorldView::died(RobotId id, Cell cell) {
 }
 
 std::vector<Cell> WorldView::ball(Cell from, int steps) const {
-  std::vector<Cell> out{from};
-  std::map<Cell, int> dist{{from, 0}};
-  std::queue<Cell> open;
-  open.push(from);
-  while (!open.empty()) {
-    const Cell c = open.front();
-    open.pop();
-    if (dist[c] >= steps) continue;
-    for (const Cell n : grid_.neighbours(c)) {
-      if (!dist.try_emplace(n, dist[c] + 1).second) continue;
-      out.push_back(n);
-      open.push(n);
-    }
-  }
+  std::vector<Cell> out;
+  for (const auto& [c, d] : cellsWithin(grid_, from, steps))
+    out.push_back(c);
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -75,8 +75,6 @@ struct AgentStats {
   /// Joint repairs of deadlocks we led, and repaired paths we adopted.
   int repairs_led = 0;
   int repairs_adopted = 0;
-  /// Times we renewed our subscriptions because a live peer's plans stopped reaching us.
-  int subscriptions_renewed = 0;
   /// Deaths we declared: (robot, tick).
   std::vector<std::pair<RobotId, int>> dead_detected;
 };

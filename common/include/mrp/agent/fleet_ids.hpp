@@ -19,10 +19,6 @@ class FleetIds {
     ids_.erase(std::unique(ids_.begin(), ids_.end()), ids_.end());
     contiguous_ = !ids_.empty() && ids_.back() - ids_.front() + 1 == ids_.size();
   }
-  template <class Range>
-  static FleetIds of(const Range& ids) {
-    return FleetIds(std::vector<RobotId>(ids.begin(), ids.end()));
-  }
 
   std::size_t size() const { return ids_.size(); }
   /// Who may go on when the fleet is split: the tie broken by the smallest id.

@@ -11,6 +11,7 @@
 #include <set>
 #include <vector>
 
+#include "mrp/distance_table.hpp"
 #include "mrp/grid.hpp"
 #include "mrp/team/formation.hpp"
 #include "mrp/team/local_rule.hpp"
@@ -57,7 +58,10 @@ class TeamMember {
   const MemberSetup& setup() const { return setup_; }
 
  private:
-  void observe(const Perception& seen);
+  /// Takes in what the sensor saw; `view`: the cells in our view.
+  void observe(const Perception& seen, const std::vector<Cell>& view);
+  /// Past the route's waypoints (never its last, the goal) that `at` stands on.
+  void passWaypointsAt(Cell at);
   Cell goalOf(RobotId id) const;
   Cell leaderTarget();
   Cell followerTarget(const SeenRobot* leader, const Perception& seen) const;
@@ -93,8 +97,8 @@ class TeamMember {
   std::set<RobotId> waiting_for_;
   int waited_ = 0;
   int paced_ticks_ = 0;
-  bool settled_ = false;  // beside its goal, which robots parked for good keep it out of
-  int tick_ = 0;
+  DistanceTable to_goal_;  // on the map, to our goal: where we settle when it is walled in
+  bool settled_ = false;   // beside its goal, which robots parked for good keep it out of
 };
 
 }  // namespace mrp::team

@@ -42,7 +42,7 @@ class TeamNode {
   nlohmann::json summary() const;
 
  private:
-  void decide(int tick, Time now);
+  void decide(int tick);
   void publishState(int tick);
 
   const Scenario& scenario_;

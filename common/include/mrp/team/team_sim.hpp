@@ -16,7 +16,7 @@
 namespace mrp::team {
 
 struct TeamSimOptions {
-  std::map<RobotId, int> kills;  // robot -> tick at whose start it dies (it stays where it is)
+  std::map<RobotId, int> kills;  // robot -> tick at whose start it dies (0: before its first move)
   /// Each perception sample is lost with this probability (the robot then stays that tick).
   double perception_loss = 0.0;
   std::uint64_t seed = 1;
