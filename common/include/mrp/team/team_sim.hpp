@@ -12,6 +12,7 @@
 
 #include "mrp/path.hpp"
 #include "mrp/scenario.hpp"
+#include "mrp/team/team_figures.hpp"
 
 namespace mrp::team {
 
@@ -23,25 +24,6 @@ struct TeamSimOptions {
   int max_ticks = 0;  // 0: derived from the routes
   /// Robots to run (the others are left out of the world); empty: all.
   std::vector<RobotId> only;
-};
-
-struct TeamFigures {
-  RobotId leader = 0;  // the scenario's
-  std::size_t members = 0;
-  int arrival_tick = -1;    // every live robot of the team where it ends; -1: not (or cut off)
-  std::size_t arrived = 0;  // live robots of the team where they end, at the end
-  std::size_t alive = 0;
-  /// Live robots whose goal the dead cut off for good (a dead robot in a corridor one wide).
-  std::size_t cut_off = 0;
-  /// Live robots that ended beside their slot: robots parked for good held or walled it in.
-  std::size_t settled = 0;
-  RobotId final_leader = 0;  // the first live robot of the line at the end
-  /// follow_leader members with a live leader: distance from the slot, in cells (Euclidean).
-  double slot_error_mean = 0.0;
-  double slot_error_max = 0.0;
-  /// Members that at some tick saw no robot of their team.
-  std::size_t lost_sight = 0;
-  int paced_ticks = 0;  // ticks its leaders waited for members out of view
 };
 
 struct TeamSimResult {
