@@ -6,9 +6,11 @@
 #include <random>
 #include <set>
 #include <string>
+#include <variant>
 
 #include "mrp/input_error.hpp"
 #include "mrp/scenario.hpp"
+#include "mrp/team/perception_server.hpp"
 #include "mrp/team/team_node.hpp"
 #include "mrp/team/team_sim.hpp"
 #include "mrp/team/world_view.hpp"
@@ -177,71 +179,105 @@ TEST(TeamSim, RandomTeamsOnRandomMapsNeverCollideWhateverDiesOrIsLost) {
   EXPECT_GT(arrived, runs / 2);
 }
 
-/// Team robots as the processes will run them, on a virtual clock: each a TeamNode, and a world
-/// view that hears only their state reports, sends each its perception at every tick's start,
-/// and is late with one robot's view at one tick in `late_every`.
+/// How the bus between the nodes and the world model misbehaves.
+struct Bus {
+  double loss = 0.0;             // of each state report and each view
+  int max_delay = 0;             // in tenths of a tick
+  std::map<RobotId, int> kills;  // robot -> the tick at whose start its process dies
+};
+
+/// Team robots as the processes run them, on a virtual clock in tenths of a tick: each a
+/// TeamNode, and the world model (PerceptionServer) that hears only their state reports and
+/// the deaths, and sends each its views; `bus` loses and delays both.
 struct NodeRun {
   std::vector<Path> paths;
   std::vector<bool> done;
-  int late = 0;
+  int late = 0;  // ticks a node decided after waiting for its view
   std::size_t rejected = 0;
+  int at_deadline = 0;  // views the server sent without every report
 };
-NodeRun runNodes(const Scenario& s, int ticks, int late_every) {
+NodeRun runNodes(const Scenario& s, int ticks, const Bus& bus, std::uint64_t seed = 1) {
   const Time epoch = Time(std::chrono::seconds(1767225600));
   const TickClock clock(epoch, std::chrono::milliseconds(s.step_ms));
+  const auto at = [&](int tenth) { return clock.within(tenth / 10, (tenth % 10) / 10.0); };
   std::vector<std::unique_ptr<TeamNode>> nodes;
-  std::map<RobotId, Cell> starts;
-  for (const RobotSpec& r : s.robots) {
+  for (const RobotSpec& r : s.robots)
     nodes.push_back(std::make_unique<TeamNode>(s, r.id));
-    starts[r.id] = s.grid.cellOf(r.start);
-  }
-  WorldView world(s.grid, starts);
+  PerceptionServer server(s);
+  std::mt19937_64 rng(seed);
+  std::multimap<int, std::variant<agent::StateMsg, PerceptionSample>> in_flight;
+  const auto send = [&](int now, auto message) {
+    if (std::bernoulli_distribution(bus.loss)(rng)) return;
+    const int delay = bus.max_delay > 0 ? static_cast<int>(rng() % (bus.max_delay + 1)) : 0;
+    in_flight.emplace(now + delay, std::move(message));
+  };
   NodeRun out;
   out.paths.resize(nodes.size());
-  const auto drain = [&](std::size_t i) {
-    for (agent::Output& o : nodes[i]->takeOutput()) {
-      if (const auto* t = std::get_if<agent::ExecutedTick>(&o)) out.paths[i].push_back(t->cell);
-      if (const auto* m = std::get_if<agent::Message>(&o))
-        if (const auto* st = std::get_if<agent::StateMsg>(m); st && st->tick >= 0)
-          world.report(st->robot, st->tick, st->cell);
-    }
-  };
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    nodes[i]->step(epoch - std::chrono::seconds(1));  // before GO: a state says it is ready
-    nodes[i]->go(epoch);
-  }
-  for (int t = 0; t <= ticks; ++t) {
+  std::vector<bool> alive(nodes.size(), true);
+  std::vector<int> decided(nodes.size(), -1);
+  for (auto& n : nodes)
+    n->go(epoch);
+  server.go(epoch);
+  for (int now = 0; now <= 10 * ticks; ++now) {
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      const RobotId id = s.robots[i].id;
-      const bool late = late_every > 0 && (t + static_cast<int>(i)) % late_every == 0;
-      if (t > 0 && !late) {
-        if (auto p = world.perceptionOf(id, t - 1, s.teams.empty() ? 4 : s.teams[0].sensor_range))
-          nodes[i]->receive({id, *p});
+      const auto k = bus.kills.find(s.robots[i].id);
+      if (alive[i] && k != bus.kills.end() && now == 10 * k->second) {
+        alive[i] = false;  // the world knows where the body is: its last logged cell
+        server.died(s.robots[i].id, out.paths[i].back());
       }
-      // Without its view the node waits until 60 % of the tick, then stays.
-      Time wake = nodes[i]->step(clock.startOf(t));
-      if (wake < clock.startOf(t + 1)) {
-        ++out.late;
-        nodes[i]->step(wake);
+    }
+    for (auto m = in_flight.begin(); m != in_flight.end() && m->first <= now;
+         m = in_flight.erase(m)) {
+      if (const auto* st = std::get_if<agent::StateMsg>(&m->second))
+        server.report(st->robot, st->tick, st->cell);
+      if (const auto* p = std::get_if<PerceptionSample>(&m->second)) {
+        const auto i = static_cast<std::size_t>(s.indexOf(p->observer));
+        if (alive[i]) nodes[i]->receive(*p);
       }
-      drain(i);
+    }
+    for (PerceptionSample& p : server.due(at(now)))
+      send(now, std::move(p));
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (!alive[i]) continue;
+      nodes[i]->step(at(now));
+      for (agent::Output& o : nodes[i]->takeOutput()) {
+        if (const auto* t = std::get_if<agent::ExecutedTick>(&o)) {
+          Path& path = out.paths[i];
+          if (!path.empty()) path.resize(static_cast<std::size_t>(t->tick), path.back());
+          path.push_back(t->cell);
+          out.late += now % 10 != 0;
+        }
+        if (const auto* m = std::get_if<agent::Message>(&o))
+          if (const auto* st = std::get_if<agent::StateMsg>(m)) send(now, *st);
+      }
     }
   }
-  for (const auto& n : nodes) {
-    out.done.push_back(n->done());
-    out.rejected += n->summary()["rejected_by_reason"].size();
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    out.paths[i].resize(static_cast<std::size_t>(ticks) + 1, out.paths[i].back());
+    out.done.push_back(nodes[i]->done());
+    out.rejected += nodes[i]->summary()["rejected_by_reason"].size();
   }
+  out.at_deadline = server.viewsAtDeadline();
   return out;
 }
 
-TEST(TeamNode, NodesFedOnlyByAWorldViewOfTheirReportsMoveAsTheSimulationDoes) {
-  // The protocol of the processes, in one test: the nodes hear nothing of each other; the view
-  // knows only what they report. With every view on time, the executed paths are those of the
-  // one-process simulation, tick for tick; with late views, the robots still never collide.
+void expectValid(const Scenario& s, const std::vector<Path>& paths) {
+  Instance instance{s.grid, {}};
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    instance.agents.push_back({s.robots[i].id, paths[i].front(), paths[i].back()});
+  const ValidationReport v = validateSolution(instance, paths);
+  EXPECT_TRUE(v.valid()) << (v.errors.empty() ? "" : v.errors.front());
+}
+
+TEST(TeamNode, NodesFedOnlyByTheWorldModelOfTheirReportsMoveAsTheSimulationDoes) {
+  // The protocol of the processes, in one test: the nodes hear nothing of each other; the
+  // world model knows only what they report. With every message on time, the executed paths
+  // are those of the one-process simulation, tick for tick.
   const Scenario s = parseScenario(kOpenTeam, "open.yaml");
   const TeamSimResult sim = simulateTeams(s, {});
-  const NodeRun on_time = runNodes(s, sim.ticks, 0);
+  const NodeRun on_time = runNodes(s, sim.ticks, {});
   EXPECT_EQ(on_time.late, 0);
+  EXPECT_EQ(on_time.at_deadline, 0);
   for (std::size_t i = 0; i < sim.paths.size(); ++i) {
     const Path& a = sim.paths[i];
     const Path& b = on_time.paths[i];
@@ -249,16 +285,77 @@ TEST(TeamNode, NodesFedOnlyByAWorldViewOfTheirReportsMoveAsTheSimulationDoes) {
     EXPECT_EQ(Path(b.begin(), b.begin() + static_cast<long>(a.size())), a) << "robot " << i + 1;
     EXPECT_TRUE(on_time.done[i]);
   }
-  const NodeRun late = runNodes(s, 3 * sim.ticks, 5);
-  EXPECT_GT(late.late, 10);
-  Instance instance{s.grid, {}};
-  for (std::size_t i = 0; i < late.paths.size(); ++i)
-    instance.agents.push_back({s.robots[i].id, late.paths[i].front(), late.paths[i].back()});
-  const ValidationReport v = validateSolution(instance, late.paths);
-  EXPECT_TRUE(v.valid()) << (v.errors.empty() ? "" : v.errors.front());
-  for (const bool d : late.done)
-    EXPECT_TRUE(d);
-  EXPECT_EQ(late.rejected, 0u);
+  EXPECT_EQ(on_time.rejected, 0u);
+}
+
+TEST(TeamNode, LostAndLateReportsAndViewsAndADeathNeverMakeTwoRobotsMeet) {
+  // 15 % of the reports and views lost, the rest up to half a tick late, a member's process
+  // killed: views go out at the deadline with widened cells, robots wait, nobody collides and
+  // every survivor still gets where it ends.
+  const Scenario s = parseScenario(kOpenTeam, "open.yaml");
+  const int ticks = 4 * simulateTeams(s, {}).ticks;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    Bus bus{0.15, 5, {{s.robots[1 + seed % 3].id, 5 + static_cast<int>(seed)}}};
+    const NodeRun r = runNodes(s, ticks, bus, seed);
+    EXPECT_GT(r.late, 10);
+    EXPECT_GT(r.at_deadline, 10);
+    expectValid(s, r.paths);
+    for (std::size_t i = 0; i < r.done.size(); ++i)
+      if (!bus.kills.count(s.robots[i].id)) {
+        EXPECT_TRUE(r.done[i]) << "seed " << seed << " robot " << s.robots[i].id;
+      }
+  }
+}
+
+TEST(PerceptionServer, AViewWaitsForEveryReportOrItsDeadlineAndWidensWhatIsMissing) {
+  const Scenario s = parseScenario(kOpenTeam, "open.yaml");
+  const TickClock clock(Time(std::chrono::seconds(1767225600)), std::chrono::milliseconds(200));
+  PerceptionServer server(s);
+  EXPECT_TRUE(server.due(clock.startOf(0)).empty());  // nothing before GO
+  server.go(clock.epoch());
+  // Tick 0 is where everyone starts: its views go out at once, one per robot.
+  EXPECT_EQ(server.due(clock.startOf(0)).size(), 4u);
+  const Cell one = s.grid.cellOf({5, 4});
+  server.report(1, 1, one);
+  server.report(2, 1, s.grid.cellOf({3, 3}));
+  server.report(3, 1, s.grid.cellOf({3, 5}));
+  EXPECT_TRUE(server.due(clock.within(1, 0.9)).empty());  // robot 4 has not reported
+  EXPECT_EQ(*server.nextDeadline(), clock.within(2, 0.2));
+  const std::vector<PerceptionSample> views = server.due(clock.within(2, 0.2));
+  ASSERT_EQ(views.size(), 3u);  // robot 4 does not know where it is: no view
+  EXPECT_EQ(server.viewsAtDeadline(), 1);
+  std::size_t widened = 0;
+  for (const PerceptionSample& v : views) {
+    EXPECT_EQ(v.seen.tick, 1);
+    if (v.observer != 2) continue;
+    for (const SeenRobot& r : v.seen.robots) {
+      if (r.id == 1) {
+        EXPECT_EQ(r.cells, std::vector<Cell>{one});
+      }
+      // Robot 4 reported (2,2) at tick 0 only: at tick 1 it may be in any cell next to it.
+      if (r.id == 4) widened = r.cells.size();
+    }
+  }
+  EXPECT_EQ(widened, 5u);
+  // A death: the body is in every later view, dead, and the dead robot holds no view up.
+  server.died(4, s.grid.cellOf({2, 2}));
+  server.report(1, 2, one);
+  server.report(2, 2, s.grid.cellOf({3, 3}));
+  server.report(3, 2, s.grid.cellOf({3, 5}));
+  const std::vector<PerceptionSample> after = server.due(clock.within(2, 0.5));
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_EQ(server.viewsOnTime(), 2);
+  int dead_seen = 0;
+  for (const PerceptionSample& v : after) {
+    for (const SeenRobot& r : v.seen.robots) {
+      if (r.id == 4) {
+        ++dead_seen;
+        EXPECT_FALSE(r.alive);
+        EXPECT_EQ(r.cells, std::vector<Cell>{s.grid.cellOf({2, 2})});
+      }
+    }
+  }
+  EXPECT_EQ(dead_seen, 3);
 }
 
 TEST(TeamNode, APerceptionForAnotherRobotOrABadOneIsNotUsed) {
