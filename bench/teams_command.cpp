@@ -9,6 +9,7 @@
 #include "mrp/run_settings.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/svg_writer.hpp"
+#include "mrp/team/team_picture.hpp"
 #include "mrp/team/team_sim.hpp"
 
 namespace mrp::bench {
@@ -49,13 +50,7 @@ void writePictures(const Scenario& s, const team::TeamSimResult& r, const TeamsA
   SvgOptions options;
   options.title =
       s.name + ": teams without communication (leaders ringed, squares: where each ends)";
-  for (const RobotId id : r.robots) {
-    const TeamSpec* team = s.teamOf(id);
-    const auto t = team == nullptr ? s.teams.size() + static_cast<std::size_t>(s.indexOf(id))
-                                   : static_cast<std::size_t>(team - s.teams.data());
-    options.colour_group.push_back(t);
-    options.ringed.push_back(team == nullptr || team->leader == id);
-  }
+  team::styleTeams(s, r.robots, options);
   std::ofstream(a.svg) << renderSvg(instance, r.paths, options);
 }
 
@@ -97,33 +92,18 @@ int runTeams(const TeamsArgs& a) {
     const team::TeamFigures& f = r.teams[t];
     ok = ok && f.arrived + f.cut_off == f.alive;
     const auto killed = options.kills.find(f.leader);
-    nlohmann::json line{
-        {"scenario", s.name},
-        {"team", t + 1},
-        {"leader", f.leader},
-        {"members", f.members},
-        {"follow", s.teams[t].follow_neighbours ? "neighbours" : "leader"},
-        {"formation", s.teams[t].formation},
-        {"arrival_tick", f.arrival_tick},
-        {"leader_alone_tick", alone[t]},
-        {"arrival_ratio", alone[t] > 0 && f.arrival_tick >= 0
-                              ? nlohmann::json(static_cast<double>(f.arrival_tick) / alone[t])
-                              : nlohmann::json(nullptr)},
-        {"arrived", f.arrived},
-        {"alive", f.alive},
-        {"cut_off", f.cut_off},
-        {"settled", f.settled},
-        {"final_leader", f.final_leader},
-        {"leader_killed_at",
-         killed == options.kills.end() ? nlohmann::json(nullptr) : nlohmann::json(killed->second)},
-        {"slot_error_mean", f.slot_error_mean},
-        {"slot_error_max", f.slot_error_max},
-        {"lost_sight", f.lost_sight},
-        {"paced_ticks", f.paced_ticks},
-        {"perception_loss", a.perception_loss},
-        {"collisions", r.collisions},
-        {"ticks", r.ticks},
-        {"runtime_s", runtime}};
+    nlohmann::json line = team::toJson(s, t, f);
+    line["scenario"] = s.name;
+    line["leader_alone_tick"] = alone[t];
+    line["arrival_ratio"] = alone[t] > 0 && f.arrival_tick >= 0
+                                ? nlohmann::json(static_cast<double>(f.arrival_tick) / alone[t])
+                                : nlohmann::json(nullptr);
+    line["leader_killed_at"] =
+        killed == options.kills.end() ? nlohmann::json(nullptr) : nlohmann::json(killed->second);
+    line["perception_loss"] = a.perception_loss;
+    line["collisions"] = r.collisions;
+    line["ticks"] = r.ticks;
+    line["runtime_s"] = runtime;
     std::cout << line.dump() << std::endl;
   }
   if (!a.svg.empty() || !a.paths.empty()) writePictures(s, r, a);

@@ -50,6 +50,8 @@ struct AgentConfig {
   int coordinator_wait_ms = 10000;
   /// Links from other robots that stick (fault injection, mrp::RobotSettings::StuckLink).
   std::vector<RobotSettings::StuckLink> stuck_links;
+  /// No datagram to another robot (team robots only, mrp::RunSettings::comm_off).
+  bool comm_off = false;
 };
 
 class RobotAgent {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 
 #include "agent.hpp"
@@ -11,13 +12,26 @@
 #include "mrp/log_level_option.hpp"
 #include "mrp/parse_command_line.hpp"
 #include "mrp/run_source_option.hpp"
+#include "team_agent.hpp"
 
 namespace {
 
-mrp::agent::RobotAgent* g_agent = nullptr;
+std::function<void()> g_stop;
 
 void onSignal(int) {
-  if (g_agent != nullptr) g_agent->stop();
+  if (g_stop) g_stop();
+}
+
+template <class Agent>
+int runAgent(Agent& agent) {
+  g_stop = [&agent] { agent.stop(); };
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  const int code = agent.run();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  g_stop = nullptr;
+  return code;
 }
 
 /// The agent's configuration from the run's settings, as every process of the run sees them.
@@ -37,6 +51,7 @@ mrp::agent::AgentConfig configFor(const mrp::Run& run, mrp::RobotId robot) {
   config.coordinated = s.coordinator.enabled;
   config.coordinator_wait_ms = s.coordinator.wait_ms;
   config.stuck_links = own.stuck_links;
+  config.comm_off = s.comm_off;
   return config;
 }
 
@@ -63,12 +78,14 @@ int run(int argc, char** argv) {
   mrp::agent::AgentConfig config = configFor(source.load(), robot);
   if (epoch_ms > 0) config.epoch_ms = epoch_ms;
   config.max_ticks = max_ticks;
-  mrp::agent::RobotAgent agent(std::move(config));
-  g_agent = &agent;
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-  const int code = agent.run();
-  g_agent = nullptr;
+  int code = 0;
+  if (config.scenario.teams.empty()) {
+    mrp::agent::RobotAgent agent(std::move(config));
+    code = runAgent(agent);
+  } else {
+    mrp::agent::TeamAgent agent(std::move(config));  // moves by what it sees (docs/teams.md)
+    code = runAgent(agent);
+  }
   // Leave without tearing DDS down: Fast DDS 2.9 trips its own assertions when many
   // participants are deleted at once (PDP.cpp:1140, check_remote_participant_liveliness: 9 to
   // 14 of 100 agents aborted when mrp-run stopped them together). The trajectory log, the task

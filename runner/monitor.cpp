@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mrp/dds/fleet_updates.hpp"
+#include "mrp/dds/wire.hpp"
 
 namespace mrp::runner {
 
@@ -32,6 +33,12 @@ Monitor::Monitor(const ResolvedRun& run)
   }
   fleet_ = agent::FleetIds(std::move(ids));
   control_ = participant_.createWriter<msg::Control>();
+  if (!run.scenario.teams.empty()) {
+    rng_.seed(run.settings.seed);
+    perception_loss_ = run.perception_loss;
+    world_ = std::make_unique<team::PerceptionServer>(run.scenario);
+    perception_ = participant_.createWriter<msg::Perception>();
+  }
   reservations_ = std::make_unique<dds::Subscription<msg::Reservation>>(
       participant_, [this](const auto& r, const auto&) {
         std::lock_guard lock(mutex_);
@@ -43,6 +50,9 @@ Monitor::Monitor(const ResolvedRun& run)
         std::lock_guard lock(mutex_);
         if (dds::checkState(s, limits_, -1)) return void(++rejected_);
         dds::recordState(peers_.at(s.robot_id()), s);
+        if (!world_) return;
+        world_->report(s.robot_id(), s.tick(), s.cell());
+        publishDueViews();
       });
 }
 
@@ -56,7 +66,44 @@ std::int64_t Monitor::rejected() const {
   return rejected_;
 }
 
+void Monitor::publishDueViews() {
+  for (const team::PerceptionSample& p : world_->due(wallClock())) {
+    if (perception_loss_ > 0.0 && std::bernoulli_distribution(perception_loss_)(rng_)) {
+      ++views_lost_;
+      continue;
+    }
+    perception_.write(dds::toWire(p));
+    ++views_sent_;
+  }
+}
+
+void Monitor::died(RobotId id, Cell cell) {
+  std::lock_guard lock(mutex_);
+  if (!world_) return;
+  world_->died(id, cell);
+  publishDueViews();
+}
+
+void Monitor::servePerceptions() {
+  std::lock_guard lock(mutex_);
+  if (world_) publishDueViews();
+}
+
+nlohmann::json Monitor::perceptionCounts() const {
+  std::lock_guard lock(mutex_);
+  if (!world_) return nullptr;
+  return {{"views_sent", views_sent_},
+          {"views_lost", views_lost_},
+          {"ticks_with_every_report", world_->viewsOnTime()},
+          {"ticks_at_the_deadline", world_->viewsAtDeadline()}};
+}
+
 void Monitor::go(Time epoch) {
+  if (world_) {
+    std::lock_guard lock(mutex_);
+    world_->go(epoch);
+    publishDueViews();
+  }
   msg::Control go;
   go.command(msg::GO);
   go.epoch_ms(unixMs(epoch));

@@ -18,6 +18,7 @@
 #include "mrp/run_verdict.hpp"
 #include "report.hpp"
 #include "run_options.hpp"
+#include "team_watch.hpp"
 #include "watch.hpp"
 
 namespace {
@@ -40,8 +41,11 @@ int run(const RunOptions& opt) {
   // Memory of every agent at the moment the fleet is planned (discovery done, plans held).
   const nlohmann::json memory =
       start.failure.empty() ? launcher.agentMemory() : nlohmann::json::object();
-  const ExecutionOutcome execution =
-      start.failure.empty() ? execute(run, monitor, launcher, progress) : ExecutionOutcome{};
+  const bool teams = !run.scenario.teams.empty();
+  ExecutionOutcome execution;
+  if (start.failure.empty())
+    execution = teams ? executeTeams(run, monitor, launcher, progress)
+                      : execute(run, monitor, launcher, progress);
   const std::string& stopped_by = start.failure.empty() ? execution.failure : start.failure;
   progress.show(stopped_by.empty()
                     ? "all robots arrived at tick " + std::to_string(execution.final_tick)
@@ -61,10 +65,16 @@ int run(const RunOptions& opt) {
                    monitor.rejected(),
                    launcher.coordinatorKilled(),
                    launcher.coordinatorOutput(),
-                   std::nullopt};
+                   std::nullopt,
+                   {},
+                   monitor.perceptionCounts()};
   record.verdict =
       mrp::judgeRun(run.scenario, gatherEvidence(run.settings.log_dir, record.executed,
                                                  record.peers, record.summaries, start, execution));
+  if (teams) {
+    record.teams = teamFiguresOf(run, record.executed, execution, record.summaries);
+    judgeTeams(record.teams, start, execution, record.verdict);
+  }
   if (run.scenario.explore.enabled) {
     record.exploration = mrp::explore::judgeExploration(
         run.scenario.grid,

@@ -53,6 +53,10 @@ int run(const Options& opt) {
   const mrp::runner::ResolvedRun resolved =
       mrp::runner::resolveRun(opt.run, 0, std::filesystem::temp_directory_path());
   const mrp::Scenario& scenario = resolved.scenario;
+  if (!scenario.teams.empty())
+    throw mrp::InputError(scenario.file.string() +
+                          ": mrp-sim simulates planning robots; teams run in one process with "
+                          "mrp-bench teams, as processes with mrp-run");
   mrp::sim::SimOptions o = simOptions(resolved, opt);
   if (!opt.run.quiet) {
     o.progress = [](const mrp::sim::SimProgress& p) {

@@ -6,6 +6,7 @@
 #include "mrp/input_error.hpp"
 #include "mrp/plan_report.hpp"
 #include "mrp/svg_writer.hpp"
+#include "mrp/team/team_picture.hpp"
 #include "task_report.hpp"
 
 namespace mrp::runner {
@@ -158,6 +159,14 @@ json reportJson(const RunRecord& rec) {
   if (!scenario.tasks.empty()) report["market"] = marketFigures(scenario, rec.run.settings.log_dir);
   if (rec.run.settings.coordinator.enabled) report["coordinator"] = coordinatorJson(rec);
   if (rec.exploration) report["exploration"] = rec.exploration->toJson();
+  if (!rec.run.scenario.teams.empty()) {
+    json teams = json::array();
+    for (std::size_t t = 0; t < rec.teams.size(); ++t)
+      teams.push_back(team::toJson(rec.run.scenario, t, rec.teams[t]));
+    report["teams"] = std::move(teams);
+    report["perception"] = rec.perception;
+    report["comm_off"] = rec.run.settings.comm_off;
+  }
   return report;
 }
 
@@ -174,6 +183,11 @@ void writeSvg(const RunRecord& rec, const fs::path& file) {
       summaries.push_back(summary);
     svg.revealed_at = explore::revealedAt(summaries, rec.run.scenario.grid.width(),
                                           rec.run.scenario.grid.height());
+  }
+  if (!rec.run.scenario.teams.empty()) {
+    svg.title = rec.run.scenario.name + ": teams (leaders ringed), executed, collisions " +
+                std::to_string(rec.verdict.conflicts.size());
+    team::styleTeams(rec.run.scenario, rec.run.scenario.robotIds(), svg);
   }
   std::vector<Path> drawn;
   for (const auto& p : rec.executed) {
@@ -227,6 +241,13 @@ void printSummary(std::ostream& out, const RunRecord& rec, const json& report,
   }
   if (rec.exploration)
     out << explore::explorationConsoleLines(rec.exploration->toJson(), rec.exploration->ok);
+  for (const json& t : report.value("teams", json::array())) {
+    out << "team " << t["team"] << "   leader " << t["leader"] << ", " << t["arrived"] << "/"
+        << t["alive"] << " live robots where they end (" << t["settled"]
+        << " beside their slot), arrival tick " << t["arrival_tick"] << ", slot error mean "
+        << t["slot_error_mean"].get<double>() << " max " << t["slot_error_max"].get<double>()
+        << ", lost sight " << t["lost_sight"] << ", final leader " << t["final_leader"] << "\n";
+  }
   if (!v.failure.empty()) out << "failure  " << v.failure << "\n";
   for (const auto& line : report["conflicts"])
     out << "  " << line.get<std::string>() << "\n";

@@ -9,6 +9,7 @@
 
 #include "evidence.hpp"
 #include "mrp/run_verdict.hpp"
+#include "mrp/team/team_figures.hpp"
 #include "run_options.hpp"
 #include "watch.hpp"
 
@@ -29,6 +30,9 @@ struct RunRecord {
   std::filesystem::path coordinator_output;
   /// Exploration runs: the survivors' beliefs against the true map.
   std::optional<explore::ExplorationVerdict> exploration;
+  /// Team runs: the figures per team (mrp::team::allTeams order), the world model's counts.
+  std::vector<team::TeamFigures> teams;
+  nlohmann::json perception;
 };
 
 nlohmann::json reportJson(const RunRecord& record);

@@ -48,6 +48,13 @@ void addRunOptions(CLI::App& app, RunOptions& opt) {
   app.add_option("--coordinator-stall-ms", opt.coordinator_stall_ms,
                  "Fault injection: the coordinator waits this long before solving")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--comm-off", opt.comm_off,
+               "Team scenarios: drop every datagram from a robot to another robot for the whole "
+               "run, discovery included (the runner still hears them)");
+  app.add_option("--perception-loss", opt.perception_loss,
+                 "Team scenarios: the world model loses each view it sends with this "
+                 "probability (the robot then stays that tick)")
+      ->check(CLI::Range(0.0, 0.9));
   app.add_flag("--watch-only", opt.watch_only,
                "Launch nothing: watch agents started elsewhere (give them the same --log-dir)");
 }
@@ -88,6 +95,26 @@ KillSchedule killSchedule(const Scenario& scenario, const RunOptions& opt) {
   return kills;
 }
 
+/// Team robots hear no robot (docs/teams.md): the faults of links between robots, the parts of
+/// a fleet and the planners' options mean nothing to them.
+void checkTeamOptions(const Scenario& scenario, const RunOptions& opt) {
+  if (scenario.teams.empty()) {
+    if (opt.perception_loss > 0.0)
+      throw InputError("--perception-loss: " + scenario.file.string() + " has no teams section");
+    return;
+  }
+  const auto reject = [&](bool given, const std::string& option) {
+    if (given)
+      throw InputError(option + ": team robots do not talk to each other (" +
+                       scenario.file.string() + " has teams; use --comm-off or --kill)");
+  };
+  reject(!opt.partitions.empty(), "--partition");
+  reject(!opt.stuck_links.empty(), "--stuck-link");
+  reject(opt.coordinator, "--coordinator");
+  reject(opt.agents > 0 && opt.agents != scenario.robots.size(), "--agents");
+  reject(opt.watch_only, "--watch-only");
+}
+
 }  // namespace
 
 ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem::path& log_dir) {
@@ -104,10 +131,12 @@ ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem:
   overrides.domain = domain;
   overrides.log_dir = log_dir;
   overrides.max_ticks = opt.max_ticks;
+  overrides.comm_off = opt.comm_off;
+  checkTeamOptions(scenario, opt);
   RunSettings settings = resolveRunSettings(scenario, overrides);
   applyRunSettings(settings, scenario);
   KillSchedule kills = killSchedule(scenario, opt);
-  return {std::move(scenario), std::move(settings), std::move(kills)};
+  return {std::move(scenario), std::move(settings), std::move(kills), opt.perception_loss};
 }
 
 }  // namespace mrp::runner

@@ -34,6 +34,8 @@ struct RunOptions {
   bool coordinator = false;              // also from the scenario's coordinator.enabled
   std::string kill_coordinator;          // "launch" or "solving"
   int coordinator_stall_ms = 0;
+  bool comm_off = false;         // team scenarios: no robot-to-robot datagram at all
+  double perception_loss = 0.0;  // team scenarios: the world model loses this share of views
 };
 
 void addRunOptions(CLI::App& app, RunOptions& options);
@@ -46,6 +48,7 @@ struct ResolvedRun {
   Scenario scenario;  // as every process sees it (mrp::applyRunSettings)
   RunSettings settings;
   KillSchedule kills;
+  double perception_loss = 0.0;
 };
 
 /// The run of `options` on DDS domain `domain` with its logs in `log_dir`. Throws InputError

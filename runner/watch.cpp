@@ -11,6 +11,7 @@
 #include "mrp/run_verdict.hpp"
 #include "mrp/tick_limit.hpp"
 #include "task_report.hpp"
+#include "team_watch.hpp"
 
 namespace mrp::runner {
 
@@ -242,12 +243,17 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
   const double start_timeout =
       options.start_timeout_s > 0 ? options.start_timeout_s : 30.0 + 0.5 * static_cast<double>(n);
   StartOutcome out;
+  // Team robots plan nothing: they may start once the runner, their world model, hears them.
+  const bool teams = !run.scenario.teams.empty();
   for (int polls = 0;; ++polls) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - launched_at).count();
-    if (out.discovery_s < 0 &&
-        monitor.withPeers([&](const FleetPeers& p) { return fleetDiscovered(p, initial); }))
+    if (out.discovery_s < 0 && monitor.withPeers([&](const FleetPeers& p) {
+          return teams ? everyRobotHeard(p, initial) : fleetDiscovered(p, initial);
+        }))
       out.discovery_s = elapsed;
-    if (monitor.withPeers([&](const FleetPeers& p) { return fleetReadyToStart(p, initial); })) {
+    if (monitor.withPeers([&](const FleetPeers& p) {
+          return teams ? everyRobotHeard(p, initial) : fleetReadyToStart(p, initial);
+        })) {
       out.planned_s = elapsed;
       return out;
     }
@@ -256,7 +262,10 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
     if (const auto robot = launcher.exitedAgent())
       out.failure = "robot " + std::to_string(*robot) + " exited before the start";
     launcher.killCoordinatorIfDue(options.kill_coordinator);
-    if (elapsed > start_timeout)
+    if (elapsed > start_timeout && teams)
+      out.failure = "not every robot was heard within " +
+                    std::to_string(static_cast<int>(start_timeout)) + " s";
+    else if (elapsed > start_timeout)
       out.failure =
           "no acknowledged conflict-free plan for every robot within " +
           std::to_string(static_cast<int>(start_timeout)) +

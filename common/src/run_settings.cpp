@@ -199,6 +199,10 @@ RunSettings resolveRunSettings(const Scenario& full, const RunOverrides& overrid
   s.partitions = scenario.faults.partitions;
   for (const std::string& text : overrides.partitions)
     s.partitions.push_back(parsePartition(text, scenario));
+  s.comm_off = overrides.comm_off;
+  if (s.comm_off && scenario.teams.empty())
+    throw InputError("--comm-off: only teams move without communication; " +
+                     scenario.file.string() + " has no teams section");
   s.coordinator.enabled = scenario.coordinator.enabled || overrides.coordinator;
   s.coordinator.stall_ms = overrides.coordinator_stall_ms;
   // Collecting, solving and a stall, with room for discovery, which grows with the fleet.
@@ -209,12 +213,6 @@ RunSettings resolveRunSettings(const Scenario& full, const RunOverrides& overrid
 }
 
 void applyRunSettings(const RunSettings& settings, Scenario& scenario) {
-  // Team robots move by perception alone, which only the one-process simulation plays so far:
-  // run as processes, they would silently be ordinary robots.
-  if (!scenario.teams.empty())
-    throw InputError(settings.scenario_file.string() +
-                     ": teams run in one process only so far (mrp-bench teams --scenario " +
-                     settings.scenario_file.string() + "; docs/teams.md)");
   const bool first_robots =
       settings.robots.size() <= scenario.robots.size() &&
       std::equal(settings.robots.begin(), settings.robots.end(), scenario.robots.begin(),
@@ -271,6 +269,7 @@ json toJson(const RunSettings& s) {
           {"max_ticks", s.max_ticks},
           {"link_loss", s.link_loss},
           {"patience_ticks", s.patience_ticks},
+          {"comm_off", s.comm_off},
           {"coordinator",
            {{"enabled", s.coordinator.enabled},
             {"wait_ms", s.coordinator.wait_ms},
@@ -280,9 +279,10 @@ json toJson(const RunSettings& s) {
 }
 
 RunSettings runSettingsFromJson(const json& j, const std::string& origin) {
-  const ObjectReader r(j, "", origin,
-                       {"scenario", "step_ms", "seed", "domain", "log_dir", "max_ticks",
-                        "link_loss", "patience_ticks", "coordinator", "partitions", "robots"});
+  const ObjectReader r(
+      j, "", origin,
+      {"scenario", "step_ms", "seed", "domain", "log_dir", "max_ticks", "link_loss",
+       "patience_ticks", "comm_off", "coordinator", "partitions", "robots"});
   RunSettings s;
   s.scenario_file = r.text("scenario");
   if (!s.scenario_file.is_absolute()) r.fail("'scenario' must be an absolute path");
@@ -293,6 +293,7 @@ RunSettings runSettingsFromJson(const json& j, const std::string& origin) {
   s.max_ticks = static_cast<int>(r.integer("max_ticks", 0, kMaxInt));
   s.link_loss = r.probability("link_loss");
   s.patience_ticks = static_cast<int>(r.integer("patience_ticks", 1, kMaxInt));
+  s.comm_off = r.boolean("comm_off");
   s.coordinator = coordinatorFromJson(r.at("coordinator"), origin);
   for (const json& p : r.array("partitions"))
     s.partitions.push_back(

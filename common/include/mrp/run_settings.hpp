@@ -59,6 +59,10 @@ struct RunSettings {
   CoordinatorSettings coordinator;
   /// Ticks a robot may be blocked before it replans around the robots in its way.
   int patience_ticks = 8;
+  /// Fault injection: every datagram from a robot to another robot is dropped for the whole run,
+  /// discovery included; only the runner hears the robots (team scenarios only: teams move by
+  /// what they see, docs/teams.md).
+  bool comm_off = false;
 
   /// The robot's settings; throws InputError if it is not in the fleet.
   const RobotSettings& robot(RobotId id) const;
@@ -80,6 +84,7 @@ struct RunOverrides {
   int domain = 0;
   std::filesystem::path log_dir;
   int max_ticks = 0;  // 0: the scenario's max_ticks
+  bool comm_off = false;
 };
 
 /// "ROBOT_ID:TICK", a robot of `scenario` killed when tick TICK (>= 0) starts; throws

@@ -17,6 +17,16 @@ void TeamNode::go(Time epoch) {
   if (!clock_) clock_ = TickClock(epoch, std::chrono::milliseconds(scenario_.step_ms));
 }
 
+void TeamNode::receive(const agent::ControlMsg& c, Time now) {
+  if (c.command == agent::ControlCommand::Stop) return stop();
+  const std::uint64_t now_ms = unixMs(now);
+  if (c.epoch_ms + 86400000ull < now_ms || c.epoch_ms > now_ms + 86400000ull) {
+    ++rejected_["implausible epoch"];
+    return;
+  }
+  go(fromUnixMs(c.epoch_ms));
+}
+
 void TeamNode::receive(const PerceptionSample& p) {
   if (p.observer != self_) return;  // another robot's view
   if (auto why = checkPerception(p, scenario_.grid, fleet_)) {

@@ -14,9 +14,7 @@
 
 namespace mrp::team {
 
-namespace {
-
-int derivedTickLimit(const Scenario& s) {
+int teamTickLimit(const Scenario& s) {
   int longest = 0;
   for (const TeamSpec& t : allTeams(s)) {
     Point at = s.robots[static_cast<std::size_t>(s.indexOf(t.leader))].start;
@@ -31,6 +29,8 @@ int derivedTickLimit(const Scenario& s) {
   }
   return 200 + 8 * longest + 10 * static_cast<int>(s.robots.size());
 }
+
+namespace {
 
 struct Running {
   std::unique_ptr<TeamMember> member;
@@ -69,7 +69,7 @@ class TeamRun {
   }
 
   TeamSimResult result() && {
-    const int limit = options_.max_ticks > 0 ? options_.max_ticks : derivedTickLimit(s_);
+    const int limit = options_.max_ticks > 0 ? options_.max_ticks : teamTickLimit(s_);
     int tick = 1;
     for (int idle = 0; tick <= limit && idle < 80; ++tick) {
       idle = step(tick) ? 0 : idle + 1;

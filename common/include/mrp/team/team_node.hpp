@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mrp/agent/fleet_ids.hpp"
+#include "mrp/agent/messages.hpp"
 #include "mrp/agent/outbox.hpp"
 #include "mrp/scenario.hpp"
 #include "mrp/team/member.hpp"
@@ -26,6 +27,8 @@ class TeamNode {
 
   /// The runner's GO: tick 0 starts at `epoch`.
   void go(Time epoch);
+  /// The runner's control sample (GO with an epoch more than a day from `now` is rejected).
+  void receive(const agent::ControlMsg& c, Time now);
   /// The runner's STOP: the node is finished.
   void stop() { finished_ = true; }
   /// A perception sample (checked: a bad or foreign one is counted and dropped).

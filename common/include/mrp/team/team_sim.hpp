@@ -36,6 +36,10 @@ struct TeamSimResult {
   bool all_arrived = false;
 };
 
+/// Ticks a team run may take: generous for the longest route, with room for pacing and
+/// succession.
+int teamTickLimit(const Scenario& scenario);
+
 TeamSimResult simulateTeams(const Scenario& scenario, const TeamSimOptions& options);
 
 }  // namespace mrp::team

@@ -1,0 +1,15 @@
+// How a team run is drawn (mrp-bench teams and mrp-run alike): one colour per team, its
+// leader ringed (a robot in no team leads itself).
+#pragma once
+
+#include <vector>
+
+#include "mrp/scenario.hpp"
+#include "mrp/svg_writer.hpp"
+
+namespace mrp::team {
+
+/// Colours and rings for `robots` (ids of `s`, in the order they are drawn).
+void styleTeams(const Scenario& s, const std::vector<RobotId>& robots, SvgOptions& options);
+
+}  // namespace mrp::team

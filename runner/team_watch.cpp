@@ -1,0 +1,177 @@
+#include "team_watch.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <thread>
+
+#include "evidence.hpp"
+#include "mrp/run_verdict.hpp"
+#include "mrp/team/team_sim.hpp"
+
+namespace mrp::runner {
+
+namespace {
+
+constexpr auto kPoll = std::chrono::milliseconds(20);
+constexpr int kIdleTicks = 80;  // as in the one-process simulation
+
+/// The team run's state from one poll to the next.
+class TeamWatch {
+ public:
+  TeamWatch(const ResolvedRun& run, Monitor& monitor, Launcher& launcher, const Progress& progress)
+      : run_(run), monitor_(monitor), launcher_(launcher), progress_(progress) {}
+
+  ExecutionOutcome run(const TickClock& clock, int limit) {
+    const int n = static_cast<int>(run_.scenario.robots.size());
+    int all_done_since = -1;
+    int last_shown = -2;
+    for (;; std::this_thread::sleep_for(kPoll)) {
+      const int tick = clock.tickAt(wallClock());
+      killDue(tick);
+      monitor_.servePerceptions();
+      const FleetPeers peers = monitor_.peers();
+      const int done = countDone(peers);
+      if (done + static_cast<int>(out_.killed.size()) == n) {
+        if (all_done_since < 0) all_done_since = tick;
+      } else {
+        all_done_since = -1;
+      }
+      if (tick != last_shown) {
+        last_shown = tick;
+        noteMoves(peers, tick);
+        progress_.show("tick " + std::to_string(tick) + " | arrived " + std::to_string(done) + "/" +
+                       std::to_string(n) + " | killed " + std::to_string(out_.killed.size()));
+      }
+      launcher_.reap();
+      out_.final_tick = tick;
+      if (all_done_since >= 0 && tick >= all_done_since + 2) break;
+      if (tick > limit || tick - last_move_ > kIdleTicks) {
+        out_.failure = tick > limit ? "tick limit " + std::to_string(limit) + " reached"
+                                    : "no robot moved for " + std::to_string(kIdleTicks) + " ticks";
+        out_.tick_limit_reached = true;
+        break;
+      }
+      if (interrupted()) {
+        out_.failure = "interrupted";
+        break;
+      }
+    }
+    return out_;
+  }
+
+ private:
+  /// SIGKILLs the robots due; the world model puts each body where its log ends.
+  void killDue(int tick) {
+    for (const auto& [id, at] : run_.kills) {
+      if (tick < at || out_.killed.count(id) || !launcher_.kill(id)) continue;
+      out_.killed[id] = tick;
+      const std::size_t index = static_cast<std::size_t>(run_.scenario.indexOf(id));
+      const Cell body = readExecutedPaths(run_.scenario, run_.settings.log_dir, 0)[index].back();
+      dead_.push_back(body);
+      monitor_.died(id, body);
+      spdlog::info("robot {} killed at tick {} in cell {}", id, tick, body);
+    }
+  }
+
+  /// Live robots where they end, or cut off from it by the dead.
+  int countDone(const FleetPeers& peers) const {
+    int done = 0;
+    for (const RobotSpec& r : run_.scenario.robots) {
+      const PeerView& p = peers.at(r.id);
+      if (out_.killed.count(r.id) || !p.has_state) continue;
+      done += p.status == PeerStatus::Arrived ||
+              (!dead_.empty() && p.cell != kNoCell &&
+               cutOffByDead(run_.scenario.grid, dead_, run_.scenario.grid.cellOf(r.goal), p.cell));
+    }
+    return done;
+  }
+
+  void noteMoves(const FleetPeers& peers, int tick) {
+    std::vector<Cell> cells;
+    for (const RobotSpec& r : run_.scenario.robots)
+      cells.push_back(peers.at(r.id).cell);
+    if (cells != cells_) last_move_ = tick;
+    cells_ = std::move(cells);
+  }
+
+  const ResolvedRun& run_;
+  Monitor& monitor_;
+  Launcher& launcher_;
+  const Progress& progress_;
+  ExecutionOutcome out_;
+  std::vector<Cell> dead_;
+  std::vector<Cell> cells_;
+  int last_move_ = 0;
+};
+
+}  // namespace
+
+bool everyRobotHeard(const FleetPeers& peers, const std::vector<RobotId>& robots) {
+  return std::all_of(robots.begin(), robots.end(), [&](RobotId id) {
+    const auto it = peers.find(id);
+    return it != peers.end() && it->second.has_state;
+  });
+}
+
+ExecutionOutcome executeTeams(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
+                              const Progress& progress) {
+  const int limit =
+      run.settings.max_ticks > 0 ? run.settings.max_ticks : team::teamTickLimit(run.scenario);
+  const auto lead = std::chrono::milliseconds(std::max(500, 2 * run.settings.step_ms));
+  const TickClock clock(fromUnixMs(unixMs(wallClock() + lead)),
+                        std::chrono::milliseconds(run.settings.step_ms));
+  spdlog::debug("GO: tick 0 at {} ms since the Unix epoch, tick limit {}", unixMs(clock.epoch()),
+                limit);
+  monitor.go(clock.epoch());
+  return TeamWatch(run, monitor, launcher, progress).run(clock, limit);
+}
+
+std::vector<team::TeamFigures> teamFiguresOf(const ResolvedRun& run,
+                                             const std::vector<Path>& executed,
+                                             const ExecutionOutcome& execution,
+                                             const Summaries& summaries) {
+  std::vector<team::TeamTrace> traces;
+  for (std::size_t i = 0; i < run.scenario.robots.size(); ++i) {
+    const RobotId id = run.scenario.robots[i].id;
+    team::TeamTrace t;
+    t.id = id;
+    t.path = executed[i];
+    if (const auto k = execution.killed.find(id); k != execution.killed.end())
+      t.died_at = k->second;
+    const auto s = summaries.find(id);
+    if (s != summaries.end() && s->second.is_object()) {
+      t.arrived = s->second.value("arrived", false);
+      t.settled = s->second.value("settled_beside_goal", false);
+      t.paced_ticks = s->second.value("paced_ticks", 0);
+    }
+    traces.push_back(std::move(t));
+  }
+  return team::teamFigures(run.scenario, traces);
+}
+
+void judgeTeams(const std::vector<team::TeamFigures>& figures, const StartOutcome& start,
+                const ExecutionOutcome& execution, RunVerdict& verdict) {
+  verdict.arrived = 0;
+  std::string missing;
+  for (std::size_t t = 0; t < figures.size(); ++t) {
+    const team::TeamFigures& f = figures[t];
+    verdict.arrived += static_cast<int>(f.arrived);
+    if (f.arrived + f.cut_off < f.alive && missing.empty())
+      missing = "team " + std::to_string(t + 1) + " (leader " + std::to_string(f.leader) +
+                "): " + std::to_string(f.arrived) + " of " + std::to_string(f.alive) +
+                " live robots where they end";
+  }
+  verdict.success = start.failure.empty() && execution.failure.empty() &&
+                    verdict.conflicts.empty() && missing.empty();
+  if (verdict.success) {
+    verdict.failure.clear();
+  } else if (!start.failure.empty()) {
+    verdict.failure = start.failure;
+  } else if (!verdict.conflicts.empty()) {
+    verdict.failure = std::to_string(verdict.conflicts.size()) + " collisions";
+  } else {
+    verdict.failure = execution.failure.empty() ? missing : execution.failure + "; " + missing;
+  }
+}
+
+}  // namespace mrp::runner

@@ -1,0 +1,37 @@
+// Watching a team run (docs/teams.md): the robots plan nothing, so the start gate opens once
+// every robot's state was heard; during the run the runner is their world model (Monitor), and
+// a robot it kills leaves its body where its log ends.
+#pragma once
+
+#include "evidence.hpp"
+#include "launcher.hpp"
+#include "monitor.hpp"
+#include "mrp/team/team_figures.hpp"
+#include "run_options.hpp"
+#include "watch.hpp"
+
+namespace mrp::runner {
+
+/// Every robot's state heard, each at least once.
+bool everyRobotHeard(const FleetPeers& peers, const std::vector<RobotId>& robots);
+
+/// Publishes GO and watches until every live robot arrived (or is cut off by the dead) for two
+/// ticks, nothing moved for 80 ticks, the tick limit (mrp::team::teamTickLimit, or --max-ticks),
+/// or an interrupt.
+ExecutionOutcome executeTeams(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
+                              const Progress& progress);
+
+/// The team figures from what the run left: the executed paths (the logs), the kills and each
+/// robot's summary (where it ends, beside its slot, paced).
+std::vector<team::TeamFigures> teamFiguresOf(const ResolvedRun& run,
+                                             const std::vector<Path>& executed,
+                                             const ExecutionOutcome& execution,
+                                             const Summaries& summaries);
+
+/// A team run succeeds when no two executed paths conflict, every live robot of every team is
+/// where it ends (beside its slot counts) or cut off by the dead, and watching did not stop
+/// early: `verdict` (mrp::judgeRun's) is changed to say so.
+void judgeTeams(const std::vector<team::TeamFigures>& figures, const StartOutcome& start,
+                const ExecutionOutcome& execution, RunVerdict& verdict);
+
+}  // namespace mrp::runner
