@@ -72,8 +72,11 @@ class TeamRun {
     const int limit = options_.max_ticks > 0 ? options_.max_ticks : teamTickLimit(s_);
     int tick = 1;
     for (int idle = 0; tick <= limit && idle < 80; ++tick) {
-      idle = step(tick) ? 0 : idle + 1;
-      if (everyTeamDone()) break;
+      // Done robots may still move into a slot that a neighbour freed: the run ends once all
+      // are done and none moved.
+      const bool moved = step(tick);
+      idle = moved ? 0 : idle + 1;
+      if (!moved && everyTeamDone()) break;
     }
     out_.ticks = std::min(tick, limit);
     finish();
