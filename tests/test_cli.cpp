@@ -282,7 +282,7 @@ TEST_F(Cli, BenchExploresAScenariosTeamAndRejectsOtherScenariosInOneLine) {
   }
 }
 
-TEST_F(Cli, BenchRunsATeamScenarioAndRunnersRejectItInOneLine) {
+TEST_F(Cli, BenchRunsATeamScenarioAndTeamOptionsAreCheckedInOneLine) {
   write("t.yaml",
         "name: t\nmap:\n  rows: [\"........\", \"........\", \"........\"]\n"
         "robots:\n  - {id: 1, start: [1, 1], goal: [6, 1]}\n  - {id: 2, start: [0, 0]}\n"
@@ -296,7 +296,12 @@ TEST_F(Cli, BenchRunsATeamScenarioAndRunnersRejectItInOneLine) {
   for (const std::string& args :
        {std::string(MRP_BENCH_EXE) + " teams --scenario t.yaml --kill 7:3",
         std::string(MRP_BENCH_EXE) + " teams --scenario t.yaml --kill 1",
-        std::string(MRP_RUN_EXE) + " t.yaml", std::string(MRP_SIM_EXE) + " t.yaml"}) {
+        std::string(MRP_RUN_EXE) + " t.yaml --partition 1/2:0:5",
+        std::string(MRP_RUN_EXE) + " t.yaml --coordinator",
+        std::string(MRP_RUN_EXE) + " " MRP_SOURCE_DIR "/scenarios/lecture-example.yaml --comm-off",
+        std::string(MRP_RUN_EXE) + " " MRP_SOURCE_DIR
+                                   "/scenarios/lecture-example.yaml --perception-loss 0.2",
+        std::string(MRP_SIM_EXE) + " t.yaml"}) {
     r = run("cd " + dir_.string() + " && " + args);
     EXPECT_EQ(r.exit_code, 2) << args << r.err;
     EXPECT_EQ(lines(r.err), 1u) << args << r.err;

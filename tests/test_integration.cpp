@@ -384,4 +384,63 @@ TEST_F(MultiProcess, CoordinatorKilledWhileSolvingRobotsPlanThemselves) {
   expectSameCostsAsInProcess(s, r.report);
 }
 
+// Teams (docs/teams.md): robot processes that hear no other robot. With --comm-off every
+// datagram from a robot to another robot is dropped below DDS; only the runner, the world model
+// that plays their sensors, hears them.
+
+/// Every team of the report where it ends, the runner's verdict checked against the logs, and
+/// no robot-to-robot datagram got out.
+void expectTeamsArrivedWithoutTalking(const mrp::Scenario& s, const RunResult& r,
+                                      std::size_t killed) {
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  ASSERT_TRUE(r.report.contains("teams")) << r.report.dump(2);
+  EXPECT_TRUE(r.report["comm_off"].get<bool>());
+  std::size_t alive = 0;
+  for (const auto& t : r.report["teams"]) {
+    EXPECT_EQ(t["arrived"], t["alive"]) << t.dump();
+    EXPECT_GT(t["arrival_tick"].get<int>(), 0) << t.dump();
+    alive += t["alive"].get<std::size_t>();
+  }
+  EXPECT_EQ(alive + killed, s.robots.size());
+  int cut = 0;
+  for (const auto& robot : s.robots) {
+    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot.id) + ".summary.json"));
+    if (!in) continue;  // killed
+    const auto summary = nlohmann::json::parse(in);
+    EXPECT_TRUE(summary["comm_off"].get<bool>());
+    cut += summary["rtps_messages_cut"].get<int>();
+  }
+  EXPECT_GT(cut, 0);  // discovery tried, and was cut
+}
+
+TEST_F(MultiProcess, ATeamOfSixWithoutCommunicationGoesThroughACorridorAndReforms) {
+  const auto r = run("team-corridor-6.yaml", 74, "--comm-off");
+  const auto s = scenario("team-corridor-6.yaml");
+  expectTeamsArrivedWithoutTalking(s, r, 0);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);  // and every robot in its slot at the goal
+  EXPECT_EQ(r.report["teams"][0]["final_leader"], 1);
+  EXPECT_EQ(r.report["perception"]["views_lost"], 0);
+}
+
+TEST_F(MultiProcess, ATeamWhoseLeaderIsKilledHalfwayAgreesOnTheNextAndArrives) {
+  // Halfway through the corridor run (96 ticks fault-free): the leader's process is killed,
+  // its body stays where its log ends, the first member sees it dead and leads the rest.
+  const auto r = run("team-corridor-6.yaml", 75, "--comm-off --kill 1:48");
+  const auto s = scenario("team-corridor-6.yaml");
+  expectTeamsArrivedWithoutTalking(s, r, 1);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
+  const auto& team = r.report["teams"][0];
+  EXPECT_EQ(team["alive"], 5);
+  EXPECT_EQ(team["final_leader"], 2);
+  EXPECT_FALSE(fs::exists(r.log_dir / "robot-1.summary.json"));  // it died, it did not leave
+}
+
+TEST_F(MultiProcess, TwoTeamsCrossInOppositeDirectionsWithoutCommunication) {
+  const auto r = run("team-crossing.yaml", 76, "--comm-off");
+  const auto s = scenario("team-crossing.yaml");
+  expectTeamsArrivedWithoutTalking(s, r, 0);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
+  EXPECT_EQ(r.report["teams"].size(), 2u);
+}
+
 }  // namespace

@@ -114,11 +114,13 @@ TEST(RunSettings, JsonRoundTripKeepsEveryField) {
   o.log_dir = "/tmp/x";
   auto s = mrp::resolveRunSettings(threeRobots(), o);
   s.patience_ticks = 3;
+  s.comm_off = true;  // resolved only for team scenarios; any run file may say it
   const auto back = mrp::runSettingsFromJson(mrp::toJson(s), "run.json");
   EXPECT_EQ(mrp::toJson(back), mrp::toJson(s));
   EXPECT_EQ(back.robots, s.robots);
   EXPECT_EQ(back.coordinator, s.coordinator);
   EXPECT_EQ(back.patience_ticks, 3);
+  EXPECT_TRUE(back.comm_off);
   EXPECT_EQ(back.partitions[0].groups, s.partitions[0].groups);
 }
 
