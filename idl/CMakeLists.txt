@@ -2,7 +2,7 @@
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(MRP_IDL_FILES Reservation RobotState Control Coordination Market DeadReport Repair Observation
-    Perception)
+    Perception TeamVote)
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(generated_sources)
 foreach(name IN LISTS MRP_IDL_FILES)

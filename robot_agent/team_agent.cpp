@@ -36,7 +36,7 @@ dds::ParticipantConfig participantConfig(const AgentConfig& c) {
 }  // namespace
 
 TeamAgent::TeamAgent(AgentConfig config)
-    : config_(std::move(config)), node_(config_.scenario, config_.robot) {
+    : config_(std::move(config)), node_(config_.scenario, config_.robot, !config_.comm_off) {
   if (config_.epoch_ms) node_.go(fromUnixMs(*config_.epoch_ms));
   const std::string id = std::to_string(config_.robot);
   const Scenario& s = config_.scenario;
@@ -58,6 +58,7 @@ TeamAgent::TeamAgent(AgentConfig config)
         news_ = true;
         wake_.notify_all();
       });
+  if (!config_.comm_off) listenToTheTeam();
   control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
       *participant_, [this](const auto& c, const auto&) {
         std::lock_guard lock(mutex_);
@@ -67,7 +68,37 @@ TeamAgent::TeamAgent(AgentConfig config)
       });
 }
 
+void TeamAgent::listenToTheTeam() {
+  vote_writer_ = participant_->createWriter<mrp::msg::TeamVote>();
+  const auto wake = [this] {
+    news_ = true;
+    wake_.notify_all();
+  };
+  vote_sub_ = std::make_unique<dds::Subscription<mrp::msg::TeamVote>>(
+      *participant_, [this, wake](const auto& v, const auto&) {
+        std::lock_guard lock(mutex_);
+        node_.receive(dds::fromWire(v));
+        wake();
+      });
+  state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
+      *participant_,
+      [this](const auto& s, const auto& writer) {
+        std::lock_guard lock(mutex_);
+        if (config_.scenario.indexOf(s.robot_id()) >= 0 && s.robot_id() != config_.robot)
+          robot_of_writer_.try_emplace(writer, s.robot_id());
+      },
+      [this, wake](const auto& writer, dds::WriterLoss) {
+        std::lock_guard lock(mutex_);
+        if (const auto it = robot_of_writer_.find(writer); it != robot_of_writer_.end()) {
+          node_.peerLost(it->second);
+          wake();
+        }
+      });
+}
+
 TeamAgent::~TeamAgent() {
+  state_sub_.reset();
+  vote_sub_.reset();
   control_sub_.reset();
   perception_sub_.reset();
   participant_.reset();
@@ -82,6 +113,7 @@ void TeamAgent::carryOut() {
       if (config_.max_ticks > 0 && t->tick >= config_.max_ticks) node_.stop();
     }
   }
+  if (const auto vote = node_.takeVote()) vote_writer_.write(dds::toWire(*vote));
 }
 
 void TeamAgent::writeSummary() {

@@ -1,18 +1,22 @@
 // A team robot's process (docs/teams.md): the team node (mrp/team/team_node.hpp), which makes
-// every decision, carried over DDS. It reads only the runner's control and the views the world
-// model sends it (mrp/perception), and writes only its state: nothing of another robot reaches
-// it, and with --comm-off its transport drops every datagram to another robot as well.
+// every decision, carried over DDS. It moves by the views the world model sends it
+// (mrp/perception) and writes its state. With communication on, it also hears the other robots'
+// states (only to learn, from DDS liveliness, which of them died) and the team's votes for its
+// leader (mrp/team_votes). With --comm-off it hears no robot, and its transport drops every
+// datagram to another robot.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <mutex>
 
 #include "Control.h"
 #include "Perception.h"
 #include "RobotState.h"
+#include "TeamVote.h"
 #include "agent.hpp"
 #include "mrp/dds/participant.hpp"
 #include "mrp/team/team_node.hpp"
@@ -30,6 +34,8 @@ class TeamAgent {
 
  private:
   void carryOut();
+  /// The other robots' states (their liveliness) and the team's votes.
+  void listenToTheTeam();
   void writeSummary();
 
   AgentConfig config_;
@@ -38,6 +44,11 @@ class TeamAgent {
   dds::Writer<mrp::msg::RobotState> state_writer_;
   std::unique_ptr<dds::Subscription<mrp::msg::Perception>> perception_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::Control>> control_sub_;
+  // With communication on.
+  dds::Writer<mrp::msg::TeamVote> vote_writer_;
+  std::unique_ptr<dds::Subscription<mrp::msg::TeamVote>> vote_sub_;
+  std::unique_ptr<dds::Subscription<mrp::msg::RobotState>> state_sub_;
+  std::map<dds::Handle, RobotId> robot_of_writer_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool news_ = false;

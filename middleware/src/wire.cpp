@@ -289,4 +289,16 @@ mrp::msg::Perception toWire(const team::PerceptionSample& m) {
   return w;
 }
 
+team::TeamVote fromWire(const mrp::msg::TeamVote& w) {
+  return {w.voter(), w.team(), w.candidate()};
+}
+
+mrp::msg::TeamVote toWire(const team::TeamVote& m) {
+  mrp::msg::TeamVote w;
+  w.voter(m.voter);
+  w.team(m.team);
+  w.candidate(m.candidate);
+  return w;
+}
+
 }  // namespace mrp::dds

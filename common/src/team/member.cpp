@@ -82,6 +82,10 @@ Cell TeamMember::step(int tick, const Perception& seen) {
 void TeamMember::observe(const Perception& seen, const std::vector<Cell>& view) {
   succession_.observe(seen);
   const RobotId before = following_;
+  // An elected leader is followed by the rule of the sensor: the robots ahead of it in the line
+  // are gone, and one out of view too long is still lost.
+  for (auto it = setup_.line.begin(); elected_ && it != setup_.line.end() && *it != *elected_; ++it)
+    succession_.learnDead(*it, seen.tick);
   following_ = succession_.leader(seen.tick + 1);
   if (following_ != before) {
     trail_.clear();

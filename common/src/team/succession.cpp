@@ -23,6 +23,11 @@ void Succession::observe(const Perception& seen) {
   }
 }
 
+void Succession::learnDead(RobotId id, int tick) {
+  if (id != self_ && std::find(line_.begin(), line_.end(), id) != line_.end())
+    dead_.try_emplace(id, tick);
+}
+
 RobotId Succession::leader(int tick) const {
   for (const RobotId id : line_) {
     if (id == self_) return self_;

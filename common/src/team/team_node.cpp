@@ -4,13 +4,36 @@
 
 namespace mrp::team {
 
-TeamNode::TeamNode(const Scenario& scenario, RobotId self)
+TeamNode::TeamNode(const Scenario& scenario, RobotId self, bool communication)
     : scenario_(scenario), self_(self), fleet_(scenario.robotIds()) {
   const std::vector<TeamSpec> teams = allTeams(scenario);
   const RobotSpec& r = scenario.robots.at(static_cast<std::size_t>(scenario.indexOf(self)));
-  member_ = std::make_unique<TeamMember>(scenario.grid,
-                                         memberSetupOf(scenario, teamOf(teams, self), self),
-                                         scenario.grid.cellOf(r.start));
+  MemberSetup setup = memberSetupOf(scenario, teamOf(teams, self), self);
+  if (communication && setup.line.size() > 1)
+    election_ = std::make_unique<LeaderElection>(setup.line, self);
+  member_ =
+      std::make_unique<TeamMember>(scenario.grid, std::move(setup), scenario.grid.cellOf(r.start));
+}
+
+void TeamNode::receive(const TeamVote& v) {
+  if (!election_) return;
+  if (fleet_.indexOf(v.voter) < 0 || fleet_.indexOf(v.candidate) < 0) {
+    ++rejected_["vote naming a robot not of the fleet"];
+    return;
+  }
+  election_->receive(v);
+}
+
+void TeamNode::peerLost(RobotId id) {
+  // After STOP the others leave, which is no death.
+  if (election_ && !finished_) election_->believeDead(id);
+}
+
+std::optional<TeamVote> TeamNode::takeVote() {
+  if (!election_ || !vote_due_) return std::nullopt;
+  vote_due_ = false;
+  vote_sent_ = election_->vote();
+  return vote_sent_;
 }
 
 void TeamNode::go(Time epoch) {
@@ -64,9 +87,21 @@ void TeamNode::decide(int tick) {
     const Perception none{-2, {}};
     const Perception& seen = view_ ? *view_ : none;
     if (seen.tick != tick - 1) ++late_views_;
+    if (election_) {
+      elected_ = election_->elected();
+      member_->elect(elected_);
+    }
     member_->step(tick, seen);
+    if (election_) {
+      for (const RobotId id : member_->setup().line)
+        if (member_->seenDead(id)) election_->believeDead(id);
+    }
   }
   outbox_.executed({tick, member_->cell(), 0, 0});
+  if (election_ && (election_->vote() != vote_sent_ || tick - vote_sent_at_ >= 10)) {
+    vote_due_ = true;
+    vote_sent_at_ = tick;
+  }
   publishState(tick);
   last_tick_done_ = tick;
 }
@@ -91,7 +126,10 @@ nlohmann::json TeamNode::summary() const {
           {"paced_ticks", member_->pacedTicks()},
           {"late_views", late_views_},
           {"last_tick", last_tick_done_},
-          {"rejected_by_reason", rejected_}};
+          {"rejected_by_reason", rejected_},
+          {"elected", elected_ ? nlohmann::json(*elected_) : nlohmann::json(nullptr)},
+          {"believed_dead",
+           election_ ? nlohmann::json(election_->believedDead()) : nlohmann::json::array()}};
 }
 
 }  // namespace mrp::team

@@ -8,6 +8,7 @@
 
 #include <deque>
 #include <map>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -55,6 +56,12 @@ class TeamMember {
   bool settled() const { return settled_; }
   /// Ticks it led and waited for a member out of view.
   int pacedTicks() const { return paced_ticks_; }
+  /// The leader its team elected over DDS (mrp/team/leader_election.hpp): the robots ahead of it
+  /// in the line are gone for good, though the sensor did not see them die; nullopt: none
+  /// elected (or no communication).
+  void elect(std::optional<RobotId> leader) { elected_ = leader; }
+  /// The robots of its line it saw dead.
+  bool seenDead(RobotId id) const { return succession_.seenDead(id); }
   const MemberSetup& setup() const { return setup_; }
 
  private:
@@ -77,6 +84,7 @@ class TeamMember {
   Cell cell_;
   Succession succession_;
   RobotId following_;
+  std::optional<RobotId> elected_;
   std::size_t next_waypoint_ = 0;
   // Of the robot it follows, as seen: its trail (newest last) and heading.
   std::deque<Cell> trail_;

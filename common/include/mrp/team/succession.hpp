@@ -21,6 +21,8 @@ class Succession {
 
   /// What the sensor saw at `seen.tick`.
   void observe(const Perception& seen);
+  /// `id` is gone for good though we did not see it dead (the team elected a robot behind it).
+  void learnDead(RobotId id, int tick);
   /// The robot `self` follows at `tick` (`self` when it leads).
   RobotId leader(int tick) const;
   /// True if `id` was seen dead.

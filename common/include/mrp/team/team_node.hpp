@@ -14,6 +14,7 @@
 #include "mrp/agent/messages.hpp"
 #include "mrp/agent/outbox.hpp"
 #include "mrp/scenario.hpp"
+#include "mrp/team/leader_election.hpp"
 #include "mrp/team/member.hpp"
 #include "mrp/team/perception_check.hpp"
 #include "mrp/tick_clock.hpp"
@@ -22,8 +23,9 @@ namespace mrp::team {
 
 class TeamNode {
  public:
-  /// `scenario` must outlive the node; `self` must be one of its robots.
-  TeamNode(const Scenario& scenario, RobotId self);
+  /// `scenario` must outlive the node; `self` must be one of its robots. With `communication`,
+  /// the team elects its leader over DDS (mrp/team/leader_election.hpp).
+  TeamNode(const Scenario& scenario, RobotId self, bool communication = false);
 
   /// The runner's GO: tick 0 starts at `epoch`.
   void go(Time epoch);
@@ -33,6 +35,12 @@ class TeamNode {
   void stop() { finished_ = true; }
   /// A perception sample (checked: a bad or foreign one is counted and dropped).
   void receive(const PerceptionSample& p);
+
+  /// With communication: a team robot's vote, and a robot whose state writer DDS lost.
+  void receive(const TeamVote& v);
+  void peerLost(RobotId id);
+  /// Our vote, when it changed or is due again (every 10 ticks); nullopt otherwise.
+  std::optional<TeamVote> takeVote();
 
   /// Time passes; returns when to step again (earlier if a perception arrives).
   Time step(Time now);
@@ -52,6 +60,11 @@ class TeamNode {
   RobotId self_;
   agent::FleetIds fleet_;
   std::unique_ptr<TeamMember> member_;
+  std::unique_ptr<LeaderElection> election_;  // with communication only
+  std::optional<TeamVote> vote_sent_;
+  int vote_sent_at_ = -100;
+  bool vote_due_ = false;
+  std::optional<RobotId> elected_;  // as it stood at the last tick decided
   std::optional<TickClock> clock_;
   std::optional<Perception> view_;  // the newest received
   agent::Outbox outbox_;

@@ -8,6 +8,7 @@
 #include "MarketPubSubTypes.h"
 #include "ObservationPubSubTypes.h"
 #include "PerceptionPubSubTypes.h"
+#include "TeamVotePubSubTypes.h"
 #include "RepairPubSubTypes.h"
 #include "ReservationPubSubTypes.h"
 #include "RobotStatePubSubTypes.h"
@@ -80,6 +81,12 @@ template <>
 struct Topic<mrp::msg::Perception> {
   using Type = mrp::msg::PerceptionPubSubType;
   static constexpr TopicInfo info{"mrp/perception"};
+};
+
+template <>
+struct Topic<mrp::msg::TeamVote> {
+  using Type = mrp::msg::TeamVotePubSubType;
+  static constexpr TopicInfo info{"mrp/team_votes"};
 };
 
 }  // namespace mrp::dds

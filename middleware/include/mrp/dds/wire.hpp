@@ -13,7 +13,9 @@
 #include "Repair.h"
 #include "Reservation.h"
 #include "RobotState.h"
+#include "TeamVote.h"
 #include "mrp/agent/messages.hpp"
+#include "mrp/team/leader_election.hpp"
 #include "mrp/team/perception_check.hpp"
 
 namespace mrp::dds {
@@ -28,6 +30,7 @@ MarketMessage fromWire(const mrp::msg::MarketMessage& w);
 agent::RepairMsg fromWire(const mrp::msg::Repair& w);
 agent::ObservationMsg fromWire(const mrp::msg::Observation& w);
 team::PerceptionSample fromWire(const mrp::msg::Perception& w);
+team::TeamVote fromWire(const mrp::msg::TeamVote& w);
 
 mrp::msg::Reservation toWire(const agent::ReservationMsg& m);
 mrp::msg::RobotState toWire(const agent::StateMsg& m);
@@ -39,5 +42,6 @@ mrp::msg::MarketMessage toWire(const MarketMessage& m);
 mrp::msg::Repair toWire(const agent::RepairMsg& m);
 mrp::msg::Observation toWire(const agent::ObservationMsg& m);
 mrp::msg::Perception toWire(const team::PerceptionSample& m);
+mrp::msg::TeamVote toWire(const team::TeamVote& m);
 
 }  // namespace mrp::dds
