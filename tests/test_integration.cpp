@@ -443,4 +443,25 @@ TEST_F(MultiProcess, TwoTeamsCrossInOppositeDirectionsWithoutCommunication) {
   EXPECT_EQ(r.report["teams"].size(), 2u);
 }
 
+TEST_F(MultiProcess, WithCommunicationTheTeamElectsTheNextLeaderOverDdsByMajority) {
+  // Communication on: the members learn the leader's death from DDS (its state writer's
+  // liveliness) even where their sensors cannot see it, vote for robot 2 on mrp/team_votes,
+  // and a quorum of the team elects it.
+  const auto r = run("team-corridor-6.yaml", 79, "--kill 1:48");
+  const auto s = scenario("team-corridor-6.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_FALSE(r.report["comm_off"].get<bool>());
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
+  EXPECT_EQ(r.report["teams"][0]["arrived"], 5);
+  EXPECT_EQ(r.report["teams"][0]["final_leader"], 2);
+  for (const auto& robot : s.robots) {
+    if (robot.id == 1) continue;
+    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot.id) + ".summary.json"));
+    const auto summary = nlohmann::json::parse(in);
+    EXPECT_EQ(summary["elected"], 2) << "robot " << robot.id;
+    const auto dead = summary["believed_dead"].get<std::vector<int>>();
+    EXPECT_NE(std::find(dead.begin(), dead.end(), 1), dead.end()) << "robot " << robot.id;
+  }
+}
+
 }  // namespace

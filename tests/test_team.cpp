@@ -14,6 +14,7 @@
 
 #include "mrp/explore/line_of_sight.hpp"
 #include "mrp/team/formation.hpp"
+#include "mrp/team/leader_election.hpp"
 #include "mrp/team/local_rule.hpp"
 #include "mrp/team/succession.hpp"
 #include "mrp/team/world_view.hpp"
@@ -292,6 +293,43 @@ TEST(Formation, InANarrowPassageAMemberFallsInLineOnTheLeadersTrail) {
 
 Perception sees(int tick, std::vector<SeenRobot> robots) {
   return Perception{tick, std::move(robots)};
+}
+
+TEST(LeaderElection, AQuorumOfTheTeamElectsAndAMinorityNever) {
+  // The line 1, 2, 3, 4: a quorum is 3 voters, or 2 with robot 1 among them.
+  LeaderElection e({1, 2, 3, 4}, 3);
+  EXPECT_EQ(e.vote(), (TeamVote{3, 1, 1}));
+  EXPECT_EQ(e.elected(), std::nullopt);  // our vote alone
+  e.receive({4, 1, 1});
+  EXPECT_EQ(e.elected(), std::nullopt);  // half, without robot 1
+  e.receive({1, 1, 1});
+  EXPECT_EQ(e.elected(), 1u);
+  // Robot 1 dies: its vote and every vote for it stop counting; we vote for robot 2.
+  e.believeDead(1);
+  EXPECT_EQ(e.vote().candidate, 2u);
+  EXPECT_EQ(e.elected(), std::nullopt);  // robot 4 still votes 1
+  e.receive({2, 1, 2});
+  EXPECT_EQ(e.elected(), std::nullopt);  // 2 of 4, robot 1 not among them
+  e.receive({4, 1, 2});
+  EXPECT_EQ(e.elected(), 2u);
+  // Robot 2 dies too: robots 3 and 4 are a minority of the team and elect nobody.
+  e.believeDead(2);
+  e.receive({4, 1, 3});
+  EXPECT_EQ(e.vote().candidate, 3u);
+  EXPECT_EQ(e.elected(), std::nullopt);
+}
+
+TEST(LeaderElection, VotesOfAnotherTeamOrForARobotOutsideTheLineDoNotCount) {
+  LeaderElection e({1, 2, 3}, 2);
+  e.receive({3, 7, 1});  // another team's vote
+  e.receive({9, 1, 1});  // a voter outside the line
+  e.receive({3, 1, 9});  // a candidate outside it
+  e.receive({2, 1, 3});  // our own id, from elsewhere
+  EXPECT_EQ(e.elected(), std::nullopt);
+  e.receive({3, 1, 1});
+  EXPECT_EQ(e.elected(), 1u);
+  e.believeDead(2);  // never ourselves
+  EXPECT_EQ(e.vote(), (TeamVote{2, 1, 1}));
 }
 
 TEST(Succession, TheFirstRobotOfTheLineNotSeenDeadOrLostLeads) {

@@ -38,8 +38,7 @@ std::optional<RobotId> LeaderElection::elected() const {
   for (const auto& [voter, candidate] : votes_)
     if (!dead_.count(voter) && !dead_.count(candidate)) voters[candidate].push_back(voter);
   for (const auto& [candidate, who] : voters) {
-    const bool with_smallest =
-        std::find(who.begin(), who.end(), *quorum_.smallest) != who.end();
+    const bool with_smallest = std::find(who.begin(), who.end(), *quorum_.smallest) != who.end();
     if (quorum_.heldBy(who.size(), with_smallest)) return candidate;
   }
   return std::nullopt;
