@@ -47,6 +47,7 @@ add_library(mrp_common
   src/team/perception_check.cpp
   src/team/team_setup.cpp
   src/team/team_node.cpp
+  src/team/leader_route.cpp
   src/team/leader_election.cpp
   src/team/team_picture.cpp
   src/team/perception_server.cpp

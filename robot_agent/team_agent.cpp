@@ -70,6 +70,14 @@ TeamAgent::TeamAgent(AgentConfig config)
 
 void TeamAgent::listenToTheTeam() {
   vote_writer_ = participant_->createWriter<mrp::msg::TeamVote>();
+  plan_writer_ = participant_->createWriter<mrp::msg::Reservation>();
+  plan_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
+      *participant_, [this](const auto& r, const auto&) {
+        std::lock_guard lock(mutex_);
+        node_.receive(dds::fromWire(r));
+        news_ = true;
+        wake_.notify_all();
+      });
   const auto wake = [this] {
     news_ = true;
     wake_.notify_all();
@@ -98,6 +106,7 @@ void TeamAgent::listenToTheTeam() {
 
 TeamAgent::~TeamAgent() {
   state_sub_.reset();
+  plan_sub_.reset();
   vote_sub_.reset();
   control_sub_.reset();
   perception_sub_.reset();
@@ -108,6 +117,8 @@ void TeamAgent::carryOut() {
   for (const Output& o : node_.takeOutput()) {
     if (const auto* m = std::get_if<Message>(&o)) {
       if (const auto* s = std::get_if<StateMsg>(m)) state_writer_.write(dds::toWire(*s));
+      if (const auto* r = std::get_if<ReservationMsg>(m); r && plan_writer_)
+        plan_writer_.write(dds::toWire(*r));
     } else if (const auto* t = std::get_if<ExecutedTick>(&o)) {
       trajectory_ << t->tick << ' ' << t->cell << " 0 0\n" << std::flush;
       if (config_.max_ticks > 0 && t->tick >= config_.max_ticks) node_.stop();

@@ -15,6 +15,7 @@
 
 #include "Control.h"
 #include "Perception.h"
+#include "Reservation.h"
 #include "RobotState.h"
 #include "TeamVote.h"
 #include "agent.hpp"
@@ -46,6 +47,8 @@ class TeamAgent {
   std::unique_ptr<dds::Subscription<mrp::msg::Control>> control_sub_;
   // With communication on.
   dds::Writer<mrp::msg::TeamVote> vote_writer_;
+  dds::Writer<mrp::msg::Reservation> plan_writer_;  // a leader's plan
+  std::unique_ptr<dds::Subscription<mrp::msg::Reservation>> plan_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::TeamVote>> vote_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::RobotState>> state_sub_;
   std::map<dds::Handle, RobotId> robot_of_writer_;

@@ -113,6 +113,16 @@ bool everyRobotHeard(const FleetPeers& peers, const std::vector<RobotId>& robots
   });
 }
 
+bool teamsReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robots,
+                       const ResolvedRun& run) {
+  if (!everyRobotHeard(peers, robots)) return false;
+  if (run.settings.comm_off) return true;
+  return std::all_of(run.scenario.teams.begin(), run.scenario.teams.end(), [&](const TeamSpec& t) {
+    const auto it = peers.find(t.leader);
+    return it != peers.end() && it->second.latestPlan() != nullptr;
+  });
+}
+
 ExecutionOutcome executeTeams(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
                               const Progress& progress) {
   const int limit =

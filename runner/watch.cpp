@@ -252,7 +252,7 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
         }))
       out.discovery_s = elapsed;
     if (monitor.withPeers([&](const FleetPeers& p) {
-          return teams ? everyRobotHeard(p, initial) : fleetReadyToStart(p, initial);
+          return teams ? teamsReadyToStart(p, initial, run) : fleetReadyToStart(p, initial);
         })) {
       out.planned_s = elapsed;
       return out;
@@ -263,7 +263,7 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
       out.failure = "robot " + std::to_string(*robot) + " exited before the start";
     launcher.killCoordinatorIfDue(options.kill_coordinator);
     if (elapsed > start_timeout && teams)
-      out.failure = "not every robot was heard within " +
+      out.failure = "not every robot and every leader's plan was heard within " +
                     std::to_string(static_cast<int>(start_timeout)) + " s";
     else if (elapsed > start_timeout)
       out.failure =

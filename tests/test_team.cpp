@@ -15,9 +15,11 @@
 #include "mrp/explore/line_of_sight.hpp"
 #include "mrp/team/formation.hpp"
 #include "mrp/team/leader_election.hpp"
+#include "mrp/team/leader_route.hpp"
 #include "mrp/team/local_rule.hpp"
 #include "mrp/team/succession.hpp"
 #include "mrp/team/world_view.hpp"
+#include "mrp/validator.hpp"
 
 namespace mrp::team {
 namespace {
@@ -293,6 +295,27 @@ TEST(Formation, InANarrowPassageAMemberFallsInLineOnTheLeadersTrail) {
 
 Perception sees(int tick, std::vector<SeenRobot> robots) {
   return Perception{tick, std::move(robots)};
+}
+
+TEST(LeaderRoute, ALeaderPlansAroundThePlanOfTheLeaderBeforeIt) {
+  // Two leaders head-on along row 1 of a 9 x 3 room: the second plans by SIPP against the
+  // first one's plan, steps aside, and its turns become its route.
+  const Grid g = gridOf({".........", ".........", "........."});
+  const LeaderPlan first = planLeaderRoute(g, g.cellOf({0, 1}), {g.cellOf({8, 1})}, {});
+  ASSERT_EQ(first.path.size(), 9u);  // straight: no turn, the goal its route
+  EXPECT_EQ(first.route, std::vector<Cell>{g.cellOf({8, 1})});
+  const LeaderPlan second = planLeaderRoute(g, g.cellOf({8, 1}), {g.cellOf({0, 1})}, {first.path});
+  ASSERT_FALSE(second.route.empty());
+  EXPECT_EQ(second.route.back(), g.cellOf({0, 1}));
+  EXPECT_GT(second.route.size(), 1u);
+  EXPECT_TRUE(findConflicts({first.path, second.path}, g.size()).empty());
+  // Alone, it would go straight at the first leader.
+  const LeaderPlan alone = planLeaderRoute(g, g.cellOf({8, 1}), {g.cellOf({0, 1})}, {});
+  EXPECT_EQ(alone.route.size(), 1u);
+  EXPECT_FALSE(findConflicts({first.path, alone.path}, g.size()).empty());
+  // A waypoint walled off: no plan (the leader then keeps the scenario's route).
+  const Grid walled = gridOf({"...#.", "...#.", "...#."});
+  EXPECT_TRUE(planLeaderRoute(walled, 0, {walled.cellOf({4, 1})}, {}).route.empty());
 }
 
 TEST(LeaderElection, AQuorumOfTheTeamElectsAndAMinorityNever) {

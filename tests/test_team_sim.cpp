@@ -358,6 +358,53 @@ TEST(PerceptionServer, AViewWaitsForEveryReportOrItsDeadlineAndWidensWhatIsMissi
   EXPECT_EQ(dead_seen, 3);
 }
 
+TEST(TeamNode, WithCommunicationALeaderPlansAfterTheLeadersBeforeIt) {
+  // Two teams head-on along row 1. Leader 3 waits, before GO, for leader 1's plan (3 s at
+  // most), then plans against it; leader 1 plans at once. Without communication nobody plans.
+  const Scenario s = parseScenario(rowsYaml({".........", ".........", "........."}) +
+                                       "robots:\n"
+                                       "  - {id: 1, start: [1, 1], goal: [7, 1]}\n"
+                                       "  - {id: 2, start: [0, 1]}\n"
+                                       "  - {id: 3, start: [7, 1], goal: [1, 1]}\n"
+                                       "  - {id: 4, start: [8, 1]}\n"
+                                       "teams:\n  - {leader: 1, members: [2], sensor_range: 2}\n"
+                                       "  - {leader: 3, members: [4], sensor_range: 2}\n",
+                                   "head-on.yaml");
+  const Time t0 = Time(std::chrono::seconds(1767225600));
+  const auto planOf = [](TeamNode& n) -> std::optional<agent::ReservationMsg> {
+    for (agent::Output& o : n.takeOutput())
+      if (const auto* m = std::get_if<agent::Message>(&o))
+        if (const auto* r = std::get_if<agent::ReservationMsg>(m)) return *r;
+    return std::nullopt;
+  };
+  TeamNode first(s, 1, true), second(s, 3, true), member(s, 2, true), silent(s, 3, false);
+  first.step(t0);
+  const auto a = planOf(first);
+  ASSERT_TRUE(a.has_value());
+  EXPECT_TRUE(a->basis.empty());
+  member.step(t0);
+  EXPECT_FALSE(planOf(member).has_value());  // members do not plan
+  silent.step(t0 + std::chrono::seconds(5));
+  EXPECT_FALSE(planOf(silent).has_value());
+  second.step(t0);
+  second.step(t0 + std::chrono::seconds(1));
+  EXPECT_FALSE(planOf(second).has_value());  // waits for leader 1's
+  second.receive(*a);
+  second.step(t0 + std::chrono::seconds(1));
+  const auto b = planOf(second);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->basis, (std::vector<std::pair<RobotId, std::uint32_t>>{{1, 1}}));
+  EXPECT_TRUE(findConflicts({a->cells, b->cells}, s.grid.size()).empty());
+  EXPECT_EQ(second.summary()["planned_against"], nlohmann::json::array({1}));
+  // Leader 1 never heard: leader 3 plans alone after 3 s.
+  TeamNode late(s, 3, true);
+  late.step(t0);
+  late.step(t0 + std::chrono::milliseconds(2900));
+  EXPECT_FALSE(planOf(late).has_value());
+  late.step(t0 + std::chrono::seconds(3));
+  EXPECT_TRUE(planOf(late).has_value());
+}
+
 TEST(TeamNode, APerceptionForAnotherRobotOrABadOneIsNotUsed) {
   const Scenario s = parseScenario(kOpenTeam, "open.yaml");
   const TickClock clock(Time(std::chrono::seconds(1767225600)), std::chrono::milliseconds(200));

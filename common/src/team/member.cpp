@@ -42,6 +42,13 @@ TeamMember::TeamMember(const Grid& grid, MemberSetup setup, Cell start)
       following_(setup_.line.front()),
       to_goal_(grid, setup_.goal) {}
 
+void TeamMember::followRoute(std::vector<Cell> route) {
+  if (route.empty() || route.back() != setup_.goal) return;
+  setup_.route = std::move(route);
+  next_waypoint_ = 0;
+  passWaypointsAt(cell_);
+}
+
 void TeamMember::passWaypointsAt(Cell at) {
   while (next_waypoint_ + 1 < setup_.route.size() && at == setup_.route[next_waypoint_])
     ++next_waypoint_;

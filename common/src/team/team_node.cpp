@@ -1,5 +1,6 @@
 #include "mrp/team/team_node.hpp"
 
+#include "mrp/team/leader_route.hpp"
 #include "mrp/team/team_setup.hpp"
 
 namespace mrp::team {
@@ -13,6 +14,48 @@ TeamNode::TeamNode(const Scenario& scenario, RobotId self, bool communication)
     election_ = std::make_unique<LeaderElection>(setup.line, self);
   member_ =
       std::make_unique<TeamMember>(scenario.grid, std::move(setup), scenario.grid.cellOf(r.start));
+  const TeamSpec* team = scenario.teamOf(self);
+  plans_ = communication && team != nullptr && team->leader == self;
+  for (const TeamSpec& t : scenario.teams)
+    if (plans_ && t.leader < self) leaders_before_.push_back(t.leader);
+}
+
+void TeamNode::receive(const agent::ReservationMsg& r) {
+  if (std::find(leaders_before_.begin(), leaders_before_.end(), r.robot) == leaders_before_.end())
+    return;
+  if (r.first_tick != 0 || r.cells.empty() ||
+      std::any_of(r.cells.begin(), r.cells.end(),
+                  [&](Cell c) { return !scenario_.grid.passable(c); })) {
+    ++rejected_["bad leader plan"];
+    return;
+  }
+  above_[r.robot] = r.cells;
+}
+
+void TeamNode::planIfDue(Time now, int tick) {
+  if (!plans_ || planned_) return;
+  if (!first_step_) first_step_ = now;
+  if (tick < 0 && above_.size() < leaders_before_.size() &&
+      now - *first_step_ < std::chrono::seconds(3))
+    return;
+  planned_ = true;
+  std::vector<Path> above;
+  agent::ReservationMsg r;
+  for (const auto& [id, path] : above_) {
+    above.push_back(path);
+    r.basis.push_back({id, 1});
+  }
+  const LeaderPlan plan =
+      planLeaderRoute(scenario_.grid, member_->cell(), member_->setup().route, above);
+  if (plan.route.empty()) return;  // no path: the scenario's route around what it sees
+  member_->followRoute(plan.route);
+  planned_arrival_ = static_cast<int>(plan.path.size()) - 1;
+  planned_turns_ = plan.route.size();
+  r.robot = self_;
+  r.priority = self_;
+  r.plan_version = 1;
+  r.cells = plan.path;
+  outbox_.publish(std::move(r));
 }
 
 void TeamNode::receive(const TeamVote& v) {
@@ -63,6 +106,7 @@ Time TeamNode::step(Time now) {
   const Duration step = std::chrono::milliseconds(scenario_.step_ms);
   if (finished_) return now + step;
   const int tick = clock_ ? clock_->tickAt(now) : -1;
+  planIfDue(now, tick);
   if (tick < 0) {
     // Before GO: a report now and then says we are here and ready.
     if (now - last_state_ >= step) {
@@ -111,6 +155,7 @@ void TeamNode::publishState(int tick) {
   s.robot = self_;
   s.tick = tick;
   s.cell = member_->cell();
+  s.plan_version = s.latest_plan_version = planned_arrival_ >= 0 ? 1 : 0;
   s.status = tick < 0 ? PeerStatus::Starting : done() ? PeerStatus::Arrived : PeerStatus::Moving;
   s.target = member_->setup().goal;
   s.seen = std::make_shared<SeenList>();
@@ -118,6 +163,9 @@ void TeamNode::publishState(int tick) {
 }
 
 nlohmann::json TeamNode::summary() const {
+  nlohmann::json against = nlohmann::json::array();
+  for (const auto& [id, path] : above_)
+    against.push_back(id);
   return {{"robot", self_},
           {"arrived", done()},
           {"settled_beside_goal", member_->settled()},
@@ -128,6 +176,9 @@ nlohmann::json TeamNode::summary() const {
           {"last_tick", last_tick_done_},
           {"rejected_by_reason", rejected_},
           {"elected", elected_ ? nlohmann::json(*elected_) : nlohmann::json(nullptr)},
+          {"planned_arrival_tick", planned_arrival_},
+          {"planned_turns", planned_turns_},
+          {"planned_against", against},
           {"believed_dead",
            election_ ? nlohmann::json(election_->believedDead()) : nlohmann::json::array()}};
 }

@@ -60,6 +60,9 @@ class TeamMember {
   /// in the line are gone for good, though the sensor did not see them die; nullopt: none
   /// elected (or no communication).
   void elect(std::optional<RobotId> leader) { elected_ = leader; }
+  /// A leader's new route (its turning cells, its goal last): the plan it made with
+  /// communication on (mrp/team/leader_route.hpp).
+  void followRoute(std::vector<Cell> route);
   /// The robots of its line it saw dead.
   bool seenDead(RobotId id) const { return succession_.seenDead(id); }
   const MemberSetup& setup() const { return setup_; }

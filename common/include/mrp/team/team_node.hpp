@@ -36,8 +36,10 @@ class TeamNode {
   /// A perception sample (checked: a bad or foreign one is counted and dropped).
   void receive(const PerceptionSample& p);
 
-  /// With communication: a team robot's vote, and a robot whose state writer DDS lost.
+  /// With communication: a team robot's vote, a leader's plan, and a robot whose state writer
+  /// DDS lost.
   void receive(const TeamVote& v);
+  void receive(const agent::ReservationMsg& r);
   void peerLost(RobotId id);
   /// Our vote, when it changed or is due again (every 10 ticks); nullopt otherwise.
   std::optional<TeamVote> takeVote();
@@ -54,6 +56,9 @@ class TeamNode {
 
  private:
   void decide(int tick);
+  /// A leader with communication plans its route once the leaders before it published theirs,
+  /// 3 s after its first step at the latest, or at tick 0.
+  void planIfDue(Time now, int tick);
   void publishState(int tick);
 
   const Scenario& scenario_;
@@ -65,6 +70,14 @@ class TeamNode {
   int vote_sent_at_ = -100;
   bool vote_due_ = false;
   std::optional<RobotId> elected_;  // as it stood at the last tick decided
+  // A leader's plan, with communication.
+  bool plans_ = false;
+  bool planned_ = false;
+  std::vector<RobotId> leaders_before_;  // scenario leaders of smaller ids
+  std::map<RobotId, Path> above_;        // their plans, as received
+  std::optional<Time> first_step_;
+  int planned_arrival_ = -1;
+  std::size_t planned_turns_ = 0;
   std::optional<TickClock> clock_;
   std::optional<Perception> view_;  // the newest received
   agent::Outbox outbox_;
