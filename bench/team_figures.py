@@ -41,11 +41,12 @@ def alone_ticks(bench, scenario):
     return [json.loads(line)["leader_alone_tick"] for line in p.stdout.splitlines()]
 
 
-def process_run(mrp_run, scenario, extra, alone):
-    """One mrp-run of `scenario` with --comm-off: the team lines as mrp-bench prints them."""
+def process_run(mrp_run, scenario, extra, alone, communication):
+    """One mrp-run of `scenario`: the team lines as mrp-bench prints them."""
     with tempfile.TemporaryDirectory() as d:
         report = os.path.join(d, "report.json")
-        p = subprocess.run([mrp_run, scenario, "--comm-off", "--quiet", "--report", report] + extra,
+        comm = [] if communication else ["--comm-off"]
+        p = subprocess.run([mrp_run, scenario, "--quiet", "--report", report] + comm + extra,
                            capture_output=True, text=True)
         if not os.path.exists(report):
             print(p.stdout + p.stderr, file=sys.stderr)
@@ -72,16 +73,17 @@ def run_lines(args, scenario, extra, alone, halfway):
         return p.stdout
     if extra == ["--kill-leaders-halfway"]:
         extra = [a for leader, tick in halfway.items() for a in ("--kill", f"{leader}:{tick}")]
-    elif extra[:1] == ["--perception-loss"]:
-        extra = ["--perception-loss", extra[1]]
     print(f"  mrp-run {scenario} {' '.join(extra)}", file=sys.stderr)
-    return process_run(args.mrp_run, scenario, extra, alone)
+    return process_run(args.mrp_run, scenario, extra, alone, args.communication)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--bench", required=True, help="the mrp-bench executable")
     ap.add_argument("--mrp-run", help="run the robots as processes with this mrp-run")
+    ap.add_argument("--communication", action="store_true",
+                    help="with --mrp-run: communication on (no --comm-off), and a run with 20 %% "
+                         "of the robot-to-robot messages lost")
     ap.add_argument("scenarios", nargs="+", help="team scenarios")
     args = ap.parse_args()
     print("| scenario | run | team | robots | arrival | leader alone | ratio | where they end "
@@ -92,7 +94,8 @@ def main():
         stem = scenario.rsplit("/", 1)[-1].removesuffix(".yaml")
         alone = alone_ticks(args.bench, scenario) if args.mrp_run else []
         halfway = {}
-        for name, extra in RUNS + EXTRA.get(stem, []):
+        link_loss = [("20 % link loss", ["--loss", "0.2"])] if args.communication else []
+        for name, extra in RUNS + link_loss + EXTRA.get(stem, []):
             lines = run_lines(args, scenario, extra, alone, halfway)
             if lines is None:
                 failed += 1

@@ -464,4 +464,23 @@ TEST_F(MultiProcess, WithCommunicationTheTeamElectsTheNextLeaderOverDdsByMajorit
   }
 }
 
+TEST_F(MultiProcess, WithCommunicationTheSecondLeaderPlansAgainstTheFirstLeadersPlan) {
+  // Communication on: leader 1 plans by SIPP and publishes its plan; leader 5 waits for it,
+  // plans against it, and the runner starts the teams once both plans are out.
+  const auto r = run("team-crossing.yaml", 90);
+  const auto s = scenario("team-crossing.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
+  for (const auto& t : r.report["teams"])
+    EXPECT_EQ(t["arrived"], t["alive"]) << t.dump();
+  const auto summary = [&](int id) {
+    std::ifstream in(r.log_dir / ("robot-" + std::to_string(id) + ".summary.json"));
+    return nlohmann::json::parse(in);
+  };
+  EXPECT_EQ(summary(1)["planned_against"], nlohmann::json::array());
+  EXPECT_EQ(summary(5)["planned_against"], nlohmann::json::array({1}));
+  EXPECT_GT(summary(5)["planned_arrival_tick"].get<int>(), 0);
+  EXPECT_EQ(summary(6)["planned_arrival_tick"], -1);  // members plan nothing
+}
+
 }  // namespace
