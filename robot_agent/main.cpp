@@ -22,16 +22,21 @@ void onSignal(int) {
   if (g_stop) g_stop();
 }
 
+/// Runs the agent and leaves the process while it is still alive, without tearing DDS down:
+/// Fast DDS 2.9 trips its own assertions when many participants are deleted at once
+/// (PDP.cpp:1140, check_remote_participant_liveliness: 9 to 14 of 100 agents aborted when
+/// mrp-run stopped them together), and peers still running would see ours vanish at once and
+/// take us for dead. The trajectory log, the task log and the summary are written and flushed
+/// by now, and the sockets close with the process.
 template <class Agent>
-int runAgent(Agent& agent) {
+[[noreturn]] void runAndLeave(Agent& agent) {
   g_stop = [&agent] { agent.stop(); };
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   const int code = agent.run();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  g_stop = nullptr;
-  return code;
+  std::cout.flush();
+  std::cerr.flush();
+  std::_Exit(code);
 }
 
 /// The agent's configuration from the run's settings, as every process of the run sees them.
@@ -78,21 +83,12 @@ int run(int argc, char** argv) {
   mrp::agent::AgentConfig config = configFor(source.load(), robot);
   if (epoch_ms > 0) config.epoch_ms = epoch_ms;
   config.max_ticks = max_ticks;
-  int code = 0;
   if (config.scenario.teams.empty()) {
     mrp::agent::RobotAgent agent(std::move(config));
-    code = runAgent(agent);
-  } else {
-    mrp::agent::TeamAgent agent(std::move(config));  // moves by what it sees (docs/teams.md)
-    code = runAgent(agent);
+    runAndLeave(agent);
   }
-  // Leave without tearing DDS down: Fast DDS 2.9 trips its own assertions when many
-  // participants are deleted at once (PDP.cpp:1140, check_remote_participant_liveliness: 9 to
-  // 14 of 100 agents aborted when mrp-run stopped them together). The trajectory log, the task
-  // log and the summary are written and flushed by now, and the sockets close with the process.
-  std::cout.flush();
-  std::cerr.flush();
-  std::_Exit(code);
+  mrp::agent::TeamAgent agent(std::move(config));  // moves by what it sees (docs/teams.md)
+  runAndLeave(agent);
 }
 
 }  // namespace
