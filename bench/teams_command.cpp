@@ -50,7 +50,7 @@ void writePictures(const Scenario& s, const team::TeamSimResult& r, const TeamsA
   SvgOptions options;
   options.title =
       s.name + ": teams without communication (leaders ringed, squares: where each ends)";
-  team::styleTeams(s, r.robots, options);
+  team::styleTeams(s, r.robots, options, r.traces);
   std::ofstream(a.svg) << renderSvg(instance, r.paths, options);
 }
 

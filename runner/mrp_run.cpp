@@ -67,12 +67,14 @@ int run(const RunOptions& opt) {
                    launcher.coordinatorOutput(),
                    std::nullopt,
                    {},
-                   monitor.perceptionCounts()};
+                   monitor.perceptionCounts(),
+                   {}};
   record.verdict =
       mrp::judgeRun(run.scenario, gatherEvidence(run.settings.log_dir, record.executed,
                                                  record.peers, record.summaries, start, execution));
   if (teams) {
-    record.teams = teamFiguresOf(run, record.executed, execution, record.summaries);
+    record.team_traces = teamTracesOf(run, record.executed, execution, record.summaries);
+    record.teams = mrp::team::teamFigures(run.scenario, record.team_traces);
     judgeTeams(record.teams, start, execution, record.verdict);
   }
   if (run.scenario.explore.enabled) {

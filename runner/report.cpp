@@ -187,7 +187,7 @@ void writeSvg(const RunRecord& rec, const fs::path& file) {
   if (!rec.run.scenario.teams.empty()) {
     svg.title = rec.run.scenario.name + ": teams (leaders ringed), executed, collisions " +
                 std::to_string(rec.verdict.conflicts.size());
-    team::styleTeams(rec.run.scenario, rec.run.scenario.robotIds(), svg);
+    team::styleTeams(rec.run.scenario, rec.run.scenario.robotIds(), svg, rec.team_traces);
   }
   std::vector<Path> drawn;
   for (const auto& p : rec.executed) {

@@ -33,6 +33,7 @@ struct RunRecord {
   /// Team runs: the figures per team (mrp::team::allTeams order), the world model's counts.
   std::vector<team::TeamFigures> teams;
   nlohmann::json perception;
+  std::vector<team::TeamTrace> team_traces;  // in the scenario's order
 };
 
 nlohmann::json reportJson(const RunRecord& record);

@@ -136,10 +136,9 @@ ExecutionOutcome executeTeams(const ResolvedRun& run, Monitor& monitor, Launcher
   return TeamWatch(run, monitor, launcher, progress).run(clock, limit);
 }
 
-std::vector<team::TeamFigures> teamFiguresOf(const ResolvedRun& run,
-                                             const std::vector<Path>& executed,
-                                             const ExecutionOutcome& execution,
-                                             const Summaries& summaries) {
+std::vector<team::TeamTrace> teamTracesOf(const ResolvedRun& run, const std::vector<Path>& executed,
+                                          const ExecutionOutcome& execution,
+                                          const Summaries& summaries) {
   std::vector<team::TeamTrace> traces;
   for (std::size_t i = 0; i < run.scenario.robots.size(); ++i) {
     const RobotId id = run.scenario.robots[i].id;
@@ -156,7 +155,7 @@ std::vector<team::TeamFigures> teamFiguresOf(const ResolvedRun& run,
     }
     traces.push_back(std::move(t));
   }
-  return team::teamFigures(run.scenario, traces);
+  return traces;
 }
 
 void judgeTeams(const std::vector<team::TeamFigures>& figures, const StartOutcome& start,

@@ -25,12 +25,11 @@ bool teamsReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robo
 ExecutionOutcome executeTeams(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
                               const Progress& progress);
 
-/// The team figures from what the run left: the executed paths (the logs), the kills and each
-/// robot's summary (where it ends, beside its slot, paced).
-std::vector<team::TeamFigures> teamFiguresOf(const ResolvedRun& run,
-                                             const std::vector<Path>& executed,
-                                             const ExecutionOutcome& execution,
-                                             const Summaries& summaries);
+/// What each robot of a team run left, for its figures (mrp::team::teamFigures): the executed
+/// paths (the logs), the kills and each robot's summary (where it ends, beside its slot, paced).
+std::vector<team::TeamTrace> teamTracesOf(const ResolvedRun& run, const std::vector<Path>& executed,
+                                          const ExecutionOutcome& execution,
+                                          const Summaries& summaries);
 
 /// A team run succeeds when no two executed paths conflict, every live robot of every team is
 /// where it ends (beside its slot counts) or cut off by the dead, and watching did not stop

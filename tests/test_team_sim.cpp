@@ -3,6 +3,7 @@
 // succeeded, two teams cross, and random teams on random maps never collide.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 #include <string>
@@ -12,6 +13,7 @@
 #include "mrp/scenario.hpp"
 #include "mrp/team/perception_server.hpp"
 #include "mrp/team/team_node.hpp"
+#include "mrp/team/team_picture.hpp"
 #include "mrp/team/team_sim.hpp"
 #include "mrp/team/world_view.hpp"
 #include "mrp/validator.hpp"
@@ -147,6 +149,42 @@ std::string randomTeams(std::mt19937_64& rng) {
              (rng() % 2 ? ", follow: neighbours" : "") + "}\n";
   }
   return rowsYaml(rows) + robots + teams;
+}
+
+TEST(TeamSim, TheSlotsDrawnAreTheSlotsTheErrorIsMeasuredAgainst) {
+  // mrp::team::slotTracks (the SVG's dashed dots) and the slot error of the figures come from
+  // the same slots: the mean distance from the tracks is the figures' mean.
+  const Scenario s = parseScenario(kOpenTeam, "open.yaml");
+  const TeamSimResult r = simulateTeams(s, {});
+  const auto tracks = slotTracks(s, r.traces);
+  ASSERT_EQ(tracks.size(), r.paths.size());
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    EXPECT_EQ(i == 0, std::none_of(tracks[i].begin(), tracks[i].end(),
+                                   [](const auto& p) { return p.has_value(); }))
+        << "robot " << r.robots[i];  // the leader has no slot, every member has one
+    for (int t = 1; t <= r.teams[0].arrival_tick; ++t) {
+      const auto& slot = tracks[i][static_cast<std::size_t>(t)];
+      if (!slot) continue;
+      const Point at = s.grid.pointOf(r.paths[i][static_cast<std::size_t>(t)]);
+      sum += std::hypot(at.x - slot->x, at.y - slot->y);
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 0);
+  EXPECT_NEAR(sum / n, r.teams[0].slot_error_mean, 1e-9);
+  SvgOptions options;
+  styleTeams(s, r.robots, options, r.traces);
+  Instance instance{s.grid, {}};
+  for (std::size_t i = 0; i < r.robots.size(); ++i)
+    instance.agents.push_back({r.robots[i], r.paths[i].front(), r.paths[i].back()});
+  const std::string svg = renderSvg(instance, r.paths, options);
+  std::size_t dots = 0;
+  for (auto at = svg.find("stroke-dasharray"); at != std::string::npos;
+       at = svg.find("stroke-dasharray", at + 1))
+    ++dots;
+  EXPECT_EQ(dots, 3u);  // one per member
 }
 
 TEST(TeamSim, RandomTeamsOnRandomMapsNeverCollideWhateverDiesOrIsLost) {

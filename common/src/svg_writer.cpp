@@ -59,6 +59,35 @@ void drawFog(std::ostringstream& svg, const Grid& grid, const SvgOptions& option
   svg << "</g>\n";
 }
 
+/// A robot's formation slot, tick by tick: a hollow dashed dot, hidden at ticks without one.
+void drawSlot(std::ostringstream& svg, const std::vector<std::optional<Point>>& track,
+              const std::string& col, double cell, double header, double duration_s,
+              std::size_t horizon) {
+  if (std::none_of(track.begin(), track.end(), [](const auto& p) { return p.has_value(); })) return;
+  const auto at = [&](std::size_t t) {
+    return t < track.size() ? track[t] : track.empty() ? std::nullopt : track.back();
+  };
+  svg << "<circle r=\"" << cell * 0.22 << "\" fill=\"none\" stroke=\"" << col
+      << "\" stroke-dasharray=\"2,2\" stroke-width=\"" << std::max(1.0, cell * 0.06) << "\">";
+  for (const char* attr : {"cx", "cy", "opacity"}) {
+    svg << "<animate attributeName=\"" << attr << "\" dur=\"" << duration_s
+        << "s\" repeatCount=\"indefinite\" calcMode=\"discrete\" values=\"";
+    Point last{0, 0};
+    for (std::size_t t = 0; t <= horizon; ++t) {
+      const std::optional<Point> p = at(t);
+      if (p) last = *p;
+      if (attr[1] == 'x') svg << (last.x + 0.5) * cell << ';';
+      if (attr[1] == 'y') svg << (last.y + 0.5) * cell + header << ';';
+      if (attr[0] == 'o') svg << (p ? 1 : 0) << ';';
+    }
+    svg << (attr[0] == 'o'   ? "0"
+            : attr[1] == 'x' ? std::to_string((last.x + 0.5) * cell)
+                             : std::to_string((last.y + 0.5) * cell + header))
+        << "\"/>";
+  }
+  svg << "</circle>\n";
+}
+
 }  // namespace
 
 std::string renderSvg(const Instance& instance, const std::vector<Path>& paths,
@@ -148,6 +177,8 @@ std::string renderSvg(const Instance& instance, const std::vector<Path>& paths,
       }
     }
     svg << "</circle>\n";
+    if (options.animate && i < options.slots.size())
+      drawSlot(svg, options.slots[i], col, cell, header, duration_s, horizon);
     if (cell >= 14) {
       svg << "<text x=\"" << cx(agent.goal) << "\" y=\"" << cy(agent.goal) + r * 0.45
           << "\" font-family=\"sans-serif\" font-size=\"" << r * 1.1

@@ -2,6 +2,7 @@
 // and (animated) robots moving one cell per tick.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct SvgOptions {
   std::vector<std::size_t> colour_group;
   /// Per robot: drawn with a dark ring (a team's leader). Empty: none.
   std::vector<bool> ringed;
+  /// Per robot, per tick: where its formation slot is (a hollow dot in its colour, animated;
+  /// nullopt: no slot then, the dot hidden). Empty: none drawn.
+  std::vector<std::vector<std::optional<Point>>> slots;
 };
 
 /// paths[i] belongs to instance.agents[i]; an empty path draws only the start and goal.

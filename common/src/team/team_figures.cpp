@@ -91,6 +91,16 @@ const TeamTrace* firstAlive(const Traces& traces, const std::vector<RobotId>& li
   return nullptr;
 }
 
+/// Where member `t` (of `m`) should be at `tick`, if it follows a live leader's slot then.
+std::optional<Point> slotAt(const Scenario& s, const Traces& traces, const TeamTrace& t,
+                            const MemberSetup& m, int tick) {
+  if (m.rank == 0 || m.follow_neighbours || !Traces::aliveAt(t, tick)) return std::nullopt;
+  const TeamTrace* lead = firstAlive(traces, m.line, tick);
+  if (lead == nullptr || lead == &t) return std::nullopt;  // it leads
+  return slotPoint(s.grid.pointOf(Traces::at(*lead, tick)), traces.headingAt(*lead, tick),
+                   m.offset);
+}
+
 /// The slot errors of a follow_leader team's members until `until`.
 void slotErrors(const Scenario& s, const Traces& traces, const std::vector<const TeamTrace*>& team,
                 const std::vector<MemberSetup>& setups, int until, TeamFigures& f) {
@@ -98,14 +108,10 @@ void slotErrors(const Scenario& s, const Traces& traces, const std::vector<const
   for (int tick = 1; tick <= until; ++tick) {
     for (std::size_t k = 0; k < team.size(); ++k) {
       const TeamTrace& t = *team[k];
-      const MemberSetup& m = setups[k];
-      if (m.rank == 0 || m.follow_neighbours || !Traces::aliveAt(t, tick)) continue;
-      const TeamTrace* lead = firstAlive(traces, m.line, tick);
-      if (lead == nullptr || lead == &t) continue;  // it leads
-      const Point slot = slotPoint(s.grid.pointOf(Traces::at(*lead, tick)),
-                                   traces.headingAt(*lead, tick), m.offset);
+      const std::optional<Point> slot = slotAt(s, traces, t, setups[k], tick);
+      if (!slot) continue;
       const Point here = s.grid.pointOf(Traces::at(t, tick));
-      errors.push_back(std::hypot(here.x - slot.x, here.y - slot.y));
+      errors.push_back(std::hypot(here.x - slot->x, here.y - slot->y));
     }
   }
   for (const double e : errors) {
@@ -157,6 +163,21 @@ std::vector<TeamFigures> teamFigures(const Scenario& s, const std::vector<TeamTr
     if (!team.follow_neighbours && !run.empty())
       slotErrors(s, all, run, run_setups, f.arrival_tick >= 0 ? f.arrival_tick : all.lastTick(), f);
     out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<std::vector<std::optional<Point>>> slotTracks(const Scenario& s,
+                                                          const std::vector<TeamTrace>& traces) {
+  const Traces all(s, traces);
+  const std::vector<TeamSpec> teams = allTeams(s);
+  std::vector<std::vector<std::optional<Point>>> out;
+  for (const TeamTrace& t : traces) {
+    const MemberSetup m = memberSetupOf(s, teamOf(teams, t.id), t.id);
+    std::vector<std::optional<Point>> track;
+    for (int tick = 0; tick <= all.lastTick(); ++tick)
+      track.push_back(slotAt(s, all, t, m, tick));
+    out.push_back(std::move(track));
   }
   return out;
 }

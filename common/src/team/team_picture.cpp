@@ -2,7 +2,9 @@
 
 namespace mrp::team {
 
-void styleTeams(const Scenario& s, const std::vector<RobotId>& robots, SvgOptions& options) {
+void styleTeams(const Scenario& s, const std::vector<RobotId>& robots, SvgOptions& options,
+                const std::vector<TeamTrace>& traces) {
+  options.slots = traces.empty() ? decltype(options.slots){} : slotTracks(s, traces);
   options.colour_group.clear();
   options.ringed.clear();
   for (const RobotId id : robots) {

@@ -141,6 +141,7 @@ class TeamRun {
           {out_.robots[i], out_.paths[i], run_[i].died_at, m.done(), m.settled(), m.pacedTicks()});
     }
     out_.teams = teamFigures(s_, traces);
+    out_.traces = std::move(traces);
     out_.all_arrived = everyoneArrived(out_.teams);
     // The executed paths through the one checker: legal moves, no collision.
     Instance instance{g_, {}};

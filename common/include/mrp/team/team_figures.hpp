@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "mrp/path.hpp"
@@ -46,6 +47,12 @@ struct TeamFigures {
 /// The figures of every team of `s` (mrp::team::allTeams order: a team of one for each robot in
 /// none) from the traces of the robots run; robots without a trace are left out.
 std::vector<TeamFigures> teamFigures(const Scenario& s, const std::vector<TeamTrace>& traces);
+
+/// Per trace, per tick: the cell-space point of its formation slot around the first live
+/// robot of its line and that robot's heading (empty for leaders, follow_neighbours members,
+/// and ticks it leads or is dead). Points may lie off the map or on walls.
+std::vector<std::vector<std::optional<Point>>> slotTracks(const Scenario& s,
+                                                          const std::vector<TeamTrace>& traces);
 
 /// Every live robot of every team arrived, or is cut off by the dead.
 bool everyoneArrived(const std::vector<TeamFigures>& figures);

@@ -6,10 +6,13 @@
 
 #include "mrp/scenario.hpp"
 #include "mrp/svg_writer.hpp"
+#include "mrp/team/team_figures.hpp"
 
 namespace mrp::team {
 
-/// Colours and rings for `robots` (ids of `s`, in the order they are drawn).
-void styleTeams(const Scenario& s, const std::vector<RobotId>& robots, SvgOptions& options);
+/// Colours and rings for `robots` (ids of `s`, in the order they are drawn), and the members'
+/// formation slots from what the run left (`traces`, in the same order; none: no slots).
+void styleTeams(const Scenario& s, const std::vector<RobotId>& robots, SvgOptions& options,
+                const std::vector<TeamTrace>& traces = {});
 
 }  // namespace mrp::team

@@ -30,6 +30,7 @@ struct TeamSimResult {
   std::vector<RobotId> robots;     // in the scenario's order (those run)
   std::vector<Path> paths;         // executed, one cell per tick from tick 0
   std::vector<TeamFigures> teams;  // the scenario's teams, then one per robot in no team
+  std::vector<TeamTrace> traces;   // what each robot run left, in `robots` order
   int ticks = 0;
   std::vector<std::string> errors;  // the validator's: illegal moves, collisions (must be none)
   std::size_t collisions = 0;
