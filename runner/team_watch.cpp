@@ -113,14 +113,12 @@ bool everyRobotHeard(const FleetPeers& peers, const std::vector<RobotId>& robots
   });
 }
 
-bool teamsReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robots,
-                       const ResolvedRun& run) {
-  if (!everyRobotHeard(peers, robots)) return false;
-  if (run.settings.comm_off) return true;
-  return std::all_of(run.scenario.teams.begin(), run.scenario.teams.end(), [&](const TeamSpec& t) {
-    const auto it = peers.find(t.leader);
-    return it != peers.end() && it->second.latestPlan() != nullptr;
-  });
+bool teamsReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robots) {
+  // A leader that may still plan reports Planning (its plan, or its failure to find one, ends
+  // that).
+  return everyRobotHeard(peers, robots) &&
+         std::none_of(robots.begin(), robots.end(),
+                      [&](RobotId id) { return peers.at(id).status == PeerStatus::Planning; });
 }
 
 ExecutionOutcome executeTeams(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,

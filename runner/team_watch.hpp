@@ -14,10 +14,9 @@ namespace mrp::runner {
 
 /// Every robot's state heard, each at least once.
 bool everyRobotHeard(const FleetPeers& peers, const std::vector<RobotId>& robots);
-/// A team run may start: every robot heard and, with communication on, every team's leader's
-/// plan (mrp/team/leader_route.hpp).
-bool teamsReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robots,
-                       const ResolvedRun& run);
+/// A team run may start: every robot heard, and none still planning (with communication on,
+/// each team's leader plans its route first: mrp/team/leader_route.hpp).
+bool teamsReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robots);
 
 /// Publishes GO and watches until every live robot arrived (or is cut off by the dead) for two
 /// ticks, nothing moved for 80 ticks, the tick limit (mrp::team::teamTickLimit, or --max-ticks),

@@ -252,7 +252,7 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
         }))
       out.discovery_s = elapsed;
     if (monitor.withPeers([&](const FleetPeers& p) {
-          return teams ? teamsReadyToStart(p, initial, run) : fleetReadyToStart(p, initial);
+          return teams ? teamsReadyToStart(p, initial) : fleetReadyToStart(p, initial);
         })) {
       out.planned_s = elapsed;
       return out;

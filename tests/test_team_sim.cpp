@@ -426,7 +426,15 @@ TEST(TeamNode, WithCommunicationALeaderPlansAfterTheLeadersBeforeIt) {
   EXPECT_FALSE(planOf(silent).has_value());
   second.step(t0);
   second.step(t0 + std::chrono::seconds(1));
-  EXPECT_FALSE(planOf(second).has_value());  // waits for leader 1's
+  bool says_planning = false;  // to the runner's start gate
+  for (agent::Output& o : second.takeOutput()) {
+    if (const auto* m = std::get_if<agent::Message>(&o)) {
+      EXPECT_FALSE(std::holds_alternative<agent::ReservationMsg>(*m));  // waits for leader 1's
+      if (const auto* st = std::get_if<agent::StateMsg>(m))
+        says_planning = st->status == PeerStatus::Planning;
+    }
+  }
+  EXPECT_TRUE(says_planning);
   second.receive(*a);
   second.step(t0 + std::chrono::seconds(1));
   const auto b = planOf(second);

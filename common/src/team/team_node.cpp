@@ -156,7 +156,9 @@ void TeamNode::publishState(int tick) {
   s.tick = tick;
   s.cell = member_->cell();
   s.plan_version = s.latest_plan_version = planned_arrival_ >= 0 ? 1 : 0;
-  s.status = tick < 0 ? PeerStatus::Starting : done() ? PeerStatus::Arrived : PeerStatus::Moving;
+  // A leader that may still plan says so: the runner's start gate waits for it.
+  const PeerStatus before_go = plans_ && !planned_ ? PeerStatus::Planning : PeerStatus::Starting;
+  s.status = tick < 0 ? before_go : done() ? PeerStatus::Arrived : PeerStatus::Moving;
   s.target = member_->setup().goal;
   s.seen = std::make_shared<SeenList>();
   outbox_.publish(std::move(s));
