@@ -76,6 +76,29 @@ TEST_F(Detector, TheMinorityOfAPartitionDeclaresNobodyDead) {
     EXPECT_TRUE(peers_.find(id)->alive);
 }
 
+TEST_F(Detector, AWriterLostWhileCutOffIsNotDeadUntilAFreshLeaseAfterTheHeal) {
+  // Cut off (we hear robot 2 only), robot 4's writer is lost; then the majority is heard again.
+  // The transport's late loss of robot 4 does not make it dead yet: it gets a fresh lease from
+  // the heal, and reports within it keep it alive.
+  for (RobotId id = 2; id <= 5; ++id)
+    hear(id, t0);
+  EXPECT_TRUE(detector_.detect(peers_, t0, true).empty());
+  hear(2, t0 + milliseconds(1500));
+  EXPECT_TRUE(detector_.detect(peers_, t0 + milliseconds(1600), true).empty());
+  const Time heal = t0 + milliseconds(2000);
+  hear(2, heal);
+  hear(3, heal);
+  hear(5, heal);
+  EXPECT_FALSE(detector_.writerLost(peers_, 4, heal + milliseconds(10), true));
+  EXPECT_TRUE(detector_.detect(peers_, heal + milliseconds(500), true).empty());
+  EXPECT_TRUE(peers_.find(4)->alive);
+  // Still silent a lease after the heal: now it is dead, by the transport or the lease.
+  for (RobotId id : {2, 3, 5})
+    hear(id, heal + milliseconds(900));
+  EXPECT_TRUE(detector_.writerLost(peers_, 4, heal + milliseconds(1100), true));
+  EXPECT_FALSE(peers_.find(4)->alive);
+}
+
 TEST_F(Detector, BeforeTheStartTheLeaseIsLonger) {
   // Three leases (and at least 2 s + 100 ms a robot).
   for (RobotId id = 2; id <= 5; ++id)

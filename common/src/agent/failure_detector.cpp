@@ -80,8 +80,16 @@ std::vector<RobotId> FailureDetector::detect(PeerTable& peers, Time now, bool st
 bool FailureDetector::writerLost(PeerTable& peers, RobotId id, Time now, bool started) {
   PeerView& p = peers.peer(id);
   if (!p.alive) return false;
-  // Cut off from the majority, we would take a partition for deaths (detect).
-  if (!hearsMajority(peers, now, started) || !othersReportedWhatTheyKnow(peers, p, now, started))
+  // Cut off from the majority, we would take a partition for deaths (detect). Just back in
+  // touch with it, a writer lost during the partition may be alive and on its way back (Fast
+  // DDS rediscovers the far side's participants one by one): like every silent peer then, it
+  // gets a fresh lease in detect() (once, robot 1 declared a live robot 4 dead a tick after a
+  // partition healed, and took it back three ticks later).
+  const bool majority = hearsMajority(peers, now, started);
+  if (majority && !heard_majority_) majority_since_ = now;
+  heard_majority_ = majority;
+  if (!majority || now - majority_since_ <= silenceLease(started) ||
+      !othersReportedWhatTheyKnow(peers, p, now, started))
     return false;
   declareDead(peers, p);
   dirty_ = true;
