@@ -35,24 +35,47 @@ AgentOptions optionsOf(const AgentConfig& c) {
 
 }  // namespace
 
+dds::ParticipantConfig participantConfigOf(const AgentConfig& c) {
+  dds::ParticipantConfig pc;
+  pc.domain = c.domain;
+  pc.name = "mrp_robot_" + std::to_string(c.robot);
+  pc.step_ms = c.scenario.step_ms;
+  pc.max_robots = static_cast<int>(c.scenario.robots.size()) + 8;
+  // Fixed, distinct ports per robot: index in the fleet + 1 (0 is the runner's).
+  if (const int index = c.scenario.indexOf(c.robot); index + 1 <= 110)
+    pc.participant_id = index + 1;
+  return pc;
+}
+
+std::ofstream openTrajectoryLog(const AgentConfig& c, const std::string& columns) {
+  const Scenario& s = c.scenario;
+  const RobotSpec& r = s.robots[static_cast<std::size_t>(s.indexOf(c.robot))];
+  const std::string id = std::to_string(c.robot);
+  std::filesystem::create_directories(c.log_dir);
+  std::ofstream log(c.log_dir / ("robot-" + id + ".log"));
+  if (!log) throw InputError(c.log_dir.string() + ": cannot write the trajectory log");
+  log << "# robot " << id << " start " << s.grid.cellOf(r.start) << " goal "
+      << s.grid.cellOf(r.goal) << " width " << s.grid.width() << "\n# " << columns << "\n"
+      << std::flush;
+  return log;
+}
+
+void writeSummaryFile(const AgentConfig& c, const nlohmann::json& summary) {
+  std::ofstream(c.log_dir / ("robot-" + std::to_string(c.robot) + ".summary.json"))
+      << summary.dump(2) << "\n";
+}
+
 RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
   const Scenario& scenario = config_.scenario;
   core_ = std::make_unique<AgentCore>(scenario, config_.robot, optionsOf(config_), wallClock());
   if (config_.epoch_ms) shared_epoch_ms_ = *config_.epoch_ms;
   openLogs();
 
-  dds::ParticipantConfig pc;
-  pc.domain = config_.domain;
-  pc.name = "mrp_robot_" + std::to_string(config_.robot);
-  pc.step_ms = scenario.step_ms;
-  pc.max_robots = static_cast<int>(scenario.robots.size()) + 8;
+  dds::ParticipantConfig pc = participantConfigOf(config_);
   pc.max_tasks = std::max(1, static_cast<int>(scenario.tasks.size()));
   pc.max_observations = 2 * scenario.grid.size();
   pc.loss = config_.loss;
   pc.link_loss = std::max(config_.loss, config_.link_loss);
-  // Fixed, distinct ports per robot: index in the fleet + 1 (0 is the runner's).
-  if (const int index = scenario.indexOf(config_.robot); index + 1 <= 110)
-    pc.participant_id = index + 1;
   pc.loss_seed = config_.loss_seed;
   if (!scenario.faults.partitions.empty()) {
     for (const RobotSpec& r : scenario.robots)
@@ -156,16 +179,8 @@ bool RobotAgent::stuck(RobotId from) const {
 
 void RobotAgent::openLogs() {
   const Scenario& s = config_.scenario;
-  const RobotSpec& r = s.robots[static_cast<std::size_t>(s.indexOf(config_.robot))];
   const std::string id = std::to_string(config_.robot);
-  std::filesystem::create_directories(config_.log_dir);
-  trajectory_.open(config_.log_dir / ("robot-" + id + ".log"));
-  if (!trajectory_)
-    throw InputError(config_.log_dir.string() + ": cannot write the trajectory log");
-  trajectory_ << "# robot " << id << " start " << s.grid.cellOf(r.start) << " goal "
-              << s.grid.cellOf(r.goal) << " width " << s.grid.width()
-              << "\n# tick cell plan_version step\n"
-              << std::flush;
+  trajectory_ = openTrajectoryLog(config_, "tick cell plan_version step");
   if (s.tasks.empty()) return;
   tasks_.open(config_.log_dir / ("robot-" + id + ".tasks.log"));
   if (!tasks_) throw InputError(config_.log_dir.string() + ": cannot write the task log");
@@ -249,8 +264,7 @@ void RobotAgent::writeSummary() {
   out["rtps_messages_out"] = participant_->lossCounters().sent.load();
   out["rtps_messages_dropped"] = participant_->lossCounters().dropped.load();
   out["rtps_messages_partitioned"] = participant_->lossCounters().partitioned.load();
-  std::ofstream(config_.log_dir / ("robot-" + std::to_string(config_.robot) + ".summary.json"))
-      << out.dump(2) << "\n";
+  writeSummaryFile(config_, out);
 }
 
 int RobotAgent::run() {

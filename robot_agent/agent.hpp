@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 
@@ -53,6 +54,15 @@ struct AgentConfig {
   /// No datagram to another robot (team robots only, mrp::RunSettings::comm_off).
   bool comm_off = false;
 };
+
+/// What every robot process's participant has: its domain, name, tick length, fleet size and
+/// fixed ports (index in the fleet + 1; 0 is the runner's).
+dds::ParticipantConfig participantConfigOf(const AgentConfig& c);
+/// The robot's trajectory log (robot-ID.log in the log folder), its header written; `columns`:
+/// the line that names its columns. Throws InputError if it cannot be written.
+std::ofstream openTrajectoryLog(const AgentConfig& c, const std::string& columns);
+/// Writes robot-ID.summary.json in the log folder.
+void writeSummaryFile(const AgentConfig& c, const nlohmann::json& summary);
 
 class RobotAgent {
  public:

@@ -4,20 +4,13 @@
 #include <random>
 
 #include "mrp/dds/wire.hpp"
-#include "mrp/input_error.hpp"
 
 namespace mrp::agent {
 
 namespace {
 
 dds::ParticipantConfig participantConfig(const AgentConfig& c) {
-  dds::ParticipantConfig pc;
-  pc.domain = c.domain;
-  pc.name = "mrp_robot_" + std::to_string(c.robot);
-  pc.step_ms = c.scenario.step_ms;
-  pc.max_robots = static_cast<int>(c.scenario.robots.size()) + 8;
-  if (const int index = c.scenario.indexOf(c.robot); index + 1 <= 110)
-    pc.participant_id = index + 1;
+  dds::ParticipantConfig pc = participantConfigOf(c);
   // Communication faults touch the links between robots only, never what the world model
   // hears of us (our sensor's side). --comm-off cuts them all, loss drops a share.
   if (c.comm_off || c.loss > 0.0) {
@@ -38,56 +31,37 @@ dds::ParticipantConfig participantConfig(const AgentConfig& c) {
 TeamAgent::TeamAgent(AgentConfig config)
     : config_(std::move(config)), node_(config_.scenario, config_.robot, !config_.comm_off) {
   if (config_.epoch_ms) node_.go(fromUnixMs(*config_.epoch_ms));
-  const std::string id = std::to_string(config_.robot);
-  const Scenario& s = config_.scenario;
-  const RobotSpec& r = s.robots[static_cast<std::size_t>(s.indexOf(config_.robot))];
-  std::filesystem::create_directories(config_.log_dir);
-  trajectory_.open(config_.log_dir / ("robot-" + id + ".log"));
-  if (!trajectory_)
-    throw InputError(config_.log_dir.string() + ": cannot write the trajectory log");
-  trajectory_ << "# robot " << id << " start " << s.grid.cellOf(r.start) << " goal "
-              << s.grid.cellOf(r.goal) << " width " << s.grid.width()
-              << "\n# tick cell plan_version step (a team robot: no plans)\n"
-              << std::flush;
+  trajectory_ = openTrajectoryLog(config_, "tick cell plan_version step (a team robot: no plans)");
   participant_ = std::make_unique<dds::Participant>(participantConfig(config_));
   state_writer_ = participant_->createWriter<mrp::msg::RobotState>();
-  perception_sub_ = std::make_unique<dds::Subscription<mrp::msg::Perception>>(
-      *participant_, [this](const auto& p, const auto&) {
-        std::lock_guard lock(mutex_);
-        node_.receive(dds::fromWire(p));
-        news_ = true;
-        wake_.notify_all();
-      });
+  const auto deliver = [this](const auto& sample, const auto&) { onSample(sample); };
+  perception_sub_ =
+      std::make_unique<dds::Subscription<mrp::msg::Perception>>(*participant_, deliver);
   if (!config_.comm_off) listenToTheTeam();
-  control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
-      *participant_, [this](const auto& c, const auto&) {
-        std::lock_guard lock(mutex_);
-        node_.receive(dds::fromWire(c), wallClock());
-        news_ = true;
-        wake_.notify_all();
-      });
+  control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(*participant_, deliver);
+}
+
+template <class Wire>
+void TeamAgent::onSample(const Wire& w) {
+  std::lock_guard lock(mutex_);
+  if constexpr (std::is_same_v<Wire, mrp::msg::Control>)
+    node_.receive(dds::fromWire(w), wallClock());
+  else
+    node_.receive(dds::fromWire(w));
+  wake();
+}
+
+void TeamAgent::wake() {
+  news_ = true;
+  wake_.notify_all();
 }
 
 void TeamAgent::listenToTheTeam() {
   vote_writer_ = participant_->createWriter<mrp::msg::TeamVote>();
   plan_writer_ = participant_->createWriter<mrp::msg::Reservation>();
-  plan_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
-      *participant_, [this](const auto& r, const auto&) {
-        std::lock_guard lock(mutex_);
-        node_.receive(dds::fromWire(r));
-        news_ = true;
-        wake_.notify_all();
-      });
-  const auto wake = [this] {
-    news_ = true;
-    wake_.notify_all();
-  };
-  vote_sub_ = std::make_unique<dds::Subscription<mrp::msg::TeamVote>>(
-      *participant_, [this, wake](const auto& v, const auto&) {
-        std::lock_guard lock(mutex_);
-        node_.receive(dds::fromWire(v));
-        wake();
-      });
+  const auto deliver = [this](const auto& sample, const auto&) { onSample(sample); };
+  plan_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(*participant_, deliver);
+  vote_sub_ = std::make_unique<dds::Subscription<mrp::msg::TeamVote>>(*participant_, deliver);
   state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
       *participant_,
       [this](const auto& s, const auto& writer) {
@@ -95,7 +69,7 @@ void TeamAgent::listenToTheTeam() {
         if (config_.scenario.indexOf(s.robot_id()) >= 0 && s.robot_id() != config_.robot)
           robot_of_writer_.try_emplace(writer, s.robot_id());
       },
-      [this, wake](const auto& writer, dds::WriterLoss) {
+      [this](const auto& writer, dds::WriterLoss) {
         std::lock_guard lock(mutex_);
         if (const auto it = robot_of_writer_.find(writer); it != robot_of_writer_.end()) {
           node_.peerLost(it->second);
@@ -133,8 +107,7 @@ void TeamAgent::writeSummary() {
   out["rtps_messages_out"] = participant_->lossCounters().sent.load();
   out["rtps_messages_dropped"] = participant_->lossCounters().dropped.load();
   out["rtps_messages_cut"] = participant_->lossCounters().partitioned.load();
-  std::ofstream(config_.log_dir / ("robot-" + std::to_string(config_.robot) + ".summary.json"))
-      << out.dump(2) << "\n";
+  writeSummaryFile(config_, out);
 }
 
 int TeamAgent::run() {

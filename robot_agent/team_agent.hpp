@@ -34,6 +34,11 @@ class TeamAgent {
   void stop() { stop_requested_ = true; }
 
  private:
+  /// A sample from a DDS listener thread, handed to the node under our lock.
+  template <class Wire>
+  void onSample(const Wire& w);
+  /// The run loop has news (called with mutex_ held).
+  void wake();
   void carryOut();
   /// The other robots' states (their liveliness) and the team's votes.
   void listenToTheTeam();

@@ -4,9 +4,9 @@
 
 #include <thread>
 
-#include "evidence.hpp"
 #include "mrp/run_verdict.hpp"
 #include "mrp/team/team_sim.hpp"
+#include "mrp/trajectory_log.hpp"
 
 namespace mrp::runner {
 
@@ -65,25 +65,43 @@ class TeamWatch {
     for (const auto& [id, at] : run_.kills) {
       if (tick < at || out_.killed.count(id) || !launcher_.kill(id)) continue;
       out_.killed[id] = tick;
-      const std::size_t index = static_cast<std::size_t>(run_.scenario.indexOf(id));
-      const Cell body = readExecutedPaths(run_.scenario, run_.settings.log_dir, 0)[index].back();
+      // Its own log only: the others are still being written.
+      const TrajectoryLog log =
+          readTrajectoryLog(run_.settings.log_dir / ("robot-" + std::to_string(id) + ".log"));
+      const Cell body =
+          log.entries.empty()
+              ? run_.scenario.grid.cellOf(
+                    run_.scenario.robots.at(static_cast<std::size_t>(run_.scenario.indexOf(id)))
+                        .start)
+              : log.entries.back().cell;
       dead_.push_back(body);
+      cut_off_.clear();
       monitor_.died(id, body);
       spdlog::info("robot {} killed at tick {} in cell {}", id, tick, body);
     }
   }
 
   /// Live robots where they end, or cut off from it by the dead.
-  int countDone(const FleetPeers& peers) const {
+  int countDone(const FleetPeers& peers) {
     int done = 0;
     for (const RobotSpec& r : run_.scenario.robots) {
       const PeerView& p = peers.at(r.id);
       if (out_.killed.count(r.id) || !p.has_state) continue;
-      done += p.status == PeerStatus::Arrived ||
-              (!dead_.empty() && p.cell != kNoCell &&
-               cutOffByDead(run_.scenario.grid, dead_, run_.scenario.grid.cellOf(r.goal), p.cell));
+      done += p.status == PeerStatus::Arrived || (p.cell != kNoCell && cutOff(r, p.cell));
     }
     return done;
+  }
+
+  /// Robot `r` in `cell` cannot reach its goal past the dead. Kept per robot and cell until
+  /// the next death: the loop polls every 20 ms, and a search per robot each time is waste.
+  bool cutOff(const RobotSpec& r, Cell cell) {
+    if (dead_.empty()) return false;
+    auto& [at, cut] = cut_off_.try_emplace(r.id, kNoCell, false).first->second;
+    if (at != cell) {
+      at = cell;
+      cut = cutOffByDead(run_.scenario.grid, dead_, run_.scenario.grid.cellOf(r.goal), cell);
+    }
+    return cut;
   }
 
   void noteMoves(const FleetPeers& peers, int tick) {
@@ -100,6 +118,7 @@ class TeamWatch {
   const Progress& progress_;
   ExecutionOutcome out_;
   std::vector<Cell> dead_;
+  std::map<RobotId, std::pair<Cell, bool>> cut_off_;  // robot -> (its cell, cut off there)
   std::vector<Cell> cells_;
   int last_move_ = 0;
 };

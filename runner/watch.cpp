@@ -243,7 +243,8 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
   const double start_timeout =
       options.start_timeout_s > 0 ? options.start_timeout_s : 30.0 + 0.5 * static_cast<double>(n);
   StartOutcome out;
-  // Team robots plan nothing: they may start once the runner, their world model, hears them.
+  // Team robots may start once the runner, their world model, hears them and no leader is
+  // still planning its route (runner/team_watch.hpp).
   const bool teams = !run.scenario.teams.empty();
   for (int polls = 0;; ++polls) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - launched_at).count();
@@ -263,7 +264,7 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
       out.failure = "robot " + std::to_string(*robot) + " exited before the start";
     launcher.killCoordinatorIfDue(options.kill_coordinator);
     if (elapsed > start_timeout && teams)
-      out.failure = "not every robot and every leader's plan was heard within " +
+      out.failure = "not every robot was heard, or a leader was still planning, within " +
                     std::to_string(static_cast<int>(start_timeout)) + " s";
     else if (elapsed > start_timeout)
       out.failure =

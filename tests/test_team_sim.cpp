@@ -158,6 +158,11 @@ TEST(TeamSim, TheSlotsDrawnAreTheSlotsTheErrorIsMeasuredAgainst) {
   const TeamSimResult r = simulateTeams(s, {});
   const auto tracks = slotTracks(s, r.traces);
   ASSERT_EQ(tracks.size(), r.paths.size());
+  // The members start in their wedge slots around the leader, which faces east at first.
+  for (std::size_t i = 1; i < tracks.size(); ++i) {
+    ASSERT_TRUE(tracks[i][0].has_value()) << "robot " << r.robots[i];
+    EXPECT_EQ(*tracks[i][0], s.grid.pointOf(r.paths[i][0])) << "robot " << r.robots[i];
+  }
   double sum = 0;
   int n = 0;
   for (std::size_t i = 0; i < tracks.size(); ++i) {

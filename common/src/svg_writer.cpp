@@ -59,30 +59,35 @@ void drawFog(std::ostringstream& svg, const Grid& grid, const SvgOptions& option
   svg << "</g>\n";
 }
 
-/// A robot's formation slot, tick by tick: a hollow dashed dot, hidden at ticks without one.
+/// A robot's formation slot, tick by tick: a hollow dashed dot, hidden at ticks without one
+/// (where it stays at its last place). One discrete keyframe per tick, then hidden.
 void drawSlot(std::ostringstream& svg, const std::vector<std::optional<Point>>& track,
               const std::string& col, double cell, double header, double duration_s,
               std::size_t horizon) {
   if (std::none_of(track.begin(), track.end(), [](const auto& p) { return p.has_value(); })) return;
-  const auto at = [&](std::size_t t) {
-    return t < track.size() ? track[t] : track.empty() ? std::nullopt : track.back();
-  };
+  std::ostringstream xs, ys, shown;
+  for (auto* values : {&xs, &ys}) {
+    values->setf(std::ios::fixed);
+    values->precision(1);
+  }
+  Point last{0, 0};
+  for (std::size_t t = 0; t <= horizon; ++t) {
+    const std::optional<Point> p = track[std::min(t, track.size() - 1)];
+    if (p) last = *p;
+    xs << (last.x + 0.5) * cell << ';';
+    ys << (last.y + 0.5) * cell + header << ';';
+    shown << (p ? 1 : 0) << ';';
+  }
+  xs << (last.x + 0.5) * cell;
+  ys << (last.y + 0.5) * cell + header;
+  shown << 0;
   svg << "<circle r=\"" << cell * 0.22 << "\" fill=\"none\" stroke=\"" << col
       << "\" stroke-dasharray=\"2,2\" stroke-width=\"" << std::max(1.0, cell * 0.06) << "\">";
-  for (const char* attr : {"cx", "cy", "opacity"}) {
+  const std::pair<const char*, const std::ostringstream*> animations[] = {
+      {"cx", &xs}, {"cy", &ys}, {"opacity", &shown}};
+  for (const auto& [attr, values] : animations) {
     svg << "<animate attributeName=\"" << attr << "\" dur=\"" << duration_s
-        << "s\" repeatCount=\"indefinite\" calcMode=\"discrete\" values=\"";
-    Point last{0, 0};
-    for (std::size_t t = 0; t <= horizon; ++t) {
-      const std::optional<Point> p = at(t);
-      if (p) last = *p;
-      if (attr[1] == 'x') svg << (last.x + 0.5) * cell << ';';
-      if (attr[1] == 'y') svg << (last.y + 0.5) * cell + header << ';';
-      if (attr[0] == 'o') svg << (p ? 1 : 0) << ';';
-    }
-    svg << (attr[0] == 'o'   ? "0"
-            : attr[1] == 'x' ? std::to_string((last.x + 0.5) * cell)
-                             : std::to_string((last.y + 0.5) * cell + header))
+        << "s\" repeatCount=\"indefinite\" calcMode=\"discrete\" values=\"" << values->str()
         << "\"/>";
   }
   svg << "</circle>\n";

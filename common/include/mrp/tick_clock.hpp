@@ -27,6 +27,12 @@ inline std::uint64_t unixMs(Time t) {
 inline Time fromUnixMs(std::uint64_t ms) {
   return Time(std::chrono::milliseconds(static_cast<std::int64_t>(ms)));
 }
+/// A GO's epoch more than a day from `now` is garbage, not a run.
+inline bool plausibleEpoch(std::uint64_t epoch_ms, Time now) {
+  constexpr std::uint64_t kDayMs = 86400000ull;
+  const std::uint64_t now_ms = unixMs(now);
+  return epoch_ms + kDayMs >= now_ms && epoch_ms <= now_ms + kDayMs;
+}
 
 class TickClock {
  public:

@@ -209,10 +209,7 @@ void AgentCore::onDeadReport(const DeadReportMsg& r, const Sender& from, Time no
 void AgentCore::onControl(const ControlMsg& c, Time now) {
   ++stats_.messages_received;
   if (c.command == ControlCommand::Go) {
-    // An epoch more than a day away is garbage, not a run.
-    const std::uint64_t now_ms = unixMs(now);
-    if (c.epoch_ms + 86400000ull < now_ms || c.epoch_ms > now_ms + 86400000ull)
-      return reject("implausible epoch");
+    if (!plausibleEpoch(c.epoch_ms, now)) return reject("implausible epoch");
     if (!clock_) {
       clock_ = TickClock(fromUnixMs(c.epoch_ms), std::chrono::milliseconds(scenario_.step_ms));
       outbox_.event("GO: tick 0 starts at " + std::to_string(c.epoch_ms) + " ms");

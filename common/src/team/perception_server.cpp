@@ -21,7 +21,7 @@ PerceptionServer::PerceptionServer(const Scenario& scenario)
     : scenario_(scenario), world_(scenario.grid, startsOf(scenario)) {
   const std::vector<TeamSpec> teams = allTeams(scenario);
   for (const RobotSpec& r : scenario.robots) {
-    range_[r.id] = memberSetupOf(scenario, teamOf(teams, r.id), r.id).sensor_range;
+    range_[r.id] = teamOf(teams, r.id).sensor_range;
     last_report_[r.id] = 0;
   }
 }

@@ -85,8 +85,7 @@ void TeamNode::go(Time epoch) {
 
 void TeamNode::receive(const agent::ControlMsg& c, Time now) {
   if (c.command == agent::ControlCommand::Stop) return stop();
-  const std::uint64_t now_ms = unixMs(now);
-  if (c.epoch_ms + 86400000ull < now_ms || c.epoch_ms > now_ms + 86400000ull) {
+  if (!plausibleEpoch(c.epoch_ms, now)) {
     ++rejected_["implausible epoch"];
     return;
   }

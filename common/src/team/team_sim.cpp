@@ -34,7 +34,6 @@ namespace {
 
 struct Running {
   std::unique_ptr<TeamMember> member;
-  std::size_t team = 0;
   int died_at = -1;
 };
 
@@ -88,11 +87,9 @@ class TeamRun {
     const RobotSpec& r = s_.robots[i];
     const auto& only = options_.only;
     if (!only.empty() && std::find(only.begin(), only.end(), r.id) == only.end()) return;
-    const auto t = static_cast<std::size_t>(&teamOf(teams_, r.id) - teams_.data());
     Running x;
-    x.team = t;
-    x.member =
-        std::make_unique<TeamMember>(g_, memberSetupOf(s_, teams_[t], r.id), g_.cellOf(r.start));
+    x.member = std::make_unique<TeamMember>(g_, memberSetupOf(s_, teamOf(teams_, r.id), r.id),
+                                            g_.cellOf(r.start));
     run_.push_back(std::move(x));
     bodies_.push_back({r.id, {g_.cellOf(r.start)}, true});
     out_.robots.push_back(r.id);
