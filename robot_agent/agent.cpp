@@ -106,9 +106,6 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
   if (plan_request_writer_) own_writers_.insert(plan_request_writer_.handle());
   if (market_writer_) own_writers_.insert(market_writer_.handle());
   if (observation_writer_) own_writers_.insert(observation_writer_.handle());
-  const auto lost = [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); };
-  state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
-      *participant_, [this](const auto& s, const auto& w) { onSample(s, w); }, lost);
   subscribe();
   control_sub_ = std::make_unique<dds::Subscription<mrp::msg::Control>>(
       *participant_, [this](const auto& c, const auto& w) { onSample(c, w); });
@@ -130,6 +127,8 @@ void RobotAgent::subscribe() {
   // The new readers first: samples that reach both are taken twice, which the core ignores.
   const Scenario& scenario = config_.scenario;
   const auto lost = [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); };
+  auto states = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
+      *participant_, [this](const auto& s, const auto& w) { onSample(s, w); }, lost);
   auto reservations = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
       *participant_, [this](const auto& r, const auto& w) { onSample(r, w); }, lost);
   auto dead_reports = std::make_unique<dds::Subscription<mrp::msg::DeadReport>>(
@@ -154,6 +153,7 @@ void RobotAgent::subscribe() {
         *participant_, [this](const auto& o, const auto& w) { onSample(o, w); });
   }
   ++subscriptions_made_;
+  state_sub_ = std::move(states);
   reservation_sub_ = std::move(reservations);
   dead_report_sub_ = std::move(dead_reports);
   repair_sub_ = std::move(repairs);
@@ -169,12 +169,13 @@ int RobotAgent::tickNow() const {
   return clock.tickAt(wallClock());
 }
 
-bool RobotAgent::stuck(RobotId from) const {
+bool RobotAgent::stuck(RobotId from, bool plans) const {
   if (subscriptions_made_.load() > 1) return false;  // renewed: the link is fresh
   const int tick = tickNow();
   if (tick < 0) return false;
-  return std::any_of(config_.stuck_links.begin(), config_.stuck_links.end(),
-                     [&](const auto& l) { return l.from == from && tick >= l.tick; });
+  return std::any_of(config_.stuck_links.begin(), config_.stuck_links.end(), [&](const auto& l) {
+    return l.from == from && tick >= l.tick && (plans || l.everything);
+  });
 }
 
 void RobotAgent::openLogs() {
@@ -194,8 +195,14 @@ Sender RobotAgent::senderOf(const dds::Handle& writer) {
 
 template <class Wire>
 void RobotAgent::onSample(const Wire& w, const dds::Handle& writer) {
-  if constexpr (std::is_same_v<Wire, mrp::msg::Reservation>) {
-    if (!config_.stuck_links.empty() && stuck(w.robot_id())) return;
+  if (!config_.stuck_links.empty()) {
+    if constexpr (std::is_same_v<Wire, mrp::msg::Reservation>) {
+      if (stuck(w.robot_id(), true)) return;
+    } else if constexpr (std::is_same_v<Wire, mrp::msg::RobotState>) {
+      if (stuck(w.robot_id(), false)) return;
+    } else if constexpr (std::is_same_v<Wire, mrp::msg::DeadReport>) {
+      if (stuck(w.reporter(), false)) return;
+    }
   }
   std::lock_guard lock(mutex_);
   core_->receive(dds::fromWire(w), senderOf(writer), wallClock());

@@ -83,13 +83,13 @@ class RobotAgent {
   void carryOut(std::vector<Output> outputs);
   void publish(const Message& m);
   void openLogs();
-  /// The readers of every topic but the state's and the runner's control, made anew
+  /// The readers of every topic but the runner's control, made anew
   /// (AgentCore's RenewSubscriptions); called without mutex_, from the run loop only.
   void subscribe();
   /// The tick in progress, from the epoch the Fast DDS threads may read (-1: none yet).
   int tickNow() const;
-  /// A sample the stuck-link fault keeps from us.
-  bool stuck(RobotId from) const;
+  /// A sample the stuck-link fault keeps from us (`plans`: a reservation).
+  bool stuck(RobotId from, bool plans) const;
   void writeSummary();
 
   AgentConfig config_;

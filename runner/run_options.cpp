@@ -37,7 +37,8 @@ void addRunOptions(CLI::App& app, RunOptions& opt) {
                  "(GROUP/GROUP[/...]:FROM:TO, GROUP = id,id,...; repeatable)");
   app.add_option("--stuck-link", opt.stuck_links,
                  "From tick TICK, robot TO's reservation reader delivers nothing from robot FROM "
-                 "until TO renews its subscriptions (FROM:TO:TICK, repeatable)");
+                 "until TO renews its subscriptions; with :all, its state and dead report "
+                 "readers neither (FROM:TO:TICK[:all], repeatable)");
   app.add_option("--seed", opt.seed, "Seed of random kills and loss (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--coordinator", opt.coordinator,

@@ -29,7 +29,7 @@ struct RunOptions {
   std::string kill_random;               // "COUNT:FROM:TO"
   double loss = -1.0;                    // < 0: the scenario's faults.loss
   std::vector<std::string> partitions;   // "GROUP/GROUP:FROM:TO"
-  std::vector<std::string> stuck_links;  // "FROM:TO:TICK"
+  std::vector<std::string> stuck_links;  // "FROM:TO:TICK[:all]"
   std::int64_t seed = -1;                // < 0: the scenario's
   bool coordinator = false;              // also from the scenario's coordinator.enabled
   std::string kill_coordinator;          // "launch" or "solving"

@@ -193,10 +193,10 @@ TEST(DeliveryWatchTest, APlanReportedButNeverReceivedRenewsTheSubscriptionsWithB
   const auto advance = [&](int ms) {
     now += milliseconds(ms);
     reportsPlan(peers, 3, now);  // its states keep coming
-    return watch.renewDue(peers, now, recent);
+    return watch.renewDue(peers, now, recent, 10);
   };
   reportsPlan(peers, 3, now);
-  EXPECT_FALSE(watch.renewDue(peers, now, recent));
+  EXPECT_FALSE(watch.renewDue(peers, now, recent, 10));
   EXPECT_FALSE(advance(1999));
   EXPECT_TRUE(advance(1));
   EXPECT_EQ(watch.renewals(), 1);
@@ -212,14 +212,56 @@ TEST(DeliveryWatchTest, APlanThatArrivesOrAPeerGoneSilentRenewsNothing) {
   DeliveryWatch watch(milliseconds(2000));
   const Duration recent = milliseconds(1000);
   reportsPlan(peers, 3, t0);
-  EXPECT_FALSE(watch.renewDue(peers, t0, recent));
+  EXPECT_FALSE(watch.renewDue(peers, t0, recent, 10));
   // Its plan 3 arrives late but within the patience: the clock starts again at the next miss.
   peers.peer(2).plans[3] = TimedPath{0, {7, 8}};
-  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(1500), recent));
+  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(1500), recent, 10));
   reportsPlan(peers, 4, t0 + milliseconds(1500));
-  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(3000), recent));
+  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(3000), recent, 10));
   // Silent (a partition, or dead): its plans cannot come, and nothing is stuck.
-  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(9000), recent));
+  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(9000), recent, 10));
+  EXPECT_EQ(watch.renewals(), 0);
+}
+
+TEST(DeliveryWatchTest, APeerSilentToUsThatAnotherHearsRenewsTheSubscriptions) {
+  // Robot 1 last heard robot 2 at tick 3; robot 3 keeps hearing it (its seen list says when).
+  const FleetIds fleet({1, 2, 3});
+  PeerTable peers(1, fleet, {0, 1});
+  DeliveryWatch watch(milliseconds(2000));
+  const Duration recent = milliseconds(1000);
+  recordState(peers.peer(2), state(2, 3, 7), t0);
+  const auto robot3Heard = [&](int heard_tick, Time at) {
+    recordState(peers.peer(3), state(3, heard_tick, 5, {{2, SeenOf{0, 0, -1, heard_tick}}}), at);
+    return watch.renewDue(peers, at, recent, 10);
+  };
+  // Within a lease of our last news (10 ticks), robot 3's is no sign: we may have lost a few.
+  EXPECT_FALSE(robot3Heard(13, t0 + milliseconds(2000)));
+  EXPECT_FALSE(robot3Heard(14, t0 + milliseconds(2200)));
+  EXPECT_FALSE(robot3Heard(24, t0 + milliseconds(4199)));
+  EXPECT_TRUE(robot3Heard(25, t0 + milliseconds(4200)));
+  EXPECT_EQ(watch.renewals(), 1);
+  // Taken for dead by us, and still heard by robot 3: the same sign.
+  peers.peer(2).alive = false;
+  EXPECT_FALSE(robot3Heard(44, t0 + milliseconds(8199)));
+  EXPECT_TRUE(robot3Heard(45, t0 + milliseconds(8200)));
+}
+
+TEST(DeliveryWatchTest, ADeadPeerWhoseLastStatesOnlyOthersGotRenewsNothing) {
+  const FleetIds fleet({1, 2, 3});
+  PeerTable peers(1, fleet, {0, 1});
+  DeliveryWatch watch(milliseconds(2000));
+  const Duration recent = milliseconds(1000);
+  recordState(peers.peer(2), state(2, 3, 7), t0);
+  peers.peer(2).alive = false;
+  // Robot 3 got robot 2's states up to tick 12; robot 2 died there, robot 3 goes on.
+  for (int tick = 13; tick < 100; ++tick) {
+    const Time at = t0 + milliseconds(200 * tick);
+    recordState(peers.peer(3), state(3, tick, 5, {{2, SeenOf{0, 0, -1, 12}}}), at);
+    EXPECT_FALSE(watch.renewDue(peers, at, recent, 10)) << tick;
+  }
+  // A peer we do not hear any more is no witness either.
+  recordState(peers.peer(3), state(3, 100, 5, {{2, SeenOf{0, 0, -1, 99}}}), t0);
+  EXPECT_FALSE(watch.renewDue(peers, t0 + milliseconds(30000), recent, 10));
   EXPECT_EQ(watch.renewals(), 0);
 }
 

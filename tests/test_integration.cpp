@@ -311,6 +311,25 @@ TEST_F(MultiProcess, ARobotWhoseLinkToAPeerSticksRenewsItsReadersAndEveryoneArri
   EXPECT_GE(summary["subscriptions_renewed"].get<int>(), 1);
 }
 
+TEST_F(MultiProcess, TwoRobotsThatHearNothingOfEachOtherRenewTheirReadersAndEveryoneArrives) {
+  // Once in some 300 runs, after the same partition, Fast DDS 2.9 matched no endpoint between
+  // robots 2 and 8 again, while every other robot heard both: robot 2 waited for robot 8's
+  // acknowledgement, robot 8 took robot 2 for dead, until the tick limit (8/10 arrived).
+  // --stuck-link :all injects exactly that; each robot sees the others hear what it does not,
+  // and renews its readers.
+  const auto r = run("random-30.yaml", 85,
+                     "--agents 10 --partition 1,2,3/4,5,6,7,8,9,10:3:15 "
+                     "--stuck-link 8:2:3:all --stuck-link 2:8:3:all");
+  const auto s = scenario("random-30.yaml", 10);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["arrived"], 10);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  for (const int robot : {2, 8}) {
+    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot) + ".summary.json"));
+    EXPECT_GE(nlohmann::json::parse(in)["subscriptions_renewed"].get<int>(), 1) << robot;
+  }
+}
+
 TEST_F(MultiProcess, LossyLinksStillDeliverEveryPlan) {
   // 20 % of every agent's RTPS messages are dropped below DDS reliability.
   const auto r = run("random-30.yaml", 70, "--agents 10 --loss 0.2");

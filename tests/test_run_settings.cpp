@@ -127,13 +127,15 @@ TEST(RunSettings, JsonRoundTripKeepsEveryField) {
 TEST(RunSettings, AStuckLinkIsTheReceiversAndNamesTwoRobotsOfTheRun) {
   mrp::RunOverrides o;
   o.fleet = 2;
-  o.stuck_links = {"2:1:5"};
+  o.stuck_links = {"2:1:5", "1:2:7:all"};
   const auto s = mrp::resolveRunSettings(threeRobots(), o);
   ASSERT_EQ(s.robots[0].stuck_links.size(), 1u);
-  EXPECT_EQ(s.robots[0].stuck_links[0], (mrp::RobotSettings::StuckLink{2, 5}));
-  EXPECT_TRUE(s.robots[1].stuck_links.empty());
+  EXPECT_EQ(s.robots[0].stuck_links[0], (mrp::RobotSettings::StuckLink{2, 5, false}));
+  ASSERT_EQ(s.robots[1].stuck_links.size(), 1u);
+  EXPECT_EQ(s.robots[1].stuck_links[0], (mrp::RobotSettings::StuckLink{1, 7, true}));
   // Robot 3 is not in a fleet of 2; a robot cannot stick to itself; the tick is required.
-  for (const std::string bad : {"3:1:5", "1:1:5", "1:2", "1:2:-1", "1:2:5x", "a:2:5"}) {
+  for (const std::string bad :
+       {"3:1:5", "1:1:5", "1:2", "1:2:-1", "1:2:5x", "a:2:5", "1:2:5:al", "1:2:5:all:"}) {
     o.stuck_links = {bad};
     try {
       mrp::resolveRunSettings(threeRobots(), o);

@@ -80,6 +80,17 @@ TEST_F(SampleValidation, RejectsBadStates) {
   s.step_index(0);
   s.seen_versions(std::vector<mrp::msg::SeenVersion>(10));
   EXPECT_EQ(checkState(s, limits_, 10), "oversized seen list");
+  mrp::msg::SeenVersion heard;
+  heard.robot_id(1);
+  heard.heard_tick(9);
+  s.seen_versions({heard});
+  EXPECT_FALSE(checkState(s, limits_, 10));
+  heard.heard_tick(900);
+  s.seen_versions({heard});
+  EXPECT_EQ(checkState(s, limits_, 10), "implausible heard tick in seen list");
+  heard.heard_tick(-7);
+  s.seen_versions({heard});
+  EXPECT_EQ(checkState(s, limits_, 10), "implausible heard tick in seen list");
   s.seen_versions({});
   s.robot_id(42);
   EXPECT_EQ(checkState(s, limits_, 10), "unknown robot id");

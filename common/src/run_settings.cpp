@@ -106,10 +106,10 @@ RobotSettings robotFromJson(const json& j, const std::string& where, const std::
                   r.boolean("join_late"),
                   {}};
   for (const json& link : r.array("stuck_links")) {
-    const ObjectReader l(link, where + " stuck link", origin, {"from", "tick"});
+    const ObjectReader l(link, where + " stuck link", origin, {"from", "tick", "all"});
     s.stuck_links.push_back(
         {static_cast<RobotId>(l.integer("from", 0, std::numeric_limits<RobotId>::max())),
-         static_cast<int>(l.integer("tick", 0, kMaxInt))});
+         static_cast<int>(l.integer("tick", 0, kMaxInt)), l.boolean("all")});
   }
   return s;
 }
@@ -166,13 +166,15 @@ std::pair<RobotId, RobotSettings::StuckLink> parseStuckLink(const std::string& t
   unsigned from = 0;
   unsigned to = 0;
   int tick = 0;
-  char end = 0;
-  if (std::sscanf(text.c_str(), "%u:%u:%d%c", &from, &to, &tick, &end) != 3 || tick < 0 ||
-      from == to || scenario.indexOf(from) < 0 || scenario.indexOf(to) < 0) {
-    throw InputError("--stuck-link: expected FROM:TO:TICK with two robots of the run, got '" +
+  int consumed = -1;
+  const bool parsed = std::sscanf(text.c_str(), "%u:%u:%d%n", &from, &to, &tick, &consumed) == 3;
+  const std::string rest = parsed ? text.substr(static_cast<std::size_t>(consumed)) : "";
+  if (!parsed || (!rest.empty() && rest != ":all") || tick < 0 || from == to ||
+      scenario.indexOf(from) < 0 || scenario.indexOf(to) < 0) {
+    throw InputError("--stuck-link: expected FROM:TO:TICK[:all] with two robots of the run, got '" +
                      text + "'");
   }
-  return {static_cast<RobotId>(to), {static_cast<RobotId>(from), tick}};
+  return {static_cast<RobotId>(to), {static_cast<RobotId>(from), tick, rest == ":all"}};
 }
 
 RunSettings resolveRunSettings(const Scenario& full, const RunOverrides& overrides) {
@@ -250,7 +252,7 @@ json toJson(const RunSettings& s) {
   for (const RobotSettings& r : s.robots) {
     json stuck = json::array();
     for (const RobotSettings::StuckLink& l : r.stuck_links)
-      stuck.push_back({{"from", l.from}, {"tick", l.tick}});
+      stuck.push_back({{"from", l.from}, {"tick", l.tick}, {"all", l.everything}});
     robots.push_back({{"id", r.id},
                       {"loss", r.loss},
                       {"loss_seed", r.loss_seed},

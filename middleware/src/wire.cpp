@@ -75,7 +75,7 @@ agent::StateMsg fromWire(const mrp::msg::RobotState& w) {
   seen->entries.reserve(w.seen_versions().size());
   for (const auto& v : w.seen_versions())
     seen->entries.push_back(
-        {v.robot_id(), {v.plan_version(), v.executing_version(), v.step_index()}});
+        {v.robot_id(), {v.plan_version(), v.executing_version(), v.step_index(), v.heard_tick()}});
   // Robots send their lists sorted; the lookups need it, whoever sent this one.
   const auto by_id = [](const auto& a, const auto& b) { return a.first < b.first; };
   if (!std::is_sorted(seen->entries.begin(), seen->entries.end(), by_id))
@@ -110,6 +110,7 @@ mrp::msg::RobotState toWire(const agent::StateMsg& m) {
       v.plan_version(s.plan_version);
       v.executing_version(s.executing_version);
       v.step_index(s.step_index);
+      v.heard_tick(s.heard_tick);
       seen.push_back(v);
     }
   }

@@ -27,6 +27,8 @@ struct RobotSettings {
   struct StuckLink {
     RobotId from = 0;
     int tick = 0;
+    /// Its states and dead reports stick too, not only its reservations.
+    bool everything = false;
     bool operator==(const StuckLink&) const = default;
   };
   std::vector<StuckLink> stuck_links;
@@ -77,7 +79,8 @@ struct RunOverrides {
   std::optional<double> loss;  // for every robot, instead of the scenario's faults.loss
   /// "GROUP/GROUP[/...]:FROM:TO" (mrp::parsePartition), added to the scenario's.
   std::vector<std::string> partitions;
-  /// "FROM:TO:TICK" (mrp::parseStuckLink): robot TO's link from robot FROM sticks at TICK.
+  /// "FROM:TO:TICK[:all]" (mrp::parseStuckLink): robot TO's link from robot FROM sticks at
+  /// TICK (its reservations; with ":all", its states and dead reports too).
   std::vector<std::string> stuck_links;
   bool coordinator = false;  // also when the scenario's coordinator.enabled
   int coordinator_stall_ms = 0;
@@ -91,7 +94,7 @@ struct RunOverrides {
 /// InputError naming --kill.
 KillFault parseKill(const std::string& text, const Scenario& scenario);
 
-/// "FROM:TO:TICK", robots of `scenario`; throws InputError naming --stuck-link.
+/// "FROM:TO:TICK[:all]", robots of `scenario`; throws InputError naming --stuck-link.
 std::pair<RobotId, RobotSettings::StuckLink> parseStuckLink(const std::string& text,
                                                             const Scenario& scenario);
 

@@ -10,6 +10,10 @@ struct SeenOf {
   std::uint32_t plan_version = 0;       // newest plan received
   std::uint32_t executing_version = 0;  // from its latest state
   int step_index = -1;
+  /// The tick of its newest state received (-1: none since the start). Not news of where it
+  /// is (knowsAsMuch ignores it): evidence that it still talks to the reporter
+  /// (mrp/agent/delivery_watch.hpp).
+  int heard_tick = -1;
   bool operator==(const SeenOf&) const = default;
 };
 

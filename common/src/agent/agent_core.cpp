@@ -271,8 +271,10 @@ void AgentCore::watchDelivery(Time now) {
   const Duration step = std::chrono::milliseconds(scenario_.step_ms);
   if (now - delivery_checked_at_ < step) return;
   delivery_checked_at_ = now;
-  if (!delivery_.renewDue(peers_, now, detector_.silenceLease(started(now)))) return;
-  outbox_.event("a live robot's plans stopped reaching us: renewing our subscriptions");
+  const Duration lease = detector_.silenceLease(started(now));
+  const auto lease_ticks = static_cast<int>((lease + step - Duration(1)) / step);
+  if (!delivery_.renewDue(peers_, now, lease, lease_ticks)) return;
+  outbox_.event("news of a robot stopped reaching us: renewing our subscriptions");
   outbox_.renewSubscriptions();
 }
 
@@ -473,7 +475,8 @@ void AgentCore::publishState(int tick, Time now) {
   for (const PeerView& p : peers_.all()) {
     const RobotId id = p.id;
     if (p.plans.empty() && !p.has_state) continue;
-    seen->entries.push_back({id, {p.latestVersion(), p.executing_version, p.step_index}});
+    seen->entries.push_back(
+        {id, {p.latestVersion(), p.executing_version, p.step_index, p.state_tick}});
   }
   s.seen = std::move(seen);
   outbox_.publish(std::move(s));

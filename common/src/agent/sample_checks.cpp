@@ -42,6 +42,13 @@ std::optional<std::string> checkState(const StateMsg& s, const SampleLimits& lim
   if (s.cell != kNoCell && !limits.grid->passable(s.cell)) return "cell outside the map or blocked";
   if (s.step_index < -1 || s.step_index >= limits.max_plan_length) return "implausible step";
   if (s.seen && s.seen->entries.size() > limits.robots->size()) return "oversized seen list";
+  // A heard tick ahead of the state's own would make us take our links for stuck.
+  if (s.seen) {
+    for (const auto& [robot, seen] : s.seen->entries) {
+      if (seen.heard_tick < -1 || seen.heard_tick > std::max(s.tick, 0) + limits.tick_window)
+        return "implausible heard tick in seen list";
+    }
+  }
   if (static_cast<int>(s.status) > static_cast<int>(PeerStatus::Stopped)) return "unknown status";
   if (static_cast<int>(s.waiting.reason) > static_cast<int>(WaitReason::PlanUnknown))
     return "unknown wait reason";
