@@ -10,6 +10,7 @@
 #include "mrp/scenario.hpp"
 #include "mrp/svg_writer.hpp"
 #include "mrp/team/team_picture.hpp"
+#include "mrp/team/team_setup.hpp"
 #include "mrp/team/team_sim.hpp"
 
 namespace mrp::bench {
@@ -59,6 +60,9 @@ void writePictures(const Scenario& s, const team::TeamSimResult& r, const TeamsA
 int runTeams(const TeamsArgs& a) {
   const Scenario s = loadScenario(a.scenario);
   if (s.teams.empty()) throw InputError(a.scenario + ": no teams section");
+  if (const auto planners = team::planningRobots(s); !planners.empty())
+    throw InputError(a.scenario + ": robot " + std::to_string(*planners.begin()) +
+                     " is in no team; planning robots run as processes only (mrp-run)");
   team::TeamSimOptions options;
   options.perception_loss = a.perception_loss;
   options.seed = a.seed;

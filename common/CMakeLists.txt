@@ -61,6 +61,7 @@ add_library(mrp_common
   src/agent/leases.cpp
   src/agent/peer_table.cpp
   src/agent/delivery_watch.cpp
+  src/agent/team_robots.cpp
   src/agent/failure_detector.cpp
   src/agent/plan_switch.cpp
   src/agent/execution_gate.cpp

@@ -113,6 +113,7 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
 
 RobotAgent::~RobotAgent() {
   // Readers (and their listeners) before the participant that owns them.
+  perception_sub_.reset();
   market_sub_.reset();
   repair_sub_.reset();
   coordinated_sub_.reset();
@@ -152,6 +153,11 @@ void RobotAgent::subscribe() {
     observations = std::make_unique<dds::Subscription<mrp::msg::Observation>>(
         *participant_, [this](const auto& o, const auto& w) { onSample(o, w); });
   }
+  std::unique_ptr<dds::Subscription<mrp::msg::Perception>> views;
+  if (!scenario.teams.empty()) {
+    views = std::make_unique<dds::Subscription<mrp::msg::Perception>>(
+        *participant_, [this](const auto& v, const auto& w) { onSample(v, w); });
+  }
   ++subscriptions_made_;
   state_sub_ = std::move(states);
   reservation_sub_ = std::move(reservations);
@@ -160,6 +166,7 @@ void RobotAgent::subscribe() {
   coordinated_sub_ = std::move(coordinated);
   market_sub_ = std::move(market);
   observation_sub_ = std::move(observations);
+  perception_sub_ = std::move(views);
 }
 
 int RobotAgent::tickNow() const {
@@ -205,7 +212,10 @@ void RobotAgent::onSample(const Wire& w, const dds::Handle& writer) {
     }
   }
   std::lock_guard lock(mutex_);
-  core_->receive(dds::fromWire(w), senderOf(writer), wallClock());
+  if constexpr (std::is_same_v<Wire, mrp::msg::Perception>)
+    core_->see(dds::fromWire(w));
+  else
+    core_->receive(dds::fromWire(w), senderOf(writer), wallClock());
   if (const auto clock = core_->clock()) shared_epoch_ms_ = unixMs(clock->epoch());
   carryOut(core_->takeOutput());
   if (core_->hasNews() || core_->finished()) wake_.notify_all();

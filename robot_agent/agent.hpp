@@ -19,6 +19,7 @@
 #include "Coordination.h"
 #include "DeadReport.h"
 #include "Market.h"
+#include "Perception.h"
 #include "Reservation.h"
 #include "RobotState.h"
 #include "mrp/agent/agent_core.hpp"
@@ -109,6 +110,8 @@ class RobotAgent {
   std::unique_ptr<dds::Subscription<mrp::msg::MarketMessage>> market_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::Repair>> repair_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::Observation>> observation_sub_;
+  // Beside teams: the world model's views of the team robots around us.
+  std::unique_ptr<dds::Subscription<mrp::msg::Perception>> perception_sub_;
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;

@@ -83,8 +83,8 @@ int run(int argc, char** argv) {
   mrp::agent::AgentConfig config = configFor(source.load(), robot);
   if (epoch_ms > 0) config.epoch_ms = epoch_ms;
   config.max_ticks = max_ticks;
-  if (config.scenario.teams.empty()) {
-    mrp::agent::RobotAgent agent(std::move(config));
+  if (config.scenario.teamOf(robot) == nullptr) {
+    mrp::agent::RobotAgent agent(std::move(config));  // plans, also beside teams
     runAndLeave(agent);
   }
   mrp::agent::TeamAgent agent(std::move(config));  // moves by what it sees (docs/teams.md)

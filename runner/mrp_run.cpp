@@ -16,6 +16,7 @@
 #include "mrp/log_level_option.hpp"
 #include "mrp/parse_command_line.hpp"
 #include "mrp/run_verdict.hpp"
+#include "mrp/team/team_setup.hpp"
 #include "report.hpp"
 #include "run_options.hpp"
 #include "team_watch.hpp"
@@ -42,10 +43,12 @@ int run(const RunOptions& opt) {
   const nlohmann::json memory =
       start.failure.empty() ? launcher.agentMemory() : nlohmann::json::object();
   const bool teams = !run.scenario.teams.empty();
+  // Planning robots beside the teams: the fleet's watch, which also serves the teams' views.
+  const bool only_teams = teams && mrp::team::planningRobots(run.scenario).empty();
   ExecutionOutcome execution;
   if (start.failure.empty())
-    execution = teams ? executeTeams(run, monitor, launcher, progress)
-                      : execute(run, monitor, launcher, progress);
+    execution = only_teams ? executeTeams(run, monitor, launcher, progress)
+                           : execute(run, monitor, launcher, progress);
   const std::string& stopped_by = start.failure.empty() ? execution.failure : start.failure;
   progress.show(stopped_by.empty()
                     ? "all robots arrived at tick " + std::to_string(execution.final_tick)
@@ -75,7 +78,7 @@ int run(const RunOptions& opt) {
   if (teams) {
     record.team_traces = teamTracesOf(run, record.executed, execution, record.summaries);
     record.teams = mrp::team::teamFigures(run.scenario, record.team_traces);
-    judgeTeams(record.teams, start, execution, record.verdict);
+    judgeTeams(record.teams, record.team_traces, start, execution, record.verdict);
   }
   if (run.scenario.explore.enabled) {
     record.exploration = mrp::explore::judgeExploration(

@@ -30,7 +30,7 @@ struct RunRecord {
   std::filesystem::path coordinator_output;
   /// Exploration runs: the survivors' beliefs against the true map.
   std::optional<explore::ExplorationVerdict> exploration;
-  /// Team runs: the figures per team (mrp::team::allTeams order), the world model's counts.
+  /// Team runs: the figures per team (the scenario's order), the world model's counts.
   std::vector<team::TeamFigures> teams;
   nlohmann::json perception;
   std::vector<team::TeamTrace> team_traces;  // in the scenario's order

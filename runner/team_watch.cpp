@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "mrp/run_verdict.hpp"
@@ -65,15 +66,7 @@ class TeamWatch {
     for (const auto& [id, at] : run_.kills) {
       if (tick < at || out_.killed.count(id) || !launcher_.kill(id)) continue;
       out_.killed[id] = tick;
-      // Its own log only: the others are still being written.
-      const TrajectoryLog log =
-          readTrajectoryLog(run_.settings.log_dir / ("robot-" + std::to_string(id) + ".log"));
-      const Cell body =
-          log.entries.empty()
-              ? run_.scenario.grid.cellOf(
-                    run_.scenario.robots.at(static_cast<std::size_t>(run_.scenario.indexOf(id)))
-                        .start)
-              : log.entries.back().cell;
+      const Cell body = bodyOf(run_, id);
       dead_.push_back(body);
       cut_off_.clear();
       monitor_.died(id, body);
@@ -125,6 +118,15 @@ class TeamWatch {
 
 }  // namespace
 
+Cell bodyOf(const ResolvedRun& run, RobotId id) {
+  // Its own log only: the others are still being written.
+  const TrajectoryLog log =
+      readTrajectoryLog(run.settings.log_dir / ("robot-" + std::to_string(id) + ".log"));
+  if (!log.entries.empty() && log.entries.back().cell != kNoCell) return log.entries.back().cell;
+  const RobotSpec& r = run.scenario.robots.at(static_cast<std::size_t>(run.scenario.indexOf(id)));
+  return run.scenario.grid.cellOf(r.start);
+}
+
 bool everyRobotHeard(const FleetPeers& peers, const std::vector<RobotId>& robots) {
   return std::all_of(robots.begin(), robots.end(), [&](RobotId id) {
     const auto it = peers.find(id);
@@ -159,6 +161,7 @@ std::vector<team::TeamTrace> teamTracesOf(const ResolvedRun& run, const std::vec
   std::vector<team::TeamTrace> traces;
   for (std::size_t i = 0; i < run.scenario.robots.size(); ++i) {
     const RobotId id = run.scenario.robots[i].id;
+    if (run.scenario.teamOf(id) == nullptr) continue;
     team::TeamTrace t;
     t.id = id;
     t.path = executed[i];
@@ -175,9 +178,21 @@ std::vector<team::TeamTrace> teamTracesOf(const ResolvedRun& run, const std::vec
   return traces;
 }
 
-void judgeTeams(const std::vector<team::TeamFigures>& figures, const StartOutcome& start,
+void judgeTeams(const std::vector<team::TeamFigures>& figures,
+                const std::vector<team::TeamTrace>& traces, const StartOutcome& start,
                 const ExecutionOutcome& execution, RunVerdict& verdict) {
-  verdict.arrived = 0;
+  for (RobotVerdict& r : verdict.robots) {
+    const auto t = std::find_if(traces.begin(), traces.end(),
+                                [&](const team::TeamTrace& x) { return x.id == r.id; });
+    if (t == traces.end()) continue;
+    r.outcome = t->died_at >= 0 ? RobotOutcome::Killed
+                : t->arrived    ? RobotOutcome::Arrived
+                                : RobotOutcome::NotArrived;
+    r.arrival_tick = -1;
+    verdict.killed += r.outcome == RobotOutcome::Killed;
+  }
+  const bool planners_ok = verdict.success;
+  const std::string planners_failure = verdict.failure;
   std::string missing;
   for (std::size_t t = 0; t < figures.size(); ++t) {
     const team::TeamFigures& f = figures[t];
@@ -187,7 +202,7 @@ void judgeTeams(const std::vector<team::TeamFigures>& figures, const StartOutcom
                 "): " + std::to_string(f.arrived) + " of " + std::to_string(f.alive) +
                 " live robots where they end";
   }
-  verdict.success = start.failure.empty() && execution.failure.empty() &&
+  verdict.success = planners_ok && start.failure.empty() && execution.failure.empty() &&
                     verdict.conflicts.empty() && missing.empty();
   if (verdict.success) {
     verdict.failure.clear();
@@ -196,7 +211,9 @@ void judgeTeams(const std::vector<team::TeamFigures>& figures, const StartOutcom
   } else if (!verdict.conflicts.empty()) {
     verdict.failure = std::to_string(verdict.conflicts.size()) + " collisions";
   } else {
-    verdict.failure = execution.failure.empty() ? missing : execution.failure + "; " + missing;
+    std::string out = planners_failure.empty() ? execution.failure : planners_failure;
+    if (!missing.empty()) out += (out.empty() ? "" : "; ") + missing;
+    verdict.failure = out;
   }
 }
 

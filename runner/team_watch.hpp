@@ -12,6 +12,9 @@
 
 namespace mrp::runner {
 
+/// Where killed robot `id` stays: the last cell of its log (its start before any).
+Cell bodyOf(const ResolvedRun& run, RobotId id);
+
 /// Every robot's state heard, each at least once.
 bool everyRobotHeard(const FleetPeers& peers, const std::vector<RobotId>& robots);
 /// A team run may start: every robot heard, and none still planning (with communication on,
@@ -24,16 +27,19 @@ bool teamsReadyToStart(const FleetPeers& peers, const std::vector<RobotId>& robo
 ExecutionOutcome executeTeams(const ResolvedRun& run, Monitor& monitor, Launcher& launcher,
                               const Progress& progress);
 
-/// What each robot of a team run left, for its figures (mrp::team::teamFigures): the executed
+/// What each team robot of a run left, for its figures (mrp::team::teamFigures): the executed
 /// paths (the logs), the kills and each robot's summary (where it ends, beside its slot, paced).
+/// Planning robots have no trace.
 std::vector<team::TeamTrace> teamTracesOf(const ResolvedRun& run, const std::vector<Path>& executed,
                                           const ExecutionOutcome& execution,
                                           const Summaries& summaries);
 
-/// A team run succeeds when no two executed paths conflict, every live robot of every team is
-/// where it ends (beside its slot counts) or cut off by the dead, and watching did not stop
-/// early: `verdict` (mrp::judgeRun's) is changed to say so.
-void judgeTeams(const std::vector<team::TeamFigures>& figures, const StartOutcome& start,
+/// A run with teams succeeds when mrp::judgeRun says so of its planning robots (and of the
+/// collisions of all), every live robot of every team is where it ends (beside its slot
+/// counts) or cut off by the dead, and watching did not stop early: `verdict` (judgeRun's) is
+/// changed to say so, with the team robots' outcomes from `traces`.
+void judgeTeams(const std::vector<team::TeamFigures>& figures,
+                const std::vector<team::TeamTrace>& traces, const StartOutcome& start,
                 const ExecutionOutcome& execution, RunVerdict& verdict);
 
 }  // namespace mrp::runner

@@ -9,6 +9,7 @@
 #include "mrp/agent/reservation_builder.hpp"
 #include "mrp/logging.hpp"
 #include "mrp/run_verdict.hpp"
+#include "mrp/team/team_sim.hpp"
 #include "mrp/tick_limit.hpp"
 #include "task_report.hpp"
 #include "team_watch.hpp"
@@ -36,7 +37,11 @@ ProgressWatch progressWatch(const ResolvedRun& run, const FleetPeers& peers) {
   in.patience_ticks = run.settings.patience_ticks;
   in.partitions = run.settings.partitions;
   in.kills = run.kills;
-  return ProgressWatch(run.scenario, in, deriveTickLimit(run.scenario, in, run.settings.max_ticks));
+  TickLimit limit = deriveTickLimit(run.scenario, in, run.settings.max_ticks);
+  // Team robots beside the planning ones: as long as a run of the teams alone may take.
+  if (!run.scenario.teams.empty() && run.settings.max_ticks <= 0)
+    limit.max_ticks = std::max(limit.max_ticks, team::teamTickLimit(run.scenario));
+  return ProgressWatch(run.scenario, in, limit);
 }
 
 /// The execution phase's state from one poll to the next.
@@ -91,6 +96,8 @@ void ExecutionWatch::launchAndKillDue(int tick) {
     if (launcher_.kill(id)) {
       out_.killed[id] = tick;
       spdlog::info("robot {} killed at tick {}", id, tick);
+      // The teams' world model leaves its body where its log ends.
+      if (!run_.scenario.teams.empty()) monitor_.died(id, bodyOf(run_, id));
     }
   }
 }
@@ -159,6 +166,7 @@ ExecutionOutcome ExecutionWatch::run(const TickClock& clock, ProgressWatch progr
   for (;; std::this_thread::sleep_for(kPoll)) {
     const int tick = clock.tickAt(wallClock());
     launchAndKillDue(tick);
+    monitor_.servePerceptions();  // team robots beside us: views at their deadline
     const FleetPeers peers = monitor_.peers();
     const Count c = count(peers);
     const bool all_done = c.done + static_cast<int>(out_.killed.size()) == n;
@@ -244,16 +252,21 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
       options.start_timeout_s > 0 ? options.start_timeout_s : 30.0 + 0.5 * static_cast<double>(n);
   StartOutcome out;
   // Team robots may start once the runner, their world model, hears them and no leader is
-  // still planning its route (runner/team_watch.hpp).
-  const bool teams = !run.scenario.teams.empty();
+  // still planning its route (runner/team_watch.hpp); planning robots once their plans are
+  // acknowledged.
+  std::vector<RobotId> team_robots;
+  std::vector<RobotId> planners;
+  for (const RobotId id : initial)
+    (run.scenario.teamOf(id) != nullptr ? team_robots : planners).push_back(id);
+  const bool teams = !team_robots.empty();
   for (int polls = 0;; ++polls) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - launched_at).count();
     if (out.discovery_s < 0 && monitor.withPeers([&](const FleetPeers& p) {
-          return teams ? everyRobotHeard(p, initial) : fleetDiscovered(p, initial);
+          return everyRobotHeard(p, team_robots) && fleetDiscovered(p, planners);
         }))
       out.discovery_s = elapsed;
     if (monitor.withPeers([&](const FleetPeers& p) {
-          return teams ? teamsReadyToStart(p, initial) : fleetReadyToStart(p, initial);
+          return teamsReadyToStart(p, team_robots) && fleetReadyToStart(p, planners);
         })) {
       out.planned_s = elapsed;
       return out;
@@ -263,21 +276,22 @@ StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monit
     if (const auto robot = launcher.exitedAgent())
       out.failure = "robot " + std::to_string(*robot) + " exited before the start";
     launcher.killCoordinatorIfDue(options.kill_coordinator);
-    if (elapsed > start_timeout && teams)
-      out.failure = "not every robot was heard, or a leader was still planning, within " +
+    if (elapsed > start_timeout && teams &&
+        !monitor.withPeers([&](const FleetPeers& p) { return teamsReadyToStart(p, team_robots); }))
+      out.failure = "not every team robot was heard, or a leader was still planning, within " +
                     std::to_string(static_cast<int>(start_timeout)) + " s";
     else if (elapsed > start_timeout)
       out.failure =
           "no acknowledged conflict-free plan for every robot within " +
-          std::to_string(static_cast<int>(start_timeout)) +
-          " s: " + monitor.withPeers([&](const FleetPeers& p) { return startBlocker(p, initial); });
+          std::to_string(static_cast<int>(start_timeout)) + " s: " +
+          monitor.withPeers([&](const FleetPeers& p) { return startBlocker(p, planners); });
     if (!out.failure.empty()) return out;
     if (polls % 25 == 0) {
       const auto ready =
-          monitor.withPeers([&](const FleetPeers& p) { return startReadiness(p, initial); });
-      progress.show("planning: " + std::to_string(ready.planned) + "/" + std::to_string(n) +
-                    " plans, " + std::to_string(ready.settled) + " settled, " +
-                    std::to_string(ready.acknowledged) + " seen by all, " +
+          monitor.withPeers([&](const FleetPeers& p) { return startReadiness(p, planners); });
+      progress.show("planning: " + std::to_string(ready.planned) + "/" +
+                    std::to_string(planners.size()) + " plans, " + std::to_string(ready.settled) +
+                    " settled, " + std::to_string(ready.acknowledged) + " seen by all, " +
                     std::to_string(static_cast<int>(elapsed)) + " s");
     }
     std::this_thread::sleep_for(kPoll);

@@ -12,6 +12,7 @@
 #include "mrp/agent/peer_updates.hpp"
 #include "mrp/agent/plan_switch.hpp"
 #include "mrp/agent/reservation_builder.hpp"
+#include "mrp/agent/team_robots.hpp"
 
 namespace mrp::agent {
 namespace {
@@ -431,6 +432,118 @@ TEST(ExecutionGateTest, ARecalledBlockIsOneTheFullCheckFindsToo) {
     }
   }
   EXPECT_GT(recalled, 100);  // the property was exercised
+}
+
+/// An open 6 x 2 grid: robot 1 plans, robot 2 leads a team of one from (1, 0) to (5, 0).
+Scenario besideATeam() {
+  Scenario s;
+  s.grid = Grid(6, 2, std::vector<std::uint8_t>(12, 1));
+  s.robots = {{1, {0, 1}, {5, 1}}, {2, {1, 0}, {5, 0}}};
+  s.step_ms = 100;
+  TeamSpec team;
+  team.leader = 2;
+  s.teams = {team};
+  return s;
+}
+
+/// What robot 1 sees at `tick`: team robot 2 in `cells`.
+team::Perception robot2In(int tick, std::vector<Cell> cells, bool alive = true) {
+  return {tick, {{2, std::move(cells), alive, true}}};
+}
+
+TEST(TeamRobotsTest, ATeamRobotMayBeWhereTheViewOfTheTickBeforeSaysAndNothingIsFreeWithoutIt) {
+  const Scenario s = besideATeam();
+  const auto at = [&](int x, int y) { return s.grid.cellOf({x, y}); };
+  TeamRobots teams(s);
+  EXPECT_TRUE(teams.contains(2));
+  EXPECT_FALSE(teams.contains(1));  // the planning robot
+  // No view yet: no cell is known free.
+  ASSERT_TRUE(teams.mayStandIn(at(4, 1), 0));
+  EXPECT_TRUE(teams.mayStandIn(at(4, 1), 0)->no_view);
+  teams.see(robot2In(3, {at(3, 0), at(4, 0)}));  // its report of tick 3 was late
+  teams.see(robot2In(2, {at(1, 0)}));            // an older view: ignored
+  EXPECT_EQ(teams.mayStandIn(at(3, 0), 3)->robot, 2u);
+  EXPECT_EQ(teams.mayStandIn(at(4, 0), 3)->robot, 2u);
+  EXPECT_FALSE(teams.mayStandIn(at(1, 0), 3));
+  EXPECT_TRUE(teams.mayStandIn(at(1, 0), 4)->no_view);  // the view of tick 4 has not come
+  // A planning robot in a view is heard over DDS, not seen.
+  teams.see({5, {{1, {at(2, 1)}, true, false}}});
+  EXPECT_FALSE(teams.mayStandIn(at(2, 1), 5));
+}
+
+TEST(ExecutionGateTest, APlanningRobotEntersNoCellATeamRobotMayStandIn) {
+  const Scenario s = besideATeam();
+  const auto at = [&](int x, int y) { return s.grid.cellOf({x, y}); };
+  TeamRobots teams(s);
+  // We stand below the team robot and plan to enter its start cell at tick 1, then go east.
+  const OwnPlan own{1, {}, 1, TimedPath{0, {at(1, 1), at(1, 0), at(2, 0)}}};
+  Progress progress;
+  progress.cell = at(1, 1);
+  std::optional<MoveBlock> block;
+  EXPECT_FALSE(tryAdvance(progress, own, 1, {}, majorityOf(1), false, block, &teams));
+  EXPECT_EQ(block->reason(), "no view of the team robots yet");
+  teams.see(robot2In(0, {at(1, 0)}));
+  EXPECT_FALSE(tryAdvance(progress, own, 1, {}, majorityOf(1), false, block, &teams));
+  EXPECT_EQ(block->peer, 2u);
+  EXPECT_EQ(block->reason(), "occupied");
+  EXPECT_TRUE(tryAdvance(progress, own, 1, {}, majorityOf(1), false, block));  // blind to it
+  progress = Progress{};
+  progress.cell = at(1, 1);
+  // It moved west at tick 1: at tick 2 the cell is free of it.
+  teams.see(robot2In(1, {at(0, 0)}));
+  EXPECT_TRUE(tryAdvance(progress, own, 2, {}, majorityOf(1), false, block, &teams));
+  // Its report of tick 2 was late: it may be in any cell next to (0, 0), not in (2, 0).
+  teams.see(robot2In(2, {at(0, 0), at(1, 0), at(0, 1)}));
+  EXPECT_TRUE(tryAdvance(progress, own, 3, {}, majorityOf(1), false, block, &teams));
+}
+
+TEST(ReservationsTest, APlanningRobotPlansAroundTheTeamRobotsItSees) {
+  // A hint only: those alive hold their cells for the patience window, the dead for ever.
+  const Scenario s = besideATeam();
+  const auto at = [&](int x, int y) { return s.grid.cellOf({x, y}); };
+  TeamRobots teams(s);
+  teams.see({4, {{2, {at(3, 0)}, true, true}}});
+  const FleetIds fleet({1});
+  PeerTable peers(1, fleet, {0, 1});
+  ReservationRequest r;
+  r.now = 4;
+  r.anchor_tick = 4;
+  r.team_robots = &teams;
+  r.goal = at(5, 1);
+  EXPECT_FALSE(buildReservations(s.grid, peers, r).vertexFree(at(3, 0), 12));
+  EXPECT_TRUE(buildReservations(s.grid, peers, r).vertexFree(at(3, 0), 13));
+  teams.see({5, {{2, {at(3, 0)}, false, true}}});
+  EXPECT_FALSE(buildReservations(s.grid, peers, r).vertexFree(at(3, 0), 500));
+  // Not on our goal: there we wait for it instead.
+  teams.see({6, {{2, {at(5, 1)}, false, true}}});
+  EXPECT_TRUE(buildReservations(s.grid, peers, r).vertexFree(at(5, 1), 500));
+}
+
+TEST(AgentCoreTest, ATeamRobotIsNoPeerOfAPlanningRobot) {
+  const Scenario s = besideATeam();
+  AgentOptions o;
+  o.plan_time_limit_s = 0.0;
+  AgentCore core(s, 1, o, t0);
+  EXPECT_EQ(core.peers().all().size(), 0u);  // robot 2 is not in the planning fleet
+  core.receive(state(2, -1, s.grid.cellOf({1, 0})), {5, false}, t0);  // not a peer's: ignored
+  ReservationMsg route;  // a team leader's route, for the other leaders
+  route.robot = 2;
+  route.plan_version = 1;
+  route.cells = {s.grid.cellOf({1, 0})};
+  core.receive(route, {6, false}, t0);
+  EXPECT_EQ(core.summary()["rejected_samples"], 0);
+  // Views: ours is taken, another robot's ignored, one naming a stranger rejected.
+  core.see({1, robot2In(0, {s.grid.cellOf({1, 0})})});
+  core.see({2, robot2In(0, {s.grid.cellOf({1, 0})})});
+  EXPECT_EQ(core.summary()["rejected_samples"], 0);
+  core.see({1, {1, {{9, {s.grid.cellOf({1, 0})}, true, true}}}});
+  EXPECT_EQ(core.summary()["rejected_samples"], 1);
+  // Alone in the planning fleet, it plans and starts without waiting for robot 2.
+  for (Time now = t0; now < t0 + milliseconds(200); now += milliseconds(5)) {
+    core.step(now);
+    core.takeOutput();
+  }
+  EXPECT_TRUE(core.plans().hasPlan());
 }
 
 /// A fleet of four on an open 6 x 2 grid; robot 3 joins late at (5, 0), bound for (1, 0), and

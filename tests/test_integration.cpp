@@ -502,4 +502,47 @@ TEST_F(MultiProcess, WithCommunicationTheSecondLeaderPlansAgainstTheFirstLeaders
   EXPECT_EQ(summary(6)["planned_arrival_tick"], -1);  // members plan nothing
 }
 
+/// The summary file of robot `id` of a run.
+nlohmann::json summaryOf(const fs::path& log_dir, int id) {
+  std::ifstream in(log_dir / ("robot-" + std::to_string(id) + ".summary.json"));
+  return nlohmann::json::parse(in);
+}
+
+/// Ticks the planning robots 5 to 10 of team-beside-planners waited on account of a team robot.
+int planningWaitsForTeams(const fs::path& log_dir) {
+  int ticks = 0;
+  for (int id = 5; id <= 10; ++id) {
+    const auto w = summaryOf(log_dir, id)["waiting_by_reason"];
+    ticks += w.value("occupied", 0) + w.value("no view of the team robots yet", 0);
+  }
+  return ticks;
+}
+
+TEST_F(MultiProcess, ATeamAndPlanningRobotsCrossEachOthersWaysWithoutACollision) {
+  // A team of 4 moving by what it sees, 6 planning robots across its way and head-on along
+  // its row: each robot process is the one of its kind, and all arrive.
+  const auto r = run("team-beside-planners.yaml", 86);
+  const auto s = scenario("team-beside-planners.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["arrived"], 10);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
+  EXPECT_EQ(r.report["teams"][0]["arrived"], 4);
+  EXPECT_GT(planningWaitsForTeams(r.log_dir), 0);  // they did meet
+  EXPECT_GE(summaryOf(r.log_dir, 5)["plan_version"].get<int>(), 1);
+  EXPECT_EQ(summaryOf(r.log_dir, 2)["planned_arrival_tick"], -1);  // a member plans nothing
+}
+
+TEST_F(MultiProcess, BesidePlanningRobotsATeamWithoutCommunicationLosesItsLeaderAndGoesOn) {
+  // --comm-off cuts the team robots' datagrams to every robot; the planning robots still see
+  // them. The leader dies at tick 12, a planning robot at tick 8.
+  const auto r = run("team-beside-planners.yaml", 87, "--comm-off --kill 1:12 --kill 9:8");
+  const auto s = scenario("team-beside-planners.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["killed"], 2);
+  EXPECT_EQ(r.report["arrived"], 8);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
+  EXPECT_EQ(r.report["teams"][0]["final_leader"], 2);
+  EXPECT_GT(summaryOf(r.log_dir, 2)["rtps_messages_cut"].get<int>(), 0);
+}
+
 }  // namespace

@@ -768,6 +768,12 @@ TEST(TeamScenario, MembersWithoutGoalsEndInTheirSlotsAroundTheLeadersGoal) {
   EXPECT_EQ(s.teamOf(9), nullptr);
 }
 
+TEST(TeamScenario, ARobotInNoTeamIsAPlanningRobotBesideTheTeams) {
+  const Scenario s = parseScenario(kOpen + "teams:\n  - {leader: 1, members: [2, 3]}\n", "t.yaml");
+  EXPECT_EQ(s.teamOf(4), nullptr);
+  EXPECT_EQ(s.robots[3].goal, (Point{2, 4}));
+}
+
 TEST(TeamScenario, CustomSlotsAndFollowingNeighbours) {
   const Scenario s = parseScenario(kOpen +
                                        "teams:\n  - leader: 1\n    members: [2, 3]\n"
@@ -798,6 +804,8 @@ TEST(TeamScenario, BadTeamsAreOneLineErrors) {
   EXPECT_TRUE(bad("  - {leader: 1, follow: boids}\n", {"'leader' or 'neighbours'"}));
   EXPECT_TRUE(bad("  - {leader: 1, route: [[20, 1]]}\n", {"outside the 9x5 map"}));
   EXPECT_TRUE(bad("  - {leader: 1, colour: red}\n", {"unknown key 'teams[0].colour'"}));
+  // A robot in no team plans its own way: it needs a goal.
+  EXPECT_TRUE(bad("  - {leader: 1, members: [2]}\n", {"robot 3 is in no team and needs a goal"}));
   EXPECT_TRUE(failsWith(
       [&] {
         parseScenario(kOpen + "teams:\n  - {leader: 1}\ntasks:\n  - {id: 1, goal: [3, 3]}\n",

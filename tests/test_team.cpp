@@ -42,11 +42,13 @@ std::set<Cell> viewFrom(const Grid& g, Cell from) {
 }
 
 /// One robot of a test fleet: where it is, the cells a sensor reports it may be in (its own
-/// cell, or more when its report is late), and whether it is alive.
+/// cell, or more when its report is late), whether it is alive, and whether it is a team robot
+/// (false: a planning robot, which moves as it wants into any cell no team robot stands in).
 struct TestRobot {
   Cell cell = kNoCell;
   std::vector<Cell> reported;
   bool alive = true;
+  bool follows_rule = true;
 };
 
 /// What robot `self` perceives: every other robot with a reported cell in its view, those cells.
@@ -56,7 +58,7 @@ Perception perceive(const std::vector<TestRobot>& fleet, std::size_t self,
   p.tick = tick;
   for (std::size_t i = 0; i < fleet.size(); ++i) {
     if (i == self) continue;
-    SeenRobot r{static_cast<RobotId>(i + 1), {}, fleet[i].alive};
+    SeenRobot r{static_cast<RobotId>(i + 1), {}, fleet[i].alive, fleet[i].follows_rule};
     for (const Cell c : fleet[i].reported)
       if (view.count(c)) r.cells.push_back(c);
     if (!r.cells.empty()) p.robots.push_back(std::move(r));
@@ -72,6 +74,16 @@ std::vector<Cell> stepAll(const Grid& g, const std::vector<TestRobot>& fleet,
   for (std::size_t i = 0; i < fleet.size(); ++i) {
     if (!fleet[i].alive) {
       next.push_back(fleet[i].cell);
+      continue;
+    }
+    if (!fleet[i].follows_rule) {
+      // A planning robot (mrp/agent/team_robots.hpp): it enters any cell where no team robot
+      // may stand (it hears their states); planning robots keep apart by their own protocol,
+      // so a test fleet has one.
+      const bool taken = std::any_of(fleet.begin(), fleet.end(), [&](const TestRobot& r) {
+        return r.follows_rule && std::count(r.reported.begin(), r.reported.end(), wanted[i]);
+      });
+      next.push_back(taken ? fleet[i].cell : wanted[i]);
       continue;
     }
     const std::set<Cell> view = viewFrom(g, fleet[i].cell);
@@ -184,6 +196,36 @@ TEST(LocalRule, ARobotWhosePlaceIsUncertainOrThatIsDeadIsKeptClearOf) {
       }
     }
   });
+  EXPECT_GT(moves, 100000u);
+}
+
+TEST(LocalRule, TeamRobotsAndAPlanningRobotNeverShareACellOrSwap) {
+  // Every placement of 2 and 3 robots on the three maps, each robot in turn the planning one
+  // (which goes where it wants unless a team robot stands there), every wish of every robot,
+  // every phase: the team robots keep out of the cells next to it, so neither side needs to
+  // know what the other will do.
+  std::size_t moves = 0;
+  for (const auto& rows : kMaps) {
+    const Grid g = gridOf(rows);
+    for (std::size_t k = 2; k <= 3; ++k) {
+      forEachPlacement(g, k, [&](const std::vector<Cell>& cells) {
+        for (std::size_t planner = 0; planner < k; ++planner) {
+          std::vector<TestRobot> fleet;
+          for (const Cell c : cells)
+            fleet.push_back({c, {c}, true, fleet.size() != planner});
+          for (int tick = 1; tick <= 4; ++tick) {
+            forEachWish(g, fleet, [&](const std::vector<Cell>& wanted) {
+              const std::vector<Cell> after = stepAll(g, fleet, wanted, tick);
+              moves += after.size();
+              ASSERT_EQ(conflict(fleet, after), "")
+                  << "map " << rows[0] << "/" << rows[1] << "/" << rows[2] << ", planner "
+                  << planner + 1 << ", tick " << tick;
+            });
+          }
+        }
+      });
+    }
+  }
   EXPECT_GT(moves, 100000u);
 }
 

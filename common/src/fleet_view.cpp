@@ -116,6 +116,8 @@ const char* toString(WaitReason reason) {
       return "held still for a joint repair";
     case WaitReason::PlanUnknown:
       return "its plan not yet received";
+    case WaitReason::NoView:
+      return "no view of the team robots yet";
   }
   return "unknown";
 }

@@ -40,9 +40,10 @@ std::string robotsNotArrived(const Scenario& s, const RunEvidence& e, const RunV
   std::vector<std::string> lines;
   std::size_t count = 0;
   for (std::size_t i = 0; i < v.robots.size(); ++i) {
-    if (v.robots[i].outcome != RobotOutcome::NotArrived) continue;
-    if (++count > kRobotsNamed) continue;
     const RobotId id = v.robots[i].id;
+    // A team robot ends beside its slot, not on a goal: its team's figures judge it.
+    if (v.robots[i].outcome != RobotOutcome::NotArrived || s.teamOf(id) != nullptr) continue;
+    if (++count > kRobotsNamed) continue;
     const Path& path = e.executed[i];
     const Cell at = path.empty() ? kNoCell : path.back();
     std::string line = "robot " + std::to_string(id) + " did not arrive: ";

@@ -135,6 +135,7 @@ RunVerdict judgeRun(const Scenario& scenario, const RunEvidence& e) {
   v.conflicts = findConflicts(e.executed, scenario.grid.size());
   const std::vector<Cell> dead = deadCells(scenario, e);
   const std::map<RobotId, std::vector<Cell>> beliefs = plausibleBeliefs(scenario, e);
+  int planning = 0;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const RobotSpec& r = scenario.robots[i];
     std::vector<Cell> blocked = dead;
@@ -142,6 +143,11 @@ RunVerdict judgeRun(const Scenario& scenario, const RunEvidence& e) {
       blocked.insert(blocked.end(), b->second.begin(), b->second.end());
     const RobotVerdict robot =
         judgeRobot(scenario.grid, r, e.executed[i], e.killed.count(r.id) > 0, std::move(blocked));
+    if (scenario.teamOf(r.id) != nullptr) {
+      v.robots.push_back(robot);  // a team robot: its team's figures judge it (team_figures.hpp)
+      continue;
+    }
+    ++planning;
     v.arrived += robot.outcome == RobotOutcome::Arrived;
     v.killed += robot.outcome == RobotOutcome::Killed;
     v.goal_unreachable += robot.outcome == RobotOutcome::GoalUnreachable;
@@ -152,10 +158,9 @@ RunVerdict judgeRun(const Scenario& scenario, const RunEvidence& e) {
     v.robots.push_back(robot);
   }
   judgeTasks(scenario, e, dead, beliefs, v);
-  v.success =
-      (e.failure.empty() || e.tick_limit_reached) &&
-      v.arrived + v.killed + v.goal_unreachable == static_cast<int>(scenario.robots.size()) &&
-      v.conflicts.empty() && v.tasks_lost == 0 && v.tasks_doubled == 0;
+  v.success = (e.failure.empty() || e.tick_limit_reached) &&
+              v.arrived + v.killed + v.goal_unreachable == planning && v.conflicts.empty() &&
+              v.tasks_lost == 0 && v.tasks_doubled == 0;
   v.failure = v.success ? "" : describeFailure(scenario, e, v);
   return v;
 }

@@ -124,6 +124,14 @@ std::vector<TeamSpec> readTeams(const Reader& r, const Value& v, const Grid& gri
   std::vector<Value> items = r.list(v);
   for (const Value& item : items)
     teams.push_back(readTeam(r, item, grid, index, used));
+  // A robot in no team plans its own way to its goal beside the teams. A robot off the map
+  // has no view of the others (docs/teams.md, "Sharing the map with planning robots").
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (!used.count(robots[i].id) && !has_goal[i])
+      r.fail(v, "robot " + std::to_string(robots[i].id) + " is in no team and needs a goal");
+    if (robots[i].launch_tick > 0)
+      r.fail(v, "robot " + std::to_string(robots[i].id) + " joins late, which teams do not allow");
+  }
   // Members without a goal end in their slots around the leader's goal.
   std::set<Cell> taken;
   for (std::size_t i = 0; i < robots.size(); ++i)

@@ -68,7 +68,7 @@ agent::StateMsg fromWire(const mrp::msg::RobotState& w) {
   m.step_index = w.step_index();
   m.status = enumOf(w.status(), PeerStatus::Stopped);
   m.waiting = {w.waiting().robot_id(), w.waiting().cell(),
-               enumOf(w.waiting().reason(), WaitReason::PlanUnknown), w.waiting().ticks()};
+               enumOf(w.waiting().reason(), WaitReason::NoView), w.waiting().ticks()};
   m.target = w.target();
   m.frozen_for = {w.repair_resolver(), w.repair_seq()};
   auto seen = std::make_shared<SeenList>();
@@ -272,7 +272,7 @@ team::PerceptionSample fromWire(const mrp::msg::Perception& w) {
   m.observer = w.observer();
   m.seen.tick = w.tick();
   for (const mrp::msg::SeenRobot& r : w.robots())
-    m.seen.robots.push_back({r.robot_id(), cellsOf(r.cells()), r.alive()});
+    m.seen.robots.push_back({r.robot_id(), cellsOf(r.cells()), r.alive(), r.follows_rule()});
   return m;
 }
 
@@ -285,6 +285,7 @@ mrp::msg::Perception toWire(const team::PerceptionSample& m) {
     s.robot_id(r.id);
     s.cells(wireCells(r.cells));
     s.alive(r.alive);
+    s.follows_rule(r.follows_rule);
     w.robots().push_back(std::move(s));
   }
   return w;

@@ -63,7 +63,8 @@ enum class WaitReason : std::uint8_t {
   Acknowledging,  // a new plan waits for every live peer's acknowledgement
   NoPlan,         // planning failed and we hold no plan
   Frozen,         // held still for a joint repair (mrp/agent/joint_repair.hpp)
-  PlanUnknown     // a robot executes a plan we have not received yet
+  PlanUnknown,    // a robot executes a plan we have not received yet
+  NoView          // beside teams: our view of the team robots around us has not come
 };
 
 const char* toString(WaitReason reason);

@@ -121,7 +121,8 @@ struct Scenario {
   FaultSpec faults;
   CoordinatorSpec coordinator;
   ExploreSpec explore;
-  /// With teams, every robot moves by perception alone (a robot in no team leads itself).
+  /// Team robots move by perception alone; a robot in no team is a planning robot that shares
+  /// the map with them (docs/teams.md).
   std::vector<TeamSpec> teams;
   /// The team of robot `id` (nullptr: none).
   const TeamSpec* teamOf(RobotId id) const;

@@ -25,6 +25,13 @@ Agent agentOf(const Scenario& scenario, RobotId id) {
   return {r.id, scenario.grid.cellOf(r.start), scenario.grid.cellOf(r.goal)};
 }
 
+std::vector<RobotId> planningRobotIds(const Scenario& scenario) {
+  std::vector<RobotId> ids;
+  for (const RobotSpec& r : scenario.robots)
+    if (scenario.teamOf(r.id) == nullptr) ids.push_back(r.id);
+  return ids;
+}
+
 PriorityKey priorityOf(const Scenario& scenario, const Agent& self, const DistanceTable& to_goal) {
   if (scenario.planner.order != PriorityOrder::LongestDistanceFirst) return {0, self.id};
   return {static_cast<std::uint64_t>(DistanceTable::kUnreachable - to_goal.at(self.start)),
@@ -51,7 +58,9 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
       options_(options),
       distances_(grid_, self_.goal),
       priority_(priorityOf(scenario, self_, distances_)),
-      fleet_(FleetIds(scenario.robotIds())),
+      fleet_(FleetIds(planningRobotIds(scenario))),
+      team_robots_(scenario),
+      all_robots_(scenario.robotIds()),
       peers_(self, fleet_, priority_),
       detector_(self, fleet_.quorum(), options.liveliness_lease),
       delivery_(deliveryPatience(options, scenario)),
@@ -129,6 +138,7 @@ void AgentCore::receive(const Message& m, const Sender& from, Time now) {
 
 void AgentCore::onReservation(const ReservationMsg& r, const Sender& from, Time now) {
   ++stats_.messages_received;
+  if (team_robots_.contains(r.robot)) return;  // a team leader's route, for the other leaders
   if (carriesOurId(r.robot, from)) return;
   if (auto why = checkReservation(r, limits_, tickAt(now))) return reject(*why);
   PeerView& p = peers_.peer(r.robot);
@@ -144,6 +154,7 @@ void AgentCore::onReservation(const ReservationMsg& r, const Sender& from, Time 
 
 void AgentCore::onState(const StateMsg& s, const Sender& from, Time now) {
   ++stats_.messages_received;
+  if (team_robots_.contains(s.robot)) return;  // we see team robots (see): no peer of ours
   if (carriesOurId(s.robot, from)) return;
   if (auto why = checkState(s, limits_, tickAt(now))) return reject(*why);
   PeerView& p = peers_.peer(s.robot);
@@ -166,6 +177,14 @@ void AgentCore::onState(const StateMsg& s, const Sender& from, Time now) {
     revived_since_plan_ = true;
     behaviour_->peerAlive(p.id);
   }
+  news_ = true;
+}
+
+void AgentCore::see(const team::PerceptionSample& p) {
+  if (p.observer != self_.id || team_robots_.empty()) return;  // another robot's view
+  ++stats_.messages_received;
+  if (auto why = team::checkPerception(p, scenario_.grid, all_robots_)) return reject(*why);
+  team_robots_.see(p.seen);
   news_ = true;
 }
 
@@ -319,7 +338,8 @@ bool AgentCore::executeTick(int tick, Time now) {
     const PeerView* behind = block_memo_.peer() ? peers_.find(block_memo_.peer()) : nullptr;
     if (!late && behind) block = block_memo_.recall(tick, plan, progress_, *behind);
     if (!block) {
-      moved = tryAdvance(progress_, plan, tick, peers_.view(), fleet_.quorum(), late, block);
+      moved = tryAdvance(progress_, plan, tick, peers_.view(), fleet_.quorum(), late, block,
+                         team_robots_.empty() ? nullptr : &team_robots_);
       block_memo_.remember(tick, plan, progress_, block,
                            block ? peers_.find(block->peer) : nullptr);
     }

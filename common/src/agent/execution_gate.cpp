@@ -4,7 +4,7 @@ namespace mrp::agent {
 
 bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
                 const std::vector<const PeerView*>& peers, const Quorum& quorum, bool late,
-                std::optional<MoveBlock>& block) {
+                std::optional<MoveBlock>& block, const TeamRobots* teams) {
   block.reset();
   const TimedPath& path = plan.path;
   const int n = static_cast<int>(path.cells.size());
@@ -15,6 +15,11 @@ bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
     } else {
       block = moveBlockedBy(plan, step, peers);
       if (!block) block = progressUnconfirmed(plan, step, peers, quorum);
+      if (!block && teams != nullptr) {
+        const Cell c = path.cells[static_cast<std::size_t>(step)];
+        if (const auto b = teams->mayStandIn(c, now - 1))
+          block = MoveBlock{b->robot, b->no_view ? WaitReason::NoView : WaitReason::Occupied};
+      }
     }
     return block.has_value();
   };

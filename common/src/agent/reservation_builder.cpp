@@ -113,6 +113,17 @@ const ReservationTable& buildReservations(const Grid& grid, const PeerTable& pee
       }
     }
   }
+  if (r.team_robots != nullptr) {
+    for (const team::SeenRobot& seen : r.team_robots->view().robots) {
+      for (const Cell c : seen.cells) {
+        if (c == r.held_cell) continue;
+        if (!seen.alive && c != r.goal)
+          table.reserveForever(c, from);
+        else
+          table.reserveVertexRange(c, from, from + r.patience_ticks);
+      }
+    }
+  }
   return table;
 }
 

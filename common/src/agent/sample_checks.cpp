@@ -50,7 +50,7 @@ std::optional<std::string> checkState(const StateMsg& s, const SampleLimits& lim
     }
   }
   if (static_cast<int>(s.status) > static_cast<int>(PeerStatus::Stopped)) return "unknown status";
-  if (static_cast<int>(s.waiting.reason) > static_cast<int>(WaitReason::PlanUnknown))
+  if (static_cast<int>(s.waiting.reason) > static_cast<int>(WaitReason::NoView))
     return "unknown wait reason";
   return std::nullopt;
 }

@@ -35,9 +35,11 @@ Refusal refusal(const Grid& grid, RobotId self, Cell from, Cell to, int tick,
   for (const Cell n : grid.neighbours(to)) {
     if (n == from) continue;
     if (!visible(n)) return Refusal::NotInView;
-    if (priorityRank(directionOf(grid, n, to), tick) > ours) continue;
-    for (const SeenRobot& r : seen.robots)
-      if (r.id != self && r.alive && mayStandIn(r, n)) return Refusal::Yield;
+    const bool ranks_after = priorityRank(directionOf(grid, n, to), tick) > ours;
+    for (const SeenRobot& r : seen.robots) {
+      if (r.id != self && r.alive && (!ranks_after || !r.follows_rule) && mayStandIn(r, n))
+        return Refusal::Yield;
+    }
   }
   return Refusal::None;
 }

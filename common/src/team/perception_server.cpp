@@ -1,5 +1,7 @@
 #include "mrp/team/perception_server.hpp"
 
+#include <algorithm>
+
 #include "mrp/team/team_setup.hpp"
 
 namespace mrp::team {
@@ -18,10 +20,15 @@ constexpr double kDeadline = 0.2;  // of the tick after: views later than that a
 }  // namespace
 
 PerceptionServer::PerceptionServer(const Scenario& scenario)
-    : scenario_(scenario), world_(scenario.grid, startsOf(scenario)) {
-  const std::vector<TeamSpec> teams = allTeams(scenario);
+    : scenario_(scenario), world_(scenario.grid, startsOf(scenario), planningRobots(scenario)) {
+  // A planning robot beside the teams sees the team robots around it with the widest sensor
+  // of a team (mrp/agent/team_robots.hpp).
+  int widest = 2;
+  for (const TeamSpec& t : scenario.teams)
+    widest = std::max(widest, t.sensor_range);
   for (const RobotSpec& r : scenario.robots) {
-    range_[r.id] = teamOf(teams, r.id).sensor_range;
+    const TeamSpec* team = scenario.teamOf(r.id);
+    range_[r.id] = team != nullptr ? team->sensor_range : widest;
     last_report_[r.id] = 0;
   }
 }

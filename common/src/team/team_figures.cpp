@@ -124,7 +124,7 @@ void slotErrors(const Scenario& s, const Traces& traces, const std::vector<const
 
 std::vector<TeamFigures> teamFigures(const Scenario& s, const std::vector<TeamTrace>& traces) {
   const Traces all(s, traces);
-  const std::vector<TeamSpec> teams = allTeams(s);
+  const std::vector<TeamSpec>& teams = s.teams;
   std::vector<MemberSetup> setups;
   std::vector<Cell> dead;
   for (const TeamTrace& t : traces) {
@@ -170,7 +170,7 @@ std::vector<TeamFigures> teamFigures(const Scenario& s, const std::vector<TeamTr
 std::vector<std::vector<std::optional<Point>>> slotTracks(const Scenario& s,
                                                           const std::vector<TeamTrace>& traces) {
   const Traces all(s, traces);
-  const std::vector<TeamSpec> teams = allTeams(s);
+  const std::vector<TeamSpec>& teams = s.teams;
   std::vector<std::vector<std::optional<Point>>> out;
   for (const TeamTrace& t : traces) {
     const MemberSetup m = memberSetupOf(s, teamOf(teams, t.id), t.id);

@@ -7,7 +7,7 @@ namespace mrp::team {
 
 TeamNode::TeamNode(const Scenario& scenario, RobotId self, bool communication)
     : scenario_(scenario), self_(self), fleet_(scenario.robotIds()) {
-  const std::vector<TeamSpec> teams = allTeams(scenario);
+  const std::vector<TeamSpec>& teams = scenario.teams;
   const RobotSpec& r = scenario.robots.at(static_cast<std::size_t>(scenario.indexOf(self)));
   MemberSetup setup = memberSetupOf(scenario, teamOf(teams, self), self);
   if (communication && setup.line.size() > 1)

@@ -5,15 +5,11 @@
 
 namespace mrp::team {
 
-std::vector<TeamSpec> allTeams(const Scenario& s) {
-  std::vector<TeamSpec> teams = s.teams;
-  for (const RobotSpec& r : s.robots) {
-    if (s.teamOf(r.id) != nullptr) continue;
-    TeamSpec solo;
-    solo.leader = r.id;
-    teams.push_back(solo);
-  }
-  return teams;
+std::set<RobotId> planningRobots(const Scenario& s) {
+  std::set<RobotId> out;
+  for (const RobotSpec& r : s.robots)
+    if (s.teamOf(r.id) == nullptr) out.insert(r.id);
+  return out;
 }
 
 MemberSetup memberSetupOf(const Scenario& s, const TeamSpec& team, RobotId id) {

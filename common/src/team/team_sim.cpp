@@ -16,7 +16,7 @@ namespace mrp::team {
 
 int teamTickLimit(const Scenario& s) {
   int longest = 0;
-  for (const TeamSpec& t : allTeams(s)) {
+  for (const TeamSpec& t : s.teams) {
     Point at = s.robots[static_cast<std::size_t>(s.indexOf(t.leader))].start;
     int length = 0;
     std::vector<Point> legs = t.route;
@@ -60,7 +60,7 @@ class TeamRun {
       : s_(s),
         g_(s.grid),
         options_(options),
-        teams_(allTeams(s)),
+        teams_(s.teams),
         rng_(options.seed),
         lost_(options.perception_loss) {
     for (std::size_t i = 0; i < s.robots.size(); ++i)
@@ -163,6 +163,9 @@ class TeamRun {
 }  // namespace
 
 TeamSimResult simulateTeams(const Scenario& s, const TeamSimOptions& options) {
+  if (const auto planners = planningRobots(s); !planners.empty())
+    throw std::invalid_argument("robot " + std::to_string(*planners.begin()) +
+                                " is in no team: planning robots run as processes only (mrp-run)");
   return TeamRun(s, options).result();
 }
 

@@ -21,7 +21,7 @@ Perception perceive(const Grid& grid, const std::vector<Body>& bodies, std::size
   p.tick = tick;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (i == observer) continue;
-    SeenRobot r{bodies[i].id, {}, bodies[i].alive};
+    SeenRobot r{bodies[i].id, {}, bodies[i].alive, bodies[i].follows_rule};
     for (const Cell c : bodies[i].cells)
       if (std::binary_search(view.begin(), view.end(), c)) r.cells.push_back(c);
     if (!r.cells.empty()) p.robots.push_back(std::move(r));

@@ -13,7 +13,9 @@ constexpr std::size_t kKeptReports = 64;  // per robot: far more than a report i
 
 }  // namespace
 
-WorldView::WorldView(const Grid& grid, const std::map<RobotId, Cell>& starts) : grid_(grid) {
+WorldView::WorldView(const Grid& grid, const std::map<RobotId, Cell>& starts,
+                     std::set<RobotId> planners)
+    : grid_(grid), planners_(std::move(planners)) {
   for (const auto& [id, cell] : starts)
     reports_[id][0] = cell;
 }
@@ -65,7 +67,7 @@ std::vector<Cell> WorldView::cellsAt(RobotId id, int tick) const {
 std::vector<Body> WorldView::bodiesAt(int tick) const {
   std::vector<Body> out;
   for (const auto& [id, r] : reports_)
-    out.push_back({id, cellsAt(id, tick), dead_.count(id) == 0});
+    out.push_back({id, cellsAt(id, tick), dead_.count(id) == 0, planners_.count(id) == 0});
   return out;
 }
 

@@ -32,10 +32,12 @@
 #include "mrp/agent/peer_table.hpp"
 #include "mrp/agent/plan_switch.hpp"
 #include "mrp/agent/sample_checks.hpp"
+#include "mrp/agent/team_robots.hpp"
 #include "mrp/agent/wait_for.hpp"
 #include "mrp/distance_table.hpp"
 #include "mrp/explore/belief_map.hpp"
 #include "mrp/scenario.hpp"
+#include "mrp/team/perception_check.hpp"
 #include "mrp/tick_clock.hpp"
 
 namespace mrp::agent {
@@ -91,6 +93,9 @@ class AgentCore {
   void receive(const Message& m, const Sender& from, Time now);
   /// The transport reports a writer gone (its liveliness expired, or it left).
   void writerLost(std::uint64_t writer, WriterLoss why, Time now);
+  /// Beside teams: the world model's view of the robots around us (mrp/agent/team_robots.hpp;
+  /// views of other robots are ignored, bad ones rejected).
+  void see(const team::PerceptionSample& p);
   /// Something arrived since the last step: step again now rather than at the wake time.
   bool hasNews() const { return news_; }
 
@@ -120,6 +125,8 @@ class AgentCore {
   // Receiving (agent_core.cpp).
   void onReservation(const ReservationMsg& r, const Sender& from, Time now);
   void onState(const StateMsg& s, const Sender& from, Time now);
+  /// A team robot's state: where it is (mrp/agent/team_robots.hpp).
+
   void onDeadReport(const DeadReportMsg& r, const Sender& from, Time now);
   void onControl(const ControlMsg& c, Time now);
   void onCoordinatedPlan(const CoordinatedPlanMsg& p, Time now);
@@ -214,8 +221,11 @@ class AgentCore {
   AgentOptions options_;
   DistanceTable distances_;  // to our goal
   PriorityKey priority_;
-  // The robot knows the fleet's ids (to reject strangers) but nothing else of the others.
+  // The robot knows the fleet's ids (to reject strangers) but nothing else of the others. The
+  // fleet is the planning robots: team robots plan nothing and are kept clear of on their own.
   FleetIds fleet_;
+  TeamRobots team_robots_;
+  FleetIds all_robots_;  // planning and team robots: the ids a view may name
   SampleLimits limits_;
 
   std::optional<TickClock> clock_;

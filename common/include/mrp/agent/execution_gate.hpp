@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "mrp/agent/team_robots.hpp"
 #include "mrp/fleet_view.hpp"
 
 namespace mrp::agent {
@@ -34,10 +35,11 @@ struct Progress {
 /// Takes the next step of `plan` due at tick `now` if the execution rule allows it; `block`
 /// says why not. `late`: the tick is over, so a move would be decided on news of the next one
 /// and none is made. Planned waits that are due cost no time. True if the robot moved (or
-/// entered the map).
+/// entered the map). `teams`: the map's team robots; a cell our view of tick now - 1 says one of
+/// them may stand in is not entered, nor any without that view (mrp/agent/team_robots.hpp).
 bool tryAdvance(Progress& progress, const OwnPlan& plan, int now,
                 const std::vector<const PeerView*>& peers, const Quorum& quorum, bool late,
-                std::optional<MoveBlock>& block);
+                std::optional<MoveBlock>& block, const TeamRobots* teams = nullptr);
 
 /// What the gate's answer about one peer depends on. While a peer that blocked our move looks the
 /// same, it blocks it still.

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "mrp/agent/peer_table.hpp"
+#include "mrp/agent/team_robots.hpp"
 #include "mrp/reservation_table.hpp"
 
 namespace mrp::agent {
@@ -31,6 +32,11 @@ struct ReservationRequest {
   std::optional<RobotId> yielding_to;
   /// RPP: never cross the start cells of lower-priority robots.
   bool avoid_lower_priority_starts = false;
+  /// The team robots we see (mrp/agent/team_robots.hpp): a hint only, the execution gate keeps
+  /// us clear of them. Each holds its cells for the patience window, a dead one for ever
+  /// (unless that is our `goal`: we wait for it there instead).
+  const TeamRobots* team_robots = nullptr;
+  Cell goal = kNoCell;
 };
 
 /// The table is one the calling thread reuses, valid until its next call: its storage is kept

@@ -2,7 +2,8 @@
 // shared tick clock, a robot decides its move of tick t from what its sensor saw of tick t - 1:
 // it enters a cell only if no robot may be in it, and only if no robot that may stand next to
 // it would enter it with a higher priority. Priority goes by the side a robot enters from, and
-// the order of the sides turns by one every tick. Two robots therefore never end a tick in one
+// the order of the sides turns by one every tick; a planning robot, which follows its reserved
+// plan and not this rule, always comes first. Two robots therefore never end a tick in one
 // cell, and never swap; docs/teams.md proves it and tests/test_team.cpp checks it exhaustively.
 #pragma once
 
@@ -20,6 +21,9 @@ struct SeenRobot {
   RobotId id = 0;
   std::vector<Cell> cells;
   bool alive = true;  // the sensor tells a stopped, dead robot from a live one
+  /// A team robot, which moves by this rule; a planning robot (docs/teams.md, "Sharing the map
+  /// with planning robots") does not, and yields only to robots standing in the cell it enters.
+  bool follows_rule = true;
 };
 
 /// What a robot's sensor saw of the robots around it at `tick`: every robot that may stand in a
@@ -46,7 +50,8 @@ enum class Refusal {
   Blocked,      // an obstacle, or off the map
   Occupied,     // a robot may stand there
   NotInView,    // a free cell next to it is not in view: a robot there could enter too
-  Yield,        // a live robot that may stand next to it would enter with a higher priority
+  Yield,        // a live robot that may stand next to it would enter with a higher priority, or
+                // is a planning robot
 };
 
 /// Whether a robot in `from` may enter `to` at `tick` (= seen.tick + 1), and if not, why.

@@ -44,8 +44,8 @@ struct TeamFigures {
   int paced_ticks = 0;
 };
 
-/// The figures of every team of `s` (mrp::team::allTeams order: a team of one for each robot in
-/// none) from the traces of the robots run; robots without a trace are left out.
+/// The figures of every team of `s`, in its order, from the traces of the team robots run
+/// (planning robots have none here); robots without a trace are left out.
 std::vector<TeamFigures> teamFigures(const Scenario& s, const std::vector<TeamTrace>& traces);
 
 /// Per trace, per tick: the cell-space point of its formation slot around the first live

@@ -1,7 +1,8 @@
-// A team scenario's robots as team members (docs/teams.md): the teams, with a team of one for
-// every robot in none, and what each member knows from the scenario.
+// A team scenario's robots as team members (docs/teams.md): what each member knows from the
+// scenario. A robot in no team is a planning robot, which shares the map with the teams.
 #pragma once
 
+#include <set>
 #include <vector>
 
 #include "mrp/scenario.hpp"
@@ -9,8 +10,9 @@
 
 namespace mrp::team {
 
-/// The scenario's teams, then a team of one (a leader alone) for each robot in none.
-std::vector<TeamSpec> allTeams(const Scenario& s);
+/// The robots of `s` in no team: they plan and reserve their paths (the agent core), and do
+/// not follow the local rule.
+std::set<RobotId> planningRobots(const Scenario& s);
 /// The team of robot `id` among `teams` (throws std::invalid_argument for none).
 const TeamSpec& teamOf(const std::vector<TeamSpec>& teams, RobotId id);
 /// What robot `id` of `team` knows: its line, route, goals, slot and sensor.

@@ -11,12 +11,13 @@
 
 namespace mrp::team {
 
-/// A robot as the world knows it: the cells it may stand in (one when its place is known) and
-/// whether it is alive.
+/// A robot as the world knows it: the cells it may stand in (one when its place is known),
+/// whether it is alive, and whether it is a team robot (SeenRobot::follows_rule).
 struct Body {
   RobotId id = 0;
   std::vector<Cell> cells;
   bool alive = true;
+  bool follows_rule = true;
 };
 
 /// The cells a sensor of `range` cells sees from `from` (line of sight, walls opaque, robots not).

@@ -8,6 +8,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "mrp/grid.hpp"
@@ -18,8 +19,10 @@ namespace mrp::team {
 
 class WorldView {
  public:
-  /// `grid` must outlive the view. Every robot is known in its start cell at tick 0.
-  WorldView(const Grid& grid, const std::map<RobotId, Cell>& starts);
+  /// `grid` must outlive the view. Every robot is known in its start cell at tick 0;
+  /// `planners`: those that are not team robots (Body::follows_rule).
+  WorldView(const Grid& grid, const std::map<RobotId, Cell>& starts,
+            std::set<RobotId> planners = {});
 
   /// Robot `id` reported being in `cell` at `tick` (ignored for a robot declared dead).
   void report(RobotId id, int tick, Cell cell);
@@ -43,6 +46,7 @@ class WorldView {
   const Grid& grid_;
   std::map<RobotId, std::map<int, Cell>> reports_;  // per robot: tick -> cell
   std::map<RobotId, Cell> dead_;
+  std::set<RobotId> planners_;
 };
 
 }  // namespace mrp::team
