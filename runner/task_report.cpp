@@ -57,8 +57,11 @@ std::map<std::uint32_t, int> taskCompletions(const fs::path& log_dir) {
 }
 
 nlohmann::json marketFigures(const Scenario& scenario, const fs::path& log_dir) {
-  // Robots in id order, as the market's initial allocation counts them (MarketNode).
-  std::vector<RobotSpec> robots = scenario.robots;
+  // Robots in id order, as the market's initial allocation counts them (MarketNode); team
+  // robots do no tasks.
+  std::vector<RobotSpec> robots;
+  for (const RobotSpec& r : scenario.robots)
+    if (scenario.teamOf(r.id) == nullptr) robots.push_back(r);
   std::sort(robots.begin(), robots.end(),
             [](const RobotSpec& a, const RobotSpec& b) { return a.id < b.id; });
   std::vector<Cell> starts;

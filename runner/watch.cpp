@@ -139,7 +139,8 @@ bool ExecutionWatch::tasksSettled(const FleetPeers& peers) const {
   const auto done = taskCompletions(run_.settings.log_dir);
   std::vector<SurvivorView> survivors;
   for (const auto& [id, p] : peers)
-    if (!out_.killed.count(id) && p.cell != kNoCell) survivors.push_back({p.cell, {}});
+    if (!out_.killed.count(id) && p.cell != kNoCell && !run_.scenario.teamOf(id))
+      survivors.push_back({p.cell, {}});  // those that do tasks
   const auto impossible =
       impossibleTasks(run_.scenario, done, {dead_cells_.begin(), dead_cells_.end()}, survivors);
   return done.size() + impossible.size() == run_.scenario.tasks.size();

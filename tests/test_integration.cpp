@@ -532,6 +532,21 @@ TEST_F(MultiProcess, ATeamAndPlanningRobotsCrossEachOthersWaysWithoutACollision)
   EXPECT_EQ(summaryOf(r.log_dir, 2)["planned_arrival_tick"], -1);  // a member plans nothing
 }
 
+TEST_F(MultiProcess, MarketRobotsDoEveryTaskOnceOnTheWayOfATeam) {
+  // 4 market robots share out 8 tasks, most of them on the team's way, do them and park; the
+  // team robots do none.
+  const auto r = run("team-beside-market.yaml", 88);
+  const auto s = scenario("team-beside-market.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["tasks_done"], 8);
+  EXPECT_EQ(r.report["tasks_lost"], 0);
+  EXPECT_EQ(r.report["tasks_doubled"], 0);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
+  EXPECT_EQ(r.report["teams"][0]["arrived"], 4);
+  for (int id = 1; id <= 4; ++id)
+    EXPECT_FALSE(fs::exists(r.log_dir / ("robot-" + std::to_string(id) + ".tasks.log"))) << id;
+}
+
 TEST_F(MultiProcess, BesidePlanningRobotsATeamWithoutCommunicationLosesItsLeaderAndGoesOn) {
   // --comm-off cuts the team robots' datagrams to every robot; the planning robots still see
   // them. The leader dies at tick 12, a planning robot at tick 8.

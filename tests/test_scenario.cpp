@@ -808,10 +808,18 @@ TEST(TeamScenario, BadTeamsAreOneLineErrors) {
   EXPECT_TRUE(bad("  - {leader: 1, members: [2]}\n", {"robot 3 is in no team and needs a goal"}));
   EXPECT_TRUE(failsWith(
       [&] {
-        parseScenario(kOpen + "teams:\n  - {leader: 1}\ntasks:\n  - {id: 1, goal: [3, 3]}\n",
-                      "t.yaml");
+        parseScenario(kOpen + "teams:\n  - {leader: 1}\nexplore: {sensor_range: 3}\n", "t.yaml");
       },
-      {"teams do not mix with 'tasks'"}));
+      {"teams do not mix with 'explore'"}));
+}
+
+TEST(TeamScenario, WithTasksAPlanningRobotMayParkWhereItStarts) {
+  // Robots 2 and 3 do the tasks beside the team of robot 1 (and 4, which keeps its goal).
+  const Scenario s = parseScenario(
+      kOpen + "teams:\n  - {leader: 1, members: [4]}\ntasks:\n  - {id: 1, goal: [3, 3]}\n",
+      "t.yaml");
+  EXPECT_EQ(s.teamOf(2), nullptr);
+  EXPECT_EQ(s.robots[1].goal, s.robots[1].start);
 }
 
 }  // namespace team_scenarios

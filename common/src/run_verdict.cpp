@@ -112,6 +112,7 @@ void judgeTasks(const Scenario& scenario, const RunEvidence& e, const std::vecto
     const RobotId id = scenario.robots[i].id;
     const Path& path = e.executed[i];
     if (e.killed.count(id) || path.empty() || path.back() == kNoCell) continue;
+    if (scenario.teamOf(id) != nullptr) continue;  // team robots do no tasks
     const auto belief = beliefs.find(id);
     survivors.push_back(
         {path.back(), belief == beliefs.end() ? std::vector<Cell>{} : belief->second});

@@ -115,7 +115,8 @@ TeamSpec readTeam(const Reader& r, const Value& item, const Grid& grid,
 }  // namespace
 
 std::vector<TeamSpec> readTeams(const Reader& r, const Value& v, const Grid& grid,
-                                std::vector<RobotSpec>& robots, const std::vector<bool>& has_goal) {
+                                std::vector<RobotSpec>& robots, const std::vector<bool>& has_goal,
+                                bool planners_may_park) {
   std::map<RobotId, std::size_t> index;
   for (std::size_t i = 0; i < robots.size(); ++i)
     index[robots[i].id] = i;
@@ -127,7 +128,7 @@ std::vector<TeamSpec> readTeams(const Reader& r, const Value& v, const Grid& gri
   // A robot in no team plans its own way to its goal beside the teams. A robot off the map
   // has no view of the others (docs/teams.md, "Sharing the map with planning robots").
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    if (!used.count(robots[i].id) && !has_goal[i])
+    if (!used.count(robots[i].id) && !has_goal[i] && !planners_may_park)
       r.fail(v, "robot " + std::to_string(robots[i].id) + " is in no team and needs a goal");
     if (robots[i].launch_tick > 0)
       r.fail(v, "robot " + std::to_string(robots[i].id) + " joins late, which teams do not allow");
