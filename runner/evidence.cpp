@@ -71,7 +71,8 @@ explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
   explore::ExplorationEvidence e;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const RobotId id = scenario.robots[i].id;
-    if (execution.killed.count(id)) continue;
+    // Team robots beside the explorers map nothing (docs/teams.md).
+    if (execution.killed.count(id) || scenario.teamOf(id) != nullptr) continue;
     if (!executed[i].empty() && executed[i].back() != kNoCell)
       e.survivor_cells.push_back(executed[i].back());
     const nlohmann::json& summary = summaries.at(id);
@@ -95,9 +96,13 @@ explore::ExplorationEvidence gatherExplorationEvidence(const Scenario& scenario,
   e.known_since.resize(static_cast<std::size_t>(scenario.grid.size()), -1);
   e.final_tick = execution.final_tick;
   std::vector<RobotId> ids;
-  for (const RobotSpec& r : scenario.robots)
-    ids.push_back(r.id);
-  explore::addDistances(e, ids, executed);
+  std::vector<Path> paths;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    if (scenario.teamOf(scenario.robots[i].id) != nullptr) continue;
+    ids.push_back(scenario.robots[i].id);
+    paths.push_back(executed[i]);
+  }
+  explore::addDistances(e, ids, paths);
   return e;
 }
 

@@ -547,6 +547,19 @@ TEST_F(MultiProcess, MarketRobotsDoEveryTaskOnceOnTheWayOfATeam) {
     EXPECT_FALSE(fs::exists(r.log_dir / ("robot-" + std::to_string(id) + ".tasks.log"))) << id;
 }
 
+TEST_F(MultiProcess, ExplorersMapRoomsOffACorridorThatATeamCrosses) {
+  // 3 explorers map the rooms and the corridor, the team crosses to the stub at its end; the
+  // team robots give way to an explorer waiting beside them, and map nothing.
+  const auto r = run("team-beside-explorers.yaml", 91);
+  const auto s = scenario("team-beside-explorers.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["arrived"], 7);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
+  EXPECT_EQ(r.report["teams"][0]["arrived"], 4);
+  EXPECT_EQ(r.report["exploration"]["complete_and_correct"], true);
+  EXPECT_EQ(r.report["exploration"]["survivors"].size(), 3u);  // the explorers only
+}
+
 TEST_F(MultiProcess, BesidePlanningRobotsATeamWithoutCommunicationLosesItsLeaderAndGoesOn) {
   // --comm-off cuts the team robots' datagrams to every robot; the planning robots still see
   // them. The leader dies at tick 12, a planning robot at tick 8.

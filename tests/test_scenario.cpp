@@ -808,9 +808,9 @@ TEST(TeamScenario, BadTeamsAreOneLineErrors) {
   EXPECT_TRUE(bad("  - {leader: 1, members: [2]}\n", {"robot 3 is in no team and needs a goal"}));
   EXPECT_TRUE(failsWith(
       [&] {
-        parseScenario(kOpen + "teams:\n  - {leader: 1}\nexplore: {sensor_range: 3}\n", "t.yaml");
+        parseScenario(kOpen + "teams:\n  - {leader: 1}\ncoordinator: {enabled: true}\n", "t.yaml");
       },
-      {"teams do not mix with 'explore'"}));
+      {"teams do not mix with 'coordinator'"}));
 }
 
 TEST(TeamScenario, WithTasksAPlanningRobotMayParkWhereItStarts) {

@@ -17,6 +17,7 @@
 #include "mrp/team/leader_election.hpp"
 #include "mrp/team/leader_route.hpp"
 #include "mrp/team/local_rule.hpp"
+#include "mrp/team/member.hpp"
 #include "mrp/team/succession.hpp"
 #include "mrp/team/world_view.hpp"
 #include "mrp/validator.hpp"
@@ -227,6 +228,45 @@ TEST(LocalRule, TeamRobotsAndAPlanningRobotNeverShareACellOrSwap) {
     }
   }
   EXPECT_GT(moves, 100000u);
+}
+
+TEST(TeamMemberTest, ItGivesWayToAPlanningRobotStandingBesideItForThreeTicks) {
+  // A leader alone at its goal (2, 1); a planning robot stands west of it from tick 0 on. From
+  // the fourth view on the leader steps aside, out of the planning robot's line, and does not
+  // come back next to it.
+  const Grid g = gridOf({".....", ".....", "....."});
+  const Cell goal = g.cellOf({2, 1});
+  MemberSetup m;
+  m.self = 1;
+  m.line = {1};
+  m.line_goals = {goal};
+  m.line_offsets = {Offset(0, 0)};
+  m.route = {goal};
+  m.goal = goal;
+  m.sensor_range = 2;
+  m.pace_patience = 0;
+  TeamMember leader(g, m, goal);
+  const auto planner = [&](int tick, Cell at) {
+    return Perception{tick, {{9, {at}, true, false}}};
+  };
+  const Cell beside = g.cellOf({1, 1});
+  for (int tick = 1; tick <= 3; ++tick)
+    EXPECT_EQ(leader.step(tick, planner(tick - 1, beside)), goal) << tick;
+  const Cell aside = leader.step(4, planner(3, beside));
+  EXPECT_TRUE(aside == g.cellOf({2, 0}) || aside == g.cellOf({2, 2}));
+  EXPECT_EQ(leader.gaveWay(), 1);
+  // The planning robot moves into the goal, next to the leader again: three ticks later the
+  // leader gives way again, to a cell not next to it.
+  for (int tick = 5; tick <= 7; ++tick)
+    EXPECT_EQ(leader.step(tick, planner(tick - 1, goal)), aside) << tick;
+  const Cell further = leader.step(8, planner(7, goal));
+  EXPECT_NE(further, aside);
+  EXPECT_FALSE(g.adjacent(further, goal));
+  EXPECT_EQ(leader.gaveWay(), 2);
+  // A team robot standing beside it is no reason to give way.
+  TeamMember other(g, m, goal);
+  for (int tick = 1; tick <= 8; ++tick)
+    EXPECT_EQ(other.step(tick, Perception{tick - 1, {{9, {beside}, true, true}}}), goal);
 }
 
 TEST(LocalRule, AFreeCellIsEnteredWithinFourTicksWhateverStandsAroundIt) {

@@ -441,15 +441,13 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
     readScen(r, *scen, origin, s.grid, s.robots, robot_origins);
   }
   if (const Value* v = find(entries, "teams")) {
-    // Explorers and a parked team box each other in dead ends (docs/teams.md).
-    for (const char* other : {"explore", "coordinator"})
-      if (find(entries, other) != nullptr)
-        r.fail(*v, std::string("teams do not mix with '") + other + "'");
+    if (find(entries, "coordinator") != nullptr) r.fail(*v, "teams do not mix with 'coordinator'");
     std::vector<bool> has_goal;
     for (const RobotOrigin& o : robot_origins)
       has_goal.push_back(o.goal_given);
-    // With tasks, a planning robot may park where it starts, as without teams.
-    s.teams = readTeams(r, *v, s.grid, s.robots, has_goal, find(entries, "tasks") != nullptr);
+    // With tasks or exploration, a planning robot may park where it starts, as without teams.
+    s.teams = readTeams(r, *v, s.grid, s.robots, has_goal,
+                        find(entries, "tasks") != nullptr || find(entries, "explore") != nullptr);
     for (std::size_t i = 0; i < s.robots.size(); ++i) {
       if (!has_goal[i] && s.teamOf(s.robots[i].id) != nullptr)
         robot_origins[i].goal =

@@ -13,6 +13,7 @@ namespace {
 
 constexpr std::size_t kTrailLength = 64;
 constexpr int kStandingTicks = 3;  // a robot seen in one cell this long is planned around
+constexpr int kGiveWayTicks = 3;   // a planning robot beside us this long may wait for our cell
 
 int chebyshev(const Grid& g, Cell a, Cell b) {
   const Point p = g.pointOf(a);
@@ -80,10 +81,40 @@ Cell TeamMember::step(int tick, const Perception& seen) {
     target = settleTarget(blocked);
     settled_ = target == cell_;
   }
+  const auto visible = [&](Cell c) { return std::binary_search(view.begin(), view.end(), c); };
+  if (const std::vector<Cell> away = wayOutFor(seen); !away.empty()) {
+    const Cell moved = localMove(grid_, setup_.self, cell_, away, tick, seen, visible);
+    if (moved != cell_) {
+      ++gave_way_;
+      return cell_ = moved;
+    }
+  }
   if (target == kNoCell || target == cell_) return cell_;
-  cell_ = localMove(grid_, setup_.self, cell_, wishes(target, blocked), tick, seen,
-                    [&](Cell c) { return std::binary_search(view.begin(), view.end(), c); });
+  cell_ = localMove(grid_, setup_.self, cell_, wishes(target, blocked), tick, seen, visible);
   return cell_;
+}
+
+std::vector<Cell> TeamMember::wayOutFor(const Perception& seen) const {
+  for (const SeenRobot& r : seen.robots) {
+    if (r.follows_rule || !r.alive || r.cells.size() != 1 || !grid_.adjacent(r.cells[0], cell_))
+      continue;
+    const auto s = standing_.find(r.id);
+    if (s == standing_.end() || seen.tick - s->second.since < kGiveWayTicks) continue;
+    // Out of its line first (it likely wants to go on through our cell), then straight back.
+    const Point p = grid_.pointOf(r.cells[0]);
+    const Point here = grid_.pointOf(cell_);
+    std::vector<Cell> away;
+    for (const Cell n : grid_.neighbours(cell_)) {
+      const Point q = grid_.pointOf(n);
+      if (n != r.cells[0] && (q.x - here.x) * (here.x - p.x) + (q.y - here.y) * (here.y - p.y) == 0)
+        away.push_back(n);
+    }
+    for (const Cell n : grid_.neighbours(cell_))
+      if (n != r.cells[0] && std::find(away.begin(), away.end(), n) == away.end())
+        away.push_back(n);
+    return away;
+  }
+  return {};
 }
 
 void TeamMember::observe(const Perception& seen, const std::vector<Cell>& view) {

@@ -173,6 +173,7 @@ nlohmann::json TeamNode::summary() const {
           {"following", member_->following()},
           {"leading", member_->leading()},
           {"paced_ticks", member_->pacedTicks()},
+          {"gave_way", member_->gaveWay()},
           {"late_views", late_views_},
           {"last_tick", last_tick_done_},
           {"rejected_by_reason", rejected_},

@@ -56,6 +56,8 @@ class TeamMember {
   bool settled() const { return settled_; }
   /// Ticks it led and waited for a member out of view.
   int pacedTicks() const { return paced_ticks_; }
+  /// Moves it made to give way to a planning robot (wayOutFor).
+  int gaveWay() const { return gave_way_; }
   /// The leader its team elected over DDS (mrp/team/leader_election.hpp): the robots ahead of it
   /// in the line are gone for good, though the sensor did not see them die; nullopt: none
   /// elected (or no communication).
@@ -81,6 +83,11 @@ class TeamMember {
   Cell settleTarget(const std::vector<Cell>& blocked) const;
   /// The moves that bring it closer to `target` around `blocked` (best first), then staying.
   std::vector<Cell> wishes(Cell target, std::vector<Cell> blocked) const;
+  /// A planning robot that stood next to us for a few ticks may be waiting for our cell: it
+  /// does not go around us by our rule, and we never enter a cell next to it, so neither would
+  /// move again. The moves away from it, sideways first (empty: no such robot). The local rule
+  /// still decides which one is made.
+  std::vector<Cell> wayOutFor(const Perception& seen) const;
 
   const Grid& grid_;
   MemberSetup setup_;
@@ -108,6 +115,7 @@ class TeamMember {
   std::set<RobotId> waiting_for_;
   int waited_ = 0;
   int paced_ticks_ = 0;
+  int gave_way_ = 0;
   DistanceTable to_goal_;  // on the map, to our goal: where we settle when it is walled in
   bool settled_ = false;   // beside its goal, which robots parked for good keep it out of
 };
