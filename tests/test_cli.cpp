@@ -97,6 +97,17 @@ robots:
   }
 }
 
+TEST_F(Cli, AStrayDiscoveryServerVariableIsAOneLineErrorNotATimeout) {
+  // ROS 2 shells set it; Fast DDS would make our participants wait for a server that is not
+  // there, and the run would end at the start timeout without saying why.
+  const Outcome r = run("ROS_DISCOVERY_SERVER=127.0.0.1:11811 " MRP_RUN_EXE " " MRP_SOURCE_DIR
+                        "/scenarios/lecture-example.yaml --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("ROS_DISCOVERY_SERVER is set to '127.0.0.1:11811'"), std::string::npos)
+      << r.err;
+}
+
 TEST_F(Cli, MissingScenarioFileIsAnError) {
   const auto r = run(std::string(MRP_PLAN_EXE) + " " + (dir_ / "nope.yaml").string());
   EXPECT_EQ(r.exit_code, 2);

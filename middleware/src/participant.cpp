@@ -3,11 +3,13 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <algorithm>
+#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <stdexcept>
 
 #include "mrp/agent/leases.hpp"
 #include "mrp/dds/market_inbox_filter.hpp"
+#include "mrp/input_error.hpp"
 
 namespace mrp::dds {
 
@@ -29,6 +31,12 @@ T* check(T* entity, const std::string& what) {
 }  // namespace
 
 Participant::Participant(const ParticipantConfig& config) : config_(config) {
+  // Fast DDS 2.9 makes every participant with simple discovery a client of the servers this
+  // variable names (as ROS 2 sets up its shells). Ours find each other by unicast on loopback:
+  // as clients they would wait for a server, and the run would time out without saying why.
+  if (const char* servers = std::getenv("ROS_DISCOVERY_SERVER"); servers != nullptr && *servers)
+    throw InputError(std::string("ROS_DISCOVERY_SERVER is set to '") + servers +
+                     "': mrp does not use a Fast DDS Discovery Server; unset it to run");
   // Our own samples must not come back synchronously inside write(): callers hold their locks
   // while publishing, so same-process delivery goes through the transport like any other.
   eprosima::fastrtps::LibrarySettingsAttributes library;
