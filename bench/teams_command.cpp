@@ -10,7 +10,6 @@
 #include "mrp/scenario.hpp"
 #include "mrp/svg_writer.hpp"
 #include "mrp/team/team_picture.hpp"
-#include "mrp/team/team_setup.hpp"
 #include "mrp/team/team_sim.hpp"
 
 namespace mrp::bench {
@@ -60,8 +59,8 @@ void writePictures(const Scenario& s, const team::TeamSimResult& r, const TeamsA
 int runTeams(const TeamsArgs& a) {
   const Scenario s = loadScenario(a.scenario);
   if (s.teams.empty()) throw InputError(a.scenario + ": no teams section");
-  if (const auto planners = team::planningRobots(s); !planners.empty())
-    throw InputError(a.scenario + ": robot " + std::to_string(*planners.begin()) +
+  if (const auto planners = s.planningRobotIds(); !planners.empty())
+    throw InputError(a.scenario + ": robot " + std::to_string(planners.front()) +
                      " is in no team; planning robots run as processes only (mrp-run)");
   team::TeamSimOptions options;
   options.perception_loss = a.perception_loss;

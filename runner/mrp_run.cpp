@@ -16,7 +16,6 @@
 #include "mrp/log_level_option.hpp"
 #include "mrp/parse_command_line.hpp"
 #include "mrp/run_verdict.hpp"
-#include "mrp/team/team_setup.hpp"
 #include "report.hpp"
 #include "run_options.hpp"
 #include "team_watch.hpp"
@@ -44,7 +43,7 @@ int run(const RunOptions& opt) {
       start.failure.empty() ? launcher.agentMemory() : nlohmann::json::object();
   const bool teams = !run.scenario.teams.empty();
   // Planning robots beside the teams: the fleet's watch, which also serves the teams' views.
-  const bool only_teams = teams && mrp::team::planningRobots(run.scenario).empty();
+  const bool only_teams = teams && run.scenario.planningRobotIds().empty();
   ExecutionOutcome execution;
   if (start.failure.empty())
     execution = only_teams ? executeTeams(run, monitor, launcher, progress)

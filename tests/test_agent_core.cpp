@@ -538,12 +538,14 @@ TEST(AgentCoreTest, ATeamRobotIsNoPeerOfAPlanningRobot) {
   EXPECT_EQ(core.summary()["rejected_samples"], 0);
   core.see({1, {1, {{9, {s.grid.cellOf({1, 0})}, true, true}}}});
   EXPECT_EQ(core.summary()["rejected_samples"], 1);
-  // Alone in the planning fleet, it plans and starts without waiting for robot 2.
-  for (Time now = t0; now < t0 + milliseconds(200); now += milliseconds(5)) {
+  // Alone in the planning fleet, it switches to its plan at tick 0 without waiting for robot
+  // 2's acknowledgement (robot 2 reported a state: as a peer, it would be waited for).
+  core.receive(ControlMsg{ControlCommand::Go, unixMs(t0 + milliseconds(100))}, {100, false}, t0);
+  for (Time now = t0; now < t0 + milliseconds(300); now += milliseconds(5)) {
     core.step(now);
     core.takeOutput();
   }
-  EXPECT_TRUE(core.plans().hasPlan());
+  EXPECT_TRUE(core.plans().executing().has_value());
 }
 
 /// A fleet of four on an open 6 x 2 grid; robot 3 joins late at (5, 0), bound for (1, 0), and

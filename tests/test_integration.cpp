@@ -57,6 +57,12 @@ class MultiProcess : public ::testing::Test {
   /// The ground truth: read every robot's trajectory log and look for conflicts ourselves
   /// (a killed robot stays in its last logged cell for ever). With `all_arrive`, every robot
   /// must also end at its goal.
+  /// The summary file of robot `id` of a run.
+  static nlohmann::json summaryOf(const fs::path& log_dir, int id) {
+    std::ifstream in(log_dir / ("robot-" + std::to_string(id) + ".summary.json"));
+    return nlohmann::json::parse(in);
+  }
+
   static std::size_t collisionsInLogs(const mrp::Scenario& scenario, const fs::path& log_dir,
                                       bool all_arrive = true) {
     std::vector<mrp::TrajectoryLog> logs;
@@ -207,8 +213,7 @@ TEST_F(MultiProcess, LateJoinerReceivesEveryReservationAndFitsIn) {
   ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
   const auto s = scenario("late-joiner.yaml");
   EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
-  std::ifstream in(r.log_dir / "robot-6.summary.json");
-  const auto summary = nlohmann::json::parse(in);
+  const auto summary = summaryOf(r.log_dir, 6);
   EXPECT_EQ(summary["peers_with_plans"], 5);  // TRANSIENT_LOCAL delivered every plan
   EXPECT_EQ(summary["arrived"], true);
   const auto log = mrp::readTrajectoryLog(r.log_dir / "robot-6.log");
@@ -259,8 +264,7 @@ TEST_F(MultiProcess, PartitionedMinorityHoldsStillAndEveryoneArrives) {
     // Without a majority it cannot tell the partition from deaths, so it declares none: a
     // majority robot it took for dead would be placed where it was last heard of, while it
     // goes on moving (once one walked into such a robot after the heal).
-    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot) + ".summary.json"));
-    const auto summary = nlohmann::json::parse(in);
+    const auto summary = summaryOf(r.log_dir, robot);
     EXPECT_TRUE(summary["dead_peers_detected"].empty())
         << "robot " << robot << ": " << summary["dead_peers_detected"].dump();
   }
@@ -283,8 +287,7 @@ TEST_F(MultiProcess, RobotKilledBehindAPartitionIsPlacedWhereItsSideSawIt) {
   ASSERT_NE(seen_at_partition, dead_log.entries.end());
   EXPECT_NE(seen_at_partition->cell, dead_at) << "robot 5 must move while cut off";
   for (const int robot : {1, 2, 3}) {
-    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot) + ".summary.json"));
-    const auto summary = nlohmann::json::parse(in);
+    const auto summary = summaryOf(r.log_dir, robot);
     ASSERT_EQ(summary["dead_peers_detected"].size(), 1u)
         << "robot " << robot << ": " << summary["dead_peers_detected"].dump();
     EXPECT_EQ(summary["dead_peers_detected"][0]["robot"], 5) << "robot " << robot;
@@ -306,9 +309,7 @@ TEST_F(MultiProcess, ARobotWhoseLinkToAPeerSticksRenewsItsReadersAndEveryoneArri
   ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
   EXPECT_EQ(r.report["arrived"], 10);
   EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
-  std::ifstream in(r.log_dir / "robot-3.summary.json");
-  const auto summary = nlohmann::json::parse(in);
-  EXPECT_GE(summary["subscriptions_renewed"].get<int>(), 1);
+  EXPECT_GE(summaryOf(r.log_dir, 3)["subscriptions_renewed"].get<int>(), 1);
 }
 
 TEST_F(MultiProcess, TwoRobotsThatHearNothingOfEachOtherRenewTheirReadersAndEveryoneArrives) {
@@ -324,10 +325,8 @@ TEST_F(MultiProcess, TwoRobotsThatHearNothingOfEachOtherRenewTheirReadersAndEver
   ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
   EXPECT_EQ(r.report["arrived"], 10);
   EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
-  for (const int robot : {2, 8}) {
-    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot) + ".summary.json"));
-    EXPECT_GE(nlohmann::json::parse(in)["subscriptions_renewed"].get<int>(), 1) << robot;
-  }
+  for (const int robot : {2, 8})
+    EXPECT_GE(summaryOf(r.log_dir, robot)["subscriptions_renewed"].get<int>(), 1) << robot;
 }
 
 TEST_F(MultiProcess, LossyLinksStillDeliverEveryPlan) {
@@ -475,8 +474,7 @@ TEST_F(MultiProcess, WithCommunicationTheTeamElectsTheNextLeaderOverDdsByMajorit
   EXPECT_EQ(r.report["teams"][0]["final_leader"], 2);
   for (const auto& robot : s.robots) {
     if (robot.id == 1) continue;
-    std::ifstream in(r.log_dir / ("robot-" + std::to_string(robot.id) + ".summary.json"));
-    const auto summary = nlohmann::json::parse(in);
+    const auto summary = summaryOf(r.log_dir, static_cast<int>(robot.id));
     EXPECT_EQ(summary["elected"], 2) << "robot " << robot.id;
     const auto dead = summary["believed_dead"].get<std::vector<int>>();
     EXPECT_NE(std::find(dead.begin(), dead.end(), 1), dead.end()) << "robot " << robot.id;
@@ -492,30 +490,10 @@ TEST_F(MultiProcess, WithCommunicationTheSecondLeaderPlansAgainstTheFirstLeaders
   EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
   for (const auto& t : r.report["teams"])
     EXPECT_EQ(t["arrived"], t["alive"]) << t.dump();
-  const auto summary = [&](int id) {
-    std::ifstream in(r.log_dir / ("robot-" + std::to_string(id) + ".summary.json"));
-    return nlohmann::json::parse(in);
-  };
-  EXPECT_EQ(summary(1)["planned_against"], nlohmann::json::array());
-  EXPECT_EQ(summary(5)["planned_against"], nlohmann::json::array({1}));
-  EXPECT_GT(summary(5)["planned_arrival_tick"].get<int>(), 0);
-  EXPECT_EQ(summary(6)["planned_arrival_tick"], -1);  // members plan nothing
-}
-
-/// The summary file of robot `id` of a run.
-nlohmann::json summaryOf(const fs::path& log_dir, int id) {
-  std::ifstream in(log_dir / ("robot-" + std::to_string(id) + ".summary.json"));
-  return nlohmann::json::parse(in);
-}
-
-/// Ticks the planning robots 5 to 10 of team-beside-planners waited on account of a team robot.
-int planningWaitsForTeams(const fs::path& log_dir) {
-  int ticks = 0;
-  for (int id = 5; id <= 10; ++id) {
-    const auto w = summaryOf(log_dir, id)["waiting_by_reason"];
-    ticks += w.value("occupied", 0) + w.value("no view of the team robots yet", 0);
-  }
-  return ticks;
+  EXPECT_EQ(summaryOf(r.log_dir, 1)["planned_against"], nlohmann::json::array());
+  EXPECT_EQ(summaryOf(r.log_dir, 5)["planned_against"], nlohmann::json::array({1}));
+  EXPECT_GT(summaryOf(r.log_dir, 5)["planned_arrival_tick"].get<int>(), 0);
+  EXPECT_EQ(summaryOf(r.log_dir, 6)["planned_arrival_tick"], -1);  // members plan nothing
 }
 
 TEST_F(MultiProcess, ATeamAndPlanningRobotsCrossEachOthersWaysWithoutACollision) {
@@ -527,8 +505,15 @@ TEST_F(MultiProcess, ATeamAndPlanningRobotsCrossEachOthersWaysWithoutACollision)
   EXPECT_EQ(r.report["arrived"], 10);
   EXPECT_EQ(collisionsInLogs(s, r.log_dir, false), 0u);
   EXPECT_EQ(r.report["teams"][0]["arrived"], 4);
-  EXPECT_GT(planningWaitsForTeams(r.log_dir), 0);  // they did meet
-  EXPECT_GE(summaryOf(r.log_dir, 5)["plan_version"].get<int>(), 1);
+  int waits = 0;  // ticks the planning robots 5 to 10 waited on account of a team robot
+  for (int id = 5; id <= 10; ++id) {
+    const auto w = summaryOf(r.log_dir, id)["waiting_by_reason"];
+    waits += w.value("occupied", 0) + w.value("no view of the team robots yet", 0);
+  }
+  EXPECT_GT(waits, 0);  // they did meet
+  // Its peers are the other planning robots only: the team leader's route is not a plan of
+  // theirs.
+  EXPECT_EQ(summaryOf(r.log_dir, 5)["peers_with_plans"], 5);
   EXPECT_EQ(summaryOf(r.log_dir, 2)["planned_arrival_tick"], -1);  // a member plans nothing
 }
 

@@ -507,6 +507,13 @@ std::vector<RobotId> Scenario::robotIds() const {
   return ids;
 }
 
+std::vector<RobotId> Scenario::planningRobotIds() const {
+  std::vector<RobotId> ids;
+  for (const RobotSpec& r : robots)
+    if (teamOf(r.id) == nullptr) ids.push_back(r.id);
+  return ids;
+}
+
 int Scenario::indexOf(RobotId id) const {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     if (robots[i].id == id) return static_cast<int>(i);

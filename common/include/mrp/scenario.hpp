@@ -134,6 +134,8 @@ struct Scenario {
   }
   /// The robots' ids, in the scenario's order.
   std::vector<RobotId> robotIds() const;
+  /// The ids of the robots in no team (the planning robots), in the scenario's order.
+  std::vector<RobotId> planningRobotIds() const;
   /// Index into robots of the robot with this id, or -1.
   int indexOf(RobotId id) const;
 };

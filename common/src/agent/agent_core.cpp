@@ -25,13 +25,6 @@ Agent agentOf(const Scenario& scenario, RobotId id) {
   return {r.id, scenario.grid.cellOf(r.start), scenario.grid.cellOf(r.goal)};
 }
 
-std::vector<RobotId> planningRobotIds(const Scenario& scenario) {
-  std::vector<RobotId> ids;
-  for (const RobotSpec& r : scenario.robots)
-    if (scenario.teamOf(r.id) == nullptr) ids.push_back(r.id);
-  return ids;
-}
-
 PriorityKey priorityOf(const Scenario& scenario, const Agent& self, const DistanceTable& to_goal) {
   if (scenario.planner.order != PriorityOrder::LongestDistanceFirst) return {0, self.id};
   return {static_cast<std::uint64_t>(DistanceTable::kUnreachable - to_goal.at(self.start)),
@@ -58,7 +51,7 @@ AgentCore::AgentCore(const Scenario& scenario, RobotId self, AgentOptions option
       options_(options),
       distances_(grid_, self_.goal),
       priority_(priorityOf(scenario, self_, distances_)),
-      fleet_(FleetIds(planningRobotIds(scenario))),
+      fleet_(FleetIds(scenario.planningRobotIds())),
       team_robots_(scenario),
       all_robots_(scenario.robotIds()),
       peers_(self, fleet_, priority_),
@@ -339,7 +332,7 @@ bool AgentCore::executeTick(int tick, Time now) {
     if (!late && behind) block = block_memo_.recall(tick, plan, progress_, *behind);
     if (!block) {
       moved = tryAdvance(progress_, plan, tick, peers_.view(), fleet_.quorum(), late, block,
-                         team_robots_.empty() ? nullptr : &team_robots_);
+                         teamsBeside());
       block_memo_.remember(tick, plan, progress_, block,
                            block ? peers_.find(block->peer) : nullptr);
     }

@@ -294,7 +294,7 @@ bool AgentCore::plan(int now, bool escape, bool through_parked) {
   request.through_parked = through_parked;
   request.yielding_to = yielding_to_;
   request.avoid_lower_priority_starts = scenario_.planner.avoid_lower_priority_starts;
-  request.team_robots = team_robots_.empty() ? nullptr : &team_robots_;
+  request.team_robots = teamsBeside();
   request.goal = self_.goal;
   const ReservationTable& table = buildReservations(grid_, peers_, request);
   std::vector<Cell> waypoints = behaviour_->waypoints();

@@ -32,6 +32,13 @@ bool FailureDetector::hearsMajority(const PeerTable& peers, Time now, bool start
   return quorum_.heldBy(heard, with_smallest);
 }
 
+bool FailureDetector::noteMajority(const PeerTable& peers, Time now, bool started) {
+  const bool majority = hearsMajority(peers, now, started);
+  if (majority && !heard_majority_) majority_since_ = now;
+  heard_majority_ = majority;
+  return majority;
+}
+
 void FailureDetector::declareDead(PeerTable& peers, PeerView& p) {
   p.alive = false;
   peers.markChanged(p.id);
@@ -48,9 +55,7 @@ std::vector<RobotId> FailureDetector::detect(PeerTable& peers, Time now, bool st
   // the cells it last heard of, while they go on moving. When the majority is heard again,
   // every silent peer gets a fresh lease: its reports may still be on their way, and until they
   // come it is alive for us, so fencing holds us where it may be (it must confirm our moves).
-  const bool majority = hearsMajority(peers, now, started);
-  if (majority && !heard_majority_) majority_since_ = now;
-  heard_majority_ = majority;
+  const bool majority = noteMajority(peers, now, started);
   std::vector<RobotId> dead;
   Time next = Time::max();
   dirty_ = false;
@@ -85,9 +90,7 @@ bool FailureDetector::writerLost(PeerTable& peers, RobotId id, Time now, bool st
   // DDS rediscovers the far side's participants one by one): like every silent peer then, it
   // gets a fresh lease in detect() (once, robot 1 declared a live robot 4 dead a tick after a
   // partition healed, and took it back three ticks later).
-  const bool majority = hearsMajority(peers, now, started);
-  if (majority && !heard_majority_) majority_since_ = now;
-  heard_majority_ = majority;
+  const bool majority = noteMajority(peers, now, started);
   if (!majority || now - majority_since_ <= silenceLease(started) ||
       !othersReportedWhatTheyKnow(peers, p, now, started))
     return false;

@@ -41,11 +41,9 @@ MarketBehaviour::MarketBehaviour(const Scenario& scenario, RobotId self, Cell st
   distances_ = std::make_unique<DistanceCache>(grid_);
   market_distances_ = std::make_unique<DistanceCache>(market_grid_);
   model_ = std::make_unique<TaskCostModel>(*market_distances_);
-  std::vector<RobotId> fleet;  // the planning robots: team robots do no tasks
-  for (const RobotSpec& r : scenario.robots)
-    if (scenario.teamOf(r.id) == nullptr) fleet.push_back(r.id);
-  node_ = std::make_unique<MarketNode>(self, fleet, scenarioTasks(scenario), *model_, start,
-                                       optionsFor(scenario));
+  // The planning robots: team robots do no tasks.
+  node_ = std::make_unique<MarketNode>(self, scenario.planningRobotIds(), scenarioTasks(scenario),
+                                       *model_, start, optionsFor(scenario));
   started_ms_ = millis(now);
 }
 

@@ -100,18 +100,16 @@ std::vector<Cell> TeamMember::wayOutFor(const Perception& seen) const {
       continue;
     const auto s = standing_.find(r.id);
     if (s == standing_.end() || seen.tick - s->second.since < kGiveWayTicks) continue;
-    // Out of its line first (it likely wants to go on through our cell), then straight back.
+    // Out of its line first (it likely wants to go on through our cell), then straight back:
+    // the cell straight back is the one two cells from it in a line.
     const Point p = grid_.pointOf(r.cells[0]);
-    const Point here = grid_.pointOf(cell_);
     std::vector<Cell> away;
-    for (const Cell n : grid_.neighbours(cell_)) {
-      const Point q = grid_.pointOf(n);
-      if (n != r.cells[0] && (q.x - here.x) * (here.x - p.x) + (q.y - here.y) * (here.y - p.y) == 0)
-        away.push_back(n);
-    }
     for (const Cell n : grid_.neighbours(cell_))
-      if (n != r.cells[0] && std::find(away.begin(), away.end(), n) == away.end())
-        away.push_back(n);
+      if (n != r.cells[0]) away.push_back(n);
+    std::stable_partition(away.begin(), away.end(), [&](Cell n) {
+      const Point q = grid_.pointOf(n);
+      return q.x != p.x && q.y != p.y;
+    });
     return away;
   }
   return {};

@@ -15,12 +15,17 @@ std::map<RobotId, Cell> startsOf(const Scenario& s) {
   return out;
 }
 
+std::set<RobotId> planningRobotsOf(const Scenario& s) {
+  const std::vector<RobotId> ids = s.planningRobotIds();
+  return {ids.begin(), ids.end()};
+}
+
 constexpr double kDeadline = 0.2;  // of the tick after: views later than that are of little use
 
 }  // namespace
 
 PerceptionServer::PerceptionServer(const Scenario& scenario)
-    : scenario_(scenario), world_(scenario.grid, startsOf(scenario), planningRobots(scenario)) {
+    : scenario_(scenario), world_(scenario.grid, startsOf(scenario), planningRobotsOf(scenario)) {
   // A planning robot beside the teams sees the team robots around it with the widest sensor
   // of a team (mrp/agent/team_robots.hpp).
   int widest = 2;

@@ -5,13 +5,6 @@
 
 namespace mrp::team {
 
-std::set<RobotId> planningRobots(const Scenario& s) {
-  std::set<RobotId> out;
-  for (const RobotSpec& r : s.robots)
-    if (s.teamOf(r.id) == nullptr) out.insert(r.id);
-  return out;
-}
-
 MemberSetup memberSetupOf(const Scenario& s, const TeamSpec& team, RobotId id) {
   const Grid& g = s.grid;
   MemberSetup m;

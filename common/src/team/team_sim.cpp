@@ -163,8 +163,8 @@ class TeamRun {
 }  // namespace
 
 TeamSimResult simulateTeams(const Scenario& s, const TeamSimOptions& options) {
-  if (const auto planners = planningRobots(s); !planners.empty())
-    throw std::invalid_argument("robot " + std::to_string(*planners.begin()) +
+  if (const auto planners = s.planningRobotIds(); !planners.empty())
+    throw std::invalid_argument("robot " + std::to_string(planners.front()) +
                                 " is in no team: planning robots run as processes only (mrp-run)");
   return TeamRun(s, options).result();
 }

@@ -125,8 +125,8 @@ class AgentCore {
   // Receiving (agent_core.cpp).
   void onReservation(const ReservationMsg& r, const Sender& from, Time now);
   void onState(const StateMsg& s, const Sender& from, Time now);
-  /// A team robot's state: where it is (mrp/agent/team_robots.hpp).
-
+  /// The team robots we see, for the execution gate and the planner (null: no teams).
+  const TeamRobots* teamsBeside() const { return team_robots_.empty() ? nullptr : &team_robots_; }
   void onDeadReport(const DeadReportMsg& r, const Sender& from, Time now);
   void onControl(const ControlMsg& c, Time now);
   void onCoordinatedPlan(const CoordinatedPlanMsg& p, Time now);

@@ -57,6 +57,8 @@ class FailureDetector {
   bool othersReportedWhatTheyKnow(const PeerTable& peers, const PeerView& dead, Time now,
                                   bool started);
   void declareDead(PeerTable& peers, PeerView& p);
+  /// hearsMajority, and since when we hear the majority again (a heal: majority_since_).
+  bool noteMajority(const PeerTable& peers, Time now, bool started);
 
   RobotId self_;
   Quorum quorum_;

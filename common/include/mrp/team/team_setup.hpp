@@ -2,7 +2,6 @@
 // scenario. A robot in no team is a planning robot, which shares the map with the teams.
 #pragma once
 
-#include <set>
 #include <vector>
 
 #include "mrp/scenario.hpp"
@@ -10,9 +9,6 @@
 
 namespace mrp::team {
 
-/// The robots of `s` in no team: they plan and reserve their paths (the agent core), and do
-/// not follow the local rule.
-std::set<RobotId> planningRobots(const Scenario& s);
 /// The team of robot `id` among `teams` (throws std::invalid_argument for none).
 const TeamSpec& teamOf(const std::vector<TeamSpec>& teams, RobotId id);
 /// What robot `id` of `team` knows: its line, route, goals, slot and sensor.
