@@ -10,6 +10,7 @@ add_library(mrp_common
   src/validator.cpp
   src/movingai.cpp
   src/scenario.cpp
+  src/network_settings.cpp
   src/scenario_teams.cpp
   src/scenario_writer.cpp
   src/svg_writer.cpp

@@ -71,6 +71,7 @@ int run(const Options& opt) {
   pc.name = "mrp_coordinator";
   pc.step_ms = scenario.step_ms;
   pc.max_robots = static_cast<int>(n) + 8;
+  pc.network = run.settings.network;
   if (n + 1 <= 110) pc.participant_id = static_cast<int>(n) + 1;  // after the robots' ids
   mrp::dds::Participant participant(pc);
   const auto plans_writer = participant.createWriter<mrp::msg::CoordinatedPlan>();

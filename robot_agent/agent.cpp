@@ -41,6 +41,7 @@ dds::ParticipantConfig participantConfigOf(const AgentConfig& c) {
   pc.name = "mrp_robot_" + std::to_string(c.robot);
   pc.step_ms = c.scenario.step_ms;
   pc.max_robots = static_cast<int>(c.scenario.robots.size()) + 8;
+  pc.network = c.network;
   // Fixed, distinct ports per robot: index in the fleet + 1 (0 is the runner's).
   if (const int index = c.scenario.indexOf(c.robot); index + 1 <= 110)
     pc.participant_id = index + 1;

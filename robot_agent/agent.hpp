@@ -54,6 +54,8 @@ struct AgentConfig {
   std::vector<RobotSettings::StuckLink> stuck_links;
   /// No datagram to another robot (team robots only, mrp::RunSettings::comm_off).
   bool comm_off = false;
+  /// Discovery, interfaces and test hosts of the run (docs/networking.md).
+  NetworkSettings network;
 };
 
 /// What every robot process's participant has: its domain, name, tick length, fleet size and

@@ -57,6 +57,7 @@ mrp::agent::AgentConfig configFor(const mrp::Run& run, mrp::RobotId robot) {
   config.coordinator_wait_ms = s.coordinator.wait_ms;
   config.stuck_links = own.stuck_links;
   config.comm_off = s.comm_off;
+  config.network = s.network;
   return config;
 }
 

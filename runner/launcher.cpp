@@ -44,8 +44,8 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& output) {
     for (const auto& a : args)
       argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    std::perror("execv");
+    ::execvp(argv[0], argv.data());
+    std::perror("execvp");
     ::_exit(127);
   }
   return pid;
@@ -120,7 +120,7 @@ void Launcher::launchAgent(RobotId robot) {
       spawn({agent_exe_, "--run", run_file_.string(), "--robot", std::to_string(robot)},
             run_.settings.log_dir / robotFile(robot, ".out"));
   spdlog::debug("robot {}: agent started, pid {}", robot, pid);
-  children_.push_back({robot, pid, false, 0, false});
+  children_.push_back({robot, pid, false, 0, Kind::Agent});
 }
 
 fs::path Launcher::coordinatorOutput() const {
@@ -133,7 +133,21 @@ void Launcher::launchCoordinator(const std::string& log_level) {
                            run_file_.string(), "--log-level", log_level},
                           coordinatorOutput());
   spdlog::debug("coordinator started, pid {}", pid);
-  children_.push_back({0, pid, false, 0, true});
+  children_.push_back({0, pid, false, 0, Kind::Coordinator});
+}
+
+fs::path Launcher::discoveryServerOutput() const {
+  return run_.settings.log_dir / "discovery-server.out";
+}
+
+void Launcher::launchDiscoveryServer() {
+  const std::string& address = run_.settings.network.servers.at(0);
+  const auto colon = address.find(':');
+  const pid_t pid = spawn({"fast-discovery-server", "-i", "0", "-l", address.substr(0, colon), "-p",
+                           address.substr(colon + 1)},
+                          discoveryServerOutput());
+  spdlog::debug("discovery server started at {}, pid {}", address, pid);
+  children_.push_back({0, pid, false, 0, Kind::DiscoveryServer});
 }
 
 void Launcher::reap() {
@@ -145,7 +159,7 @@ void Launcher::reap() {
 std::optional<RobotId> Launcher::exitedAgent() const {
   std::optional<RobotId> out;
   for (const auto& c : children_) {
-    if (c.exited && !c.coordinator) out = c.robot;
+    if (c.exited && c.kind == Kind::Agent) out = c.robot;
   }
   return out;
 }
@@ -153,7 +167,7 @@ std::optional<RobotId> Launcher::exitedAgent() const {
 bool Launcher::kill(RobotId robot) {
   bool killed = false;
   for (auto& c : children_) {
-    if (c.robot == robot && !c.coordinator && !c.exited) {
+    if (c.robot == robot && c.kind == Kind::Agent && !c.exited) {
       ::kill(c.pid, SIGKILL);
       ::waitpid(c.pid, &c.status, 0);
       c.exited = true;
@@ -166,7 +180,7 @@ bool Launcher::kill(RobotId robot) {
 bool Launcher::killCoordinatorIfDue(const std::string& when) {
   if (when.empty() || coordinator_killed_) return coordinator_killed_;
   for (auto& c : children_) {
-    if (!c.coordinator || c.exited) continue;
+    if (c.kind != Kind::Coordinator || c.exited) continue;
     bool due = when == "launch";
     if (!due) {
       std::ifstream out(coordinatorOutput());
@@ -219,7 +233,7 @@ nlohmann::json Launcher::agentMemory() const {
   if (children_.empty()) return nlohmann::json::object();
   long rss_sum = 0, pss_sum = 0, rss_max = 0, pss_max = 0, count = 0;
   for (const auto& c : children_) {
-    if (c.coordinator || c.exited) continue;
+    if (c.kind != Kind::Agent || c.exited) continue;
     const auto [rss, pss] = memoryKb(c.pid);
     rss_sum += rss;
     pss_sum += pss;

@@ -42,6 +42,9 @@ class Launcher {
   void launchAgent(RobotId robot);
   void launchCoordinator(const std::string& log_level);
   std::filesystem::path coordinatorOutput() const;
+  /// `fast-discovery-server` (fastdds-tools) as server 0 at the run's first server address.
+  void launchDiscoveryServer();
+  std::filesystem::path discoveryServerOutput() const;
 
   /// Notes the processes that have exited.
   void reap();
@@ -62,12 +65,13 @@ class Launcher {
   nlohmann::json agentMemory() const;
 
  private:
+  enum class Kind { Agent, Coordinator, DiscoveryServer };
   struct Child {
     RobotId robot = 0;
     pid_t pid = -1;
     bool exited = false;
     int status = 0;
-    bool coordinator = false;
+    Kind kind = Kind::Agent;
   };
   void signalRunning(int signal);
 

@@ -17,6 +17,7 @@ dds::ParticipantConfig participantConfig(const ResolvedRun& run) {
   pc.step_ms = run.settings.step_ms;
   pc.max_robots = static_cast<int>(run.scenario.robots.size()) + 8;
   pc.link_loss = run.settings.link_loss;
+  pc.network = run.settings.network;
   return pc;
 }
 

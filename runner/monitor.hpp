@@ -34,6 +34,7 @@ class Monitor {
     return f(peers_);
   }
   FleetPeers peers() const;
+  int discoveryServersHeard() const { return participant_.discoveryServersHeard(); }
   /// Samples that failed the checks every agent applies.
   std::int64_t rejected() const;
 

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     pc.name = "mrp_rogue";
     pc.step_ms = scenario.step_ms;
     pc.max_robots = static_cast<int>(scenario.robots.size()) + 8;
+    pc.network = run.settings.network;
     // Fast DDS picks a free participant id, within the range the robots probe.
     mrp::dds::Participant participant(pc);
     const auto reservations = participant.createWriter<mrp::msg::Reservation>();

@@ -33,9 +33,12 @@ int run(const RunOptions& opt) {
                           : fs::path(opt.log_dir);
   const ResolvedRun run = resolveRun(opt, domain.domain(), log_dir);
   Launcher launcher(run, opt.agent_exe, opt.watch_only);
+  if (opt.start_discovery_server) launcher.launchDiscoveryServer();
   Monitor monitor(run);
   catchInterrupts();
   const Progress progress(opt.quiet);
+  progress.show("network: " + run.settings.network.describe(), true);
+  awaitDiscoveryServers(run, monitor);
 
   const StartOutcome start = awaitStart(run, opt, monitor, launcher, progress);
   // Memory of every agent at the moment the fleet is planned (discovery done, plans held).

@@ -131,6 +131,7 @@ json reportJson(const RunRecord& rec) {
               {"map", scenario.map_source},
               {"robots_count", scenario.robots.size()},
               {"domain", rec.run.settings.domain},
+              {"network", toJson(rec.run.settings.network)},
               {"step_ms", scenario.step_ms},
               {"log_dir", rec.run.settings.log_dir.string()},
               {"success", v.success},
@@ -207,6 +208,7 @@ void printSummary(std::ostream& out, const RunRecord& rec, const json& report,
   const std::size_t n = rec.run.scenario.robots.size();
   out << "scenario " << rec.run.scenario.name << ": " << n << " agent processes, domain "
       << rec.run.settings.domain << "\n"
+      << "network  " << rec.run.settings.network.describe() << "\n"
       << "start    discovery " << rec.start.discovery_s << " s, acknowledged plans "
       << rec.start.planned_s << " s after launch\n"
       << "result   " << v.arrived << "/" << n << " arrived, collisions " << v.conflicts.size()

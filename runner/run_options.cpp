@@ -56,6 +56,14 @@ void addRunOptions(CLI::App& app, RunOptions& opt) {
                  "Team scenarios: the world model loses each view it sends with this "
                  "probability (the robot then stays that tick)")
       ->check(CLI::Range(0.0, 0.9));
+  addNetworkOptions(app, opt.network, "network");
+  app.add_option_function<std::string>(
+         "--hosts", [&opt](const std::string& h) { opt.network.hosts = parseHosts(h, "--hosts"); },
+         "one: every process on this host (default); netns: each in a network namespace of its "
+         "own on one virtual LAN (root)")
+      ->check(CLI::IsMember({"one", "netns"}));
+  app.add_flag("--start-discovery-server", opt.start_discovery_server,
+               "Start a Fast DDS Discovery Server for the run and use it (--discovery server)");
   app.add_flag("--watch-only", opt.watch_only,
                "Launch nothing: watch agents started elsewhere (give them the same --log-dir)");
 }
@@ -133,6 +141,16 @@ ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem:
   overrides.log_dir = log_dir;
   overrides.max_ticks = opt.max_ticks;
   overrides.comm_off = opt.comm_off;
+  overrides.network = opt.network;
+  if (opt.start_discovery_server) {
+    if (opt.network.discovery.value_or(Discovery::Server) != Discovery::Server ||
+        !opt.network.servers.empty())
+      throw InputError(
+          "--start-discovery-server: the run's server is the one it starts (drop "
+          "--discovery and --discovery-server)");
+    overrides.network.discovery = Discovery::Server;
+    overrides.network.servers = {"127.0.0.1:" + std::to_string(discoveryServerPort(domain))};
+  }
   checkTeamOptions(scenario, opt);
   RunSettings settings = resolveRunSettings(scenario, overrides);
   applyRunSettings(settings, scenario);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mrp/network_options.hpp"
 #include "mrp/run_settings.hpp"
 #include "mrp/scenario.hpp"
 
@@ -36,9 +37,17 @@ struct RunOptions {
   int coordinator_stall_ms = 0;
   bool comm_off = false;         // team scenarios: no robot-to-robot datagram at all
   double perception_loss = 0.0;  // team scenarios: the world model loses this share of views
+  NetworkSpec network;           // over the scenario's network section
+  bool start_discovery_server = false;
 };
 
 void addRunOptions(CLI::App& app, RunOptions& options);
+
+/// The port of the Discovery Server a run on `domain` starts: one per domain, beside the
+/// default 11811 a user's own server takes.
+inline int discoveryServerPort(int domain) {
+  return kDiscoveryServerPort + 1 + domain;
+}
 
 /// Robot id -> the tick at whose start it is killed.
 using KillSchedule = std::map<RobotId, int>;

@@ -1,5 +1,7 @@
 #include "watch.hpp"
 
+#include "mrp/input_error.hpp"
+
 #include <unistd.h>
 
 #include <csignal>
@@ -231,6 +233,32 @@ void Progress::show(const std::string& line, bool final_line) const {
     std::cerr << "\r" << line << "\033[K" << (final_line ? "\n" : "") << std::flush;
   else
     std::cerr << line << "\n";
+}
+
+void awaitDiscoveryServers(const ResolvedRun& run, const Monitor& monitor) {
+  const NetworkSettings& n = run.settings.network;
+  if (n.discovery != Discovery::Server) return;
+  constexpr auto kServerWait = std::chrono::seconds(10);
+  const auto until = Clock::now() + kServerWait;
+  while (monitor.discoveryServersHeard() == 0) {
+    if (Clock::now() > until) {
+      std::string servers;
+      std::size_t id = 0;
+      for (std::size_t i = 0; i < n.servers.size(); ++i) {
+        if (n.servers[i].empty()) continue;
+        if (servers.empty()) id = i;
+        servers += (servers.empty() ? "" : ", ") + n.servers[i];
+      }
+      const std::string& first = n.servers[id];
+      const auto colon = first.find(':');
+      throw InputError("no Discovery Server answered at " + servers + " within " +
+                       std::to_string(kServerWait.count()) +
+                       " s: start one (fastdds discovery -i " + std::to_string(id) + " -l " +
+                       first.substr(0, colon) + " -p " + first.substr(colon + 1) + ")" +
+                       (n.servers_from.empty() ? "" : " or unset " + n.servers_from));
+    }
+    std::this_thread::sleep_for(kPoll);
+  }
 }
 
 StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monitor& monitor,

@@ -34,6 +34,11 @@ struct StartOutcome {
 };
 
 /// Launches the robots of the start and the coordinator, and waits for the start gate.
+/// With server discovery nothing is found until a server answers: a missing server is said at
+/// once in one line (InputError), not after the start timeout (ROS 2 shells often name one
+/// that is not running).
+void awaitDiscoveryServers(const ResolvedRun& run, const Monitor& monitor);
+
 StartOutcome awaitStart(const ResolvedRun& run, const RunOptions& options, Monitor& monitor,
                         Launcher& launcher, const Progress& progress);
 

@@ -20,6 +20,7 @@ mrp_unit_test(test_single_agent test_single_agent.cpp random_instances.cpp)
 mrp_unit_test(test_prioritized test_prioritized.cpp random_instances.cpp)
 mrp_unit_test(test_validator test_validator.cpp)
 mrp_unit_test(test_scenario test_scenario.cpp)
+mrp_unit_test(test_network_settings test_network_settings.cpp)
 mrp_unit_test(test_movingai test_movingai.cpp)
 mrp_unit_test(test_precedence test_precedence.cpp)
 mrp_unit_test(test_plans_above test_plans_above.cpp)
@@ -77,6 +78,16 @@ target_compile_definitions(test_integration PRIVATE
   MRP_RUN_EXE="$<TARGET_FILE:mrp-run>")
 add_dependencies(test_integration mrp-run robot_agent coordinator)
 gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)
+
+# The run's network: XML profiles, Discovery Servers, namespace hosts (docs/networking.md).
+add_executable(test_network test_network.cpp)
+target_link_libraries(test_network PRIVATE mrp::common GTest::gtest_main nlohmann_json::nlohmann_json mrp_warnings)
+target_compile_definitions(test_network PRIVATE
+  MRP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MRP_RUN_EXE="$<TARGET_FILE:mrp-run>"
+  MRP_ROGUE_EXE="$<TARGET_FILE:mrp-rogue>")
+add_dependencies(test_network mrp-run robot_agent mrp-rogue)
+gtest_discover_tests(test_network DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 300)
 
 add_test(NAME docker_compose_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_compose.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docker_compose_config PROPERTIES LABELS cli)

@@ -98,14 +98,16 @@ robots:
 }
 
 TEST_F(Cli, AStrayDiscoveryServerVariableIsAOneLineErrorNotATimeout) {
-  // ROS 2 shells set it; Fast DDS would make our participants wait for a server that is not
-  // there, and the run would end at the start timeout without saying why.
+  // ROS 2 shells set it, and mrp follows it (docs/networking.md). With no server there, nothing
+  // is ever discovered: the runner says so at once instead of at the start timeout.
   const Outcome r = run("ROS_DISCOVERY_SERVER=127.0.0.1:11811 " MRP_RUN_EXE " " MRP_SOURCE_DIR
-                        "/scenarios/lecture-example.yaml --quiet");
+                        "/scenarios/lecture-example.yaml --quiet --domain 93");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(lines(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find("ROS_DISCOVERY_SERVER is set to '127.0.0.1:11811'"), std::string::npos)
+  EXPECT_NE(r.err.find("no Discovery Server answered at 127.0.0.1:11811 within 10 s"),
+            std::string::npos)
       << r.err;
+  EXPECT_NE(r.err.find("or unset ROS_DISCOVERY_SERVER"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, MissingScenarioFileIsAnError) {

@@ -115,6 +115,11 @@ TEST(RunSettings, JsonRoundTripKeepsEveryField) {
   auto s = mrp::resolveRunSettings(threeRobots(), o);
   s.patience_ticks = 3;
   s.comm_off = true;  // resolved only for team scenarios; any run file may say it
+  s.network.discovery = mrp::Discovery::Server;
+  s.network.servers = {"", "10.0.0.9:11811"};
+  s.network.servers_from = "ROS_DISCOVERY_SERVER";
+  s.network.interfaces = {"10.0.0.5"};
+  s.network.profile = "/etc/mrp/fastdds.xml";
   const auto back = mrp::runSettingsFromJson(mrp::toJson(s), "run.json");
   EXPECT_EQ(mrp::toJson(back), mrp::toJson(s));
   EXPECT_EQ(back.robots, s.robots);
@@ -122,6 +127,7 @@ TEST(RunSettings, JsonRoundTripKeepsEveryField) {
   EXPECT_EQ(back.patience_ticks, 3);
   EXPECT_TRUE(back.comm_off);
   EXPECT_EQ(back.partitions[0].groups, s.partitions[0].groups);
+  EXPECT_EQ(back.network, s.network);
 }
 
 TEST(RunSettings, AStuckLinkIsTheReceiversAndNamesTwoRobotsOfTheRun) {

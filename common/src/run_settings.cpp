@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <limits>
@@ -132,6 +133,38 @@ PartitionFault partitionFromJson(const json& j, const std::string& where,
   return p;
 }
 
+std::vector<std::string> addressesFromJson(const ObjectReader& r, const char* key) {
+  std::vector<std::string> out;
+  for (const json& a : r.array(key)) {
+    if (!a.is_string()) r.fail("'" + std::string(key) + "' must be an array of strings");
+    out.push_back(a.get<std::string>());
+  }
+  return out;
+}
+
+/// Checked as the command line is: the same choices must fit together.
+NetworkSettings networkFromJson(const json& j, const std::string& origin) {
+  const ObjectReader r(
+      j, "network", origin,
+      {"discovery", "interfaces", "peers", "servers", "servers_from", "profile", "hosts"});
+  try {
+    NetworkSpec spec;
+    spec.discovery = parseDiscovery(r.text("discovery"), "discovery");
+    spec.hosts = parseHosts(r.text("hosts"), "hosts");
+    spec.interfaces = addressesFromJson(r, "interfaces");
+    spec.peers = addressesFromJson(r, "peers");
+    spec.servers = addressesFromJson(r, "servers");
+    if (!r.at("profile").is_string() || !r.at("servers_from").is_string())
+      r.fail("'profile' and 'servers_from' must be strings");
+    spec.profile = r.at("profile").get<std::string>();
+    NetworkSettings n = resolveNetwork({}, spec, nullptr);
+    n.servers_from = r.at("servers_from").get<std::string>();
+    return n;
+  } catch (const InputError& e) {
+    r.fail(e.what());
+  }
+}
+
 CoordinatorSettings coordinatorFromJson(const json& j, const std::string& origin) {
   const ObjectReader r(j, "coordinator", origin, {"enabled", "wait_ms", "stall_ms"});
   return {r.boolean("enabled"), static_cast<int>(r.integer("wait_ms", 0, kMaxInt)),
@@ -202,6 +235,8 @@ RunSettings resolveRunSettings(const Scenario& full, const RunOverrides& overrid
   for (const std::string& text : overrides.partitions)
     s.partitions.push_back(parsePartition(text, scenario));
   s.comm_off = overrides.comm_off;
+  s.network =
+      resolveNetwork(scenario.network, overrides.network, std::getenv("ROS_DISCOVERY_SERVER"));
   if (s.comm_off && scenario.teams.empty())
     throw InputError("--comm-off: only teams move without communication; " +
                      scenario.file.string() + " has no teams section");
@@ -247,6 +282,16 @@ Run loadRun(const fs::path& run_file, const fs::path& scenario_file,
   return {std::move(settings), std::move(scenario)};
 }
 
+json toJson(const NetworkSettings& n) {
+  return {{"discovery", discoveryName(n.discovery)},
+          {"interfaces", n.interfaces},
+          {"peers", n.peers},
+          {"servers", n.servers},
+          {"servers_from", n.servers_from},
+          {"profile", n.profile.string()},
+          {"hosts", hostsName(n.hosts)}};
+}
+
 json toJson(const RunSettings& s) {
   json robots = json::array();
   for (const RobotSettings& r : s.robots) {
@@ -277,6 +322,7 @@ json toJson(const RunSettings& s) {
             {"wait_ms", s.coordinator.wait_ms},
             {"stall_ms", s.coordinator.stall_ms}}},
           {"partitions", partitions},
+          {"network", toJson(s.network)},
           {"robots", robots}};
 }
 
@@ -284,7 +330,7 @@ RunSettings runSettingsFromJson(const json& j, const std::string& origin) {
   const ObjectReader r(
       j, "", origin,
       {"scenario", "step_ms", "seed", "domain", "log_dir", "max_ticks", "link_loss",
-       "patience_ticks", "comm_off", "coordinator", "partitions", "robots"});
+       "patience_ticks", "comm_off", "coordinator", "partitions", "network", "robots"});
   RunSettings s;
   s.scenario_file = r.text("scenario");
   if (!s.scenario_file.is_absolute()) r.fail("'scenario' must be an absolute path");
@@ -297,6 +343,7 @@ RunSettings runSettingsFromJson(const json& j, const std::string& origin) {
   s.patience_ticks = static_cast<int>(r.integer("patience_ticks", 1, kMaxInt));
   s.comm_off = r.boolean("comm_off");
   s.coordinator = coordinatorFromJson(r.at("coordinator"), origin);
+  s.network = networkFromJson(r.at("network"), origin);
   for (const json& p : r.array("partitions"))
     s.partitions.push_back(
         partitionFromJson(p, "partition " + std::to_string(s.partitions.size() + 1), origin));

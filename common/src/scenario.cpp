@@ -372,6 +372,52 @@ ExploreSpec readExplore(const Reader& r, const Value& v) {
   return spec;
 }
 
+/// The `network` section (docs/networking.md); addresses are checked here, the choices fit
+/// together once the command line is known (mrp::resolveNetwork).
+NetworkSpec readNetwork(const Reader& r, const Value& v, const std::filesystem::path& origin) {
+  NetworkSpec spec;
+  if (v.node.IsNull()) return spec;
+  const auto entries =
+      r.fields(v, {"discovery", "interfaces", "peers", "servers", "profile", "hosts"});
+  const auto guarded = [&](const Value& e, const auto& read) {
+    try {
+      return read();
+    } catch (const InputError& ex) {
+      r.fail(e, ex.what());
+    }
+  };
+  if (const Value* e = find(entries, "discovery")) {
+    const std::string name = r.string(*e);
+    spec.discovery = guarded(*e, [&] { return parseDiscovery(name, ""); });
+  }
+  if (const Value* e = find(entries, "hosts")) {
+    const std::string name = r.string(*e);
+    spec.hosts = guarded(*e, [&] { return parseHosts(name, ""); });
+  }
+  const auto addresses = [&](const char* key, std::vector<std::string>& out, bool server) {
+    const Value* e = find(entries, key);
+    if (e == nullptr) return;
+    for (const Value& item : r.list(*e)) {
+      const std::string text = r.string(item);
+      out.push_back(guarded(item, [&] {
+        if (server) return serverAddress(text, "");
+        checkIPv4(text, "");
+        return text;
+      }));
+    }
+  };
+  addresses("interfaces", spec.interfaces, false);
+  addresses("peers", spec.peers, false);
+  addresses("servers", spec.servers, true);
+  if (const Value* e = find(entries, "profile")) {
+    spec.profile = origin.parent_path() / r.string(*e);
+    if (!std::filesystem::is_regular_file(spec.profile))
+      r.fail(*e, "no such Fast DDS XML profile: " + spec.profile.string());
+    spec.profile = std::filesystem::absolute(spec.profile).lexically_normal();
+  }
+  return spec;
+}
+
 CoordinatorSpec readCoordinator(const Reader& r, const Value& v) {
   CoordinatorSpec spec;
   if (v.node.IsNull()) return spec;
@@ -413,7 +459,7 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   if (!root.IsMap()) r.fail(top.line, "expected a mapping of scenario keys at the top level");
   const auto entries =
       r.fields(top, {"name", "map", "robots", "scen", "step_ms", "seed", "max_ticks", "planner",
-                     "tasks", "faults", "coordinator", "explore", "teams"});
+                     "tasks", "faults", "coordinator", "explore", "teams", "network"});
 
   Scenario s;
   s.file = origin;
@@ -473,6 +519,7 @@ Scenario parse(const Reader& r, const std::string& yaml_text, const std::filesys
   }
   if (const Value* v = find(entries, "faults")) s.faults = readFaults(r, *v, s.robots);
   if (const Value* v = find(entries, "coordinator")) s.coordinator = readCoordinator(r, *v);
+  if (const Value* v = find(entries, "network")) s.network = readNetwork(r, *v, origin);
   if (const Value* v = find(entries, "explore")) {
     if (find(entries, "tasks") != nullptr) r.fail(*v, "give either 'explore' or 'tasks', not both");
     if (s.coordinator.enabled) r.fail(*v, "an exploration run has no coordinator");

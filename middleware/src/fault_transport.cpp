@@ -14,8 +14,9 @@ namespace {
 // repair. Linux caps the request at net.core.rmem_max / wmem_max (docs/benchmarks.md).
 constexpr std::uint32_t kSocketBufferBytes = 4u << 20;
 
-void onLoopback(eprosima::fastdds::rtps::SocketTransportDescriptor& transport, int participants) {
-  transport.interfaceWhiteList = {"127.0.0.1"};
+void configure(eprosima::fastdds::rtps::SocketTransportDescriptor& transport,
+               const std::vector<std::string>& addresses, int participants) {
+  transport.interfaceWhiteList = addresses;
   transport.receiveBufferSize = kSocketBufferBytes;
   transport.sendBufferSize = kSocketBufferBytes;
   transport.maxInitialPeersRange = static_cast<std::uint32_t>(participants);
@@ -23,18 +24,19 @@ void onLoopback(eprosima::fastdds::rtps::SocketTransportDescriptor& transport, i
 
 }  // namespace
 
-std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> loopbackTransport(
-    const TransportFaults& faults, int max_participants, std::shared_ptr<LossCounters> counters) {
+std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> udpTransport(
+    const TransportFaults& faults, const std::vector<std::string>& addresses, int max_participants,
+    std::shared_ptr<LossCounters> counters) {
   if (faults.loss <= 0.0 && !faults.link_down) {
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    onLoopback(*udp, max_participants);
+    configure(*udp, addresses, max_participants);
     return udp;
   }
   // Fast DDS's test transport drops whole RTPS messages before they reach the socket, so
   // reliability has to repair them. (Its dropDataMessagesPercentage stalls reliable delivery;
   // a random messages_filter_ does not.)
   auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
-  onLoopback(*lossy, max_participants);
+  configure(*lossy, addresses, max_participants);
   auto rng = std::make_shared<std::pair<std::mutex, std::mt19937_64>>();
   rng->second.seed(faults.seed);
   const double p = faults.loss;

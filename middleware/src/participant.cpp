@@ -1,10 +1,12 @@
 #include "mrp/dds/participant.hpp"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <algorithm>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <filesystem>
 #include <stdexcept>
 
 #include "mrp/agent/leases.hpp"
@@ -28,21 +30,90 @@ T* check(T* entity, const std::string& what) {
   return entity;
 }
 
+/// Loads the run's XML profile and the one FASTRTPS_DEFAULT_PROFILES_FILE names (Fast DDS
+/// would skip a broken file with a log line only); their default profiles become the base QoS.
+void loadProfiles(const NetworkSettings& network) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  const auto load = [&](const std::string& file, const std::string& from) {
+    if (!std::filesystem::is_regular_file(file))
+      throw InputError(file + " (" + from + "): no such Fast DDS XML profile");
+    if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
+      throw InputError(file + " (" + from + "): not a valid Fast DDS XML profile");
+  };
+  if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env != nullptr && *env)
+    load(env, "FASTRTPS_DEFAULT_PROFILES_FILE");
+  if (!network.profile.empty()) load(network.profile.string(), "the run's profile");
+  if (factory->load_profiles() != ReturnCode_t::RETCODE_OK)
+    throw InputError("Fast DDS could not load its XML profiles");
+}
+
+eprosima::fastrtps::rtps::Locator_t ipv4Locator(const std::string& ip, std::uint32_t port) {
+  eprosima::fastrtps::rtps::Locator_t locator;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, ip);
+  locator.port = port;
+  return locator;
+}
+
+/// Every client of a Discovery Server must know each server's GUID prefix: the default one
+/// of `fastdds discovery -i ID` for the i-th server.
+void addDiscoveryServers(fdds::DomainParticipantQos& qos, const std::vector<std::string>& servers) {
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+  for (std::size_t id = 0; id < servers.size(); ++id) {
+    if (servers[id].empty()) continue;
+    const auto colon = servers[id].find(':');
+    eprosima::fastrtps::rtps::RemoteServerAttributes server;
+    eprosima::fastdds::rtps::get_server_client_default_guidPrefix(static_cast<int>(id),
+                                                                  server.guidPrefix);
+    server.metatrafficUnicastLocatorList.push_back(
+        ipv4Locator(servers[id].substr(0, colon),
+                    static_cast<std::uint32_t>(std::stoi(servers[id].substr(colon + 1)))));
+    discovery.m_DiscoveryServers.push_back(server);
+  }
+}
+
+/// Counts the Discovery Servers found, by their GUID prefixes.
+class ServerWatch : public fdds::DomainParticipantListener {
+ public:
+  ServerWatch(std::size_t servers, std::shared_ptr<std::atomic<int>> heard)
+      : heard_(std::move(heard)) {
+    for (std::size_t id = 0; id < servers; ++id) {
+      eprosima::fastrtps::rtps::GuidPrefix_t prefix;
+      eprosima::fastdds::rtps::get_server_client_default_guidPrefix(static_cast<int>(id), prefix);
+      prefixes_.push_back(prefix);
+    }
+  }
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status != Status::DISCOVERED_PARTICIPANT) return;
+    for (const auto& prefix : prefixes_) {
+      if (prefix == info.info.m_guid.guidPrefix) ++*heard_;
+    }
+  }
+
+ private:
+  std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> prefixes_;
+  std::shared_ptr<std::atomic<int>> heard_;
+};
+
 }  // namespace
 
 Participant::Participant(const ParticipantConfig& config) : config_(config) {
-  // Fast DDS 2.9 makes every participant with simple discovery a client of the servers this
-  // variable names (as ROS 2 sets up its shells). Ours find each other by unicast on loopback:
-  // as clients they would wait for a server, and the run would time out without saying why.
-  if (const char* servers = std::getenv("ROS_DISCOVERY_SERVER"); servers != nullptr && *servers)
-    throw InputError(std::string("ROS_DISCOVERY_SERVER is set to '") + servers +
-                     "': mrp does not use a Fast DDS Discovery Server; unset it to run");
+  const NetworkSettings& network = config.network;
+  // Fast DDS 2.9 turns every participant with simple discovery into a client of the servers
+  // this variable names (ROS 2 shells set it). The run's settings already decided whether to
+  // use them (mrp::resolveNetwork): a second opinion inside Fast DDS would override ours.
+  ::unsetenv("ROS_DISCOVERY_SERVER");
+  loadProfiles(network);
   // Our own samples must not come back synchronously inside write(): callers hold their locks
   // while publishing, so same-process delivery goes through the transport like any other.
   eprosima::fastrtps::LibrarySettingsAttributes library;
   library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
   eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
-  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(config.name);
   if (config.participant_id >= 0) qos.wire_protocol().participant_id = config.participant_id;
   // Kills are detected on the state topic's liveliness, not on this participant lease, so its
@@ -53,47 +124,70 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
       millis(static_cast<int>(timing.lease.count()));
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       millis(static_cast<int>(timing.announce_period.count()));
-  // UDP on loopback only: no traffic leaves the host, no shared-memory files are left behind
-  // by killed processes, and injected loss hits a real transport. Discovery is unicast to the
-  // well-known ports of every participant id on 127.0.0.1 (loopback has no multicast).
-  qos.transport().use_builtin_transports = false;
-  TransportFaults faults;
-  faults.loss = config.loss;
-  faults.seed = config.loss_seed;
-  faults.link_down = config.link_down;
-  {
-    // Unicast ports say whose a destination is: PB + DG * domain + {d1, d3} + PG * id.
-    const auto& ports = qos.wire_protocol().port;
-    faults.first_unicast_port =
-        ports.portBase + ports.domainIDGain * config.domain + ports.offsetd1;
-    faults.port_gain = ports.participantIDGain;
-  }
-  qos.transport().user_transports.push_back(
-      loopbackTransport(faults, config.max_robots, loss_counters_));
-  // One initial peer per participant id, with its metatraffic port spelled out (RTPS port
-  // mapping: PB + DG * domain + d1 + PG * id). A port-less peer relies on the transport's
-  // maxInitialPeersRange, which Fast DDS's test transport ignores (it keeps the default 4), so
-  // under injected loss robots with ids above 3 never announced themselves to each other.
-  const auto& ports = qos.wire_protocol().port;
-  for (int id = 0; id < config.max_robots; ++id) {
-    eprosima::fastrtps::rtps::Locator_t peer;
-    eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
-    peer.port = ports.portBase + ports.domainIDGain * static_cast<std::uint32_t>(config.domain) +
-                ports.offsetd1 + ports.participantIDGain * static_cast<std::uint32_t>(id);
-    qos.wire_protocol().builtin.initialPeersList.push_back(peer);
-  }
-  participant_ =
-      check(fdds::DomainParticipantFactory::get_instance()->create_participant(config.domain, qos),
-            "a participant on domain " + std::to_string(config.domain));
+  if (network.discovery != Discovery::Profile) configureTransport(qos);
+  if (network.discovery == Discovery::Server)
+    discovery_listener_ = std::make_unique<ServerWatch>(network.servers.size(), servers_heard_);
+  participant_ = check(
+      factory->create_participant(config.domain, qos, discovery_listener_.get(),
+                                  fdds::StatusMask::none()),
+      "a participant on domain " + std::to_string(config.domain) + " (" + network.describe() + ")");
   // Our writers filter for the remote readers that ask for it (writer-side filtering).
   static MarketInboxFilterFactory market_inbox_factory;
   if (participant_->register_content_filter_factory(
           kMarketInboxFilterClass, &market_inbox_factory) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("Fast DDS could not register the market inbox filter");
   }
-  publisher_ = check(participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "a publisher");
-  subscriber_ =
-      check(participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "a subscriber");
+  publisher_ = check(participant_->create_publisher(participant_->get_default_publisher_qos()),
+                     "a publisher");
+  subscriber_ = check(participant_->create_subscriber(participant_->get_default_subscriber_qos()),
+                      "a subscriber");
+}
+
+void Participant::configureTransport(fdds::DomainParticipantQos& qos) {
+  const NetworkSettings& network = config_.network;
+  // UDP only: no shared-memory files are left behind by killed processes, processes in
+  // separate network namespaces of one machine cannot bypass their links through /dev/shm,
+  // and injected loss hits a real transport. On test hosts the runner injects faults in the
+  // kernel instead (docs/networking.md).
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.clear();
+  TransportFaults faults;
+  if (network.hosts == Hosts::One) {
+    faults.loss = config_.loss;
+    faults.seed = config_.loss_seed;
+    faults.link_down = config_.link_down;
+  }
+  // Unicast ports say whose a destination is: PB + DG * domain + {d1, d3} + PG * id.
+  const auto& ports = qos.wire_protocol().port;
+  const std::uint32_t first_port =
+      ports.portBase + ports.domainIDGain * static_cast<std::uint32_t>(config_.domain);
+  faults.first_unicast_port = first_port + ports.offsetd1;
+  faults.port_gain = ports.participantIDGain;
+  const bool loopback = network.discovery == Discovery::Loopback;
+  qos.transport().user_transports.push_back(
+      udpTransport(faults, loopback ? std::vector<std::string>{"127.0.0.1"} : network.interfaces,
+                   config_.max_robots, loss_counters_));
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.initialPeersList.clear();
+  builtin.discovery_config.m_DiscoveryServers.clear();
+  builtin.discovery_config.discoveryProtocol =
+      eprosima::fastrtps::rtps::DiscoveryProtocol_t::SIMPLE;
+  // One initial peer per participant id and host, with its metatraffic port spelled out (RTPS
+  // port mapping: PB + DG * domain + d1 + PG * id). A port-less peer relies on the transport's
+  // maxInitialPeersRange, which Fast DDS's test transport ignores (it keeps the default 4), so
+  // under injected loss robots with ids above 3 never announced themselves to each other.
+  // Loopback has no multicast; without initial peers Fast DDS announces by multicast.
+  std::vector<std::string> hosts = network.peers;
+  if (loopback) hosts = {"127.0.0.1"};
+  if (network.discovery == Discovery::Loopback || network.discovery == Discovery::Peers) {
+    for (const std::string& host : hosts) {
+      for (int id = 0; id < config_.max_robots; ++id)
+        builtin.initialPeersList.push_back(
+            ipv4Locator(host, first_port + ports.offsetd1 +
+                                  ports.participantIDGain * static_cast<std::uint32_t>(id)));
+    }
+  }
+  if (network.discovery == Discovery::Server) addDiscoveryServers(qos, network.servers);
 }
 
 Participant::~Participant() {
@@ -115,9 +209,9 @@ fdds::Topic* Participant::topic(const char* name,
   fdds::TypeSupport support(type());
   if (support.register_type(participant_) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error(std::string("Fast DDS could not register type for ") + name);
-  fdds::Topic* topic =
-      check(participant_->create_topic(name, support.get_type_name(), fdds::TOPIC_QOS_DEFAULT),
-            std::string("topic ") + name);
+  fdds::Topic* topic = check(participant_->create_topic(name, support.get_type_name(),
+                                                        participant_->get_default_topic_qos()),
+                             std::string("topic ") + name);
   topics_[name] = topic;
   return topic;
 }
@@ -156,7 +250,7 @@ void Participant::applyCommonQos(Qos& qos, const TopicInfo& info) const {
 }
 
 fdds::DataWriter* Participant::createWriter(fdds::Topic* topic, const TopicInfo& info) {
-  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  fdds::DataWriterQos qos = publisher_->get_default_datawriter_qos();
   applyCommonQos(qos, info);
   // The default 3 s heartbeat would make a lost sample wait 3 s for its repair; one tick keeps
   // repairs within a tick without flooding a large fleet with heartbeats.
@@ -175,7 +269,7 @@ fdds::DataWriter* Participant::createWriter(fdds::Topic* topic, const TopicInfo&
 fdds::DataReader* Participant::createReader(fdds::Topic* topic, const TopicInfo& info,
                                             fdds::DataReaderListener* listener,
                                             std::optional<std::uint32_t> market_inbox_of) {
-  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  fdds::DataReaderQos qos = subscriber_->get_default_datareader_qos();
   applyCommonQos(qos, info);
   // Room for samples that arrive while an earlier one is being repaired: a reliable reader
   // holds them until the gap is filled, and with one slot per robot it stalls under loss.

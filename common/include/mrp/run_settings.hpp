@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mrp/network_settings.hpp"
 #include "mrp/scenario.hpp"
 
 namespace mrp {
@@ -65,6 +66,8 @@ struct RunSettings {
   /// discovery included; only the runner hears the robots (team scenarios only: teams move by
   /// what they see, docs/teams.md).
   bool comm_off = false;
+  /// How the processes find each other and which links they use (docs/networking.md).
+  NetworkSettings network;
 
   /// The robot's settings; throws InputError if it is not in the fleet.
   const RobotSettings& robot(RobotId id) const;
@@ -88,6 +91,8 @@ struct RunOverrides {
   std::filesystem::path log_dir;
   int max_ticks = 0;  // 0: the scenario's max_ticks
   bool comm_off = false;
+  /// Over the scenario's network section (mrp::resolveNetwork).
+  NetworkSpec network;
 };
 
 /// "ROBOT_ID:TICK", a robot of `scenario` killed when tick TICK (>= 0) starts; throws
@@ -120,6 +125,7 @@ Run loadRun(const std::filesystem::path& run_file, const std::filesystem::path& 
             const RunOverrides& overrides);
 
 nlohmann::json toJson(const RunSettings& settings);
+nlohmann::json toJson(const NetworkSettings& network);
 /// Checks every field; throws InputError with one line naming `origin` on anything wrong.
 RunSettings runSettingsFromJson(const nlohmann::json& json, const std::string& origin);
 

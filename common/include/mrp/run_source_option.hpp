@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "mrp/input_error.hpp"
+#include "mrp/network_options.hpp"
 #include "mrp/run_settings.hpp"
 
 namespace mrp {
@@ -15,7 +17,13 @@ struct RunSource {
   std::string scenario_file;
   RunOverrides by_hand;  // with --scenario only
 
-  Run load() const { return loadRun(run_file, scenario_file, by_hand); }
+  Run load() const {
+    const NetworkSpec& n = by_hand.network;
+    if (!run_file.empty() && (n.discovery || !n.interfaces.empty() || !n.peers.empty() ||
+                              !n.servers.empty() || !n.profile.empty()))
+      throw InputError("--run: the network options go with --scenario (run.json has its own)");
+    return loadRun(run_file, scenario_file, by_hand);
+  }
 };
 
 /// Adds --run, --scenario (exactly one of them) and --domain to `app`; returns --run, which
@@ -30,6 +38,7 @@ inline CLI::Option* addRunSourceOptions(CLI::App& app, RunSource& source) {
   app.add_option("--domain", source.by_hand.domain, "DDS domain id (with --scenario)")
       ->check(CLI::Range(0, 232))
       ->excludes(run);
+  addNetworkOptions(app, source.by_hand.network, "network (with --scenario)");
   return run;
 }
 

@@ -11,6 +11,7 @@
 
 #include "mrp/grid.hpp"
 #include "mrp/instance.hpp"
+#include "mrp/network_settings.hpp"
 #include "mrp/prioritized_planner.hpp"
 #include "mrp/task.hpp"
 
@@ -124,6 +125,8 @@ struct Scenario {
   /// Team robots move by perception alone; a robot in no team is a planning robot that shares
   /// the map with them (docs/teams.md).
   std::vector<TeamSpec> teams;
+  /// How the run's processes find each other (docs/networking.md); unset: the defaults.
+  NetworkSpec network;
   /// The team of robot `id` (nullptr: none).
   const TeamSpec* teamOf(RobotId id) const;
 

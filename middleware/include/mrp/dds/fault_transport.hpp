@@ -1,4 +1,4 @@
-// Fault injection below DDS (docs/reliability.md): the UDP transport on loopback, and when a run
+// Fault injection below DDS (docs/reliability.md): the UDP transport, and when a run
 // injects loss or partitions, Fast DDS's test transport dropping whole RTPS messages before
 // they reach the socket, so that reliability has to repair them as on a lossy network.
 #pragma once
@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace mrp::dds {
 
@@ -30,9 +32,11 @@ struct TransportFaults {
   std::uint32_t port_gain = 2;
 };
 
-/// UDP on 127.0.0.1 with `max_participants` initial peers' ports probed, big socket buffers,
-/// and the faults (none: the plain UDP transport).
-std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> loopbackTransport(
-    const TransportFaults& faults, int max_participants, std::shared_ptr<LossCounters> counters);
+/// UDP on the interfaces of `addresses` (empty: every interface), with `max_participants`
+/// initial peers' ports probed, big socket buffers, and the faults (none: the plain UDP
+/// transport).
+std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> udpTransport(
+    const TransportFaults& faults, const std::vector<std::string>& addresses, int max_participants,
+    std::shared_ptr<LossCounters> counters);
 
 }  // namespace mrp::dds

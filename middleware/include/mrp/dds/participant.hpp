@@ -3,8 +3,10 @@
 // coordinator and runner all use it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -22,6 +24,7 @@
 
 #include "mrp/dds/fault_transport.hpp"
 #include "mrp/dds/topics.hpp"
+#include "mrp/network_settings.hpp"
 
 namespace mrp::dds {
 
@@ -51,6 +54,10 @@ struct ParticipantConfig {
   /// Fault injection: true while nothing may be sent to the participant with this id (a
   /// partition). Called on Fast DDS threads for every outgoing message.
   std::function<bool(int participant_id)> link_down;
+  /// Discovery, interfaces and profile of the run (docs/networking.md). On test hosts
+  /// (Hosts::Netns) the runner injects loss and partitions in the kernel, and the two fields
+  /// above are ignored.
+  NetworkSettings network;
 };
 
 using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
@@ -85,6 +92,8 @@ class Participant {
   /// large fleet.
   int livelinessLeaseMs() const;
   const LossCounters& lossCounters() const { return *loss_counters_; }
+  /// With server discovery: how many of the run's Discovery Servers this participant has found.
+  int discoveryServersHeard() const { return servers_heard_->load(); }
 
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
   template <class Msg>
@@ -117,9 +126,12 @@ class Participant {
       std::optional<std::uint32_t> market_inbox_of);
   template <class Qos>
   void applyCommonQos(Qos& qos, const TopicInfo& info) const;
+  void configureTransport(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
   ParticipantConfig config_;
   std::shared_ptr<LossCounters> loss_counters_ = std::make_shared<LossCounters>();
+  std::shared_ptr<std::atomic<int>> servers_heard_ = std::make_shared<std::atomic<int>>(0);
+  std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> discovery_listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
