@@ -1,6 +1,7 @@
 #include "launcher.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -25,12 +26,21 @@ namespace {
 
 constexpr int kFirstPicked = 100, kPickable = 133;
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& output) {
+/// Starts `args` with its output to `output`, on its test host `netns` if given.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& output,
+            const std::string& netns = "") {
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     // The agent dies with the runner, whatever kills the runner.
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (!netns.empty()) {
+      const int ns = ::open(TestHosts::pathOf(netns).c_str(), O_RDONLY);
+      if (ns < 0 || ::setns(ns, CLONE_NEWNET) != 0) {
+        std::perror("setns");
+        ::_exit(126);
+      }
+    }
     const int fd = ::open(output.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
     if (fd >= 0) {
       ::dup2(fd, STDOUT_FILENO);
@@ -78,7 +88,7 @@ DomainLock::DomainLock(int requested) {
   const int first = requested >= 0 ? requested : static_cast<int>(::getpid() % kPickable);
   for (int i = 0; i < (requested >= 0 ? 1 : kPickable); ++i) {
     const int d = requested >= 0 ? requested : kFirstPicked + (first + i) % kPickable;
-    const std::string path = "/tmp/mrp-domain-" + std::to_string(d) + ".lock";
+    const std::string path = domainLockPath(d);
     fd_ = ::open(path.c_str(), O_CREAT | O_RDWR, 0666);
     if (fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) == 0) {
       domain_ = d;
@@ -118,9 +128,23 @@ void Launcher::launchAgent(RobotId robot) {
   if (watch_only_) return;  // the agents run elsewhere (e.g. one container each)
   const pid_t pid =
       spawn({agent_exe_, "--run", run_file_.string(), "--robot", std::to_string(robot)},
-            run_.settings.log_dir / robotFile(robot, ".out"));
+            run_.settings.log_dir / robotFile(robot, ".out"),
+            hosts_ != nullptr ? hosts_->plan().namespaceOf(robot) : "");
   spdlog::debug("robot {}: agent started, pid {}", robot, pid);
   children_.push_back({robot, pid, false, 0, Kind::Agent});
+}
+
+void Launcher::useHosts(TestHosts& hosts) {
+  hosts_ = &hosts;
+  kernel_faults_ = std::make_unique<KernelFaults>(run_, hosts);
+}
+
+void Launcher::networkFaultsAt(int tick) {
+  if (kernel_faults_) kernel_faults_->at(tick);
+}
+
+nlohmann::json Launcher::networkFaults() const {
+  return kernel_faults_ ? kernel_faults_->report() : nlohmann::json();
 }
 
 fs::path Launcher::coordinatorOutput() const {
@@ -129,9 +153,11 @@ fs::path Launcher::coordinatorOutput() const {
 
 void Launcher::launchCoordinator(const std::string& log_level) {
   if (watch_only_) return;
-  const pid_t pid = spawn({(bin_dir_ / "coordinator" / "coordinator").string(), "--run",
-                           run_file_.string(), "--log-level", log_level},
-                          coordinatorOutput());
+  const pid_t pid =
+      spawn({(bin_dir_ / "coordinator" / "coordinator").string(), "--run", run_file_.string(),
+             "--log-level", log_level},
+            coordinatorOutput(),
+            hosts_ != nullptr ? hosts_->plan().namespaceOf(HostRole::Coordinator) : "");
   spdlog::debug("coordinator started, pid {}", pid);
   children_.push_back({0, pid, false, 0, Kind::Coordinator});
 }
@@ -143,9 +169,11 @@ fs::path Launcher::discoveryServerOutput() const {
 void Launcher::launchDiscoveryServer() {
   const std::string& address = run_.settings.network.servers.at(0);
   const auto colon = address.find(':');
-  const pid_t pid = spawn({"fast-discovery-server", "-i", "0", "-l", address.substr(0, colon), "-p",
-                           address.substr(colon + 1)},
-                          discoveryServerOutput());
+  const pid_t pid =
+      spawn({"fast-discovery-server", "-i", "0", "-l", address.substr(0, colon), "-p",
+             address.substr(colon + 1)},
+            discoveryServerOutput(),
+            hosts_ != nullptr ? hosts_->plan().namespaceOf(HostRole::DiscoveryServer) : "");
   spdlog::debug("discovery server started at {}, pid {}", address, pid);
   children_.push_back({0, pid, false, 0, Kind::DiscoveryServer});
 }
@@ -168,6 +196,8 @@ bool Launcher::kill(RobotId robot) {
   bool killed = false;
   for (auto& c : children_) {
     if (c.robot == robot && c.kind == Kind::Agent && !c.exited) {
+      // On a test host the whole host crashes: every process in its namespace.
+      if (hosts_ != nullptr) hosts_->crash(robot);
       ::kill(c.pid, SIGKILL);
       ::waitpid(c.pid, &c.status, 0);
       c.exited = true;

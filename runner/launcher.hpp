@@ -6,13 +6,20 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "kernel_faults.hpp"
 #include "run_options.hpp"
+#include "test_hosts.hpp"
 
 namespace mrp::runner {
+
+inline std::string domainLockPath(int domain) {
+  return "/tmp/mrp-domain-" + std::to_string(domain) + ".lock";
+}
 
 /// Holds an flock on /tmp/mrp-domain-D.lock so parallel runs on one host use distinct domains.
 /// Picked domains come from 100-232 only: below that, tests and users fix their own (the
@@ -39,6 +46,13 @@ class Launcher {
   Launcher(const ResolvedRun& run, const std::string& agent_exe, bool watch_only);
 
   std::filesystem::path runFile() const { return run_file_; }
+  /// Every process from now on starts on its own test host, a kill crashes the host, and the
+  /// run's loss applies in the hosts' kernels from now on.
+  void useHosts(TestHosts& hosts);
+  /// Test hosts: partitions and link cuts that begin or end by `tick` (the watch's every poll).
+  void networkFaultsAt(int tick);
+  /// Test hosts: what the kernels applied and counted (null otherwise).
+  nlohmann::json networkFaults() const;
   void launchAgent(RobotId robot);
   void launchCoordinator(const std::string& log_level);
   std::filesystem::path coordinatorOutput() const;
@@ -81,6 +95,8 @@ class Launcher {
   std::string agent_exe_;
   bool watch_only_;
   bool coordinator_killed_ = false;
+  TestHosts* hosts_ = nullptr;
+  std::unique_ptr<KernelFaults> kernel_faults_;
   std::vector<Child> children_;
 };
 

@@ -32,7 +32,16 @@ int run(const RunOptions& opt) {
       opt.log_dir.empty() ? fs::temp_directory_path() / ("mrp-run-" + std::to_string(::getpid()))
                           : fs::path(opt.log_dir);
   const ResolvedRun run = resolveRun(opt, domain.domain(), log_dir);
+  // Test hosts outlive every process of the run: they go last.
+  std::optional<TestHosts> hosts;
+  if (run.settings.network.hosts == mrp::Hosts::Netns)
+    hosts.emplace(HostPlan{domain.domain(), run.scenario.robotIds()});
   Launcher launcher(run, opt.agent_exe, opt.watch_only);
+  if (hosts) {
+    launcher.useHosts(*hosts);
+    // Before the monitor's participant makes its sockets and threads.
+    TestHosts::enter(hosts->plan().namespaceOf(HostRole::Runner));
+  }
   if (opt.start_discovery_server) launcher.launchDiscoveryServer();
   Monitor monitor(run);
   catchInterrupts();
@@ -73,7 +82,8 @@ int run(const RunOptions& opt) {
                    std::nullopt,
                    {},
                    monitor.perceptionCounts(),
-                   {}};
+                   {},
+                   launcher.networkFaults()};
   record.verdict =
       mrp::judgeRun(run.scenario, gatherEvidence(run.settings.log_dir, record.executed,
                                                  record.peers, record.summaries, start, execution));

@@ -132,6 +132,7 @@ json reportJson(const RunRecord& rec) {
               {"robots_count", scenario.robots.size()},
               {"domain", rec.run.settings.domain},
               {"network", toJson(rec.run.settings.network)},
+              {"test_hosts", rec.test_hosts},
               {"step_ms", scenario.step_ms},
               {"log_dir", rec.run.settings.log_dir.string()},
               {"success", v.success},

@@ -34,6 +34,8 @@ struct RunRecord {
   std::vector<team::TeamFigures> teams;
   nlohmann::json perception;
   std::vector<team::TeamTrace> team_traces;  // in the scenario's order
+  /// Test hosts: the kernel faults applied and each host's UDP counters (null otherwise).
+  nlohmann::json test_hosts;
 };
 
 nlohmann::json reportJson(const RunRecord& record);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <random>
 
+#include "host_plan.hpp"
 #include "mrp/input_error.hpp"
 
 namespace mrp::runner {
@@ -62,6 +63,9 @@ void addRunOptions(CLI::App& app, RunOptions& opt) {
          "one: every process on this host (default); netns: each in a network namespace of its "
          "own on one virtual LAN (root)")
       ->check(CLI::IsMember({"one", "netns"}));
+  app.add_option("--link-cut", opt.link_cuts,
+                 "With --hosts netns: robot ID's network interface is down from tick FROM to TO "
+                 "(ID:FROM:TO, repeatable)");
   app.add_flag("--start-discovery-server", opt.start_discovery_server,
                "Start a Fast DDS Discovery Server for the run and use it (--discovery server)");
   app.add_flag("--watch-only", opt.watch_only,
@@ -124,6 +128,25 @@ void checkTeamOptions(const Scenario& scenario, const RunOptions& opt) {
   reject(opt.watch_only, "--watch-only");
 }
 
+std::vector<LinkCut> linkCuts(const Scenario& scenario, const RunOptions& opt) {
+  std::vector<LinkCut> cuts;
+  for (const std::string& text : opt.link_cuts) {
+    LinkCut c;
+    char end = 0;
+    if (std::sscanf(text.c_str(), "%u:%d:%d%c", &c.robot, &c.from_tick, &c.to_tick, &end) != 3 ||
+        c.from_tick < 0 || c.to_tick <= c.from_tick || scenario.indexOf(c.robot) < 0)
+      throw InputError(
+          "--link-cut: expected ROBOT_ID:FROM:TO with a robot of the scenario and "
+          "FROM < TO, got '" +
+          text + "'");
+    cuts.push_back(c);
+  }
+  if (!cuts.empty() &&
+      opt.network.hosts.value_or(scenario.network.hosts.value_or(Hosts::One)) != Hosts::Netns)
+    throw InputError("--link-cut: a host's link can be cut on test hosts only (--hosts netns)");
+  return cuts;
+}
+
 }  // namespace
 
 ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem::path& log_dir) {
@@ -149,13 +172,20 @@ ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem:
           "--start-discovery-server: the run's server is the one it starts (drop "
           "--discovery and --discovery-server)");
     overrides.network.discovery = Discovery::Server;
-    overrides.network.servers = {"127.0.0.1:" + std::to_string(discoveryServerPort(domain))};
+    const bool netns = opt.network.hosts.value_or(Hosts::One) == Hosts::Netns;
+    const std::string ip =
+        netns ? HostPlan{domain, {}}.addressOf(HostRole::DiscoveryServer) : "127.0.0.1";
+    overrides.network.servers = {ip + ":" + std::to_string(discoveryServerPort(domain))};
   }
   checkTeamOptions(scenario, opt);
   RunSettings settings = resolveRunSettings(scenario, overrides);
+  if (settings.network.hosts == Hosts::Netns && opt.watch_only)
+    throw InputError("--watch-only: test hosts are this runner's own (drop --hosts netns)");
   applyRunSettings(settings, scenario);
   KillSchedule kills = killSchedule(scenario, opt);
-  return {std::move(scenario), std::move(settings), std::move(kills), opt.perception_loss};
+  std::vector<LinkCut> cuts = linkCuts(scenario, opt);
+  return {std::move(scenario), std::move(settings), std::move(kills), opt.perception_loss,
+          std::move(cuts)};
 }
 
 }  // namespace mrp::runner

@@ -39,6 +39,7 @@ struct RunOptions {
   double perception_loss = 0.0;  // team scenarios: the world model loses this share of views
   NetworkSpec network;           // over the scenario's network section
   bool start_discovery_server = false;
+  std::vector<std::string> link_cuts;  // "ID:FROM:TO", test hosts only
 };
 
 void addRunOptions(CLI::App& app, RunOptions& options);
@@ -53,11 +54,19 @@ inline int discoveryServerPort(int domain) {
 using KillSchedule = std::map<RobotId, int>;
 
 /// A run as resolved once from the scenario and the command line.
+/// Test hosts only: robot `robot`'s interface is down from tick `from_tick` to `to_tick`.
+struct LinkCut {
+  RobotId robot = 0;
+  int from_tick = 0;
+  int to_tick = 0;
+};
+
 struct ResolvedRun {
   Scenario scenario;  // as every process sees it (mrp::applyRunSettings)
   RunSettings settings;
   KillSchedule kills;
   double perception_loss = 0.0;
+  std::vector<LinkCut> link_cuts;
 };
 
 /// The run of `options` on DDS domain `domain` with its logs in `log_dir`. Throws InputError

@@ -63,6 +63,7 @@ class TeamWatch {
  private:
   /// SIGKILLs the robots due; the world model puts each body where its log ends.
   void killDue(int tick) {
+    launcher_.networkFaultsAt(tick);
     for (const auto& [id, at] : run_.kills) {
       if (tick < at || out_.killed.count(id) || !launcher_.kill(id)) continue;
       out_.killed[id] = tick;

@@ -38,6 +38,13 @@ ProgressWatch progressWatch(const ResolvedRun& run, const FleetPeers& peers) {
   in.link_loss = run.settings.link_loss;
   in.patience_ticks = run.settings.patience_ticks;
   in.partitions = run.settings.partitions;
+  // A robot whose link is cut is a part of its own for as long.
+  for (const LinkCut& c : run.link_cuts) {
+    PartitionFault apart{{{c.robot}, {}}, c.from_tick, c.to_tick};
+    for (const RobotSpec& r : run.scenario.robots)
+      if (r.id != c.robot) apart.groups[1].push_back(r.id);
+    in.partitions.push_back(apart);
+  }
   in.kills = run.kills;
   TickLimit limit = deriveTickLimit(run.scenario, in, run.settings.max_ticks);
   // Team robots beside the planning ones: as long as a run of the teams alone may take.
@@ -86,6 +93,7 @@ class ExecutionWatch {
 };
 
 void ExecutionWatch::launchAndKillDue(int tick) {
+  launcher_.networkFaultsAt(tick);
   for (std::size_t i = 0; i < fleetSize(); ++i) {
     const auto& r = run_.scenario.robots[i];
     if (r.launch_tick > 0 && !launched_[i] && tick >= r.launch_tick) {

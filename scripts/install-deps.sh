@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libgtest-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev
   docker-compose librsvg2-bin python3
+  iproute2 nftables
 )
 
 missing=()
