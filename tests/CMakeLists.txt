@@ -91,6 +91,13 @@ gtest_discover_tests(test_network DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integra
 
 add_test(NAME docker_compose_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_compose.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docker_compose_config PROPERTIES LABELS cli)
+# The compose file's services run as they would in containers: each in a network namespace with
+# its own address on one bridge (root; skipped otherwise).
+add_test(NAME docker_compose_on_hosts
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_compose_on_hosts.py
+                 --build-dir ${CMAKE_BINARY_DIR})
+set_tests_properties(docker_compose_on_hosts PROPERTIES LABELS integration TIMEOUT 300
+                     SKIP_RETURN_CODE 77)
 
 add_executable(test_runner_lifecycle test_runner_lifecycle.cpp)
 target_link_libraries(test_runner_lifecycle PRIVATE GTest::gtest_main mrp_warnings)

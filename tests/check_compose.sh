@@ -17,3 +17,24 @@ for id in $(grep -o '{id: [0-9]*' scenarios/warehouse-demo.yaml | grep -o '[0-9]
     exit 1
   fi
 done
+# Each container has its own address on the bridge network and finds the others by multicast.
+config=$(docker-compose -f docker-compose.yml config)
+if grep -q 'network_mode' <<<"$config"; then
+  echo "a service shares the host's network"
+  exit 1
+fi
+addresses=$(grep -o 'ipv4_address: 172\.28\.7\.[0-9]*' <<<"$config" | sort -u | wc -l)
+multicast=$(grep -cx -- '    - multicast' <<<"$config")
+echo "distinct addresses: $addresses, multicast commands: $multicast"
+[ "$addresses" -eq "$count" ] && [ "$multicast" -eq "$count" ]
+# The image: a build stage and a slim runtime stage without compilers or headers, not root.
+[ "$(grep -c '^FROM ' Dockerfile)" -eq 2 ]
+runtime=$(sed -n '/^FROM debian:bookworm-slim AS runtime/,$p' Dockerfile)
+[ -n "$runtime" ] || { echo "no slim runtime stage"; exit 1; }
+if grep -qE -- '-dev|g\+\+|cmake' <<<"$runtime"; then
+  echo "the runtime stage installs build tools"
+  exit 1
+fi
+user=$(grep '^USER ' Dockerfile | tail -1 | awk '{print $2}')
+[ -n "$user" ] && [ "$user" != root ] && [ "$user" != 0 ] || { echo "the image runs as root"; exit 1; }
+echo "compose and image: ok"

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Soak test of the fault-tolerant fleet: seeded random runs with message loss,
-killed robots and partitions, each checked from the executed trajectory logs.
+killed robots and partitions, each checked from the executed trajectory logs. About a third of
+the fleet seeds run on test hosts (--hosts netns, as root), where the faults are the kernel's.
 
 One seed is one run: the seed fixes the scenario, the fleet size, the loss, the kills and the
 partition, and the command is printed, so a failing seed reproduces with
@@ -12,6 +13,7 @@ past its deadline. Results are JSON lines (--results), a summary line at the end
 
 import argparse
 import json
+import os
 import pathlib
 import random
 import shutil
@@ -56,14 +58,21 @@ def run_parameters(seed, quick, market=False, explore=False):
         cut = rng.randint(1, n - 1)
         start = rng.randint(1, 8)
         partition = (sorted(robots[:cut]), sorted(robots[cut:]), start, start + rng.randint(2, 10))
+    # A share of the seeds on test hosts (one network namespace per process, kernel faults;
+    # docs/networking.md). Drawn last, so that the other parameters of a seed stay as they were.
+    hosts = "netns" if rng.random() < 0.3 else "one"
+    if hosts == "netns" and os.geteuid() != 0:
+        hosts = "one (netns needs root)"
     return {"seed": seed, "scenario": scenario, "agents": n, "loss": loss, "kills": kills,
-            "kill_window": [2, 12], "partition": partition}
+            "kill_window": [2, 12], "partition": partition, "hosts": hosts}
 
 
 def command(mrp_run, p, out_dir, faults=True):
     cmd = [str(mrp_run), str(SOURCE / p["scenario"]), "--agents", str(p["agents"]),
            "--seed", str(p["seed"]), "--quiet", "--start-timeout", "120",
            "--report", str(out_dir / "report.json"), "--log-dir", str(out_dir / "logs")]
+    if p.get("hosts") == "netns":
+        cmd += ["--hosts", "netns"]
     if faults:
         if p["loss"] > 0:
             cmd += ["--loss", str(p["loss"])]
@@ -250,9 +259,11 @@ def main():
             r["baseline_makespan"] = baseline_makespan(args.mrp_run, p, work / "baseline",
                                                        args.timeout)
         ok = not r["problems"]
-        print("seed {:4d} {} {:2d} robots loss {:.1f} kills {} partition {} -> {} ({} s){}".format(
+        print("seed {:4d} {} {:2d} robots loss {:.1f} kills {} partition {} hosts {} -> {} ({} s)"
+              "{}".format(
             seed, pathlib.Path(p["scenario"]).stem, p["agents"], p["loss"], p["kills"],
-            "yes" if p["partition"] else "no ", "ok" if ok else "FAILED", r["wall_s"],
+            "yes" if p["partition"] else "no ", p.get("hosts", "one"), "ok" if ok else "FAILED",
+            r["wall_s"],
             "" if ok else "\n    " + "\n    ".join(r["problems"]) + "\n    repro: " + r["command"]),
             flush=True)
         if args.results:
