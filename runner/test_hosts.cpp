@@ -104,6 +104,16 @@ ino_t inodeOf(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 ? st.st_ino : 0;
 }
 
+/// A locally administered MAC address from an IPv4 address: 02:00 and its four bytes.
+std::string macOf(const std::string& ipv4) {
+  unsigned b[4] = {0, 0, 0, 0};
+  std::sscanf(ipv4.c_str(), "%u.%u.%u.%u", &b[0], &b[1], &b[2], &b[3]);
+  char mac[18];
+  std::snprintf(mac, sizeof mac, "02:00:%02x:%02x:%02x:%02x", b[0] & 0xff, b[1] & 0xff, b[2] & 0xff,
+                b[3] & 0xff);
+  return mac;
+}
+
 /// Datagrams the host's nftables rules dropped so far (0 without rules).
 long long droppedBy(const std::string& ns) {
   std::string text;
@@ -194,11 +204,19 @@ TestHosts::TestHosts(HostPlan plan) : plan_(std::move(plan)) {
     addresses.push_back(plan_.addressOf(r));
   for (const HostRole role : {HostRole::Runner, HostRole::Coordinator, HostRole::DiscoveryServer})
     addresses.push_back(plan_.addressOf(role));
+  // Every host knows every other's MAC address from the start: the kernel's ARP table is one
+  // for all namespaces, and N hosts learning N - 1 neighbours each overflowed its default 1024
+  // entries at N = 50 ("neighbor table overflow", sends failing with ENOBUFS). Permanent
+  // entries do not count against that limit.
+  std::string neighbours;
+  for (const std::string& a : addresses)
+    neighbours += "neigh replace " + a + " lladdr " + macOf(a) + " dev eth0 nud permanent\n";
   for (std::size_t i = 0; i < hosts.size(); ++i) {
     // Multicast needs a route: RTPS discovery announces to 239.255.0.1.
-    runTool({"ip", "-n", hosts[i], "-batch", "-"}, "link set lo up\naddr add " + addresses[i] +
-                                                       "/24 dev eth0\nlink set eth0 up\n" +
-                                                       "route add 224.0.0.0/4 dev eth0\n");
+    runTool({"ip", "-n", hosts[i], "-batch", "-"},
+            "link set lo up\nlink set eth0 address " + macOf(addresses[i]) + "\naddr add " +
+                addresses[i] + "/24 dev eth0\nlink set eth0 up\n" +
+                "route add 224.0.0.0/4 dev eth0\n" + neighbours);
   }
   spdlog::info("test hosts: {} namespaces on LAN {}0/24", hosts.size() + 1, plan_.subnet());
 }

@@ -91,6 +91,13 @@ gtest_discover_tests(test_network DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integra
 
 add_test(NAME docker_compose_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_compose.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docker_compose_config PROPERTIES LABELS cli)
+# Test hosts' plan, rules and cleanup (runner/test_hosts.hpp).
+add_executable(test_test_hosts test_test_hosts.cpp ${PROJECT_SOURCE_DIR}/runner/test_hosts.cpp)
+target_link_libraries(test_test_hosts PRIVATE mrp::common CLI11::CLI11 GTest::gtest_main
+                      nlohmann_json::nlohmann_json mrp_warnings)
+gtest_discover_tests(test_test_hosts DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+add_dependencies(mrp_unit_tests test_test_hosts)
+
 # The compose file's services run as they would in containers: each in a network namespace with
 # its own address on one bridge (root; skipped otherwise).
 add_test(NAME docker_compose_on_hosts
