@@ -281,6 +281,7 @@ void RobotAgent::writeSummary() {
   out["loss_probability"] = config_.loss;
   out["rtps_messages_out"] = participant_->lossCounters().sent.load();
   out["rtps_messages_dropped"] = participant_->lossCounters().dropped.load();
+  out["participants_dropped"] = participant_->participantsDropped();
   out["rtps_messages_partitioned"] = participant_->lossCounters().partitioned.load();
   writeSummaryFile(config_, out);
 }

@@ -72,11 +72,13 @@ void addDiscoveryServers(fdds::DomainParticipantQos& qos, const std::vector<std:
   }
 }
 
-/// Counts the Discovery Servers found, by their GUID prefixes.
-class ServerWatch : public fdds::DomainParticipantListener {
+/// Counts the Discovery Servers found, by their GUID prefixes, and the remote participants
+/// dropped (a lease that ran out) or removed (a participant that left).
+class ParticipantWatch : public fdds::DomainParticipantListener {
  public:
-  ServerWatch(std::size_t servers, std::shared_ptr<std::atomic<int>> heard)
-      : heard_(std::move(heard)) {
+  ParticipantWatch(std::size_t servers, std::shared_ptr<std::atomic<int>> heard,
+                   std::shared_ptr<std::atomic<int>> dropped)
+      : heard_(std::move(heard)), dropped_(std::move(dropped)) {
     for (std::size_t id = 0; id < servers; ++id) {
       eprosima::fastrtps::rtps::GuidPrefix_t prefix;
       eprosima::fastdds::rtps::get_server_client_default_guidPrefix(static_cast<int>(id), prefix);
@@ -87,6 +89,8 @@ class ServerWatch : public fdds::DomainParticipantListener {
       fdds::DomainParticipant*,
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status == Status::DROPPED_PARTICIPANT || info.status == Status::REMOVED_PARTICIPANT)
+      ++*dropped_;
     if (info.status != Status::DISCOVERED_PARTICIPANT) return;
     for (const auto& prefix : prefixes_) {
       if (prefix == info.info.m_guid.guidPrefix) ++*heard_;
@@ -96,6 +100,7 @@ class ServerWatch : public fdds::DomainParticipantListener {
  private:
   std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> prefixes_;
   std::shared_ptr<std::atomic<int>> heard_;
+  std::shared_ptr<std::atomic<int>> dropped_;
 };
 
 }  // namespace
@@ -125,8 +130,9 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       millis(static_cast<int>(timing.announce_period.count()));
   if (network.discovery != Discovery::Profile) configureTransport(qos);
-  if (network.discovery == Discovery::Server)
-    discovery_listener_ = std::make_unique<ServerWatch>(network.servers.size(), servers_heard_);
+  discovery_listener_ = std::make_unique<ParticipantWatch>(
+      network.discovery == Discovery::Server ? network.servers.size() : 0, servers_heard_,
+      participants_dropped_);
   participant_ = check(
       factory->create_participant(config.domain, qos, discovery_listener_.get(),
                                   fdds::StatusMask::none()),

@@ -94,6 +94,8 @@ class Participant {
   const LossCounters& lossCounters() const { return *loss_counters_; }
   /// With server discovery: how many of the run's Discovery Servers this participant has found.
   int discoveryServersHeard() const { return servers_heard_->load(); }
+  /// Remote participants Fast DDS dropped (lease) or removed (left) since the start.
+  int participantsDropped() const { return participants_dropped_->load(); }
 
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
   template <class Msg>
@@ -131,6 +133,7 @@ class Participant {
   ParticipantConfig config_;
   std::shared_ptr<LossCounters> loss_counters_ = std::make_shared<LossCounters>();
   std::shared_ptr<std::atomic<int>> servers_heard_ = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<int>> participants_dropped_ = std::make_shared<std::atomic<int>>(0);
   std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> discovery_listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
