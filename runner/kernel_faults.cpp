@@ -24,6 +24,8 @@ std::vector<std::string> KernelFaults::cutOff(RobotId robot, int tick) const {
 }
 
 void KernelFaults::at(int tick) {
+  if (tick == last_tick_) return;
+  last_tick_ = tick;
   for (const RobotSettings& r : run_.settings.robots) {
     std::vector<std::string> cut = cutOff(r.id, tick);
     if (cut != applied_[r.id]) {

@@ -4,6 +4,7 @@
 // groups of host addresses, and link cuts (its interface down), each at its ticks.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -33,6 +34,8 @@ class KernelFaults {
   std::set<RobotId> links_down_;
   int rule_changes_ = 0;
   int link_changes_ = 0;
+  // The schedule changes per tick only, and the watch polls every 20 ms.
+  int last_tick_ = std::numeric_limits<int>::min();
 };
 
 }  // namespace mrp::runner

@@ -34,12 +34,9 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& output,
   if (pid == 0) {
     // The agent dies with the runner, whatever kills the runner.
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (!netns.empty()) {
-      const int ns = ::open(TestHosts::pathOf(netns).c_str(), O_RDONLY);
-      if (ns < 0 || ::setns(ns, CLONE_NEWNET) != 0) {
-        std::perror("setns");
-        ::_exit(126);
-      }
+    if (!netns.empty() && !TestHosts::tryEnter(netns)) {
+      std::perror("setns");
+      ::_exit(126);
     }
     const int fd = ::open(output.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
     if (fd >= 0) {

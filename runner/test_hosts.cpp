@@ -38,10 +38,7 @@ void runTool(const std::vector<std::string>& argv, const std::string& input,
     ::dup2(out[1], STDERR_FILENO);
     ::close(in[1]);
     ::close(out[0]);
-    if (!ns.empty()) {
-      const int fd = ::open(TestHosts::pathOf(ns).c_str(), O_RDONLY | O_CLOEXEC);
-      if (fd < 0 || ::setns(fd, CLONE_NEWNET) != 0) ::_exit(126);
-    }
+    if (!ns.empty() && !TestHosts::tryEnter(ns)) ::_exit(126);
     std::vector<char*> args;
     for (const auto& a : argv)
       args.push_back(const_cast<char*>(a.c_str()));
@@ -231,11 +228,15 @@ TestHosts::~TestHosts() {
   }
 }
 
-void TestHosts::enter(const std::string& ns) {
+bool TestHosts::tryEnter(const std::string& ns) noexcept {
   const int fd = ::open(pathOf(ns).c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0 || ::setns(fd, CLONE_NEWNET) != 0)
-    throw std::runtime_error("cannot enter network namespace " + ns);
-  ::close(fd);
+  const bool entered = fd >= 0 && ::setns(fd, CLONE_NEWNET) == 0;
+  if (fd >= 0) ::close(fd);
+  return entered;
+}
+
+void TestHosts::enter(const std::string& ns) {
+  if (!tryEnter(ns)) throw std::runtime_error("cannot enter network namespace " + ns);
 }
 
 void TestHosts::setRules(RobotId robot, double loss, const std::vector<std::string>& cut_off) {

@@ -36,6 +36,8 @@ class TestHosts {
   const HostPlan& plan() const { return plan_; }
   /// Moves the calling thread into the namespace (before it makes any socket or thread).
   static void enter(const std::string& ns);
+  /// The same without throwing, for a child between fork and exec; false if it failed.
+  static bool tryEnter(const std::string& ns) noexcept;
   /// /run/netns/NAME, for a child to enter before exec.
   static std::string pathOf(const std::string& ns) { return "/run/netns/" + ns; }
 

@@ -250,16 +250,10 @@ void awaitDiscoveryServers(const ResolvedRun& run, const Monitor& monitor) {
   const auto until = Clock::now() + kServerWait;
   while (monitor.discoveryServersHeard() == 0) {
     if (Clock::now() > until) {
-      std::string servers;
-      std::size_t id = 0;
-      for (std::size_t i = 0; i < n.servers.size(); ++i) {
-        if (n.servers[i].empty()) continue;
-        if (servers.empty()) id = i;
-        servers += (servers.empty() ? "" : ", ") + n.servers[i];
-      }
+      const std::size_t id = n.firstServerId();
       const std::string& first = n.servers[id];
       const auto colon = first.find(':');
-      throw InputError("no Discovery Server answered at " + servers + " within " +
+      throw InputError("no Discovery Server answered at " + n.serverList() + " within " +
                        std::to_string(kServerWait.count()) +
                        " s: start one (fastdds discovery -i " + std::to_string(id) + " -l " +
                        first.substr(0, colon) + " -p " + first.substr(colon + 1) + ")" +

@@ -64,7 +64,7 @@ std::string NetworkSettings::describe() const {
       out = "unicast peers " + joined(peers);
       break;
     case Discovery::Server:
-      out = "Discovery Server " + joined(servers);
+      out = "Discovery Server " + serverList();
       break;
     case Discovery::Profile:
       out = "as the profile sets";
@@ -75,6 +75,17 @@ std::string NetworkSettings::describe() const {
   if (hosts == Hosts::Netns) out += ", one network namespace per process";
   if (!profile.empty()) out += ", profile " + profile.filename().string();
   return out;
+}
+
+std::string NetworkSettings::serverList() const {
+  return joined(servers);
+}
+
+std::size_t NetworkSettings::firstServerId() const {
+  std::size_t id = 0;
+  while (id + 1 < servers.size() && servers[id].empty())
+    ++id;
+  return id;
 }
 
 void checkIPv4(const std::string& text, const std::string& what) {

@@ -58,6 +58,10 @@ struct NetworkSettings {
   /// One line for the progress line and logs, e.g. "multicast on 10.0.0.5" or
   /// "Discovery Server 127.0.0.1:11811 (from ROS_DISCOVERY_SERVER)".
   std::string describe() const;
+  /// The servers given, "IP:PORT, IP:PORT" (skipped ids left out).
+  std::string serverList() const;
+  /// The id of the first server given (an empty entry skips an id).
+  std::size_t firstServerId() const;
 };
 
 /// Throws InputError naming `what` unless `text` is a dotted IPv4 address.
