@@ -141,8 +141,7 @@ std::vector<LinkCut> linkCuts(const Scenario& scenario, const RunOptions& opt) {
           text + "'");
     cuts.push_back(c);
   }
-  if (!cuts.empty() &&
-      opt.network.hosts.value_or(scenario.network.hosts.value_or(Hosts::One)) != Hosts::Netns)
+  if (!cuts.empty() && hostsOf(scenario.network, opt.network) != Hosts::Netns)
     throw InputError("--link-cut: a host's link can be cut on test hosts only (--hosts netns)");
   return cuts;
 }
@@ -172,7 +171,7 @@ ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem:
           "--start-discovery-server: the run's server is the one it starts (drop "
           "--discovery and --discovery-server)");
     overrides.network.discovery = Discovery::Server;
-    const bool netns = opt.network.hosts.value_or(Hosts::One) == Hosts::Netns;
+    const bool netns = hostsOf(scenario.network, opt.network) == Hosts::Netns;
     const std::string ip =
         netns ? HostPlan{domain, {}}.addressOf(HostRole::DiscoveryServer) : "127.0.0.1";
     overrides.network.servers = {ip + ":" + std::to_string(discoveryServerPort(domain))};

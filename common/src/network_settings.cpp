@@ -125,10 +125,14 @@ std::vector<std::string> parseDiscoveryServers(const std::string& text) {
   return servers;
 }
 
+Hosts hostsOf(const NetworkSpec& scenario, const NetworkSpec& cli) {
+  return cli.hosts.value_or(scenario.hosts.value_or(Hosts::One));
+}
+
 NetworkSettings resolveNetwork(const NetworkSpec& scenario, const NetworkSpec& cli,
                                const char* ros_discovery_server) {
   NetworkSettings n;
-  n.hosts = cli.hosts.value_or(scenario.hosts.value_or(Hosts::One));
+  n.hosts = hostsOf(scenario, cli);
   n.interfaces = cli.interfaces.empty() ? scenario.interfaces : cli.interfaces;
   n.peers = cli.peers.empty() ? scenario.peers : cli.peers;
   n.servers = cli.servers.empty() ? scenario.servers : cli.servers;

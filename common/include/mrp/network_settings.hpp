@@ -72,6 +72,9 @@ std::string serverAddress(const std::string& text, const std::string& what);
 /// entry is server id i and an empty entry skips an id. Throws InputError.
 std::vector<std::string> parseDiscoveryServers(const std::string& text);
 
+/// Where the processes run: the command line's choice over the scenario's, else one host.
+Hosts hostsOf(const NetworkSpec& scenario, const NetworkSpec& command_line);
+
 /// The run's network: the command line over the scenario; without a discovery choice from
 /// either, ROS_DISCOVERY_SERVER's servers (`ros_discovery_server`, may be null), else multicast
 /// between namespace hosts, else loopback. Throws InputError for choices that do not fit.
