@@ -166,8 +166,8 @@ TEST_F(MultiProcess, RobotKilledBehindAPartitionIsPlacedWhereItsSideSawIt) {
 }
 
 TEST_F(MultiProcess, ARobotWhoseLinkToAPeerSticksRenewsItsReadersAndEveryoneArrives) {
-  // The partition outlasts the participant lease, so the sides rediscover each other after it.
-  // Once in some 150 runs Fast DDS 2.9 then matched robot 8's state writer but delivered none
+  // The partition outlasted the participant lease of the time (it is infinite now), so the sides
+  // rediscovered each other after it. Once in some 150 runs Fast DDS 2.9 then matched robot 8's state writer but delivered none
   // of its reservations to robot 3 again; --stuck-link injects exactly that. Robot 3 sees robot
   // 8 report plans that never come, renews its readers, and the fleet finishes (without the
   // renewal, robots 2 and 8 stood head-on until the tick limit).
@@ -195,6 +195,19 @@ TEST_F(MultiProcess, TwoRobotsThatHearNothingOfEachOtherRenewTheirReadersAndEver
   EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
   for (const int robot : {2, 8})
     EXPECT_GE(summaryOf(r.log_dir, robot)["subscriptions_renewed"].get<int>(), 1) << robot;
+}
+
+TEST_F(MultiProcess, APartitionLongerThanAnyLeaseDropsNoParticipantAndEveryoneArrives) {
+  // 27 ticks (5.4 s): with a finite participant lease (2 s at N = 10) both sides dropped every
+  // participant of the other, once in some runs on one side only, and the links stuck. The
+  // participant lease is infinite now; kills are found on the state lease.
+  const auto r = run("random-30.yaml", 60, "--agents 10 --partition 1,2,3/4,5,6,7,8,9,10:3:30");
+  const auto s = scenario("random-30.yaml", 10);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
+  EXPECT_EQ(r.report["arrived"], 10);
+  EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
+  for (int robot = 1; robot <= 10; ++robot)
+    EXPECT_EQ(summaryOf(r.log_dir, robot)["participants_dropped"].get<int>(), 0) << robot;
 }
 
 TEST_F(MultiProcess, LossyLinksStillDeliverEveryPlan) {

@@ -121,12 +121,10 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   fdds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(config.name);
   if (config.participant_id >= 0) qos.wire_protocol().participant_id = config.participant_id;
-  // Kills are detected on the state topic's liveliness, not on this participant lease, so its
-  // announcements can be rare (mrp/agent/leases.hpp).
-  const agent::DiscoveryTiming timing =
-      agent::discoveryTiming(config.step_ms, config.max_robots, config.link_loss);
-  qos.wire_protocol().builtin.discovery_config.leaseDuration =
-      millis(static_cast<int>(timing.lease.count()));
+  // Kills are detected on the state topic's liveliness, so the participant lease is infinite
+  // and its announcements rare: a partition never drops a participant (mrp/agent/leases.hpp).
+  const agent::DiscoveryTiming timing = agent::discoveryTiming(config.step_ms, config.max_robots);
+  qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::c_TimeInfinite;
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       millis(static_cast<int>(timing.announce_period.count()));
   if (network.discovery != Discovery::Profile) configureTransport(qos);

@@ -17,12 +17,8 @@ std::chrono::milliseconds livelinessLease(int step_ms, int max_robots, double li
       std::max({3 * step_ms, 500 + 20 * max_robots, messagesPerLease(link_loss, 3) * step_ms}));
 }
 
-DiscoveryTiming discoveryTiming(int step_ms, int max_robots, double link_loss) {
-  // Each announcement is a datagram to every peer, and a large fleet drowned in them: rare
-  // announcements, and under loss more of them within a lease.
-  const int announce_ms = std::max(5 * step_ms, 1000 + 100 * max_robots) / 4;
-  return {std::chrono::milliseconds(announce_ms),
-          std::chrono::milliseconds(announce_ms * messagesPerLease(link_loss, 4))};
+DiscoveryTiming discoveryTiming(int step_ms, int max_robots) {
+  return {std::chrono::milliseconds(std::max(5 * step_ms, 1000 + 100 * max_robots) / 4)};
 }
 
 }  // namespace mrp::agent

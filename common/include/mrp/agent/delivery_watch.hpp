@@ -1,6 +1,7 @@
 // Noticing that our link to a peer is stuck (docs/reliability.md, "Stuck links"). After a
-// partition longer than the participant lease, Fast DDS 2.9 rediscovers the far side's
-// participants one by one, and for some pairs the matching of their endpoints never completes.
+// partition longer than a finite participant lease (it is infinite now), Fast DDS 2.9
+// rediscovered the far side's participants one by one, and for some pairs the matching of their
+// endpoints never completed.
 // Two signs of it, both needing news that reaches us by other paths:
 // - a peer whose states come reports a plan version we never get, for far longer than DDS takes
 //   to deliver it even under heavy loss (once in some 150 runs: the state writer was matched

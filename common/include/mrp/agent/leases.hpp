@@ -15,12 +15,13 @@ int messagesPerLease(double loss, int at_least);
 /// fleet (`max_robots` participants) and under loss (`link_loss`: the worst of the run).
 std::chrono::milliseconds livelinessLease(int step_ms, int max_robots, double link_loss);
 
-/// The period of participant announcements and the participant lease (discovery), which only
-/// needs to notice a participant that left; kills are detected on the state lease.
+/// The period of participant announcements (discovery). The participant lease itself is
+/// infinite: kills are detected on the state lease, and a finite one made a long partition drop
+/// the other side's participants, sometimes on one side only, and the links then stuck
+/// (docs/reliability.md, "Stuck links").
 struct DiscoveryTiming {
   std::chrono::milliseconds announce_period;
-  std::chrono::milliseconds lease;
 };
-DiscoveryTiming discoveryTiming(int step_ms, int max_robots, double link_loss);
+DiscoveryTiming discoveryTiming(int step_ms, int max_robots);
 
 }  // namespace mrp::agent
