@@ -282,6 +282,7 @@ void RobotAgent::writeSummary() {
   out["rtps_messages_out"] = participant_->lossCounters().sent.load();
   out["rtps_messages_dropped"] = participant_->lossCounters().dropped.load();
   out["participants_dropped"] = participant_->participantsDropped();
+  out["foreign_participants"] = participant_->foreignParticipants();
   out["rtps_messages_partitioned"] = participant_->lossCounters().partitioned.load();
   writeSummaryFile(config_, out);
 }

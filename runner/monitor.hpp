@@ -35,6 +35,8 @@ class Monitor {
   }
   FleetPeers peers() const;
   int discoveryServersHeard() const { return participant_.discoveryServersHeard(); }
+  /// Participants of other fleets seen on the run's domain (mrp::dds::Participant).
+  int foreignParticipants() const { return participant_.foreignParticipants(); }
   /// Samples that failed the checks every agent applies.
   std::int64_t rejected() const;
 

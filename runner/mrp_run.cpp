@@ -65,6 +65,7 @@ int run(const RunOptions& opt) {
                     ? "all robots arrived at tick " + std::to_string(execution.final_tick)
                     : "stopping: " + stopped_by,
                 true);
+  const int foreign_participants = monitor.foreignParticipants();
   monitor.stop();
   launcher.stopAll(interrupted() ? 1.0 : 5.0);
 
@@ -83,7 +84,8 @@ int run(const RunOptions& opt) {
                    {},
                    monitor.perceptionCounts(),
                    {},
-                   launcher.networkFaults()};
+                   launcher.networkFaults(),
+                   foreign_participants};
   record.verdict =
       mrp::judgeRun(run.scenario, gatherEvidence(run.settings.log_dir, record.executed,
                                                  record.peers, record.summaries, start, execution));

@@ -132,6 +132,7 @@ json reportJson(const RunRecord& rec) {
               {"robots_count", scenario.robots.size()},
               {"domain", rec.run.settings.domain},
               {"network", toJson(rec.run.settings.network)},
+              {"foreign_participants", rec.foreign_participants},
               {"test_hosts", rec.test_hosts},
               {"step_ms", scenario.step_ms},
               {"log_dir", rec.run.settings.log_dir.string()},
@@ -209,8 +210,11 @@ void printSummary(std::ostream& out, const RunRecord& rec, const json& report,
   const std::size_t n = rec.run.scenario.robots.size();
   out << "scenario " << rec.run.scenario.name << ": " << n << " agent processes, domain "
       << rec.run.settings.domain << "\n"
-      << "network  " << rec.run.settings.network.describe() << "\n"
-      << "start    discovery " << rec.start.discovery_s << " s, acknowledged plans "
+      << "network  " << rec.run.settings.network.describe() << "\n";
+  if (rec.foreign_participants > 0)
+    out << "network  " << rec.foreign_participants << " participants of other fleets on domain "
+        << rec.run.settings.domain << ", kept apart by the fleet's partition\n";
+  out << "start    discovery " << rec.start.discovery_s << " s, acknowledged plans "
       << rec.start.planned_s << " s after launch\n"
       << "result   " << v.arrived << "/" << n << " arrived, collisions " << v.conflicts.size()
       << ", sum of costs " << v.sum_of_costs << " (planned " << report["planned_sum_of_costs"]

@@ -36,6 +36,8 @@ struct RunRecord {
   std::vector<team::TeamTrace> team_traces;  // in the scenario's order
   /// Test hosts: the kernel faults applied and each host's UDP counters (null otherwise).
   nlohmann::json test_hosts;
+  /// Participants of other fleets the runner saw on the run's domain.
+  int foreign_participants = 0;
 };
 
 nlohmann::json reportJson(const RunRecord& record);

@@ -1,5 +1,9 @@
 #include "run_options.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <random>
 
@@ -146,6 +150,21 @@ std::vector<LinkCut> linkCuts(const Scenario& scenario, const RunOptions& opt) {
   return cuts;
 }
 
+/// A name no other run on the network has: this host's name, the runner's pid and a random
+/// number (containers often share a host name).
+std::string uniqueFleetName() {
+  char host[64] = {};
+  ::gethostname(host, sizeof host - 1);
+  std::string name = host;
+  std::replace_if(
+      name.begin(), name.end(),
+      [](char c) { return !std::isalnum(static_cast<unsigned char>(c)) && c != '-'; }, '-');
+  char tail[32];
+  std::snprintf(tail, sizeof tail, "-%d-%08x", static_cast<int>(::getpid()),
+                static_cast<unsigned>(std::random_device{}()));
+  return "run-" + name.substr(0, 30) + tail;
+}
+
 }  // namespace
 
 ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem::path& log_dir) {
@@ -164,6 +183,9 @@ ResolvedRun resolveRun(const RunOptions& opt, int domain, const std::filesystem:
   overrides.max_ticks = opt.max_ticks;
   overrides.comm_off = opt.comm_off;
   overrides.network = opt.network;
+  // The fleet a runner launches is its own; a watching runner joins the robots' fleet.
+  if (!opt.watch_only && opt.network.fleet_name.empty() && scenario.network.fleet_name.empty())
+    overrides.network.fleet_name = uniqueFleetName();
   if (opt.start_discovery_server) {
     if (opt.network.discovery.value_or(Discovery::Server) != Discovery::Server ||
         !opt.network.servers.empty())

@@ -15,6 +15,7 @@
 #include "mrp/scenario.hpp"
 #include "mrp/trajectory_log.hpp"
 #include "mrp/validator.hpp"
+#include "wait_for.hpp"
 
 namespace mrp_test {
 

@@ -344,6 +344,19 @@ TEST_F(Cli, AgentRejectsARobotOutsideTheRunsFleet) {
   EXPECT_NE(r.err.find("no robot with id 2"), std::string::npos) << r.err;
 }
 
+TEST_F(Cli, ABadFleetNameIsAOneLineErrorForEveryProcess) {
+  const std::string scenario = MRP_SOURCE_DIR "/scenarios/lecture-example.yaml";
+  for (const std::string& command :
+       {std::string(MRP_RUN_EXE) + " " + scenario + " --quiet --fleet-name 'a/b'",
+        std::string(MRP_AGENT_EXE) + " --robot 1 --scenario " + scenario + " --fleet-name 'a/b'"}) {
+    const auto r = run(command);
+    EXPECT_EQ(r.exit_code, 2) << command << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("--fleet-name: fleet name 'a/b' must be 1 to 63"), std::string::npos)
+        << r.err;
+  }
+}
+
 TEST_F(Cli, TheRunsSettingsComeFromOneSource) {
   const std::string scenario = MRP_SOURCE_DIR "/scenarios/lecture-example.yaml";
   const fs::path settings = write("run.json", "{}");

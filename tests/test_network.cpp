@@ -25,35 +25,66 @@ class Network : public mrp_test::MultiProcess {
     return total;
   }
 
-  /// A run of 8 robots with the profile that puts every publisher and subscriber in the DDS
-  /// partition "blue", while mrp-rogue publishes garbage on the same domain, with `rogue_env`.
-  mrp_test::RunResult runBesideARogue(int domain, const std::string& rogue_env) {
+  /// A run of 8 robots with `run_args`, while mrp-rogue publishes garbage on the same domain
+  /// (with `rogue_env` and `rogue_args`) from the last robot's log on; returns once the rogue
+  /// has left too, so that it cannot meet the next run.
+  mrp_test::RunResult runBesideARogue(int domain, const std::string& rogue_env,
+                                      const std::string& rogue_args, const std::string& run_args) {
     const fs::path logs = dir_ / "logs";
+    const fs::path rogue_done = dir_ / "rogue.done";
     fs::remove_all(logs);
+    fs::remove(rogue_done);
     const std::string rogue = "(while [ ! -e " + (logs / "robot-8.log").string() +
                               " ]; do sleep 0.05; done; " + rogue_env +
                               " " MRP_ROGUE_EXE " --scenario " MRP_SOURCE_DIR
                               "/scenarios/random-30.yaml --fleet 8 --seconds 8 --domain " +
-                              std::to_string(domain) + " > " + (dir_ / "rogue.txt").string() +
-                              " 2>&1) &";
+                              std::to_string(domain) + " " + rogue_args + " > " +
+                              (dir_ / "rogue.txt").string() + " 2>&1; touch " +
+                              rogue_done.string() + ") &";
     EXPECT_EQ(std::system(rogue.c_str()), 0);
-    return run("random-30.yaml", domain,
-               "--agents 8 --dds-profile " MRP_SOURCE_DIR "/tests/data/partition-blue.xml");
+    auto result = run("random-30.yaml", domain, "--agents 8 " + run_args);
+    EXPECT_TRUE(mrp_test::waitFor([&] { return fs::exists(rogue_done); }, std::chrono::seconds(30)))
+        << "mrp-rogue did not end";
+    return result;
+  }
+  /// The same with the profile that puts every publisher and subscriber in the DDS partition
+  /// "blue".
+  mrp_test::RunResult runBlueBesideARogue(int domain, const std::string& rogue_env) {
+    return runBesideARogue(domain, rogue_env, "",
+                           "--dds-profile " MRP_SOURCE_DIR "/tests/data/partition-blue.xml");
   }
 };
 
 TEST_F(Network, AnXmlProfileTakesEffect) {
   // mrp sets no partition, so the profile's stands: a participant without the profile is not
   // matched, and nothing it sends reaches the fleet.
-  const auto apart = runBesideARogue(92, "");
+  const auto apart = runBlueBesideARogue(92, "");
   ASSERT_EQ(apart.exit_code, 0) << apart.report.dump(2);
   EXPECT_EQ(apart.report["network"]["profile"], MRP_SOURCE_DIR "/tests/data/partition-blue.xml");
   EXPECT_EQ(collisionsInLogs(scenario("random-30.yaml", 8), apart.log_dir), 0u);
   EXPECT_EQ(rejected(apart), 0);
   // The same rogue with the profile (through Fast DDS's own variable) is heard and rejected.
-  const auto heard = runBesideARogue(
+  const auto heard = runBlueBesideARogue(
       92, "FASTRTPS_DEFAULT_PROFILES_FILE=" MRP_SOURCE_DIR "/tests/data/partition-blue.xml");
   ASSERT_EQ(heard.exit_code, 0) << heard.report.dump(2);
+  EXPECT_GT(rejected(heard), 0);
+}
+
+TEST_F(Network, AnotherFleetOnTheSameDomainIsCountedAndKeptApart) {
+  // Garbage from a participant of fleet ward-b reaches no robot of fleet ward-a (the fleets'
+  // partitions differ); the runner and every robot count it as a participant of another fleet.
+  const auto apart = runBesideARogue(100, "", "--fleet-name ward-b", "--fleet-name ward-a");
+  ASSERT_EQ(apart.exit_code, 0) << apart.report.dump(2);
+  EXPECT_EQ(apart.report["network"]["fleet_name"], "ward-a");
+  EXPECT_GE(apart.report["foreign_participants"].get<int>(), 1);
+  for (int id = 1; id <= 8; ++id)
+    EXPECT_GE(summaryOf(apart.log_dir, id)["foreign_participants"].get<int>(), 1) << id;
+  EXPECT_EQ(rejected(apart), 0);
+  EXPECT_EQ(collisionsInLogs(scenario("random-30.yaml", 8), apart.log_dir), 0u);
+  // The same participant in fleet ward-a is matched, and its garbage heard and rejected.
+  const auto heard = runBesideARogue(100, "", "--fleet-name ward-a", "--fleet-name ward-a");
+  ASSERT_EQ(heard.exit_code, 0) << heard.report.dump(2);
+  EXPECT_EQ(heard.report["foreign_participants"], 0);
   EXPECT_GT(rejected(heard), 0);
 }
 
@@ -62,6 +93,8 @@ TEST_F(Network, AFleetFindsItselfThroughTheDiscoveryServerItStarts) {
   ASSERT_EQ(r.exit_code, 0) << r.report.dump(2);
   EXPECT_EQ(r.report["network"]["discovery"], "server");
   EXPECT_EQ(r.report["network"]["servers"][0], "127.0.0.1:11906");  // 11811 + 1 + domain
+  // A run the runner launches without a fleet name gets one of its own.
+  EXPECT_EQ(r.report["network"]["fleet_name"].get<std::string>().rfind("run-", 0), 0u);
   const auto s = scenario("random-30.yaml", 10);
   EXPECT_EQ(collisionsInLogs(s, r.log_dir), 0u);
   expectSameCostsAsInProcess(s, r.report);

@@ -108,6 +108,28 @@ TEST(NetworkSettings, ChoicesThatCannotWorkAreOneLineErrors) {
   fails(c, "no port from 1 to 65535");
 }
 
+TEST(NetworkSettings, TheFleetNameComesFromTheCommandLineOrTheScenarioElseMrp) {
+  EXPECT_EQ(mrp::resolveNetwork({}, {}, nullptr).fleet_name, "mrp");
+  const mrp::Scenario s = withNetwork("  fleet_name: ward-3\n");
+  EXPECT_EQ(mrp::resolveNetwork(s.network, {}, nullptr).fleet_name, "ward-3");
+  NetworkSpec cli;
+  cli.fleet_name = "night.shift_2";
+  const auto n = mrp::resolveNetwork(s.network, cli, nullptr);
+  EXPECT_EQ(n.fleet_name, "night.shift_2");
+  EXPECT_NE(n.describe().find(", fleet night.shift_2"), std::string::npos) << n.describe();
+  for (const std::string& bad :
+       std::vector<std::string>{"two words", "a/b", std::string(64, 'x')}) {
+    cli.fleet_name = bad;
+    const std::string e = errorOf([&] { mrp::resolveNetwork({}, cli, nullptr); });
+    EXPECT_NE(e.find("must be 1 to 63 letters"), std::string::npos) << bad << ": " << e;
+  }
+  EXPECT_NO_THROW(mrp::checkFleetName(std::string(63, 'x'), "x"));
+  EXPECT_THROW(mrp::checkFleetName("", "x"), mrp::InputError);
+  const auto e = errorOf([] { withNetwork("  fleet_name: \"a b\"\n"); });
+  EXPECT_NE(e.find("/tmp/net.yaml:6: network.fleet_name: fleet name 'a b'"), std::string::npos)
+      << e;
+}
+
 TEST(NetworkSettings, TheScenarioSectionIsCheckedWithFileAndLine) {
   const auto e = errorOf([] { withNetwork("  discovery: carrier-pigeon\n"); });
   EXPECT_NE(e.find("/tmp/net.yaml:6: network.discovery: unknown"), std::string::npos) << e;

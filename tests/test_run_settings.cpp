@@ -120,6 +120,7 @@ TEST(RunSettings, JsonRoundTripKeepsEveryField) {
   s.network.servers_from = "ROS_DISCOVERY_SERVER";
   s.network.interfaces = {"10.0.0.5"};
   s.network.profile = "/etc/mrp/fastdds.xml";
+  s.network.fleet_name = "ward-3";
   const auto back = mrp::runSettingsFromJson(mrp::toJson(s), "run.json");
   EXPECT_EQ(mrp::toJson(back), mrp::toJson(s));
   EXPECT_EQ(back.robots, s.robots);

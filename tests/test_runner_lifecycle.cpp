@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include "wait_for.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -36,16 +38,6 @@ int processesOfRun(const fs::path& logs) {
   return count;
 }
 
-template <class Pred>
-bool waitFor(Pred pred, std::chrono::seconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling a condition
-  }
-  return true;
-}
-
 TEST(RunnerLifecycle, InterruptStopsAllAgentsAndLeavesNoSharedMemory) {
   constexpr int kDomain = 66;
   const fs::path logs = fs::temp_directory_path() / ("mrp_interrupt_" + std::to_string(::getpid()));
@@ -61,7 +53,7 @@ TEST(RunnerLifecycle, InterruptStopsAllAgentsAndLeavesNoSharedMemory) {
     ::_exit(127);
   }
   // Wait until the robots are executing (a tick line in a log), then press Ctrl-C.
-  const bool started = waitFor(
+  const bool started = mrp_test::waitFor(
       [&] {
         std::ifstream in(logs / "robot-1.log");
         std::string line;
@@ -78,7 +70,8 @@ TEST(RunnerLifecycle, InterruptStopsAllAgentsAndLeavesNoSharedMemory) {
   ASSERT_EQ(::waitpid(runner, &status, 0), runner);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_TRUE(waitFor([&] { return processesOfRun(logs) == 0; }, std::chrono::seconds(10)))
+  EXPECT_TRUE(
+      mrp_test::waitFor([&] { return processesOfRun(logs) == 0; }, std::chrono::seconds(10)))
       << "agents left running after the runner exited";
   for (const auto& name : shmFiles()) {
     EXPECT_TRUE(shm_before.count(name)) << "left in /dev/shm: " << name;
@@ -103,7 +96,8 @@ TEST(RunnerLifecycle, RogueParticipantIsRejectedAndCannotCauseCollisions) {
     ::_exit(127);
   }
   // Join once the agents exist, and keep publishing garbage through planning and execution.
-  EXPECT_TRUE(waitFor([&] { return fs::exists(logs / "robot-8.log"); }, std::chrono::seconds(60)));
+  EXPECT_TRUE(mrp_test::waitFor([&] { return fs::exists(logs / "robot-8.log"); },
+                                std::chrono::seconds(60)));
   const pid_t rogue = ::fork();
   ASSERT_GE(rogue, 0);
   if (rogue == 0) {

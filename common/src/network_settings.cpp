@@ -2,6 +2,8 @@
 
 #include <arpa/inet.h>
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 
 #include "mrp/input_error.hpp"
@@ -74,7 +76,7 @@ std::string NetworkSettings::describe() const {
   if (!interfaces.empty()) out += " on " + joined(interfaces);
   if (hosts == Hosts::Netns) out += ", one network namespace per process";
   if (!profile.empty()) out += ", profile " + profile.filename().string();
-  return out;
+  return out + ", fleet " + fleet_name;
 }
 
 std::string NetworkSettings::serverList() const {
@@ -92,6 +94,16 @@ void checkIPv4(const std::string& text, const std::string& what) {
   in_addr address{};
   if (::inet_pton(AF_INET, text.c_str(), &address) != 1)
     throw InputError(lead(what) + "'" + text + "' is not an IPv4 address (like 10.0.0.5)");
+}
+
+void checkFleetName(const std::string& name, const std::string& what) {
+  const bool fits =
+      !name.empty() && name.size() <= 63 && std::all_of(name.begin(), name.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-';
+      });
+  if (!fits)
+    throw InputError(lead(what) + "fleet name '" + name +
+                     "' must be 1 to 63 letters, digits, '.', '_' or '-'");
 }
 
 std::string serverAddress(const std::string& text, const std::string& what) {
@@ -137,6 +149,10 @@ NetworkSettings resolveNetwork(const NetworkSpec& scenario, const NetworkSpec& c
   n.peers = cli.peers.empty() ? scenario.peers : cli.peers;
   n.servers = cli.servers.empty() ? scenario.servers : cli.servers;
   n.profile = cli.profile.empty() ? scenario.profile : cli.profile;
+  n.fleet_name = !cli.fleet_name.empty()        ? cli.fleet_name
+                 : !scenario.fleet_name.empty() ? scenario.fleet_name
+                                                : kDefaultFleetName;
+  checkFleetName(n.fleet_name, "network");
   // A list given on the command line says which discovery is meant.
   std::optional<Discovery> chosen = cli.discovery;
   if (!chosen && !cli.peers.empty()) chosen = Discovery::Peers;

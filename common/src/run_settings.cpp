@@ -144,9 +144,9 @@ std::vector<std::string> addressesFromJson(const ObjectReader& r, const char* ke
 
 /// Checked as the command line is: the same choices must fit together.
 NetworkSettings networkFromJson(const json& j, const std::string& origin) {
-  const ObjectReader r(
-      j, "network", origin,
-      {"discovery", "interfaces", "peers", "servers", "servers_from", "profile", "hosts"});
+  const ObjectReader r(j, "network", origin,
+                       {"discovery", "interfaces", "peers", "servers", "servers_from", "profile",
+                        "hosts", "fleet_name"});
   try {
     NetworkSpec spec;
     spec.discovery = parseDiscovery(r.text("discovery"), "discovery");
@@ -157,6 +157,7 @@ NetworkSettings networkFromJson(const json& j, const std::string& origin) {
     if (!r.at("profile").is_string() || !r.at("servers_from").is_string())
       r.fail("'profile' and 'servers_from' must be strings");
     spec.profile = r.at("profile").get<std::string>();
+    spec.fleet_name = r.text("fleet_name");
     NetworkSettings n = resolveNetwork({}, spec, nullptr);
     n.servers_from = r.at("servers_from").get<std::string>();
     return n;
@@ -289,7 +290,8 @@ json toJson(const NetworkSettings& n) {
           {"servers", n.servers},
           {"servers_from", n.servers_from},
           {"profile", n.profile.string()},
-          {"hosts", hostsName(n.hosts)}};
+          {"hosts", hostsName(n.hosts)},
+          {"fleet_name", n.fleet_name}};
 }
 
 json toJson(const RunSettings& s) {

@@ -377,8 +377,8 @@ ExploreSpec readExplore(const Reader& r, const Value& v) {
 NetworkSpec readNetwork(const Reader& r, const Value& v, const std::filesystem::path& origin) {
   NetworkSpec spec;
   if (v.node.IsNull()) return spec;
-  const auto entries =
-      r.fields(v, {"discovery", "interfaces", "peers", "servers", "profile", "hosts"});
+  const auto entries = r.fields(
+      v, {"discovery", "interfaces", "peers", "servers", "profile", "hosts", "fleet_name"});
   const auto guarded = [&](const Value& e, const auto& read) {
     try {
       return read();
@@ -389,6 +389,11 @@ NetworkSpec readNetwork(const Reader& r, const Value& v, const std::filesystem::
   if (const Value* e = find(entries, "discovery")) {
     const std::string name = r.string(*e);
     spec.discovery = guarded(*e, [&] { return parseDiscovery(name, ""); });
+  }
+  if (const Value* e = find(entries, "fleet_name")) {
+    const std::string name = r.string(*e);
+    guarded(*e, [&] { checkFleetName(name, ""); });
+    spec.fleet_name = name;
   }
   if (const Value* e = find(entries, "hosts")) {
     const std::string name = r.string(*e);

@@ -72,13 +72,22 @@ void addDiscoveryServers(fdds::DomainParticipantQos& qos, const std::vector<std:
   }
 }
 
-/// Counts the Discovery Servers found, by their GUID prefixes, and the remote participants
-/// dropped (a lease that ran out) or removed (a participant that left).
+/// What a participant announces of its fleet (user data), and the partition its endpoints use.
+std::vector<eprosima::fastrtps::rtps::octet> fleetUserData(const std::string& fleet_name) {
+  const std::string text = "mrp-fleet=" + fleet_name;
+  return {text.begin(), text.end()};
+}
+std::string fleetPartition(const std::string& fleet_name) {
+  return "mrp-fleet/" + fleet_name;
+}
+
+/// Counts the Discovery Servers found, by their GUID prefixes, the remote participants dropped
+/// (a lease that ran out) or removed (a participant that left), and those of other fleets.
 class ParticipantWatch : public fdds::DomainParticipantListener {
  public:
-  ParticipantWatch(std::size_t servers, std::shared_ptr<std::atomic<int>> heard,
-                   std::shared_ptr<std::atomic<int>> dropped)
-      : heard_(std::move(heard)), dropped_(std::move(dropped)) {
+  ParticipantWatch(std::size_t servers, std::vector<eprosima::fastrtps::rtps::octet> user_data,
+                   std::shared_ptr<DiscoveryCounts> counts)
+      : user_data_(std::move(user_data)), counts_(std::move(counts)) {
     for (std::size_t id = 0; id < servers; ++id) {
       eprosima::fastrtps::rtps::GuidPrefix_t prefix;
       eprosima::fastdds::rtps::get_server_client_default_guidPrefix(static_cast<int>(id), prefix);
@@ -90,17 +99,20 @@ class ParticipantWatch : public fdds::DomainParticipantListener {
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     if (info.status == Status::DROPPED_PARTICIPANT || info.status == Status::REMOVED_PARTICIPANT)
-      ++*dropped_;
+      ++counts_->participants_dropped;
     if (info.status != Status::DISCOVERED_PARTICIPANT) return;
-    for (const auto& prefix : prefixes_) {
-      if (prefix == info.info.m_guid.guidPrefix) ++*heard_;
+    const auto& prefix = info.info.m_guid.guidPrefix;
+    if (std::find(prefixes_.begin(), prefixes_.end(), prefix) != prefixes_.end()) {
+      ++counts_->servers_heard;
+    } else if (info.info.m_userData.data_vec() != user_data_) {
+      ++counts_->foreign_participants;
     }
   }
 
  private:
   std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> prefixes_;
-  std::shared_ptr<std::atomic<int>> heard_;
-  std::shared_ptr<std::atomic<int>> dropped_;
+  std::vector<eprosima::fastrtps::rtps::octet> user_data_;
+  std::shared_ptr<DiscoveryCounts> counts_;
 };
 
 }  // namespace
@@ -128,9 +140,10 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
       millis(static_cast<int>(timing.announce_period.count()));
   if (network.discovery != Discovery::Profile) configureTransport(qos);
+  qos.user_data().data_vec(fleetUserData(network.fleet_name));
   discovery_listener_ = std::make_unique<ParticipantWatch>(
-      network.discovery == Discovery::Server ? network.servers.size() : 0, servers_heard_,
-      participants_dropped_);
+      network.discovery == Discovery::Server ? network.servers.size() : 0,
+      fleetUserData(network.fleet_name), discovery_counts_);
   participant_ = check(
       factory->create_participant(config.domain, qos, discovery_listener_.get(),
                                   fdds::StatusMask::none()),
@@ -141,10 +154,16 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
           kMarketInboxFilterClass, &market_inbox_factory) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("Fast DDS could not register the market inbox filter");
   }
-  publisher_ = check(participant_->create_publisher(participant_->get_default_publisher_qos()),
-                     "a publisher");
-  subscriber_ = check(participant_->create_subscriber(participant_->get_default_subscriber_qos()),
-                      "a subscriber");
+  // Other fleets on the domain are not matched: every endpoint is in the fleet's partition,
+  // unless an XML profile chose the partitions itself.
+  fdds::PublisherQos publisher_qos = participant_->get_default_publisher_qos();
+  if (publisher_qos.partition().size() == 0)
+    publisher_qos.partition().push_back(fleetPartition(network.fleet_name).c_str());
+  fdds::SubscriberQos subscriber_qos = participant_->get_default_subscriber_qos();
+  if (subscriber_qos.partition().size() == 0)
+    subscriber_qos.partition().push_back(fleetPartition(network.fleet_name).c_str());
+  publisher_ = check(participant_->create_publisher(publisher_qos), "a publisher");
+  subscriber_ = check(participant_->create_subscriber(subscriber_qos), "a subscriber");
 }
 
 void Participant::configureTransport(fdds::DomainParticipantQos& qos) {

@@ -26,6 +26,14 @@ inline void addNetworkOptions(CLI::App& app, NetworkSpec& spec, const std::strin
   to->add_option("--dds-profile", spec.profile,
                  "A Fast DDS XML profile: its default profiles are the base of every QoS")
       ->check(CLI::ExistingFile);
+  to->add_option_function<std::string>(
+      "--fleet-name",
+      [&spec](const std::string& name) {
+        checkFleetName(name, "--fleet-name");
+        spec.fleet_name = name;
+      },
+      "The fleet's name: runs of other fleets on the same domain and network are kept apart "
+      "(default: mrp-run names each run it launches; processes started by hand: mrp)");
 }
 
 }  // namespace mrp

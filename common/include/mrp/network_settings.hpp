@@ -33,6 +33,9 @@ Hosts parseHosts(const std::string& name, const std::string& what);
 /// The default port of a Discovery Server (fastdds discovery, ROS_DISCOVERY_SERVER).
 inline constexpr int kDiscoveryServerPort = 11811;
 
+/// The fleet name of processes started by hand without one (mrp-run names each run it launches).
+inline constexpr const char* kDefaultFleetName = "mrp";
+
 /// What a scenario's `network` section or a command line says; unset fields say nothing.
 struct NetworkSpec {
   std::optional<Discovery> discovery;
@@ -41,6 +44,7 @@ struct NetworkSpec {
   std::vector<std::string> servers;     // "IP:PORT", the i-th is server id i
   std::filesystem::path profile;        // absolute once read
   std::optional<Hosts> hosts;
+  std::string fleet_name;  // "": unset
 };
 
 /// The network of a run, as every process of it uses it.
@@ -53,6 +57,9 @@ struct NetworkSettings {
   std::string servers_from;
   std::filesystem::path profile;  // "": none (Fast DDS still loads FASTRTPS_DEFAULT_PROFILES_FILE)
   Hosts hosts = Hosts::One;
+  /// The fleet's own DDS partition and participant user data: runs of other fleets on the same
+  /// domain and network are neither matched nor mixed up with this one, only counted.
+  std::string fleet_name = kDefaultFleetName;
   bool operator==(const NetworkSettings&) const = default;
 
   /// One line for the progress line and logs, e.g. "multicast on 10.0.0.5" or
@@ -66,6 +73,8 @@ struct NetworkSettings {
 
 /// Throws InputError naming `what` unless `text` is a dotted IPv4 address.
 void checkIPv4(const std::string& text, const std::string& what);
+/// Throws InputError naming `what` unless `name` is 1 to 63 letters, digits, '.', '_' or '-'.
+void checkFleetName(const std::string& name, const std::string& what);
 /// "IP[:PORT]" -> "IP:PORT" (port 11811 if none); throws InputError naming `what`.
 std::string serverAddress(const std::string& text, const std::string& what);
 /// The servers a ROS_DISCOVERY_SERVER value names: "IP[:PORT];IP[:PORT];..." where the i-th
@@ -77,7 +86,8 @@ Hosts hostsOf(const NetworkSpec& scenario, const NetworkSpec& command_line);
 
 /// The run's network: the command line over the scenario; without a discovery choice from
 /// either, ROS_DISCOVERY_SERVER's servers (`ros_discovery_server`, may be null), else multicast
-/// between namespace hosts, else loopback. Throws InputError for choices that do not fit.
+/// between namespace hosts, else loopback; the fleet name "mrp" unless one is given. Throws
+/// InputError for choices that do not fit.
 NetworkSettings resolveNetwork(const NetworkSpec& scenario, const NetworkSpec& command_line,
                                const char* ros_discovery_server);
 

@@ -6,6 +6,8 @@
 #include <iostream>
 #include <optional>
 
+#include "mrp/input_error.hpp"
+
 namespace mrp {
 
 /// nullopt when the program goes on; otherwise the code main() returns.
@@ -14,6 +16,9 @@ inline std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv)
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const InputError& e) {  // an option's own check (mrp::addNetworkOptions)
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }

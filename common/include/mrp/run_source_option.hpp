@@ -20,7 +20,7 @@ struct RunSource {
   Run load() const {
     const NetworkSpec& n = by_hand.network;
     if (!run_file.empty() && (n.discovery || !n.interfaces.empty() || !n.peers.empty() ||
-                              !n.servers.empty() || !n.profile.empty()))
+                              !n.servers.empty() || !n.profile.empty() || !n.fleet_name.empty()))
       throw InputError("--run: the network options go with --scenario (run.json has its own)");
     return loadRun(run_file, scenario_file, by_hand);
   }

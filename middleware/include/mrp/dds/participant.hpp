@@ -62,6 +62,13 @@ struct ParticipantConfig {
 
 using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
 
+/// What participant discovery has seen since the start (Fast DDS threads count, anyone reads).
+struct DiscoveryCounts {
+  std::atomic<int> servers_heard{0};         // the run's Discovery Servers found
+  std::atomic<int> participants_dropped{0};  // remote participants dropped or removed
+  std::atomic<int> foreign_participants{0};  // participants of other fleets on the domain
+};
+
 /// A writer of one topic, for its wire type only.
 template <class Msg>
 class Writer {
@@ -93,9 +100,12 @@ class Participant {
   int livelinessLeaseMs() const;
   const LossCounters& lossCounters() const { return *loss_counters_; }
   /// With server discovery: how many of the run's Discovery Servers this participant has found.
-  int discoveryServersHeard() const { return servers_heard_->load(); }
+  int discoveryServersHeard() const { return discovery_counts_->servers_heard.load(); }
   /// Remote participants Fast DDS dropped (lease) or removed (left) since the start.
-  int participantsDropped() const { return participants_dropped_->load(); }
+  int participantsDropped() const { return discovery_counts_->participants_dropped.load(); }
+  /// Participants on the domain that announced another fleet name (or none): kept apart by
+  /// the fleet's partition, but sharing the domain's discovery traffic.
+  int foreignParticipants() const { return discovery_counts_->foreign_participants.load(); }
 
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
   template <class Msg>
@@ -132,8 +142,7 @@ class Participant {
 
   ParticipantConfig config_;
   std::shared_ptr<LossCounters> loss_counters_ = std::make_shared<LossCounters>();
-  std::shared_ptr<std::atomic<int>> servers_heard_ = std::make_shared<std::atomic<int>>(0);
-  std::shared_ptr<std::atomic<int>> participants_dropped_ = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<DiscoveryCounts> discovery_counts_ = std::make_shared<DiscoveryCounts>();
   std::unique_ptr<eprosima::fastdds::dds::DomainParticipantListener> discovery_listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
