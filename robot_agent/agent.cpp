@@ -102,8 +102,7 @@ RobotAgent::RobotAgent(AgentConfig config) : config_(std::move(config)) {
     market_writer_ = participant_->createWriter<mrp::msg::MarketMessage>();
   if (scenario.explore.enabled)
     observation_writer_ = participant_->createWriter<mrp::msg::Observation>();
-  own_writers_ = {reservation_writer_.handle(), state_writer_.handle(),
-                  dead_report_writer_.handle(), repair_writer_.handle()};
+  own_writers_ = {reservation_writer_.handle()};  // the four share our writer of mrp/fleet
   if (plan_request_writer_) own_writers_.insert(plan_request_writer_.handle());
   if (market_writer_) own_writers_.insert(market_writer_.handle());
   if (observation_writer_) own_writers_.insert(observation_writer_.handle());
@@ -116,27 +115,21 @@ RobotAgent::~RobotAgent() {
   // Readers (and their listeners) before the participant that owns them.
   perception_sub_.reset();
   market_sub_.reset();
-  repair_sub_.reset();
   coordinated_sub_.reset();
   control_sub_.reset();
-  dead_report_sub_.reset();
-  state_sub_.reset();
-  reservation_sub_.reset();
+  fleet_sub_.reset();
+  retired_.clear();
   participant_.reset();
 }
 
 void RobotAgent::subscribe() {
   // The new readers first: samples that reach both are taken twice, which the core ignores.
   const Scenario& scenario = config_.scenario;
-  const auto lost = [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); };
-  auto states = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
-      *participant_, [this](const auto& s, const auto& w) { onSample(s, w); }, lost);
-  auto reservations = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(
-      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); }, lost);
-  auto dead_reports = std::make_unique<dds::Subscription<mrp::msg::DeadReport>>(
-      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
-  auto repairs = std::make_unique<dds::Subscription<mrp::msg::Repair>>(
-      *participant_, [this](const auto& r, const auto& w) { onSample(r, w); });
+  const auto on = [this](const auto& m, const auto& w) { onSample(m, w); };
+  auto fleet = std::make_unique<dds::FleetSubscription>(
+      *participant_,
+      dds::FleetCallbacks{on, on, on, on,
+                          [this](const auto& w, dds::WriterLoss why) { onWriterLost(w, why); }});
   std::unique_ptr<dds::Subscription<mrp::msg::CoordinatedPlan>> coordinated;
   if (config_.coordinated) {
     coordinated = std::make_unique<dds::Subscription<mrp::msg::CoordinatedPlan>>(
@@ -160,14 +153,21 @@ void RobotAgent::subscribe() {
         *participant_, [this](const auto& v, const auto& w) { onSample(v, w); });
   }
   ++subscriptions_made_;
-  state_sub_ = std::move(states);
-  reservation_sub_ = std::move(reservations);
-  dead_report_sub_ = std::move(dead_reports);
-  repair_sub_ = std::move(repairs);
-  coordinated_sub_ = std::move(coordinated);
-  market_sub_ = std::move(market);
-  observation_sub_ = std::move(observations);
-  perception_sub_ = std::move(views);
+  if (fleet_sub_) fleet_mismatched_before_ += fleet_sub_->mismatched();
+  // The old readers are muted, not deleted: Fast DDS 2.9's liveliness thread crashed in
+  // WLP::sub_liveliness_changed on a reader deleted under it (3 of 100 agents at N = 100).
+  const auto replace = [this](auto& sub, auto fresh) {
+    if (sub) {
+      sub->mute();
+      retired_.push_back(std::shared_ptr<void>(std::move(sub)));
+    }
+    sub = std::move(fresh);
+  };
+  replace(fleet_sub_, std::move(fleet));
+  replace(coordinated_sub_, std::move(coordinated));
+  replace(market_sub_, std::move(market));
+  replace(observation_sub_, std::move(observations));
+  replace(perception_sub_, std::move(views));
 }
 
 int RobotAgent::tickNow() const {
@@ -241,7 +241,7 @@ void RobotAgent::publish(const Message& m) {
           if (!writer) throw std::logic_error("no writer for a message the core sent");
           writer.write(dds::toWire(msg));
         };
-        if constexpr (std::is_same_v<T, ReservationMsg>) send(reservation_writer_);
+        if constexpr (std::is_same_v<T, ReservationMsg>) send(reservation_writer_);  // mrp/fleet
         if constexpr (std::is_same_v<T, StateMsg>) send(state_writer_);
         if constexpr (std::is_same_v<T, DeadReportMsg>) send(dead_report_writer_);
         if constexpr (std::is_same_v<T, PlanRequestMsg>) send(plan_request_writer_);
@@ -283,6 +283,8 @@ void RobotAgent::writeSummary() {
   out["rtps_messages_dropped"] = participant_->lossCounters().dropped.load();
   out["participants_dropped"] = participant_->participantsDropped();
   out["foreign_participants"] = participant_->foreignParticipants();
+  // Samples of mrp/fleet whose key and content disagreed (never from a well-formed writer).
+  out["fleet_mismatched_samples"] = fleet_mismatched_before_ + fleet_sub_->mismatched();
   out["rtps_messages_partitioned"] = participant_->lossCounters().partitioned.load();
   writeSummaryFile(config_, out);
 }

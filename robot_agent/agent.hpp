@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <vector>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -104,13 +105,12 @@ class RobotAgent {
   dds::Writer<mrp::msg::MarketMessage> market_writer_;
   dds::Writer<mrp::msg::Repair> repair_writer_;
   dds::Writer<mrp::msg::Observation> observation_writer_;
-  std::unique_ptr<dds::Subscription<mrp::msg::Reservation>> reservation_sub_;
-  std::unique_ptr<dds::Subscription<mrp::msg::RobotState>> state_sub_;
-  std::unique_ptr<dds::Subscription<mrp::msg::DeadReport>> dead_report_sub_;
+  // States, reservations, dead reports and repairs: one reader of mrp/fleet.
+  std::unique_ptr<dds::FleetSubscription> fleet_sub_;
+  std::int64_t fleet_mismatched_before_ = 0;  // of the fleet readers renewed since
   std::unique_ptr<dds::Subscription<mrp::msg::Control>> control_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::CoordinatedPlan>> coordinated_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::MarketMessage>> market_sub_;
-  std::unique_ptr<dds::Subscription<mrp::msg::Repair>> repair_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::Observation>> observation_sub_;
   // Beside teams: the world model's views of the team robots around us.
   std::unique_ptr<dds::Subscription<mrp::msg::Perception>> perception_sub_;
@@ -121,6 +121,7 @@ class RobotAgent {
   std::atomic<bool> stop_requested_{false};
   bool renew_due_ = false;
   std::atomic<int> subscriptions_made_{0};
+  std::vector<std::shared_ptr<void>> retired_;  // muted readers of earlier subscribe() calls
   std::set<dds::Handle> own_writers_;
   std::map<dds::Handle, std::uint64_t> writer_ids_;
   // For the partition filter, which runs on Fast DDS threads without our lock (0: no epoch).

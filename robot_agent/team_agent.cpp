@@ -60,27 +60,26 @@ void TeamAgent::listenToTheTeam() {
   vote_writer_ = participant_->createWriter<mrp::msg::TeamVote>();
   plan_writer_ = participant_->createWriter<mrp::msg::Reservation>();
   const auto deliver = [this](const auto& sample, const auto&) { onSample(sample); };
-  plan_sub_ = std::make_unique<dds::Subscription<mrp::msg::Reservation>>(*participant_, deliver);
   vote_sub_ = std::make_unique<dds::Subscription<mrp::msg::TeamVote>>(*participant_, deliver);
-  state_sub_ = std::make_unique<dds::Subscription<mrp::msg::RobotState>>(
-      *participant_,
-      [this](const auto& s, const auto& writer) {
-        std::lock_guard lock(mutex_);
-        if (config_.scenario.indexOf(s.robot_id()) >= 0 && s.robot_id() != config_.robot)
-          robot_of_writer_.try_emplace(writer, s.robot_id());
-      },
-      [this](const auto& writer, dds::WriterLoss) {
-        std::lock_guard lock(mutex_);
-        if (const auto it = robot_of_writer_.find(writer); it != robot_of_writer_.end()) {
-          node_.peerLost(it->second);
-          wake();
-        }
-      });
+  dds::FleetCallbacks on;
+  on.reservation = deliver;
+  on.state = [this](const auto& s, const auto& writer) {
+    std::lock_guard lock(mutex_);
+    if (config_.scenario.indexOf(s.robot_id()) >= 0 && s.robot_id() != config_.robot)
+      robot_of_writer_.try_emplace(writer, s.robot_id());
+  };
+  on.writer_lost = [this](const auto& writer, dds::WriterLoss) {
+    std::lock_guard lock(mutex_);
+    if (const auto it = robot_of_writer_.find(writer); it != robot_of_writer_.end()) {
+      node_.peerLost(it->second);
+      wake();
+    }
+  };
+  fleet_sub_ = std::make_unique<dds::FleetSubscription>(*participant_, std::move(on));
 }
 
 TeamAgent::~TeamAgent() {
-  state_sub_.reset();
-  plan_sub_.reset();
+  fleet_sub_.reset();
   vote_sub_.reset();
   control_sub_.reset();
   perception_sub_.reset();

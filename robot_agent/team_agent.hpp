@@ -53,9 +53,8 @@ class TeamAgent {
   // With communication on.
   dds::Writer<mrp::msg::TeamVote> vote_writer_;
   dds::Writer<mrp::msg::Reservation> plan_writer_;  // a leader's plan
-  std::unique_ptr<dds::Subscription<mrp::msg::Reservation>> plan_sub_;
   std::unique_ptr<dds::Subscription<mrp::msg::TeamVote>> vote_sub_;
-  std::unique_ptr<dds::Subscription<mrp::msg::RobotState>> state_sub_;
+  std::unique_ptr<dds::FleetSubscription> fleet_sub_;  // leaders' plans, and states
   std::map<dds::Handle, RobotId> robot_of_writer_;
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -40,21 +40,21 @@ Monitor::Monitor(const ResolvedRun& run)
     world_ = std::make_unique<team::PerceptionServer>(run.scenario);
     perception_ = participant_.createWriter<msg::Perception>();
   }
-  reservations_ = std::make_unique<dds::Subscription<msg::Reservation>>(
-      participant_, [this](const auto& r, const auto&) {
-        std::lock_guard lock(mutex_);
-        if (dds::checkReservation(r, limits_, -1)) return void(++rejected_);
-        dds::recordReservation(peers_.at(r.robot_id()), r);
-      });
-  states_ = std::make_unique<dds::Subscription<msg::RobotState>>(
-      participant_, [this](const auto& s, const auto&) {
-        std::lock_guard lock(mutex_);
-        if (dds::checkState(s, limits_, -1)) return void(++rejected_);
-        dds::recordState(peers_.at(s.robot_id()), s);
-        if (!world_) return;
-        world_->report(s.robot_id(), s.tick(), s.cell());
-        publishDueViews();
-      });
+  dds::FleetCallbacks on;
+  on.reservation = [this](const auto& r, const auto&) {
+    std::lock_guard lock(mutex_);
+    if (dds::checkReservation(r, limits_, -1)) return void(++rejected_);
+    dds::recordReservation(peers_.at(r.robot_id()), r);
+  };
+  on.state = [this](const auto& s, const auto&) {
+    std::lock_guard lock(mutex_);
+    if (dds::checkState(s, limits_, -1)) return void(++rejected_);
+    dds::recordState(peers_.at(s.robot_id()), s);
+    if (!world_) return;
+    world_->report(s.robot_id(), s.tick(), s.cell());
+    publishDueViews();
+  };
+  fleet_sub_ = std::make_unique<dds::FleetSubscription>(participant_, std::move(on));
 }
 
 FleetPeers Monitor::peers() const {
@@ -64,7 +64,7 @@ FleetPeers Monitor::peers() const {
 
 std::int64_t Monitor::rejected() const {
   std::lock_guard lock(mutex_);
-  return rejected_;
+  return rejected_ + fleet_sub_->mismatched();
 }
 
 void Monitor::publishDueViews() {

@@ -60,8 +60,7 @@ class Monitor {
   std::int64_t rejected_ = 0;
   dds::Participant participant_;
   dds::Writer<msg::Control> control_;
-  std::unique_ptr<dds::Subscription<msg::Reservation>> reservations_;
-  std::unique_ptr<dds::Subscription<msg::RobotState>> states_;
+  std::unique_ptr<dds::FleetSubscription> fleet_sub_;  // states and reservations
   // Teams only.
   void publishDueViews();  // with mutex_ held
   std::unique_ptr<team::PerceptionServer> world_;

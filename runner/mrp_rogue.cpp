@@ -2,7 +2,8 @@
 // reservations and states (unknown ids, cells outside the map or blocked, ticks far away,
 // oversized plans, forged ids of live robots with implausible content) and dead reports (a
 // stranger reporting, a robot reporting itself dead, cells off the map, oversized cell lists,
-// a forged reporter placing a live robot) for a while.
+// a forged reporter placing a live robot), and mrp/fleet samples whose key belies their content
+// (another robot's state, a state keyed as a repair) for a while.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <thread>
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     const auto reservations = participant.createWriter<mrp::msg::Reservation>();
     const auto states = participant.createWriter<mrp::msg::RobotState>();
     const auto dead_reports = participant.createWriter<mrp::msg::DeadReport>();
+    const auto fleet = participant.createWriter<mrp::msg::FleetMessage>();  // raw samples
     mrp::Cell blocked = mrp::kNoCell;
     for (mrp::Cell c = 0; c < scenario.grid.size() && blocked == mrp::kNoCell; ++c) {
       if (!scenario.grid.passable(c)) blocked = c;
@@ -82,6 +84,12 @@ int main(int argc, char** argv) {
       s.tick(0);
       s.cell(0);
       states.write(s);
+      mrp::msg::FleetMessage belied = mrp::dds::onFleet(s);
+      belied.robot_id(live);  // a live robot's key on a stranger's state
+      fleet.write(belied);
+      belied = mrp::dds::onFleet(s);
+      belied.kind(mrp::msg::FleetKind::FLEET_REPAIR);  // a state keyed as a repair
+      fleet.write(belied);
       const auto dead_report = [&](mrp::RobotId reporter, mrp::RobotId dead,
                                    std::vector<std::int32_t> cells) {
         mrp::msg::DeadRobot d;

@@ -124,6 +124,10 @@ add_executable(test_market_inbox test_market_inbox.cpp)
 target_link_libraries(test_market_inbox PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
 gtest_discover_tests(test_market_inbox DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 120)
 
+add_executable(test_fleet_topic test_fleet_topic.cpp)
+target_link_libraries(test_fleet_topic PRIVATE mrp::middleware GTest::gtest_main mrp_warnings)
+gtest_discover_tests(test_fleet_topic DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 120)
+
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Every reference to a document in docs/ (with its section or heading), and every link and

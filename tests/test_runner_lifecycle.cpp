@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <thread>
@@ -121,6 +122,13 @@ TEST(RunnerLifecycle, RogueParticipantIsRejectedAndCannotCauseCollisions) {
     std::ifstream summary(logs / ("robot-" + std::to_string(id) + ".summary.json"));
     reasons += std::string((std::istreambuf_iterator<char>(summary)), {});
   }
+  // And the mrp/fleet samples whose key belies their content were dropped by some robot.
+  std::int64_t belied = 0;
+  for (int id = 1; id <= 8; ++id) {
+    std::ifstream summary(logs / ("robot-" + std::to_string(id) + ".summary.json"));
+    belied += nlohmann::json::parse(summary).value("fleet_mismatched_samples", std::int64_t{0});
+  }
+  EXPECT_GT(belied, 0);
   for (const char* reason :
        {"unknown robot id", "cell outside the map or blocked", "implausible first tick",
         "oversized plan", "forged own id", "implausible tick", "unknown robot id in dead list",

@@ -255,6 +255,11 @@ void Participant::applyCommonQos(Qos& qos, const TopicInfo& info) const {
     qos.resource_limits().max_instances = instances;
     qos.resource_limits().max_samples = instances;
   }
+  if (info.per_kind) {
+    const int instances = config_.max_robots * 4;  // mrp::msg::FleetKind
+    qos.resource_limits().max_instances = instances;
+    qos.resource_limits().max_samples = instances;
+  }
   if (info.per_sequence) {
     const int instances = config_.max_robots * std::max(1, config_.max_observations);
     qos.resource_limits().max_instances = instances;
@@ -316,6 +321,14 @@ fdds::DataReader* Participant::createReader(fdds::Topic* topic, const TopicInfo&
   }
   return check(subscriber_->create_datareader(description, qos, listener, mask),
                std::string("a reader on ") + info.name);
+}
+
+fdds::DataWriter* Participant::fleetWriter() {
+  std::lock_guard lock(fleet_writer_mutex_);
+  if (fleet_writer_ == nullptr)
+    fleet_writer_ =
+        createWriter(topic<mrp::msg::FleetMessage>(), Topic<mrp::msg::FleetMessage>::info);
+  return fleet_writer_;
 }
 
 void Participant::deleteReader(fdds::DataReader* reader) {

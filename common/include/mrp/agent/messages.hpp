@@ -15,7 +15,7 @@
 
 namespace mrp::agent {
 
-/// A robot's plan as the others must respect it (topic mrp/reservations, one per robot).
+/// A robot's plan as the others must respect it (on mrp/fleet, one per robot).
 struct ReservationMsg {
   RobotId robot = 0;
   /// Smaller is higher priority (ties: smaller robot id).
@@ -31,7 +31,7 @@ struct ReservationMsg {
   bool joint = false;
 };
 
-/// What a robot reports every tick and whenever it has news (topic mrp/robot_state).
+/// What a robot reports every tick and whenever it has news (on mrp/fleet).
 struct StateMsg {
   RobotId robot = 0;
   int tick = -1;  // -1: before the start
@@ -86,7 +86,7 @@ struct CoordinatedPlanMsg {
   std::vector<Cell> cells;
 };
 
-/// The joint repair of a deadlock (topic mrp/repair, one instance per resolver; see
+/// The joint repair of a deadlock (on mrp/fleet, one instance per resolver; see
 /// mrp/agent/joint_repair.hpp): the resolver asks its members to hold still (Freeze), then
 /// sends their joint paths (Plan), or lets them go (Release).
 enum class RepairKind : std::uint8_t { Freeze = 0, Plan = 1, Release = 2 };

@@ -1,6 +1,6 @@
 // A leader's plan when communication is on (docs/teams.md, "The behaviours"): its route
 // planned by SIPP, leg by leg through its waypoints, against the plans the leaders before it
-// (smaller ids) published on mrp/reservations. The plan's turns become the route the leader
+// (smaller ids) published on mrp/fleet. The plan's turns become the route the leader
 // follows; it is not a schedule (the leader paces itself for its team), and safety stays with
 // the local rule. Without communication a leader plans against nothing it could hear, and
 // follows the scenario's route around what it sees.

@@ -69,7 +69,8 @@ struct DiscoveryCounts {
   std::atomic<int> foreign_participants{0};  // participants of other fleets on the domain
 };
 
-/// A writer of one topic, for its wire type only.
+/// A writer of one wire type: of its own topic, or of mrp/fleet for the robot-to-robot types
+/// (all of a participant's share one DataWriter there).
 template <class Msg>
 class Writer {
  public:
@@ -77,7 +78,14 @@ class Writer {
   explicit Writer(eprosima::fastdds::dds::DataWriter* writer) : writer_(writer) {}
   explicit operator bool() const { return writer_ != nullptr; }
   /// False if Fast DDS refused the sample (its resource limits).
-  bool write(const Msg& m) const { return writer_->write(const_cast<Msg*>(&m)); }
+  bool write(const Msg& m) const {
+    if constexpr (OnFleetTopic<Msg>) {
+      mrp::msg::FleetMessage f = onFleet(m);
+      return writer_->write(&f);
+    } else {
+      return writer_->write(const_cast<Msg*>(&m));
+    }
+  }
   Handle handle() const { return writer_->get_instance_handle(); }
   /// The DDS entity, for its status (matched readers) in tests and tools.
   eprosima::fastdds::dds::DataWriter* entity() const { return writer_; }
@@ -108,9 +116,14 @@ class Participant {
   int foreignParticipants() const { return discovery_counts_->foreign_participants.load(); }
 
   /// RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per key, with liveliness and fast heartbeats.
+  /// The robot-to-robot types share the participant's one writer of mrp/fleet.
   template <class Msg>
   Writer<Msg> createWriter() {
-    return Writer<Msg>(createWriter(topic<Msg>(), Topic<Msg>::info));
+    if constexpr (OnFleetTopic<Msg>) {
+      return Writer<Msg>(fleetWriter());
+    } else {
+      return Writer<Msg>(createWriter(topic<Msg>(), Topic<Msg>::info));
+    }
   }
   /// `market_inbox_of`: a market reader for this robot, which gets the bids and declines
   /// addressed to it only (mrp/dds/market_inbox_filter.hpp).
@@ -139,6 +152,7 @@ class Participant {
   template <class Qos>
   void applyCommonQos(Qos& qos, const TopicInfo& info) const;
   void configureTransport(eprosima::fastdds::dds::DomainParticipantQos& qos);
+  eprosima::fastdds::dds::DataWriter* fleetWriter();
 
   ParticipantConfig config_;
   std::shared_ptr<LossCounters> loss_counters_ = std::make_shared<LossCounters>();
@@ -149,6 +163,8 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex topics_mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::mutex fleet_writer_mutex_;
+  eprosima::fastdds::dds::DataWriter* fleet_writer_ = nullptr;  // made on first use
   eprosima::fastdds::dds::ContentFilteredTopic* market_inbox_ = nullptr;
   std::uint32_t market_inbox_of_ = 0;
 };
@@ -180,6 +196,8 @@ class Subscription : public eprosima::fastdds::dds::DataReaderListener {
   }
   Subscription(const Subscription&) = delete;
   Subscription& operator=(const Subscription&) = delete;
+  /// No more callbacks; the reader stays until this is destroyed.
+  void mute() { reader_->set_listener(nullptr); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     Msg msg;
@@ -208,6 +226,65 @@ class Subscription : public eprosima::fastdds::dds::DataReaderListener {
   LostCallback on_lost_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   Participant* participant_ = nullptr;
+};
+
+/// What a reader of mrp/fleet hands on: each kind to its own callback (none: not wanted).
+struct FleetCallbacks {
+  template <class Msg>
+  using On = std::function<void(const Msg&, const Handle& writer)>;
+  On<mrp::msg::RobotState> state;
+  On<mrp::msg::Reservation> reservation;
+  On<mrp::msg::DeadReport> dead_report;
+  On<mrp::msg::Repair> repair;
+  Subscription<mrp::msg::FleetMessage>::LostCallback writer_lost;
+};
+
+/// One reader of mrp/fleet for all four kinds. A sample whose key does not say what it holds
+/// (another kind, or another robot's id inside) is dropped and counted: a well-formed writer
+/// never sends one.
+class FleetSubscription {
+ public:
+  FleetSubscription(Participant& participant, FleetCallbacks callbacks)
+      : callbacks_(std::move(callbacks)),
+        subscription_(
+            participant, [this](const auto& f, const Handle& w) { deliver(f, w); },
+            callbacks_.writer_lost) {}
+  /// Samples dropped because their key and content disagree.
+  std::int64_t mismatched() const { return mismatched_.load(); }
+  void mute() { subscription_.mute(); }
+
+ private:
+  void deliver(const mrp::msg::FleetMessage& f, const Handle& writer) {
+    if (f.body()._d() != f.kind()) {
+      ++mismatched_;
+      return;
+    }
+    switch (f.kind()) {
+      case mrp::msg::FleetKind::FLEET_STATE:
+        return hand(callbacks_.state, f, writer);
+      case mrp::msg::FleetKind::FLEET_RESERVATION:
+        return hand(callbacks_.reservation, f, writer);
+      case mrp::msg::FleetKind::FLEET_DEAD_REPORT:
+        return hand(callbacks_.dead_report, f, writer);
+      case mrp::msg::FleetKind::FLEET_REPAIR:
+        return hand(callbacks_.repair, f, writer);
+    }
+    ++mismatched_;  // a kind this build does not know
+  }
+  template <class Msg>
+  void hand(const FleetCallbacks::On<Msg>& on, const mrp::msg::FleetMessage& f,
+            const Handle& writer) {
+    const Msg& m = FleetKind<Msg>::get(f.body());
+    if (FleetKind<Msg>::robot(m) != f.robot_id()) {
+      ++mismatched_;
+      return;
+    }
+    if (on) on(m, writer);
+  }
+
+  FleetCallbacks callbacks_;
+  std::atomic<std::int64_t> mismatched_{0};
+  Subscription<mrp::msg::FleetMessage> subscription_;
 };
 
 }  // namespace mrp::dds
