@@ -135,15 +135,14 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   if (config.participant_id >= 0) qos.wire_protocol().participant_id = config.participant_id;
   // Kills are detected on the state topic's liveliness, so the participant lease is infinite
   // and its announcements rare: a partition never drops a participant (mrp/agent/leases.hpp).
-  const agent::DiscoveryTiming timing = agent::discoveryTiming(config.step_ms, config.max_robots);
   qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::c_TimeInfinite;
   qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
-      millis(static_cast<int>(timing.announce_period.count()));
+      millis(static_cast<int>(agent::announcePeriod(config.step_ms, config.max_robots).count()));
   if (network.discovery != Discovery::Profile) configureTransport(qos);
   qos.user_data().data_vec(fleetUserData(network.fleet_name));
   discovery_listener_ = std::make_unique<ParticipantWatch>(
       network.discovery == Discovery::Server ? network.servers.size() : 0,
-      fleetUserData(network.fleet_name), discovery_counts_);
+      qos.user_data().data_vec(), discovery_counts_);
   participant_ = check(
       factory->create_participant(config.domain, qos, discovery_listener_.get(),
                                   fdds::StatusMask::none()),
@@ -156,12 +155,13 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   }
   // Other fleets on the domain are not matched: every endpoint is in the fleet's partition,
   // unless an XML profile chose the partitions itself.
-  fdds::PublisherQos publisher_qos = participant_->get_default_publisher_qos();
-  if (publisher_qos.partition().size() == 0)
-    publisher_qos.partition().push_back(fleetPartition(network.fleet_name).c_str());
-  fdds::SubscriberQos subscriber_qos = participant_->get_default_subscriber_qos();
-  if (subscriber_qos.partition().size() == 0)
-    subscriber_qos.partition().push_back(fleetPartition(network.fleet_name).c_str());
+  const auto inFleet = [&](auto qos) {
+    if (qos.partition().size() == 0)
+      qos.partition().push_back(fleetPartition(network.fleet_name).c_str());
+    return qos;
+  };
+  const fdds::PublisherQos publisher_qos = inFleet(participant_->get_default_publisher_qos());
+  const fdds::SubscriberQos subscriber_qos = inFleet(participant_->get_default_subscriber_qos());
   publisher_ = check(participant_->create_publisher(publisher_qos), "a publisher");
   subscriber_ = check(participant_->create_subscriber(subscriber_qos), "a subscriber");
 }

@@ -17,8 +17,8 @@ std::chrono::milliseconds livelinessLease(int step_ms, int max_robots, double li
       std::max({3 * step_ms, 500 + 20 * max_robots, messagesPerLease(link_loss, 3) * step_ms}));
 }
 
-DiscoveryTiming discoveryTiming(int step_ms, int max_robots) {
-  return {std::chrono::milliseconds(std::max(5 * step_ms, 1000 + 100 * max_robots) / 4)};
+std::chrono::milliseconds announcePeriod(int step_ms, int max_robots) {
+  return std::chrono::milliseconds(std::max(5 * step_ms, 1000 + 100 * max_robots) / 4);
 }
 
 }  // namespace mrp::agent

@@ -19,9 +19,6 @@ std::chrono::milliseconds livelinessLease(int step_ms, int max_robots, double li
 /// infinite: kills are detected on the state lease, and a finite one made a long partition drop
 /// the other side's participants, sometimes on one side only, and the links then stuck
 /// (docs/reliability.md, "Stuck links").
-struct DiscoveryTiming {
-  std::chrono::milliseconds announce_period;
-};
-DiscoveryTiming discoveryTiming(int step_ms, int max_robots);
+std::chrono::milliseconds announcePeriod(int step_ms, int max_robots);
 
 }  // namespace mrp::agent
